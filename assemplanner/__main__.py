@@ -1,0 +1,3 @@
+from assemplanner.cli.main import run
+
+run()

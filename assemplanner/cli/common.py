@@ -1,0 +1,66 @@
+"""Rendering helpers and shared options for every command.
+
+Every command that prints data takes `--json`; errors go to stderr as one line.
+rich is imported lazily so that `--help` stays fast.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+from pathlib import Path
+from typing import Any, Optional
+
+import typer
+
+JsonOpt = typer.Option(False, "--json", help="Print machine-readable JSON instead of tables.")
+KbOpt = typer.Option(
+    None,
+    "--kb",
+    help="Knowledge-base folder (documents + store). Default: $ASSEMPLANNER_KB, else the packaged default.",
+    show_default=False,
+)
+EndpointOpt = typer.Option(
+    None,
+    "--endpoint",
+    help="SPARQL 1.1 server URL to use instead of the embedded store (also $ASSEMPLANNER_ENDPOINT).",
+    show_default=False,
+)
+ModelOpt = typer.Option(
+    None,
+    "--model",
+    help="litellm model string to use an LLM (also $ASSEMPLANNER_MODEL). Default: embedded engine, no model.",
+    show_default=False,
+)
+
+
+def console(stderr: bool = False):
+    from rich.console import Console
+
+    return Console(stderr=stderr, highlight=False, soft_wrap=False)
+
+
+def print_json(data: Any) -> None:
+    sys.stdout.write(json.dumps(data, indent=2, ensure_ascii=False, default=_json_default) + "\n")
+
+
+def _json_default(obj: Any) -> Any:
+    if isinstance(obj, Path):
+        return str(obj)
+    if hasattr(obj, "to_dict"):
+        return obj.to_dict()
+    if isinstance(obj, (set, frozenset)):
+        return sorted(obj)
+    raise TypeError(f"not JSON serialisable: {type(obj).__name__}")
+
+
+def model_from(option: Optional[str]) -> Optional[str]:
+    return option or os.environ.get("ASSEMPLANNER_MODEL") or None
+
+
+def open_kb(kb: Optional[Path], endpoint: Optional[str], write: bool = False):
+    """Open the knowledge base the options name (see assemplanner.knowledge.store.open_knowledge_base)."""
+    from assemplanner.knowledge.store import open_knowledge_base
+
+    return open_knowledge_base(kb_dir=kb, endpoint=endpoint, write=write)

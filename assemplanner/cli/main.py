@@ -1,0 +1,66 @@
+"""Entry point of the `assemplanner` console script.
+
+Sub-apps are registered here; each lives in its own module. Library errors
+(`assemplanner.errors`) become one line on stderr and the exit code they carry.
+"""
+
+from __future__ import annotations
+
+import sys
+
+import typer
+
+from assemplanner import __version__
+
+app = typer.Typer(
+    name="assemplanner",
+    help="Plan flexible assembly lines from process documents: knowledge base, grounded QA, line balancing.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+    context_settings={"help_option_names": ["-h", "--help"]},
+)
+
+
+def _version(value: bool) -> None:
+    if value:
+        typer.echo(f"assemplanner {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _root(
+    version: bool = typer.Option(False, "--version", callback=_version, is_eager=True, help="Show the version and exit."),
+) -> None:
+    """AssemPlanner command line."""
+
+
+def _register() -> None:
+    import importlib
+
+    # Each module adds its commands to `app`; a module that does not exist yet is skipped
+    # so that the tree stays usable while command groups are being built.
+    for name in ("kb", "qa", "balance", "bench"):
+        try:
+            module = importlib.import_module(f"assemplanner.cli.{name}")
+        except ModuleNotFoundError as exc:
+            if exc.name == f"assemplanner.cli.{name}":
+                continue
+            raise
+        module.register(app)
+
+
+_register()
+
+
+def run() -> None:
+    from assemplanner.errors import AssemPlannerError
+
+    try:
+        app()
+    except AssemPlannerError as exc:
+        sys.stderr.write(f"error: {exc}\n")
+        sys.exit(exc.exit_code)
+    except KeyboardInterrupt:
+        sys.stderr.write("interrupted\n")
+        sys.exit(130)

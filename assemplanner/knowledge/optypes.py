@@ -1,0 +1,55 @@
+"""Normalized operation types, from operation names.
+
+Planning and skill mapping key on the type, not on the free-text name, so "Install O-ring",
+"Fit rubber ring" and "O-ring fitting" all become `oring_fitting`. The table is data
+(operation_types.json beside this module, documented there); a knowledge-base folder can
+extend it with its own operation_types.json, whose entries are tried first.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from functools import lru_cache
+from pathlib import Path
+from typing import Optional
+
+_TABLE = Path(__file__).with_name("operation_types.json")
+
+
+@lru_cache(maxsize=8)
+def load_table(extra: Optional[str] = None) -> tuple[tuple[str, str, tuple[re.Pattern[str], ...]], ...]:
+    """(type, label, patterns) in match order; `extra` is the path of a user table tried first."""
+    entries = []
+    paths = ([Path(extra)] if extra else []) + [_TABLE]
+    for path in paths:
+        from assemplanner.errors import InputError
+
+        try:
+            data = json.loads(path.read_text(encoding="utf-8"))
+            for item in data["types"]:
+                patterns = tuple(re.compile(p, re.IGNORECASE) for p in item["patterns"])
+                entries.append((item["type"], item.get("label", item["type"]), patterns))
+        except (OSError, ValueError, KeyError, TypeError, re.error) as exc:
+            raise InputError(f"cannot read the operation-type table: {exc}", str(path)) from None
+    return tuple(entries)
+
+
+def classify(operation: str, description: str = "", extra: Optional[str] = None) -> str:
+    table = load_table(extra)
+    for text in (operation, description):
+        for op_type, _label, patterns in table:
+            if any(p.search(text) for p in patterns):
+                return op_type
+    return "other"
+
+
+def label(op_type: str) -> str:
+    for t, lab, _ in load_table():
+        if t == op_type:
+            return lab
+    return op_type.replace("_", " ")
+
+
+def types() -> list[str]:
+    return [t for t, _, _ in load_table()] + ["other"]
