@@ -1,0 +1,159 @@
+"""Ingest: files and folders -> checked documents -> one atomic graph write per document.
+
+Each document is all-or-nothing: it is read, checked and turned into triples in memory, and
+only then written with one transaction (store.KnowledgeBase.write_graphs). A document that
+fails leaves the store exactly as it was; the others still go in. Re-ingesting an unchanged
+document (same name, same sha256, same reader) writes nothing.
+
+RDF files are loaded as they are into their own named graph, with a provenance node added.
+An N-Quads or TriG file whose graphs are AssemPlanner document graphs (a `kb export`) restores
+those documents' graphs as they were, so export followed by ingest is a backup and restore.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Optional
+
+from assemplanner.errors import AssemPlannerError, InputError
+from assemplanner.knowledge import vocab as v
+from assemplanner.knowledge.model import Document, check_document
+from assemplanner.knowledge.readers import RDF_SUFFIXES, SUFFIXES, detect_format, read_products
+from assemplanner.knowledge.readers.common import decode
+from assemplanner.knowledge.store import KnowledgeBase, STORE_DIRNAME
+
+# Files in a knowledge-base folder that are not process documents.
+NOT_DOCUMENTS = {"readme.md", "operation_types.json", "store.lock"}
+
+
+@dataclass
+class IngestResult:
+    path: str
+    name: str
+    status: str  # added | replaced | unchanged | failed
+    reader: str = ""
+    products: list[str] = field(default_factory=list)
+    steps: int = 0
+    triples: int = 0
+    error: Optional[str] = None
+
+    def to_dict(self) -> dict[str, Any]:
+        return {k: val for k, val in self.__dict__.items() if val not in (None, [], "")}
+
+
+def expand_paths(paths: list[Path]) -> list[Path]:
+    """Files as given; folders walked recursively for document files (not the store, not hidden)."""
+    out: list[Path] = []
+    for path in paths:
+        if path.is_dir():
+            for p in sorted(path.rglob("*")):
+                rel = p.relative_to(path).parts
+                if any(part.startswith(".") or part == STORE_DIRNAME or part.endswith(".index") for part in rel):
+                    continue
+                if p.is_file() and p.suffix.lower() in SUFFIXES and p.name.lower() not in NOT_DOCUMENTS:
+                    out.append(p)
+        elif path.exists():
+            out.append(path)
+        else:
+            raise InputError("no such file or folder", str(path))
+    return list(dict.fromkeys(out))
+
+
+def read_document(path: Path, fmt: str = "auto", extractor: str = "rules", client: Any = None) -> tuple[Document, dict[str, list[str]]]:
+    """Read and check one file; return the document and the statements of each graph it writes."""
+    from assemplanner.knowledge.rdf import document_triples
+
+    source = str(path)
+    try:
+        data = path.read_bytes()
+    except OSError as exc:
+        raise InputError(f"cannot read the file: {exc.strerror}", source) from None
+    sha = hashlib.sha256(data).hexdigest()
+    name = path.name
+    if fmt == "rdf" or (fmt == "auto" and path.suffix.lower() in RDF_SUFFIXES):
+        doc = Document(name=name, source=source, reader="rdf", sha256=sha)
+        return doc, _rdf_graphs(doc, data, path.suffix.lower())
+    text = decode(data, source)
+    if extractor == "llm":
+        from assemplanner.knowledge.readers.llm_extractor import extract
+
+        if client is None:
+            raise InputError("--extractor llm needs a model (--model or $ASSEMPLANNER_MODEL)", "--extractor")
+        products, reader = extract(text, source, client), "llm"
+    elif extractor != "rules":
+        raise InputError(f"unknown extractor {extractor!r} (expected rules or llm)", "--extractor")
+    else:
+        reader = detect_format(text, source) if fmt == "auto" else fmt
+        products = read_products(text, source, reader)
+    doc = Document(name=name, source=source, reader=reader, sha256=sha, products=products)
+    check_document(doc)
+    return doc, {v.graph_iri(name): document_triples(doc)}
+
+
+def _rdf_graphs(doc: Document, data: bytes, suffix: str) -> dict[str, list[str]]:
+    import pyoxigraph as ox
+
+    from assemplanner.knowledge.rdf import document_triples
+
+    fmt_name = RDF_SUFFIXES.get(suffix, "TURTLE")
+    try:
+        quads = list(ox.parse(data, format=getattr(ox.RdfFormat, fmt_name), base_iri=v.document_iri(doc.name)))
+    except SyntaxError as exc:
+        line = getattr(exc, "lineno", None)
+        raise InputError(f"invalid {fmt_name.replace('_', '-').title()}: {exc.msg if hasattr(exc, 'msg') else exc}",
+                         f"{doc.source}:{line}" if line else doc.source) from None
+    if not quads:
+        raise InputError("the RDF document has no triples", f"{doc.source}:1")
+    graphs: dict[str, list[str]] = {}
+    own = v.graph_iri(doc.name)
+    for q in quads:
+        g = q.graph_name
+        target = g.value if isinstance(g, ox.NamedNode) and g.value.startswith(v.GRAPH) else own
+        graphs.setdefault(target, []).append(f"{q.subject} {q.predicate} {q.object} .")
+    if own in graphs:
+        graphs[own] += document_triples(doc)
+    return graphs
+
+
+def ingest_paths(
+    kb: KnowledgeBase,
+    paths: list[Path],
+    fmt: str = "auto",
+    extractor: str = "rules",
+    client: Any = None,
+    progress: Optional[Callable[[Path], None]] = None,
+) -> list[IngestResult]:
+    """Ingest every document under `paths` into a knowledge base opened for writing."""
+    results: list[IngestResult] = []
+    known = {d.name: d for d in kb.documents()}
+    for path in expand_paths([Path(p) for p in paths]):
+        if progress:
+            progress(path)
+        result = IngestResult(path=str(path), name=path.name, status="failed")
+        try:
+            doc, graphs = read_document(path, fmt, extractor, client)
+            result.reader = doc.reader
+            result.products = [p.id for p in doc.products]
+            result.steps = sum(len(p.steps) for p in doc.products)
+            result.triples = sum(len(s) for s in graphs.values())
+            before = known.get(doc.name)
+            restored = [g for g in graphs if g != v.graph_iri(doc.name)]
+            if before and before.sha256 == doc.sha256 and before.reader == doc.reader and not restored:
+                result.status = "unchanged"
+            else:
+                kb.write_graphs(graphs)
+                result.status = "replaced" if before else "added"
+                known = {d.name: d for d in kb.documents()} if restored else {**known, doc.name: _info(doc, graphs)}
+        except AssemPlannerError as exc:
+            result.error = str(exc)
+        results.append(result)
+    return results
+
+
+def _info(doc: Document, graphs: dict[str, list[str]]):
+    from assemplanner.knowledge.store import DocumentInfo
+
+    g = v.graph_iri(doc.name)
+    return DocumentInfo(doc.name, g, doc.sha256, doc.reader, doc.source, len(graphs.get(g, [])))

@@ -1,0 +1,132 @@
+"""Pieces shared by the readers: decoding, product headings, cells, quantities, times, part lists."""
+
+from __future__ import annotations
+
+import re
+from typing import Optional
+
+from assemplanner.errors import InputError
+from assemplanner.knowledge.model import ROLES, PartUsage
+
+# "Assembly process for connector cm1", "## Assembly Process of the pressure reducing valve PRV1:"
+HEADING = re.compile(
+    r"^\s*(?:#+\s*)?assembly\s+process\s+(?:for|of)\s+(?:(?:the|a|an)\s+)?"
+    r"(?:(?P<kind>.*?)\s+)?(?P<id>[A-Za-z][\w.-]*\d[\w.-]*|\d[\w.-]*)\s*[:.]?\s*$",
+    re.IGNORECASE,
+)
+
+# A part number: a token with a digit that is not just a quantity ("p44", "A-1234", "DP4SC0504").
+PART_NUMBER = re.compile(r"^(?=[^\s]*\d)(?=[^\s]*[A-Za-z])[A-Za-z0-9][\w./-]*$")
+
+ROLE_WORDS = {
+    "base": "base",
+    "reference": "base",
+    "ref": "base",
+    "base part": "base",
+    "reference part": "base",
+    "assembly": "assembly",
+    "assembly part": "assembly",
+    "tooling": "tooling",
+    "fixture": "tooling",
+    "product": "product",
+}
+
+
+def decode(data: bytes, source: str) -> str:
+    """UTF-8 text (a BOM is dropped); binary or undecodable bytes are an InputError with the line."""
+    if b"\x00" in data[:8192]:
+        line = data[: data.index(b"\x00")].count(b"\n") + 1
+        raise InputError("binary file (NUL byte); expected a text document", f"{source}:{line}")
+    try:
+        text = data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        line = data[: exc.start].count(b"\n") + 1
+        raise InputError(f"not UTF-8 text (byte 0x{data[exc.start]:02x} at offset {exc.start})", f"{source}:{line}") from None
+    return text
+
+
+def heading(line: str) -> Optional[tuple[str, str]]:
+    """(kind, id) if the line is a product heading."""
+    m = HEADING.match(line)
+    if not m:
+        return None
+    kind = (m.group("kind") or "product").strip().rstrip(":").strip() or "product"
+    return kind.lower(), m.group("id")
+
+
+def parse_time(text: str, where: str) -> Optional[float]:
+    """'31', '31 s', '31s', '1.5 min', '2:05' (m:ss) -> seconds; '' -> None."""
+    t = text.strip().rstrip(".").strip().lower()
+    if not t or t in ("-", "—", "n/a", "na"):
+        return None
+    m = re.fullmatch(r"(\d+):(\d{1,2})", t)
+    if m:
+        return float(int(m.group(1)) * 60 + int(m.group(2)))
+    m = re.fullmatch(r"(\d+(?:[.,]\d+)?)\s*(s|sec|secs|seconds?|min|mins|minutes?|m|h|hours?)?", t)
+    if not m:
+        raise InputError(f"cannot read the time {text.strip()!r} (expected seconds, e.g. '31 s')", where)
+    value = float(m.group(1).replace(",", "."))
+    unit = m.group(2) or "s"
+    if unit.startswith("m"):
+        value *= 60
+    elif unit.startswith("h"):
+        value *= 3600
+    return value
+
+
+def split_list(cell: str) -> list[str]:
+    """A list cell: ';' separates items; without ';', ',' does. Empty items are dropped."""
+    sep = ";" if ";" in cell else ","
+    return [item.strip() for item in cell.split(sep) if item.strip()]
+
+
+def parse_refs(cell: str, where: str) -> list[str]:
+    """Predecessor references: '2, 3', '2 and 3', 'op 10; op 20', 'none' -> ['2', '3']."""
+    cell = cell.strip().rstrip(".")
+    if not cell or cell.lower() in ("-", "—", "none", "n/a", "start"):
+        return []
+    items = re.split(r"\s*(?:[,;/&+]|\band\b)\s*", cell)
+    refs = []
+    for item in items:
+        item = item.strip()
+        if not item:
+            continue
+        m = re.fullmatch(r"(?:(?:op(?:eration)?|step|no\.?|#)\s*)?(\w[\w.-]*)", item, re.IGNORECASE)
+        if not m:
+            raise InputError(f"cannot read the predecessor {item!r} (expected step numbers such as '2, 3')", where)
+        refs.append(m.group(1))
+    return refs
+
+
+def normalize_op_code(text: str) -> Optional[str]:
+    """'60', 'OP60', 'op 60', 'Op. 060' -> 'op 60'; other codes are kept as written."""
+    t = text.strip()
+    if not t:
+        return None
+    m = re.fullmatch(r"(?:op(?:eration)?\.?\s*)?0*(\d+)", t, re.IGNORECASE)
+    return f"op {m.group(1)}" if m else t
+
+
+def parse_part(item: str) -> PartUsage:
+    """'1 O-ring p175', '2x spring p91', 'valve housing p109 (base)', 'O-ring p167' -> PartUsage."""
+    text = item.strip().rstrip(".")
+    role = None
+    m = re.search(r"\(([^()]*)\)\s*$", text)
+    if m and m.group(1).strip().lower() in ROLE_WORDS:
+        role = ROLE_WORDS[m.group(1).strip().lower()]
+        text = text[: m.start()].strip()
+    quantity = None
+    m = re.match(r"^(\d+(?:\.\d+)?)\s*(?:x|×|pcs\.?|pc\.?)?\s+(?=\S)", text, re.IGNORECASE)
+    if m:
+        quantity = float(m.group(1))
+        text = text[m.end():]
+    tokens = text.split()
+    number = None
+    if len(tokens) >= 2 and PART_NUMBER.match(tokens[-1]):
+        number = tokens[-1]
+        tokens = tokens[:-1]
+    elif len(tokens) == 1 and PART_NUMBER.match(tokens[0]) and re.fullmatch(r"[A-Za-z]{1,3}\d+", tokens[0]):
+        number = tokens[0]
+    name = " ".join(tokens) if tokens else (number or "")
+    assert role is None or role in ROLES
+    return PartUsage(name=name, part_number=number, quantity=quantity, role=role)

@@ -1,0 +1,354 @@
+"""Reader for unnumbered prose steps (the layout of the paper's data_connector.txt).
+
+Layout (issue 2, reader 2; paper §3.2, knowledge extraction from process documents)::
+
+    Assembly process for connector cm1
+
+    Install socket part: single positive sheet-type socket part p44 sequentially into
+    insulator core p76. The insulator core is the base part, and the positive sheet-type
+    socket part is the assembly part.
+    High-pressure air blow.
+
+A heading "Assembly process for <kind> <id>" opens a product; every non-empty line after it
+is one step, numbered from 1. The operation is the text before the first colon (a line with
+no colon is an operation with no description). Every part ID `pNN` becomes a part usage
+named by the noun phrase the step gives it; role sentences ("X is the base part, and Y is
+the assembly part", "The inspection plate is the tooling", "The connector is the product")
+set roles, also for parts named without an ID; parts introduced by "using ..." with an ID
+are tooling unless a role sentence says otherwise; ID-less tools after "using" or "on a"
+become the step's tools. Nothing is invented: a role the text does not state stays None.
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Optional
+
+from assemplanner.errors import InputError
+from assemplanner.knowledge.model import PartUsage, Product, Step
+from assemplanner.knowledge.optypes import classify
+
+NAME = "prose"
+
+HEADING = re.compile(
+    r"^\s*(?:#+\s*)?assembly\s+process\s+(?:for|of)\s+(?:(?:a|an|the)\s+)?(?P<rest>[^\n]*?)\s*:?\s*$",
+    re.IGNORECASE,
+)
+PART_ID = re.compile(r"\bp\d+\b", re.IGNORECASE)
+NUMBERED = re.compile(r"^\s*(?:step\s+)?\d+\s*[.)]\s+\S", re.IGNORECASE)
+# Sentence ends: a period, ! or ? followed by space or end; never the point of "0.5 mm".
+SENTENCE_END = re.compile(r"(?<=[.!?])\s+(?=\S)")
+
+NUMBER_WORDS = {
+    "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8,
+    "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "fourteen": 14, "sixteen": 16, "twenty": 20,
+}
+# Words that end a part's noun phrase when walking back from its ID: prepositions,
+# conjunctions, determiners and the verbs that open an instruction.
+_BOUNDARY = {
+    "into", "onto", "in", "on", "at", "to", "from", "with", "using", "under", "over", "of", "by",
+    "for", "and", "or", "then", "via", "through", "inside", "onto", "between", "below", "above",
+    "sequentially", "respectively", "until", "while", "after", "before", "per",
+    "the", "a", "an", "each", "every", "single", "all", "both", "its", "their", "this", "that",
+    "is", "are", "be", "use",
+}
+_VERBS = {
+    "install", "place", "press", "press-fit", "pressfit", "snap-fit", "snap", "tighten", "pre-tighten",
+    "assemble", "insert", "mount", "fit", "put", "push", "pull", "inspect", "check", "test", "mark",
+    "immerse", "observe", "apply", "pre-install", "attach", "remove", "take", "break", "solder",
+    "rotate", "twist", "load", "clamp", "hold", "lubricate", "grease", "fix", "fasten", "weld",
+    "connect", "mate", "align", "secure", "screw", "thread", "engage", "seat", "drive", "add",
+    "verify", "measure", "clean", "blow", "dip", "coat", "glue", "rivet", "crimp", "cut", "wrap",
+    "position", "locate", "set", "lay", "slide", "feed", "pick", "pickup", "off",
+}
+_ROLE_WORDS = [
+    (re.compile(r"^(?:base|reference|datum)(?:\s+parts?)?$"), "base"),
+    (re.compile(r"^assembly\s+parts?$|^assembled\s+parts?$"), "assembly"),
+    (re.compile(r"^(?:tooling|toolings|tools?|fixtures?|jigs?)$"), "tooling"),
+    (re.compile(r"^(?:finished\s+)?products?$"), "product"),
+]
+_ROLE_CLAUSE = re.compile(
+    r"^(?:and\s+|while\s+|whereas\s+)?(?P<subj>.+?)\s+(?:is|are)\s+(?:the|a|an)\s+(?P<role>[a-z][a-z -]*?)\s*$",
+    re.IGNORECASE,
+)
+_USING = re.compile(r"\busing\s+(?P<body>[^;:]*)", re.IGNORECASE)
+_ON_A = re.compile(r"\bon\s+an?\s+(?P<body>[^;:,]*)", re.IGNORECASE)
+_ITEM_END = re.compile(
+    r"\s+(?:to|for|until|into|onto|then|while|from|at|so|in|on|and\s+then|pointing|ensuring|with)\s.*$", re.IGNORECASE
+)
+_PAREN = re.compile(r"\s*\([^)]*\)")
+
+
+def detect(text: str) -> float:
+    """Confidence (0..1) that `text` is in this layout: headings, then unnumbered step lines."""
+    lines = [ln for ln in text.splitlines() if ln.strip()]
+    headings = [ln for ln in lines if HEADING.match(ln) and _split_heading(HEADING.match(ln).group("rest"))]
+    if not headings:
+        return 0.0
+    steps = [ln for ln in lines if not HEADING.match(ln)]
+    if not steps:
+        return 0.2
+    numbered = sum(1 for ln in steps if NUMBERED.match(ln))
+    tabular = sum(1 for ln in steps if ln.count("|") >= 2 or ln.count("\t") >= 2 or ln.count(",") >= 4 and ":" not in ln)
+    fielded = sum(1 for ln in steps if re.search(r"\b(?:Tool|Part|Time|After)s?:\s", ln))
+    if numbered > len(steps) / 2 or tabular > len(steps) / 2:
+        return 0.1
+    score = 0.8
+    if any(_is_role_sentence(s) for ln in steps for s in _sentences(ln)):
+        score = 0.95
+    if fielded > len(steps) / 2:
+        score -= 0.4
+    return round(score, 2)
+
+
+def read(text: str, source: str) -> list[Product]:
+    """The products of a prose document; InputError(where=source:line) when there is none."""
+    text = text.lstrip("\ufeff")
+    products: list[Product] = []
+    current: Optional[Product] = None
+    for lineno, raw in enumerate(text.splitlines(), start=1):
+        line = raw.strip()
+        if not line:
+            continue
+        m = HEADING.match(line)
+        split = _split_heading(m.group("rest")) if m else None
+        if split:
+            kind, pid = split
+            current = Product(id=pid, kind=kind, title=line.lstrip("#").strip(), line=lineno)
+            products.append(current)
+            continue
+        if current is None:
+            continue  # a title or preamble before the first product heading
+        current.steps.append(_step(len(current.steps) + 1, line, lineno))
+    if not products:
+        first = next((i for i, ln in enumerate(text.splitlines(), start=1) if ln.strip()), 1)
+        raise InputError(
+            "no product heading found (expected a line such as 'Assembly process for connector cm1')",
+            f"{source}:{first}",
+        )
+    return products
+
+
+# ---------------------------------------------------------------------------- headings and steps
+
+
+def _split_heading(rest: str) -> Optional[tuple[str, str]]:
+    words = rest.split()
+    if not words or len(words) > 8 or rest.endswith("."):
+        return None
+    pid = words[-1].strip(" :")
+    kind = " ".join(words[:-1]).strip() or "product"
+    return kind.lower(), pid
+
+
+def _step(index: int, line: str, lineno: int) -> Step:
+    if ":" in line:
+        operation, description = line.split(":", 1)
+        operation, description = operation.strip(), description.strip()
+    else:
+        operation, description = line.rstrip(". ").strip(), ""
+    body = description or ""
+    parts, tools = _parts_and_tools(body, operation)
+    return Step(
+        index=index,
+        operation=operation,
+        description=description,
+        op_type=classify(operation, description),
+        tools=tools,
+        parts=parts,
+        line=lineno,
+        text=line,
+    )
+
+
+def _sentences(text: str) -> list[str]:
+    return [s.strip().rstrip(".!?").strip() for s in SENTENCE_END.split(text) if s.strip()]
+
+
+def _is_role_sentence(sentence: str) -> bool:
+    return any(_role_of(c) for c in _clauses(sentence))
+
+
+def _clauses(sentence: str) -> list[str]:
+    return [c.strip() for c in re.split(r",\s*(?:and\s+)?|;\s*", sentence) if c.strip()]
+
+
+def _role_of(clause: str) -> Optional[tuple[str, str]]:
+    m = _ROLE_CLAUSE.match(clause)
+    if not m:
+        return None
+    role_text = m.group("role").strip().lower()
+    for pattern, role in _ROLE_WORDS:
+        if pattern.match(role_text):
+            return m.group("subj").strip(), role
+    return None
+
+
+# ---------------------------------------------------------------------------- parts, roles, tools
+
+
+def _parts_and_tools(body: str, operation: str) -> tuple[list[PartUsage], list[str]]:
+    sentences = _sentences(body)
+    role_sentences = [s for s in sentences if _is_role_sentence(s)]
+    plain = [s for s in sentences if s not in role_sentences]
+    op_words = {w.lower() for w in operation.split()[:1]}
+
+    usages: list[PartUsage] = []
+    by_id: dict[str, list[PartUsage]] = {}
+    for sentence in plain + role_sentences:
+        for m in PART_ID.finditer(sentence):
+            pid = m.group(0).lower()
+            name, qty = _name_before(sentence[: m.start()], op_words)
+            if not name:
+                name = _name_after(sentence[m.end():])
+            name = name or pid
+            same = by_id.get(pid, [])
+            if any(_same_name(u.name, name) for u in same) or (same and sentence in role_sentences):
+                continue
+            if same and name.lower() in ("model", pid):
+                continue
+            usage = PartUsage(name=name, part_number=pid, quantity=qty)
+            usages.append(usage)
+            by_id.setdefault(pid, []).append(usage)
+
+    # "using X p68 and Y p67": parts with an ID that the step works with are its tooling.
+    tools: list[str] = []
+    for sentence in plain:
+        sentence = _PAREN.sub("", sentence)
+        for m in _USING.finditer(sentence):
+            for item in _items(m.group("body")):
+                ids = [i.lower() for i in PART_ID.findall(item)]
+                if ids:
+                    for pid in ids:
+                        for u in by_id.get(pid, []):
+                            u.role = "tooling"
+                else:
+                    _add_tool(tools, item)
+        for m in _ON_A.finditer(sentence):
+            items = _items(m.group("body"))
+            if items and not PART_ID.search(items[0]):
+                _add_tool(tools, items[0])
+
+    # Role sentences are the document's own word and override the "using" default.
+    for sentence in role_sentences:
+        for clause in _clauses(sentence):
+            found = _role_of(clause)
+            if not found:
+                continue
+            subject, role = found
+            for name in _subjects(subject):
+                target = _match_usage(name, usages)
+                if target is None:
+                    target = _idless_usage(name)
+                    usages.append(target)
+                target.role = role
+    return usages, tools
+
+
+def _name_before(prefix: str, op_words: set[str]) -> tuple[str, Optional[float]]:
+    """The noun phrase just before a part ID and the quantity that opens it ("install 6 springs")."""
+    prefix = _PAREN.sub("", prefix)
+    tail = re.split(r"[,;:()]", prefix)[-1]
+    words = tail.split()
+    out: list[str] = []
+    qty: Optional[float] = None
+    at_clause_start = True
+    for word in reversed(words):
+        bare = word.strip("\"'")
+        low = bare.lower()
+        if re.fullmatch(r"\d+(?:\.\d+)?", low) or low in NUMBER_WORDS:
+            qty = float(low) if low[0].isdigit() else float(NUMBER_WORDS[low])
+            at_clause_start = False
+            break
+        # "sheet contact A p32": a capital A is a designation, not the article.
+        if (low in _BOUNDARY and bare != "A") or re.fullmatch(r"\d+%", low):
+            at_clause_start = False
+            break
+        out.append(bare)
+    out.reverse()
+    # Only a phrase that opens its clause can start with the instruction's verb
+    # ("press-fit positioning plate p45"); after "into" a verb-like word is part of the
+    # name ("into screw bottoming tooling p65").
+    if at_clause_start or qty is not None:
+        while len(out) > 1 and out[0].lower() in _VERBS | op_words:
+            out.pop(0)
+    return " ".join(out).strip(), qty
+
+
+def _name_after(suffix: str) -> str:
+    """For "p80 contact press-fit tooling": the phrase after the ID, up to a boundary word."""
+    words = re.split(r"[,;:()]", suffix)[0].split()
+    out = []
+    for word in words:
+        if word.lower() in _BOUNDARY or PART_ID.fullmatch(word):
+            break
+        out.append(word)
+    return " ".join(out)
+
+
+def _same_name(a: str, b: str) -> bool:
+    na, nb = _norm(re.sub(r"\bmodel\b", "", a)), _norm(re.sub(r"\bmodel\b", "", b))
+    return na == nb or na.endswith(" " + nb) or nb.endswith(" " + na)
+
+
+def _norm(name: str) -> str:
+    words = re.sub(r"^(?:the|a|an)\s+", "", name.strip().lower()).split()
+    return " ".join(_singular(w) for w in words)
+
+
+def _singular(word: str) -> str:
+    if len(word) > 3 and word.endswith("ies"):
+        return word[:-3] + "y"
+    if len(word) > 3 and word.endswith(("ches", "shes", "sses", "xes")):
+        return word[:-2]
+    if len(word) > 2 and word.endswith("s") and not word.endswith("ss"):
+        return word[:-1]
+    return word
+
+
+def _subjects(subject: str) -> list[str]:
+    """'the positioning plate and contacts' -> ['positioning plate', 'contacts']."""
+    subject = re.sub(r"^(?:the|a|an)\s+", "", subject.strip(), flags=re.IGNORECASE)
+    pieces = [re.sub(r"^(?:the|a|an)\s+", "", p.strip(), flags=re.IGNORECASE) for p in re.split(r"\s+and\s+", subject)]
+    return [p for p in pieces if p]
+
+
+def _match_usage(name: str, usages: list[PartUsage]) -> Optional[PartUsage]:
+    ids = [i.lower() for i in PART_ID.findall(name)]
+    if ids:
+        return next((u for u in usages if u.part_number == ids[0]), None)
+    if re.fullmatch(r"(?:the\s+)?previous(?:\s+step)?\s+assembl(?:y|ies)", name, re.IGNORECASE):
+        return next((u for u in usages if u.previous_assembly), None)
+    target = _norm(name)
+    exact = [u for u in usages if _norm(u.name) == target]
+    if exact:
+        return exact[0]
+    # "the inspection plate" for "round hole inspection plate p4": the step's longer name.
+    longer = [u for u in usages if u.part_number and _norm(u.name).endswith(" " + target)]
+    if len(longer) == 1:
+        return longer[0]
+    return None
+
+
+def _idless_usage(name: str) -> PartUsage:
+    if re.fullmatch(r"(?:the\s+)?previous(?:\s+step)?\s+assembl(?:y|ies)", name, re.IGNORECASE):
+        return PartUsage(name="previous step assembly", previous_assembly=True)
+    return PartUsage(name=name)
+
+
+def _items(body: str) -> list[str]:
+    body = _PAREN.sub("", body).strip()
+    body = re.split(r",", body)[0]
+    out = []
+    for piece in re.split(r"\s+and\s+", body):
+        piece = _ITEM_END.sub("", " " + piece.strip() + " ").strip()
+        piece = re.sub(r"^(?:an?|the)\s+", "", piece, flags=re.IGNORECASE).strip()
+        if piece:
+            out.append(piece)
+    return out
+
+
+def _add_tool(tools: list[str], item: str) -> None:
+    item = item.strip(" .")
+    if item and item.lower() not in (t.lower() for t in tools):
+        tools.append(item)
