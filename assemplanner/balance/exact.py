@@ -1,0 +1,327 @@
+"""`--solver exact`: OR-Tools CP-SAT with bounds, station windows, warm start and symmetry breaking.
+
+Method (after Scholl & Klein 1997, SALOME, and Scholl & Becker 2006, §3-4):
+1. Lower bound from `assemplanner.balance.bounds` (bin-packing LB1-LB3, precedence path bound;
+   for SALBP-2 the pigeonhole bound and the smallest c whose SALBP-1 bound fits m).
+2. Upper bound from the priority-rule heuristic (`assemplanner.balance.heuristic`); when it
+   meets the lower bound the plan is optimal without calling CP-SAT.
+3. Otherwise a sequence of CP-SAT *feasibility* models, one per candidate value: SALBP-1
+   tries m = LB, LB+1, ... (the first feasible m is optimal); SALBP-2 tests c = LB, then
+   bisects between LB and the incumbent (each feasible answer lowers the incumbent to its
+   real cycle time). Each model only has x[i,k] for k in the window [E_i, L_i] computed for
+   that (c, m), so most assignments never exist; the heuristic plan is the hint; identical
+   tasks (same time, tools and direct neighbours) are ordered to break symmetry; each
+   station's load is at least total - (m - 1) c.
+4. Tie-breakers on the optimal (c, m): fewest tool-station pairs (each distinct tool at a
+   station is loaded at least once, so this is the TCT lower bound that the per-station
+   sequencer then meets where precedence allows), then the smallest sum of squared loads
+   (the most even loads; for a fixed total it also minimises the smoothness index).
+Status "optimal" means CP-SAT proved every smaller value infeasible (or the bound was met);
+"feasible" means a plan within the time limit and the best bound proven so far.
+"""
+
+from __future__ import annotations
+
+import time as _time
+from dataclasses import dataclass
+from typing import Any, Optional
+
+from assemplanner.balance import bounds
+from assemplanner.balance import heuristic as H
+from assemplanner.balance.problem import Problem
+from assemplanner.balance.solution import Solution
+from assemplanner.balance.spec import Spec, prepare
+from assemplanner.errors import CheckFailed
+
+FEASIBLE, INFEASIBLE, UNKNOWN = "feasible", "infeasible", "unknown"
+
+
+@dataclass
+class Check:
+    status: str
+    plan: Optional[list[list[int]]] = None  # stations of tasks (0-based indices), unordered
+
+
+def _symmetric_pairs(ctx: H.Context) -> list[tuple[int, int]]:
+    inst, side = ctx.inst, ctx.side
+    in_group = {i for g in side.share_groups for i in g}
+    groups: dict[tuple, list[int]] = {}
+    for i in range(inst.n):
+        if i in in_group or side.conflicts[i]:
+            continue
+        key = (inst.times[i], tuple(inst.preds[i]), tuple(inst.succs[i]), side.tools[i])
+        groups.setdefault(key, []).append(i)
+    return [(g[k], g[k + 1]) for g in groups.values() for k in range(len(g) - 1)]
+
+
+class Model:
+    """One CP-SAT model of 'tasks on m stations, every load <= c' with all side constraints."""
+
+    def __init__(self, ctx: H.Context, c: int, m: int, nonempty: bool, tie_tools: bool = False):
+        from ortools.sat.python import cp_model
+
+        self.cp_model = cp_model
+        self.ctx, self.c, self.m = ctx, c, m
+        inst, side = ctx.inst, ctx.side
+        n = inst.n
+        self.model = model = cp_model.CpModel()
+        self.trivially_infeasible = False
+        w = bounds.windows(inst, c, m)
+        dom: list[list[int]] = []
+        for i in range(n):
+            lo, hi = max(1, w.earliest[i]), min(m, w.latest[i])
+            ks = [k for k in range(lo, hi + 1)
+                  if not (side.tools[i] and k in side.station_tools and not side.tools[i] <= side.station_tools[k])]
+            if not ks:
+                self.trivially_infeasible = True
+                return
+            dom.append(ks)
+        self.dom = dom
+        self.x = x = {(i, k): model.NewBoolVar(f"x{i}_{k}") for i in range(n) for k in dom[i]}
+        self.s = s = []
+        for i in range(n):
+            model.AddExactlyOne(x[i, k] for k in dom[i])
+            v = model.NewIntVar(dom[i][0], dom[i][-1], f"s{i}")
+            model.Add(v == sum(k * x[i, k] for k in dom[i]))
+            s.append(v)
+        for j in range(n):
+            for i in inst.preds[j]:
+                model.Add(s[i] <= s[j])
+        by_station: dict[int, list[int]] = {k: [] for k in range(1, m + 1)}
+        for (i, k) in x:
+            by_station[k].append(i)
+        self.loads = []
+        floor = max(0, inst.total - (m - 1) * c)
+        for k in range(1, m + 1):
+            expr = sum(inst.times[i] * x[i, k] for i in by_station[k])
+            load = model.NewIntVar(floor, c, f"load{k}")
+            model.Add(load == expr)
+            self.loads.append(load)
+            if nonempty:
+                model.AddBoolOr([x[i, k] for i in by_station[k]] or [model.NewConstant(0)])
+        for a, b in _symmetric_pairs(ctx):
+            model.Add(s[a] <= s[b])
+        for g in side.share_groups:
+            for t in g[1:]:
+                model.Add(s[g[0]] == s[t])
+        seen_conf = set()
+        for i in range(n):
+            for j in side.conflicts[i]:
+                if (j, i) in seen_conf:
+                    continue
+                seen_conf.add((i, j))
+                for k in set(dom[i]) & set(dom[j]):
+                    model.AddBoolOr([x[i, k].Not(), x[j, k].Not()])
+        need_y = bool(side.copies or side.max_tools is not None or tie_tools)
+        self.y = {}
+        if need_y:
+            tools = sorted(set().union(*side.tools)) if side.tools else []
+            for tool in tools:
+                users = [i for i in range(n) if tool in side.tools[i]]
+                for k in range(1, m + 1):
+                    here = [i for i in users if (i, k) in x]
+                    if not here:
+                        continue
+                    yv = model.NewBoolVar(f"y{k}_{tool}")
+                    for i in here:
+                        model.AddImplication(x[i, k], yv)
+                    model.AddBoolOr([x[i, k] for i in here] + [yv.Not()])  # y only when used
+                    self.y[k, tool] = yv
+            for tool, copies in side.copies.items():
+                model.Add(sum(v for (k, t), v in self.y.items() if t == tool) <= copies)
+            if side.max_tools is not None:
+                for k in range(1, m + 1):
+                    model.Add(sum(v for (kk, t), v in self.y.items() if kk == k) <= side.max_tools)
+
+    def hint(self, plan: Optional[list[list[int]]]) -> None:
+        if not plan or self.trivially_infeasible:
+            return
+        where = {i: k + 1 for k, st in enumerate(plan) for i in st}
+        if any((i, where.get(i)) not in self.x for i in range(self.ctx.inst.n)):
+            return
+        for (i, k), v in self.x.items():
+            self.model.AddHint(v, 1 if where[i] == k else 0)
+
+    def run(self, time_limit: float, workers: int) -> tuple[str, Any]:
+        if self.trivially_infeasible:
+            return INFEASIBLE, None
+        solver = self.cp_model.CpSolver()
+        solver.parameters.max_time_in_seconds = max(0.01, time_limit)
+        solver.parameters.num_workers = workers
+        st = solver.Solve(self.model)
+        if st == self.cp_model.OPTIMAL or st == self.cp_model.FEASIBLE:
+            return (FEASIBLE if st == self.cp_model.FEASIBLE or not self.model.HasObjective() else "optimal"), solver
+        if st == self.cp_model.INFEASIBLE:
+            return INFEASIBLE, solver
+        return UNKNOWN, solver
+
+    def plan_from(self, solver) -> list[list[int]]:
+        plan: list[list[int]] = [[] for _ in range(self.m)]
+        for (i, k), v in self.x.items():
+            if solver.BooleanValue(v):
+                plan[k - 1].append(i)
+        return plan
+
+
+def feasible(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float, workers: int,
+             hint: Optional[list[list[int]]] = None) -> Check:
+    model = Model(ctx, c, m, nonempty)
+    model.hint(hint)
+    status, solver = model.run(time_limit, workers)
+    if status in (FEASIBLE, "optimal"):
+        return Check(FEASIBLE, model.plan_from(solver))
+    return Check(status)
+
+
+def run_tie_break(ctx: H.Context, plan: list[list[int]], c: int, nonempty: bool, deadline: float, workers: int) -> tuple[list[list[int]], str]:
+    """Fewest tool-station pairs, then the smallest sum of squared loads, at fixed (c, m)."""
+    m = len(plan)
+    stages_ok = True
+    has_tools = any(ctx.side.tools)
+    if has_tools:
+        model = Model(ctx, c, m, nonempty, tie_tools=True)
+        model.hint(plan)
+        model.model.Minimize(sum(model.y.values()))
+        status, solver = model.run(deadline - _time.monotonic(), workers)
+        if status in (FEASIBLE, "optimal"):
+            plan = model.plan_from(solver)
+            best_pairs = int(round(solver.ObjectiveValue()))
+            stages_ok = status == "optimal"
+        else:
+            return plan, "feasible"
+    else:
+        best_pairs = None
+    if _time.monotonic() >= deadline:
+        return plan, "feasible"
+    model = Model(ctx, c, m, nonempty, tie_tools=has_tools)
+    model.hint(plan)
+    if best_pairs is not None:
+        model.model.Add(sum(model.y.values()) <= best_pairs)
+    sq = []
+    for k, load in enumerate(model.loads):
+        v = model.model.NewIntVar(0, c * c, f"sq{k}")
+        model.model.AddMultiplicationEquality(v, [load, load])
+        sq.append(v)
+    model.model.Minimize(sum(sq))
+    status, solver = model.run(deadline - _time.monotonic(), workers)
+    if status in (FEASIBLE, "optimal"):
+        plan = model.plan_from(solver)
+        stages_ok = stages_ok and status == "optimal"
+    else:
+        stages_ok = False
+    return plan, "optimal" if stages_ok else "feasible"
+
+
+def solve(problem: Problem, objective: str, time_limit: float = 10.0, workers: int = 2,
+          tie_break_stages: bool = True, tie_break: Optional[bool] = None, **_: Any) -> Solution:
+    from assemplanner.balance.heuristic_solver import pad, unit_plan, _fill_empty
+    from assemplanner.balance.solvers import make_solution
+
+    if tie_break is not None:
+        tie_break_stages = tie_break
+    start = _time.monotonic()
+    deadline = start + time_limit
+    spec = prepare(problem, objective)
+    ctx = H.Context.build(spec.problem)
+    inst = ctx.inst
+    # Heuristic incumbent: a small share of the budget, it is only a warm start.
+    uplan = unit_plan(spec, ctx, min(0.3, 0.05 * time_limit))
+    plan: Optional[list[list[int]]] = None
+    if uplan is not None:
+        uplan = pad(uplan, spec)
+        if spec.fixed and any(not s for s in uplan):
+            try:
+                uplan = _fill_empty(ctx, uplan)
+            except CheckFailed:
+                uplan = None
+    if uplan is not None:
+        plan = H.expand(ctx, uplan)
+        if spec.problem.station_tools and not _station_tools_ok(ctx, plan):
+            plan = None
+    lb = spec.lb
+    status = "feasible"
+    iterations = 0
+    if spec.objective == "salbp1":
+        c = spec.c
+        ub = len([s for s in plan if s]) if plan is not None else None
+        top = (ub - 1) if ub is not None else (spec.m if spec.m is not None else inst.n + len(spec.problem.station_tools))
+        m = lb
+        proven = True
+        while m <= top:
+            iterations += 1
+            res = feasible(ctx, c, m, False, deadline - _time.monotonic(), workers, hint=None)
+            if res.status == FEASIBLE:
+                plan = [s for s in res.plan if s]
+                break
+            if res.status == INFEASIBLE:
+                lb = m + 1
+                m += 1
+                continue
+            proven = False
+            break
+        if plan is None:
+            if proven:
+                raise CheckFailed(f"no plan meets the constraints with cycle time {spec.seconds(c):g} s"
+                                  + (f" on at most {spec.m} stations" if spec.m else ""))
+            raise CheckFailed(f"no plan found within the time limit of {time_limit:g} s (lower bound {lb} stations)", "--time-limit")
+        value = len(plan)
+        status = "optimal" if value <= lb else "feasible"
+        cap = c
+    else:
+        m = spec.m
+        nonempty = spec.fixed
+        ub = max(sum(inst.times[i] for i in st) for st in plan) if plan is not None else None
+        hi = (ub - 1) if ub is not None else (spec.c if spec.c is not None else inst.total)
+        lo = lb
+        first = True
+        timed_out = False
+        while lo <= hi and _time.monotonic() < deadline:
+            mid = lo if first else (lo + hi) // 2
+            first = False
+            iterations += 1
+            res = feasible(ctx, mid, m, nonempty, deadline - _time.monotonic(), workers, hint=plan)
+            if res.status == FEASIBLE:
+                plan = res.plan
+                hi = max(sum(inst.times[i] for i in st) for st in plan) - 1
+            elif res.status == INFEASIBLE:
+                lo = mid + 1
+            else:
+                timed_out = True
+                break
+        if lo <= hi and not timed_out:
+            timed_out = True  # time ran out between checks
+        if plan is None:
+            if not timed_out:
+                raise CheckFailed(f"no plan meets the constraints on {m} stations"
+                                  + (f" within cycle time {spec.seconds(spec.c):g} s" if spec.c is not None else ""))
+            raise CheckFailed(f"no plan found within the time limit of {time_limit:g} s", "--time-limit")
+        lb = lo if not timed_out else lb_max(lb, lo)
+        value = max(sum(inst.times[i] for i in st) for st in plan)
+        status = "optimal" if value <= lo else "feasible"
+        lb = min(lo, value)
+        cap = value
+    tb = ""
+    if tie_break_stages and status in ("optimal", "feasible") and _time.monotonic() < deadline:
+        plan, tb = run_tie_break(ctx, plan, cap, spec.fixed, deadline, workers)
+    elif tie_break_stages:
+        tb = "skipped"
+    tasks = [H.sequence_station(ctx, st) for st in plan]
+    ids = ctx.ids
+    lb_out = lb if spec.objective == "salbp1" else spec.seconds(lb)
+    return make_solution(
+        spec.problem, spec.objective, "exact", [[ids[i] for i in st] for st in tasks], status=status,
+        lower_bound=lb_out, lower_bound_reason=spec.lb_reason if lb == spec.lb else "CP-SAT proof",
+        iterations=max(1, iterations), time_seconds=_time.monotonic() - start, tie_break=tb,
+    )
+
+
+def lb_max(a: int, b: int) -> int:
+    return max(a, b)
+
+
+def _station_tools_ok(ctx: H.Context, plan: list[list[int]]) -> bool:
+    st_tools = ctx.side.station_tools
+    for k, st in enumerate(plan, start=1):
+        if k in st_tools and any(not ctx.side.tools[i] <= st_tools[k] for i in st):
+            return False
+    return True

@@ -1,0 +1,263 @@
+"""The line-balancing problem: tasks, precedence and constraints (one schema, JSON in and out).
+
+A problem is the Simple Assembly Line Balancing Problem (SALBP; Baybars 1986, Scholl 1993)
+extended with the side constraints the LineBalanceAgent issue asks for: tools needed per
+task, tools available only at some stations or in a limited number of copies, a cap on
+distinct tools per station, and tasks that must or must not share a station.
+
+JSON problem format (see docs/balance.md)::
+
+    {
+      "name": "prv1",
+      "tasks": [{"id": "1", "name": "Install O-ring", "time": 124, "tools": ["O-ring tool"]}, ...],
+      "precedence": [["1", "2"], ...],          # (before, after) pairs of task IDs
+      "cycle_time": 250,                         # optional: cycle-time limit (SALBP-1 needs it)
+      "stations": 5,                             # optional: exact number of stations (SALBP-2 needs it)
+      "max_stations": 6,                         # optional: at most this many stations
+      "tool_copies": {"pressing tool": 2},       # optional: a tool sits at <= k stations
+      "station_tools": {"1": ["general tool"]},  # optional: tools available at a station (1-based);
+                                                 # stations not listed have every tool
+      "max_tools_per_station": 2,                # optional: distinct tools a station may hold
+      "must_share": [["5", "6"]],                # optional: groups of tasks on one station
+      "must_not_share": [["9", "11"]]            # optional: groups of tasks pairwise apart
+    }
+
+Times are non-negative numbers (seconds). Solvers work with integers: fractional times are
+scaled by a common power of ten (`Problem.scale`) and scaled back in the solution.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Optional
+
+from assemplanner.errors import InputError
+
+
+@dataclass
+class Task:
+    id: str
+    time: float
+    name: str = ""
+    tools: list[str] = field(default_factory=list)
+
+    def to_dict(self) -> dict[str, Any]:
+        d: dict[str, Any] = {"id": self.id, "time": _num(self.time)}
+        if self.name:
+            d["name"] = self.name
+        if self.tools:
+            d["tools"] = list(self.tools)
+        return d
+
+
+@dataclass
+class Problem:
+    tasks: list[Task]
+    precedence: list[tuple[str, str]] = field(default_factory=list)
+    cycle_time: Optional[float] = None
+    stations: Optional[int] = None
+    max_stations: Optional[int] = None
+    tool_copies: dict[str, int] = field(default_factory=dict)
+    station_tools: dict[int, list[str]] = field(default_factory=dict)
+    max_tools_per_station: Optional[int] = None
+    must_share: list[list[str]] = field(default_factory=list)
+    must_not_share: list[list[str]] = field(default_factory=list)
+    name: str = ""
+    source: str = ""
+
+    # ------------------------------------------------------------------ derived views
+    def __post_init__(self) -> None:
+        self.precedence = [(str(a), str(b)) for a, b in self.precedence]
+
+    @property
+    def n(self) -> int:
+        return len(self.tasks)
+
+    def ids(self) -> list[str]:
+        return [t.id for t in self.tasks]
+
+    def index(self) -> dict[str, int]:
+        return {t.id: i for i, t in enumerate(self.tasks)}
+
+    def task(self, task_id: str) -> Task:
+        return self.tasks[self.index()[task_id]]
+
+    @property
+    def has_side_constraints(self) -> bool:
+        return bool(
+            self.tool_copies or self.station_tools or self.max_tools_per_station is not None
+            or self.must_share or self.must_not_share
+        )
+
+    @property
+    def has_tools(self) -> bool:
+        return any(t.tools for t in self.tasks)
+
+    def total_time(self) -> float:
+        return sum(t.time for t in self.tasks)
+
+    def copy_with(self, **changes: Any) -> "Problem":
+        d = {k: getattr(self, k) for k in self.__dataclass_fields__}
+        d.update(changes)
+        return Problem(**d)
+
+    # ------------------------------------------------------------------ validation
+    def validate(self) -> None:
+        """Raise InputError for a problem no solver can read (duplicate IDs, unknown names, cycles)."""
+        where = self.source or None
+        if not self.tasks:
+            raise InputError("the problem has no tasks", where)
+        seen: set[str] = set()
+        for t in self.tasks:
+            if not t.id:
+                raise InputError("a task has an empty ID", where)
+            if t.id in seen:
+                raise InputError(f"task ID {t.id} appears twice", where)
+            seen.add(t.id)
+            if t.time is None or not isinstance(t.time, (int, float)) or t.time < 0:
+                raise InputError(f"task {t.id} has no valid time (need a number >= 0, got {t.time!r})", where)
+        for a, b in self.precedence:
+            for x in (a, b):
+                if x not in seen:
+                    raise InputError(f"precedence names task {x}, which does not exist", where)
+            if a == b:
+                raise InputError(f"task {a} is its own predecessor", where)
+        from assemplanner.knowledge.model import find_cycle
+
+        cycle = find_cycle(self.precedence)
+        if cycle:
+            raise InputError(f"precedence cycle: tasks {' -> '.join(cycle)}", where)
+        for group_name in ("must_share", "must_not_share"):
+            for group in getattr(self, group_name):
+                if len(group) < 2:
+                    raise InputError(f"{group_name} groups need two or more tasks, got {group}", where)
+                for x in group:
+                    if x not in seen:
+                        raise InputError(f"{group_name} names task {x}, which does not exist", where)
+        if self.cycle_time is not None and self.cycle_time <= 0:
+            raise InputError(f"cycle time must be positive, got {self.cycle_time}", where or "--cycle-time")
+        for key in ("stations", "max_stations", "max_tools_per_station"):
+            v = getattr(self, key)
+            if v is not None and (not isinstance(v, int) or v < 1):
+                raise InputError(f"{key} must be a positive integer, got {v!r}", where)
+        for tool, k in self.tool_copies.items():
+            if not isinstance(k, int) or k < 0:
+                raise InputError(f"tool_copies for {tool!r} must be an integer >= 0, got {k!r}", where)
+        for k in self.station_tools:
+            if not isinstance(k, int) or k < 1:
+                raise InputError(f"station_tools keys are 1-based station numbers, got {k!r}", where)
+
+    # ------------------------------------------------------------------ JSON
+    def to_dict(self) -> dict[str, Any]:
+        d: dict[str, Any] = {}
+        if self.name:
+            d["name"] = self.name
+        d["tasks"] = [t.to_dict() for t in self.tasks]
+        d["precedence"] = [[a, b] for a, b in self.precedence]
+        for key in ("cycle_time", "stations", "max_stations", "max_tools_per_station"):
+            v = getattr(self, key)
+            if v is not None:
+                d[key] = _num(v)
+        if self.tool_copies:
+            d["tool_copies"] = dict(self.tool_copies)
+        if self.station_tools:
+            d["station_tools"] = {str(k): list(v) for k, v in sorted(self.station_tools.items())}
+        if self.must_share:
+            d["must_share"] = [list(g) for g in self.must_share]
+        if self.must_not_share:
+            d["must_not_share"] = [list(g) for g in self.must_not_share]
+        return d
+
+    @classmethod
+    def from_dict(cls, data: Any, where: str = "") -> "Problem":
+        """Build and validate a problem from the JSON schema above; errors name `where` (file:line if known)."""
+        if not isinstance(data, dict):
+            raise InputError("a problem file holds one JSON object", where or None)
+        known = {"name", "tasks", "precedence", "cycle_time", "stations", "max_stations", "tool_copies",
+                 "station_tools", "max_tools_per_station", "must_share", "must_not_share", "description", "source"}
+        unknown = sorted(set(data) - known)
+        if unknown:
+            raise InputError(f"unknown key {unknown[0]!r} (expected one of {', '.join(sorted(known))})", where or None)
+        raw_tasks = data.get("tasks")
+        if not isinstance(raw_tasks, list) or not raw_tasks:
+            raise InputError("'tasks' must be a non-empty list", where or None)
+        tasks = []
+        for i, t in enumerate(raw_tasks, start=1):
+            if not isinstance(t, dict) or "time" not in t:
+                raise InputError(f"task #{i} must be an object with 'id' and 'time'", where or None)
+            tools = t.get("tools", [])
+            if isinstance(tools, str):
+                tools = [tools]
+            if not isinstance(tools, list) or not all(isinstance(x, str) for x in tools):
+                raise InputError(f"task #{i}: 'tools' must be a list of names", where or None)
+            time = t["time"]
+            if isinstance(time, bool) or not isinstance(time, (int, float)):
+                raise InputError(f"task #{i}: 'time' must be a number, got {time!r}", where or None)
+            tasks.append(Task(id=str(t.get("id", i)), time=time, name=str(t.get("name", "")), tools=list(tools)))
+        prec = []
+        for pair in data.get("precedence", []) or []:
+            if not isinstance(pair, (list, tuple)) or len(pair) != 2:
+                raise InputError(f"precedence entries are [before, after] pairs, got {pair!r}", where or None)
+            prec.append((str(pair[0]), str(pair[1])))
+        station_tools: dict[int, list[str]] = {}
+        for k, v in (data.get("station_tools") or {}).items():
+            try:
+                station_tools[int(k)] = list(v)
+            except (TypeError, ValueError):
+                raise InputError(f"station_tools keys are station numbers, got {k!r}", where or None) from None
+        p = cls(
+            tasks=tasks,
+            precedence=prec,
+            cycle_time=data.get("cycle_time"),
+            stations=data.get("stations"),
+            max_stations=data.get("max_stations"),
+            tool_copies=dict(data.get("tool_copies") or {}),
+            station_tools=station_tools,
+            max_tools_per_station=data.get("max_tools_per_station"),
+            must_share=[[str(x) for x in g] for g in data.get("must_share") or []],
+            must_not_share=[[str(x) for x in g] for g in data.get("must_not_share") or []],
+            name=str(data.get("name", "")),
+            source=where,
+        )
+        p.validate()
+        return p
+
+    @classmethod
+    def from_product(cls, product: Any) -> "Problem":
+        """A problem from a knowledge-base Product: one task per step, ID = step index, time = duration."""
+        tasks = []
+        for step in product.steps:
+            if step.duration is None:
+                raise InputError(
+                    f"step {step.index} ({step.operation}) of product {product.id} has no duration; "
+                    "line balancing needs a time for every step",
+                    f"product {product.id}",
+                )
+            tasks.append(Task(id=str(step.index), time=step.duration, name=step.operation, tools=list(step.tools)))
+        prec = [(str(a), str(b)) for a, b in product.precedence()]
+        p = cls(tasks=tasks, precedence=prec, name=product.id, source=f"product {product.id}")
+        p.validate()
+        return p
+
+    # ------------------------------------------------------------------ integer view
+    def scale(self) -> int:
+        """Smallest power of ten (<= 1000) that makes every time and the cycle time integral."""
+        values = [t.time for t in self.tasks] + ([self.cycle_time] if self.cycle_time is not None else [])
+        for s in (1, 10, 100, 1000):
+            if all(abs(v * s - round(v * s)) < 1e-9 for v in values):
+                return s
+        return 1000
+
+
+def _num(v: float) -> float | int:
+    return int(v) if isinstance(v, float) and v.is_integer() else v
+
+
+def dumps(problem: Problem) -> str:
+    return json.dumps(problem.to_dict(), indent=2, ensure_ascii=False) + "\n"
+
+
+def write(problem: Problem, path: Path) -> None:
+    Path(path).write_text(dumps(problem), encoding="utf-8")
