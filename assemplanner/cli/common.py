@@ -38,7 +38,8 @@ ModelOpt = typer.Option(
 def console(stderr: bool = False):
     from rich.console import Console
 
-    return Console(stderr=stderr, highlight=False, soft_wrap=False)
+    # Errors and notes on stderr are single lines that must not be wrapped mid-path.
+    return Console(stderr=stderr, highlight=False, soft_wrap=stderr)
 
 
 def print_json(data: Any) -> None:

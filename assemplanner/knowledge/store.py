@@ -26,7 +26,6 @@ import urllib.error
 import urllib.parse
 import urllib.request
 from dataclasses import dataclass, field
-from importlib import resources
 from pathlib import Path
 from typing import Any, Callable, Iterable, Iterator, Optional
 
@@ -624,15 +623,17 @@ def default_home() -> Path:
     return Path(base) / "assemplanner"
 
 
+def packaged_kb_dir() -> Path:
+    """The default knowledge base's documents: package data when installed, kb/ in a source checkout."""
+    package = Path(__file__).resolve().parents[1]
+    for candidate in (package / "default_kb", package.parent / "kb"):
+        if candidate.is_dir():
+            return candidate
+    raise InputError("the packaged default knowledge base is missing; reinstall assemplanner", str(package / "default_kb"))
+
+
 def packaged_kb_documents() -> list[Path]:
-    """The default knowledge base's process documents, shipped inside the package."""
-    root = resources.files("assemplanner.default_kb")
-    out = []
-    for entry in root.iterdir():
-        name = entry.name
-        if entry.is_file() and not name.startswith((".", "_")) and name != "README.md":
-            out.append(Path(str(entry)))
-    return sorted(out)
+    return [p for p in sorted(packaged_kb_dir().iterdir()) if _is_document(p)]
 
 
 def open_knowledge_base(
@@ -691,7 +692,3 @@ def _seed(kb: LocalKnowledgeBase, paths: Iterable[Path], progress: Optional[Call
     failed = [r for r in results if r.status == "failed"]
     if failed:
         raise InputError(f"the knowledge base's own document does not load: {failed[0].error}", failed[0].path)
-
-
-def iter_lines(data: bytes) -> Iterator[str]:
-    yield from data.decode("utf-8").splitlines()

@@ -37,7 +37,7 @@ def read_yaml(text: str, source: str) -> list[Product]:
 
 
 def _products(data: object, source: str) -> list[Product]:
-    if isinstance(data, list):
+    if isinstance(data, list) and all(isinstance(x, dict) and "steps" in x for x in data):
         data = {"products": data}
     if not isinstance(data, dict):
         raise InputError("expected an object with a 'products' list", source)

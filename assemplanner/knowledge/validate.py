@@ -1,0 +1,105 @@
+"""`kb validate`: conflicts and gaps across the whole knowledge base.
+
+The incremental merge keeps what documents say, including where they disagree; this module
+reports it instead of silently merging it away. Every check is a SPARQL query over the
+named graphs, so it runs the same on the embedded store and on a remote server.
+
+Levels: `error` (the process cannot be trusted: a step with no operation, a predecessor
+cycle, a product defined twice), `conflict` (documents disagree: one part number with two
+names), `warning` (a gap planning will hit: a step with no time).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from assemplanner.knowledge import vocab as v
+from assemplanner.knowledge.model import find_cycle
+from assemplanner.knowledge.store import KnowledgeBase
+
+P = v.SPARQL_PREFIXES
+
+
+@dataclass
+class Finding:
+    level: str  # error | conflict | warning
+    code: str
+    message: str
+    where: str = ""
+
+    def to_dict(self) -> dict[str, Any]:
+        return dict(self.__dict__)
+
+
+def _doc(graph: str) -> str:
+    return v.document_name_from_graph(graph) or graph
+
+
+def validate(kb: KnowledgeBase) -> list[Finding]:
+    findings: list[Finding] = []
+
+    # One part number, several names (within or across documents).
+    rows = kb.select(
+        P
+        + """SELECT ?num ?name ?g (MIN(?line) AS ?first) WHERE {
+             GRAPH ?g { ?u ap:part ?part ; ap:partName ?name . ?part ap:partNumber ?num .
+                        ?s ap:hasPartUsage ?u . OPTIONAL { ?s ap:sourceLine ?line } } }
+           GROUP BY ?num ?name ?g ORDER BY ?num ?name"""
+    )
+    names: dict[str, dict[str, list[str]]] = {}
+    for r in rows:
+        where = f"{_doc(r['g'].value)}:{r['first'].value}" if r.get("first") else _doc(r["g"].value)
+        names.setdefault(r["num"].value.lower(), {}).setdefault(r["name"].value.lower(), []).append(where)
+    for num, by_name in sorted(names.items()):
+        distinct = {_singular(n) for n in by_name}
+        if len(distinct) > 1:
+            listed = "; ".join(f"{n!r} ({', '.join(w)})" for n, w in sorted(by_name.items()))
+            findings.append(Finding("conflict", "part-names", f"part number {num} has {len(by_name)} names: {listed}",
+                                    next(iter(by_name.values()))[0]))
+
+    # One product defined by several documents.
+    rows = kb.select(P + "SELECT ?pid (GROUP_CONCAT(DISTINCT STR(?g); separator=' ') AS ?gs) (COUNT(DISTINCT ?g) AS ?n) "
+                     "WHERE { GRAPH ?g { ?p a ap:Product ; ap:productId ?pid } } GROUP BY ?pid HAVING (COUNT(DISTINCT ?g) > 1)")
+    for r in rows:
+        docs = ", ".join(sorted(_doc(g) for g in r["gs"].value.split()))
+        findings.append(Finding("error", "product-twice", f"product {r['pid'].value} is defined by {r['n'].value} documents: {docs}"))
+
+    # Steps with no operation name (possible in RDF documents loaded as they are).
+    rows = kb.select(P + """SELECT ?g ?pid ?i WHERE { GRAPH ?g { ?p ap:productId ?pid ; ap:hasStep ?s .
+                               OPTIONAL { ?s ap:stepIndex ?i } FILTER NOT EXISTS { ?s ap:operationName ?op } } }""")
+    for r in rows:
+        idx = r["i"].value if r.get("i") else "?"
+        findings.append(Finding("error", "no-operation", f"step {idx} of {r['pid'].value} has no operation", _doc(r["g"].value)))
+
+    # Predecessor cycles, per product.
+    rows = kb.select(P + """SELECT ?g ?pid ?a ?b WHERE { GRAPH ?g { ?p ap:productId ?pid ; ap:hasStep ?sb .
+                              ?sb ap:predecessor ?sa . ?sa ap:stepIndex ?a . ?sb ap:stepIndex ?b } }""")
+    edges: dict[tuple[str, str], list[tuple[int, int]]] = {}
+    for r in rows:
+        edges.setdefault((r["g"].value, r["pid"].value), []).append((int(r["a"].value), int(r["b"].value)))
+    for (g, pid), es in sorted(edges.items()):
+        cycle = find_cycle(es)
+        if cycle:
+            findings.append(Finding("error", "cycle", f"precedence cycle in {pid}: steps {' -> '.join(map(str, cycle))}", _doc(g)))
+
+    # Steps with no time: balancing needs one per step.
+    rows = kb.select(P + """SELECT ?g ?pid (COUNT(?s) AS ?n) (SAMPLE(?all) AS ?total) WHERE { GRAPH ?g {
+                              ?p ap:productId ?pid ; ap:stepCount ?all ; ap:hasStep ?s .
+                              FILTER NOT EXISTS { ?s ap:duration ?d } } } GROUP BY ?g ?pid ORDER BY ?g ?pid""")
+    missing = [(r["g"].value, r["pid"].value, int(r["n"].value), int(r["total"].value)) for r in rows]
+    by_doc: dict[str, list[str]] = {}
+    for g, pid, n, total in missing:
+        by_doc.setdefault(g, []).append(pid if n == total else f"{pid} ({n} of {total} steps)")
+    for g, pids in sorted(by_doc.items()):
+        shown = ", ".join(pids[:8]) + (f" and {len(pids) - 8} more" if len(pids) > 8 else "")
+        findings.append(Finding("warning", "no-time", f"steps without a time (cannot be balanced): {shown}", _doc(g)))
+    return findings
+
+
+def _singular(name: str) -> str:
+    """'socket parts' and 'socket part' are one name; 'O-rings' and 'O-ring' too."""
+    words = name.split()
+    if words and words[-1].endswith("s") and not words[-1].endswith("ss"):
+        words[-1] = words[-1][:-1]
+    return " ".join(words)
