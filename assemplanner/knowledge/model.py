@@ -268,7 +268,7 @@ def check_document(doc: Document) -> None:
                     raise InputError(f"unknown part role {usage.role!r} (expected one of {', '.join(ROLES)})", swhere)
         cycle = find_cycle(product.precedence())
         if cycle:
-            step = next(s for s in product.steps if s.index == cycle[0])
+            step = min((s for s in product.steps if s.index in cycle), key=lambda s: (s.line or 0, s.index))
             path = " -> ".join(str(i) for i in cycle)
             raise InputError(f"precedence cycle in {product.id}: steps {path}", _where(doc, step.line))
 

@@ -21,7 +21,7 @@ from assemplanner.knowledge.readers.common import heading, parse_part, parse_ref
 NAME = "numbered"
 
 STEP = re.compile(r"^\s*(?:step\s+)?(\d+)\s*[.):]\s+(.*\S)\s*$", re.IGNORECASE)
-FIELD = re.compile(r"(?:(?<=[.;])|^)\s*(tools?|parts?|time|duration|after|predecessors?)\s*:\s*", re.IGNORECASE)
+FIELD = re.compile(r"(?:(?<=[.;:])|^)\s*(tools?|parts?|time|duration|after|predecessors?)\s*:\s*", re.IGNORECASE)
 
 
 def detect(text: str) -> float:
