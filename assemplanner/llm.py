@@ -147,7 +147,7 @@ class LLMClient:
         # Re-checked because `check` is not part of the key (a callable cannot be hashed).
         if hit is not None and _json_problem(hit.data, validator, check) is None:
             return self._hit("json", messages, hit)
-        convo = [_schema_message(schema), *messages]
+        convo = _with_schema(messages, schema)
         usage = _zero_usage()
         problem = "no answer"
         for attempt in range(max_reasks + 1):
@@ -491,12 +491,14 @@ def _tool_problem(call: dict, schemas: dict) -> str | None:
     return f"arguments of {name} {problem}" if problem else None
 
 
-def _schema_message(schema: dict) -> dict:
-    return {
-        "role": "system",
-        "content": "Answer with a single JSON object, no prose, that follows this JSON schema:\n"
-        + json.dumps(schema, indent=None, sort_keys=True),
-    }
+def _with_schema(messages: list[dict], schema: dict) -> list[dict]:
+    """The messages with the schema instruction in the system message (merged: some providers take only one)."""
+    instruction = ("Answer with a single JSON object, no prose, that follows this JSON schema:\n"
+                   + json.dumps(schema, sort_keys=True))
+    if messages and messages[0].get("role") == "system" and isinstance(messages[0].get("content"), str):
+        first = {**messages[0], "content": messages[0]["content"] + "\n\n" + instruction}
+        return [first, *messages[1:]]
+    return [{"role": "system", "content": instruction}, *messages]
 
 
 def _get(obj: Any, name: str, default: Any = None) -> Any:

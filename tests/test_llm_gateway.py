@@ -100,6 +100,14 @@ def test_json_reask_fixes_an_invalid_first_reply(scripted_llm):
     assert reply.usage["total_tokens"] == sum(e["usage"]["total_tokens"] for e in client.trace)
 
 
+def test_json_schema_joins_an_existing_system_message(scripted_llm):
+    scripted_llm.push(json={"name": "Ada", "age": 36})
+    make_client(scripted_llm).complete_json([{"role": "system", "content": "You are terse."}, *USER], PERSON)
+    messages = scripted_llm.chat_requests[0]["messages"]
+    assert [m["role"] for m in messages] == ["system", "user"]
+    assert messages[0]["content"].startswith("You are terse.") and '"required": ["name", "age"]' in messages[0]["content"]
+
+
 def test_json_reask_on_prose_and_fenced_json(scripted_llm):
     scripted_llm.push("I think the answer is Ada.")
     scripted_llm.push('Here you are:\n```json\n{"name": "Ada", "age": 36}\n```')

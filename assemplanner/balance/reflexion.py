@@ -271,7 +271,7 @@ def run(
             if best is None:
                 raise
             # Iterations already paid for produced a checked plan; keep it and say why the loop stopped.
-            stopped_by = f"stopped at iteration {iteration}: {exc}"
+            stopped_by = f"stopped at iteration {iteration}: {exc.message}"
             break
 
     iterations = len(attempts)
