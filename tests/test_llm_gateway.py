@@ -329,3 +329,21 @@ def test_cli_start_up_does_not_import_litellm():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=120)
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "False"
+
+
+def test_gateway_process_exits_cleanly_without_cost_map_setting(scripted_llm):
+    # Without LITELLM_LOCAL_MODEL_COST_MAP, importing litellm on a machine with no route to
+    # GitHub makes the interpreter abort at exit (code 134); the gateway must set it itself.
+    scripted_llm.push("pong")
+    code = (
+        "import sys\n"
+        "from assemplanner.llm import LLMClient\n"
+        f"reply = LLMClient({scripted_llm.model!r}, api_base={scripted_llm.url!r}, timeout=10).complete("
+        "[{'role': 'user', 'content': 'ping'}])\n"
+        "print(reply.text)\n"
+    )
+    env = {k: v for k, v in os.environ.items() if k != "LITELLM_LOCAL_MODEL_COST_MAP"}
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=120)
+    assert out.returncode == 0, out.stderr[-2000:]
+    assert out.stdout.strip() == "pong"
+    assert out.stderr == ""  # the library never prints, and litellm's banners are off
