@@ -1,0 +1,249 @@
+"""`bench qa`: the paper's Table 1 (paper §4.2) on its 559 connector questions, scored by structure.
+
+The paper scores with an LLM judge; its reference answers use another part-numbering scheme
+and contain errors (benchmarks/data/assemplanner-paper/UPSTREAM-README.md). We score against
+the structured gold derived from the document itself (gold/connector_qa_gold.jsonl, rules in
+gold/README.md), matched by question text, case-insensitive, part IDs read with `\\bp\\d+\\b`:
+
+1, 2  the answer's part-ID set equals `ids` (1 also needs the operation name);
+3     "previous" for the previous step assembly, else every gold ID, or for ID-less parts the
+      gold name or one ID of `ids_elsewhere`;
+4     every operation name appears, in order;
+5     as 1 for the next step, or, with no next step, "no next step" and no part ID;
+6     the answer starts with yes/required or no/not required, as `value` says.
+Rows with "answerable": false are not scored. SHA = mean of types 4 and 6; MHA = mean of
+types 1, 2, 3 and 5; PTWA = 0.5 SHA + 0.5 MHA.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import statistics
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Iterable, Optional
+
+PART_ID = re.compile(r"\bp\d+\b", re.IGNORECASE)
+
+QTYPES = {
+    1: "single step query",
+    2: "parts & tools query",
+    3: "role identification",
+    4: "complete process",
+    5: "next step prediction",
+    6: "binary classification",
+}
+SINGLE_HOP = (4, 6)
+MULTI_HOP = (1, 2, 3, 5)
+
+
+def default_data_dir() -> Path:
+    """The vendored paper data: benchmarks/data/assemplanner-paper in the repository."""
+    here = Path(__file__).resolve()
+    for parent in here.parents:
+        candidate = parent / "benchmarks" / "data" / "assemplanner-paper"
+        if candidate.is_dir():
+            return candidate
+    return Path.cwd() / "benchmarks" / "data" / "assemplanner-paper"
+
+
+def load_gold(path: Path) -> list[dict[str, Any]]:
+    from assemplanner.errors import InputError
+
+    rows = []
+    try:
+        with open(path, encoding="utf-8") as fh:
+            for n, line in enumerate(fh, start=1):
+                if line.strip():
+                    try:
+                        rows.append(json.loads(line))
+                    except ValueError as exc:
+                        raise InputError(f"not a JSON line: {exc}", f"{path}:{n}") from None
+    except OSError as exc:
+        raise InputError(f"cannot read the gold file: {exc.strerror}", str(path)) from None
+    return rows
+
+
+def _ids(text: str) -> set[str]:
+    return {m.lower() for m in PART_ID.findall(text)}
+
+
+def score(row: dict[str, Any], answer: str) -> Optional[bool]:
+    """True/False by the gold rules; None for a row that is not scored (unanswerable)."""
+    if row.get("answerable") is False:
+        return None
+    a = answer.lower()
+    t = row["qtype"]
+    if t in (1, 2):
+        ok = _ids(answer) == {i.lower() for i in row["ids"]}
+        return ok and (t == 2 or row["operation"].lower() in a)
+    if t == 3:
+        gold = row["gold"]
+        if gold["name"].lower() == "previous step assembly":
+            return "previous" in a
+        ids = [i.lower() for i in gold.get("ids", [])]
+        if ids:
+            return all(i in _ids(answer) for i in ids)
+        elsewhere = [i.lower() for i in gold.get("ids_elsewhere", [])]
+        return gold["name"].lower() in a or any(i in _ids(answer) for i in elsewhere)
+    if t == 4:
+        pos = 0
+        for op in row["operations"]:
+            found = a.find(op.lower(), pos)
+            if found < 0:
+                return False
+            pos = found + len(op)
+        return True
+    if t == 5:
+        if row.get("next_step") is None:
+            return bool(re.search(r"\bno (?:next|following|further|subsequent) step\b", a)) and not _ids(answer)
+        return _ids(answer) == {i.lower() for i in row["ids"]} and row["operation"].lower() in a
+    if t == 6:
+        head = a.lstrip(" \"'*")
+        yes = head.startswith(("yes", "required"))
+        no = head.startswith(("no", "not required"))
+        return yes if row["value"] else (no and not yes)
+    raise ValueError(f"unknown qtype {t}")
+
+
+@dataclass
+class TypeResult:
+    qtype: int
+    name: str
+    count: int = 0
+    scored: int = 0
+    correct: int = 0
+
+    @property
+    def accuracy(self) -> Optional[float]:
+        return self.correct / self.scored if self.scored else None
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "qtype": self.qtype,
+            "type": self.name,
+            "questions": self.count,
+            "scored": self.scored,
+            "correct": self.correct,
+            "accuracy": self.accuracy,
+        }
+
+
+@dataclass
+class BenchResult:
+    types: list[TypeResult]
+    latencies_ms: list[float]
+    total_s: float
+    setup_s: float
+    failures: list[dict[str, Any]] = field(default_factory=list)
+    gold_path: str = ""
+    documents: list[str] = field(default_factory=list)
+
+    def _mean(self, qtypes: Iterable[int]) -> Optional[float]:
+        vals = [t.accuracy for t in self.types if t.qtype in qtypes and t.accuracy is not None]
+        return sum(vals) / len(vals) if vals else None
+
+    @property
+    def sha(self) -> Optional[float]:
+        return self._mean(SINGLE_HOP)
+
+    @property
+    def mha(self) -> Optional[float]:
+        return self._mean(MULTI_HOP)
+
+    @property
+    def ptwa(self) -> Optional[float]:
+        if self.sha is None or self.mha is None:
+            return None
+        return 0.5 * self.sha + 0.5 * self.mha
+
+    def to_dict(self) -> dict[str, Any]:
+        lat = sorted(self.latencies_ms)
+        return {
+            "benchmark": "qa",
+            "gold": self.gold_path,
+            "documents": self.documents,
+            "engine": "embedded",
+            "types": [t.to_dict() for t in self.types],
+            "questions": sum(t.count for t in self.types),
+            "scored": sum(t.scored for t in self.types),
+            "correct": sum(t.correct for t in self.types),
+            "SHA": self.sha,
+            "MHA": self.mha,
+            "PTWA": self.ptwa,
+            "latency_ms": {
+                "median": statistics.median(lat) if lat else None,
+                "p95": lat[int(0.95 * (len(lat) - 1))] if lat else None,
+                "max": lat[-1] if lat else None,
+            },
+            "setup_s": round(self.setup_s, 3),
+            "total_s": round(self.total_s, 3),
+            "failures": self.failures,
+        }
+
+
+def run(
+    gold_path: Optional[Path] = None,
+    documents: Optional[list[Path]] = None,
+    kb_dir: Optional[Path] = None,
+    model: Optional[str] = None,
+    started: Optional[float] = None,
+) -> BenchResult:
+    """Ingest the paper's connector document into a fresh store, ask every gold question, score.
+
+    `started` is the process start (for 'whole run including start-up'); defaults to now.
+    """
+    from assemplanner.knowledge.ingest import ingest_paths
+    from assemplanner.knowledge.qa import QAEngine
+    from assemplanner.knowledge.store import LocalKnowledgeBase
+    from assemplanner.errors import InputError
+
+    t0 = started if started is not None else time.perf_counter()
+    data = default_data_dir()
+    gold_path = Path(gold_path) if gold_path else data / "gold" / "connector_qa_gold.jsonl"
+    documents = [Path(p) for p in documents] if documents else [data / "QA" / "data_connector.txt"]
+    gold = load_gold(gold_path)
+
+    with tempfile.TemporaryDirectory(prefix="assemplanner-bench-qa-") as tmp:
+        folder = Path(kb_dir) if kb_dir else Path(tmp) / "kb"
+        with LocalKnowledgeBase(folder, write=True) as kb:
+            results = ingest_paths(kb, documents)
+        failed = [r for r in results if r.status == "failed"]
+        if failed:
+            raise InputError(f"a benchmark document does not load: {failed[0].error}", failed[0].path)
+        kb = LocalKnowledgeBase(folder)
+        try:
+            engine = QAEngine(kb, model=model, index_dir=Path(tmp) / "index")
+            engine.catalog()
+            setup = time.perf_counter() - t0
+            types = {t: TypeResult(t, QTYPES[t]) for t in QTYPES}
+            latencies: list[float] = []
+            failures: list[dict[str, Any]] = []
+            for row in gold:
+                t = types[row["qtype"]]
+                t.count += 1
+                q0 = time.perf_counter()
+                answer = engine.ask(row["question"])
+                latencies.append((time.perf_counter() - q0) * 1000)
+                ok = score(row, answer.text)
+                if ok is None:
+                    continue
+                t.scored += 1
+                if ok:
+                    t.correct += 1
+                else:
+                    failures.append({"question": row["question"], "qtype": row["qtype"], "answer": answer.text})
+        finally:
+            kb.close()
+    return BenchResult(
+        types=[types[t] for t in sorted(types)],
+        latencies_ms=latencies,
+        total_s=time.perf_counter() - t0,
+        setup_s=setup,
+        failures=failures,
+        gold_path=str(gold_path),
+        documents=[str(d) for d in documents],
+    )

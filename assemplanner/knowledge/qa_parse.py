@@ -1,0 +1,368 @@
+"""Question understanding for the embedded KnowledgeAgent (paper §3.3): text -> a structured request.
+
+The parser is deterministic and knows nothing about a particular benchmark: it reads the
+product, the step reference (number, ordinal word, first/last, operation code "op 60",
+operation name, or a step relative to one: "the step after the laser marking"), the role,
+the feature of a yes/no or list question, and the intent. It uses only the knowledge base's
+catalog (product IDs and kinds) and, to resolve operation names, a product's outline; the
+engine (qa.py) turns the result into SPARQL with every user-derived value bound safely.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from typing import Any, Optional
+
+ORDINALS = {
+    "first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7, "eighth": 8,
+    "ninth": 9, "tenth": 10, "eleventh": 11, "twelfth": 12, "thirteenth": 13, "fourteenth": 14,
+    "fifteenth": 15, "sixteenth": 16, "seventeenth": 17, "eighteenth": 18, "nineteenth": 19, "twentieth": 20,
+    "twenty-first": 21, "twenty-second": 22, "twenty-third": 23, "twenty-fourth": 24, "twenty-fifth": 25,
+    "twenty-sixth": 26, "twenty-seventh": 27, "twenty-eighth": 28, "twenty-ninth": 29, "thirtieth": 30,
+}
+CARDINALS = {
+    "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9,
+    "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13, "fourteen": 14, "fifteen": 15, "sixteen": 16,
+    "seventeen": 17, "eighteen": 18, "nineteen": 19, "twenty": 20,
+}
+ROLE_NAMES = {"base": "base (reference) part", "assembly": "assembly part", "tooling": "tooling", "product": "product"}
+
+_ORD = "|".join(sorted(ORDINALS, key=len, reverse=True))
+_CARD = "|".join(sorted(CARDINALS, key=len, reverse=True))
+_STEPWORD = r"(?:step|operation|process\s+step|stage|task)"
+
+# Text that is a query or an update rather than a question: never interpreted (and never run).
+_INJECTION = re.compile(
+    r"[{}]|<https?:|\b(?:drop|clear|load|create|insert|delete|copy|move|add)\s+(?:silent\s+)?(?:graph|data|all|default|named|where|\{)"
+    r"|\bselect\s+(?:\*|\?|distinct|reduced)|\b(?:prefix|base)\s+\w*:?\s*<|\bunion\s*\{|\bfilter\s*\(|\?\w+\s+\?\w+|\bservice\s*<",
+    re.IGNORECASE,
+)
+
+
+@dataclass
+class StepRef:
+    """How the question names a step; `relation` moves from it ("next", "previous")."""
+
+    kind: str  # index | last | code | name | penultimate
+    value: Any = None
+    text: str = ""
+    relation: Optional[str] = None  # None | next | previous
+
+    def to_dict(self) -> dict[str, Any]:
+        d = {"kind": self.kind, "value": self.value, "text": self.text}
+        if self.relation:
+            d["relation"] = self.relation
+        return d
+
+
+@dataclass
+class Parsed:
+    question: str
+    intent: str  # step parts tools role process count duration total_time requires products_requiring rejected unknown
+    product: Optional[str] = None  # a catalog product ID
+    unknown_product: Optional[str] = None  # as the question writes it ("connector cm99")
+    step: Optional[StepRef] = None
+    role: Optional[str] = None
+    feature: Optional[str] = None
+    kind_filter: Optional[str] = None  # "which valves need ...": the family asked about
+    notes: list[str] = field(default_factory=list)
+
+    def to_dict(self) -> dict[str, Any]:
+        d: dict[str, Any] = {"intent": self.intent}
+        for key in ("product", "unknown_product", "role", "feature", "kind_filter"):
+            if getattr(self, key):
+                d[key] = getattr(self, key)
+        if self.step:
+            d["step"] = self.step.to_dict()
+        return d
+
+
+@dataclass
+class Catalog:
+    """What the parser may know: product IDs (exact spelling) and their kinds."""
+
+    products: dict[str, str]  # id -> kind
+    _lower: dict[str, str] = field(default_factory=dict)
+    _prefixes: set[str] = field(default_factory=set)
+    _kinds: set[str] = field(default_factory=set)
+
+    def __post_init__(self) -> None:
+        self._lower = {pid.lower(): pid for pid in self.products}
+        self._prefixes = {m.group(1) for pid in self._lower if (m := re.match(r"([a-z]+)\d", pid))}
+        self._kinds = {k.lower() for k in self.products.values() if k}
+
+    def find(self, token: str) -> Optional[str]:
+        return self._lower.get(token.lower())
+
+    def looks_like_product(self, token: str) -> bool:
+        m = re.match(r"([a-z]+)\d+[a-z0-9-]*$", token.lower())
+        return bool(m and m.group(1) in self._prefixes)
+
+    @property
+    def kinds(self) -> set[str]:
+        return self._kinds
+
+
+def normalise(question: str) -> str:
+    q = question.replace("\u2019", "'").replace("\u2013", "-").replace("\u2014", "-")
+    return re.sub(r"\s+", " ", q).strip()
+
+
+def parse(question: str, catalog: Catalog) -> Parsed:
+    q = normalise(question)
+    low = q.lower().rstrip(" ?.!")
+    if not low:
+        return Parsed(question, "unknown", notes=["empty question"])
+    if _INJECTION.search(q):
+        return Parsed(question, "rejected", notes=["the text looks like a SPARQL query or update, not a question"])
+
+    parsed = Parsed(question, "unknown")
+    _find_product(low, catalog, parsed)
+    parsed.step = _step_ref(low)
+    parsed.role = _role(low)
+
+    if _PRODUCTS_LIST.search(low) or _kind_list(low, catalog, parsed):
+        parsed.intent = "products_requiring"
+        parsed.feature = _feature_after_verb(low, parsed, catalog)
+    elif _YESNO.match(low) and (feat := _yesno_feature(low, parsed, catalog)):
+        parsed.intent = "requires"
+        parsed.feature = feat
+    elif _COUNT.search(low):
+        parsed.intent = "count"
+    elif _TOTAL.search(low) or (_DURATION.search(low) and parsed.step is None):
+        parsed.intent = "total_time" if parsed.step is None else "duration"
+    elif _DURATION.search(low) and parsed.step is not None:
+        parsed.intent = "duration"
+    elif parsed.role and (parsed.step is not None or parsed.product):
+        parsed.intent = "role"
+    elif _PARTS.search(low):
+        parsed.intent = "parts"
+    elif _TOOLS.search(low):
+        parsed.intent = "tools"
+    elif parsed.step is not None:
+        parsed.intent = "step"
+    elif _PROCESS.search(low) or (parsed.product and _DESCRIBE.search(low)):
+        parsed.intent = "process"
+    elif parsed.step is None and parsed.product and re.search(r"\b(?:next|after|follow|before|previous|preced)", low):
+        parsed.intent = "step"
+        parsed.notes.append("a step to start from is missing")
+    return parsed
+
+
+# ---------------------------------------------------------------------------- products
+
+
+def _find_product(low: str, catalog: Catalog, parsed: Parsed) -> None:
+    tokens = re.findall(r"[a-z0-9][a-z0-9._/-]*", low)
+    for tok in tokens:
+        tok = tok.rstrip(".,;:")
+        pid = catalog.find(tok)
+        if pid:
+            parsed.product = pid
+            return
+    kinds = sorted(catalog.kinds | {"connector", "valve", "check valve", "pump", "product", "motor", "gearbox", "assembly", "unit"},
+                   key=len, reverse=True)
+    kind_re = "|".join(re.escape(k) for k in kinds)
+    m = re.search(rf"\b({kind_re})\s+(?:no\.?\s*|number\s+|id\s+)?([a-z][a-z0-9._-]*\d[a-z0-9._-]*|\d[a-z0-9._-]*)\b", low)
+    if m and not re.fullmatch(r"p\d+", m.group(2)):
+        parsed.unknown_product = f"{m.group(1)} {m.group(2)}"
+        return
+    for tok in tokens:
+        if catalog.looks_like_product(tok.rstrip(".,;:")) and not re.fullmatch(r"p\d+", tok):
+            parsed.unknown_product = tok.rstrip(".,;:")
+            return
+
+
+# ---------------------------------------------------------------------------- steps
+
+
+_REL_NEXT = re.compile(
+    r"\b(?:next|following|subsequent|succeeding)\s+(?:step|operation|one)\b"
+    r"|\b(?:right|directly|immediately|just)?\s*(?:after|following)\b"
+    r"|\b(?:follows?|comes?\s+after|come\s+next|comes\s+next|is\s+next|succeeds?)\b"
+)
+_REL_PREV = re.compile(
+    r"\b(?:previous|preceding|prior|earlier)\s+(?:step|operation|one)\b"
+    r"|\b(?:right|directly|immediately|just)?\s*(?:before|prior\s+to|preceding)\b"
+    r"|\b(?:precedes?|comes?\s+before|predecessors?|prerequisites?|depends?\s+on)\b"
+)
+
+
+def _step_ref(low: str) -> Optional[StepRef]:
+    # "previous step assembly" is a part, not a step reference.
+    text = re.sub(r"\bprevious step assembl(?:y|ies)\b", "prior work piece", low)
+    ref = _base_ref(text)
+    if ref is None:
+        return None
+    # A relation word outside the base mention turns "step 3" into "the step after step 3".
+    before, after = text[: ref.span[0]], text[ref.span[1]:]
+    around = before + " | " + after
+    rel = None
+    nxt = [m.start() for m in _REL_NEXT.finditer(before)]
+    prv = [m.start() for m in _REL_PREV.finditer(before)]
+    if nxt or prv:
+        rel = "next" if (max(nxt) if nxt else -1) > (max(prv) if prv else -1) else "previous"
+    elif re.search(r"^\s*(?:is|are)?\s*(?:next|after|followed)\b|^\s*(?:comes|come)\s+next\b", after):
+        rel = "next"
+    elif re.search(r"^\s*(?:is|are)?\s*(?:preceded|before)\b", after):
+        rel = "previous"
+    del around
+    step = StepRef(ref.kind, ref.value, ref.text, rel)
+    return step
+
+
+@dataclass
+class _Base:
+    kind: str
+    value: Any
+    text: str
+    span: tuple[int, int]
+
+
+def _base_ref(text: str) -> Optional[_Base]:
+    patterns: list[tuple[str, str]] = [
+        (rf"\b{_STEPWORD}\s*(?:no\.?|number|#)?\s*(\d+)\b(?!\s*(?:s\b|sec|seconds|mm|%))", "index"),
+        (rf"\b(\d+)\s*(?:st|nd|rd|th)\s+{_STEPWORD}\b", "index"),
+        (rf"\b{_STEPWORD}\s+({_CARD})\b", "card"),
+        (rf"\b(?:second|2nd)[- ]to[- ]last\s+{_STEPWORD}\b|\bpenultimate\s+{_STEPWORD}\b|\bnext[- ]to[- ]last\s+{_STEPWORD}\b", "penultimate"),
+        (rf"\b(last|final|concluding|closing)\s+{_STEPWORD}\b|\b{_STEPWORD}\s+(last|at\s+the\s+end)\b", "last"),
+        (rf"\b({_ORD})\s+{_STEPWORD}\b|\b{_STEPWORD}\s+({_ORD})\b", "ordinal"),
+        (r"\b(?:start|begin)(?:s|ning)?\b.*\b(?:with|by)\b|\bfirst\s+thing\b|\bbegins?\s+with\b", "first"),
+        (r"\b(?:ends?|finish(?:es)?)\s+(?:with|by)\b|\blast\s+thing\b", "last_word"),
+    ]
+    for pattern, kind in patterns:
+        m = re.search(pattern, text)
+        if not m:
+            continue
+        if kind == "index":
+            return _Base("index", int(m.group(1)), m.group(0).strip(), m.span())
+        if kind == "card":
+            return _Base("index", CARDINALS[m.group(1)], m.group(0).strip(), m.span())
+        if kind == "ordinal":
+            word = m.group(1) or m.group(2)
+            return _Base("index", ORDINALS[word], m.group(0).strip(), m.span())
+        if kind == "first":
+            return _Base("index", 1, m.group(0).strip(), m.span())
+        if kind in ("last", "last_word"):
+            return _Base("last", None, m.group(0).strip(), m.span())
+        if kind == "penultimate":
+            return _Base("penultimate", None, m.group(0).strip(), m.span())
+    m = re.search(r"\bop(?:eration)?\.?\s*(?:code\s*|no\.?\s*|number\s*)?(\d+)\b", text)
+    if m:
+        return _Base("code", f"op {int(m.group(1))}", m.group(0).strip(), m.span())
+    # An operation named in words ("the laser marking", "after press-fit"): resolved
+    # against the product's outline by the engine.
+    m = re.search(
+        r"\b(?:after|before|following|preceding|prior\s+to|follows|precedes)\s+(?:the\s+|a\s+|an\s+)?(.+?)"
+        r"(?:\s+(?:step|operation|process))?(?:\s+(?:of|for|in|on)\s+.*)?$",
+        text,
+    )
+    if m and m.group(1).strip() and not re.fullmatch(r"(?:it|that|this|them|assembly|which)", m.group(1).strip()):
+        phrase = m.group(1).strip()
+        return _Base("name", phrase, phrase, (m.start(), m.start(1)))
+    m = re.search(r"\b(?:the|in|during|for|of)\s+(?:the\s+)?([a-z][a-z -]+?)\s+(?:step|operation)\b", text)
+    if m and m.group(1).strip() not in ("next", "previous", "following", "preceding", "same", "this", "that", "which", "what", "each"):
+        return _Base("name", m.group(1).strip(), m.group(1).strip(), m.span())
+    return None
+
+
+# ---------------------------------------------------------------------------- roles and intents
+
+
+_ROLE_PATTERNS = [
+    (re.compile(r"\b(?:reference|base|datum|carrier|host)\s+(?:part|component|piece)s?\b|\bwhat\s+is\s+it\s+(?:installed|assembled|mounted|fitted)\s+(?:on|onto|into|in)\b|\b(?:onto|into)\s+what\b"), "base"),
+    (re.compile(r"\bassembly\s+(?:part|component|piece)s?\b|\bassembled\s+part\b|\bwhat\s+(?:part\s+)?(?:is|gets|are)\s+(?:being\s+)?(?:installed|assembled|mounted|inserted|fitted|added)\b"), "assembly"),
+    (re.compile(r"\btooling\b|\bfixtures?\b|\bjigs?\b"), "tooling"),
+    (re.compile(r"\b(?:which|what)\s+(?:part\s+|one\s+)?is\s+the\s+(?:finished\s+)?product\s*(?:$|,|;|\bin\b)|\bproduct\s+role\b|\brole\s+of\s+the\s+product\b"), "product"),
+]
+
+_PRODUCTS_LIST = re.compile(
+    r"\b(?:which|what|list|name|show|find)\b(?:\s+(?:all|the|of\s+the))*\s+products?\b"
+    r"|\bproducts?\s+(?:that|which|requiring|needing|using|with|involving)\b"
+    r"|\bhow\s+many\s+products\b"
+)
+_YESNO = re.compile(r"^(?:does|do|did|is|are|will|would|must|should|can|has|have|shall)\b")
+_VERBS = r"(?:require|requires|required|need|needs|needed|use|uses|used|involve|involves|involved|include|includes|included|have|has|contain|contains|call\s+for|calls\s+for|undergo|undergoes|go\s+through|goes\s+through|employ|employs|necessitate)"
+_COUNT = re.compile(r"\bhow\s+many\s+(?:process\s+|assembly\s+)?(?:steps|operations|stages)\b|\bnumber\s+of\s+(?:process\s+|assembly\s+)?(?:steps|operations)\b|\bstep\s+count\b|\bhow\s+long\s+is\s+the\s+(?:process|sequence)\b")
+_TOTAL = re.compile(r"\btotal\s+(?:assembly\s+|process\s+|work\s+)?(?:time|duration)\b|\bcycle\s+time\b|\bhow\s+long\s+does\s+(?:it\s+take\s+to\s+(?:assemble|build|make)|the\s+(?:whole\s+|complete\s+)?(?:assembly|process))\b|\bsum\s+of\s+(?:the\s+)?(?:step\s+)?times\b|\boverall\s+time\b")
+_DURATION = re.compile(r"\bhow\s+long\b|\bduration\b|\bhow\s+much\s+time\b|\b(?:assembly|operation|process|step)\s+time\b|\btime\s+(?:of|for|does)\b|\bseconds\b|\btakes?\b.*\btime\b")
+_PARTS = re.compile(r"\bparts?\b|\bcomponents?\b|\bmaterials?\b|\bbill\s+of\s+materials?\b|\bwhat\s+(?:is|are)\s+(?:needed|required)\b|\bwhat\s+do\s+(?:i|you|we)\s+need\b|\bneeded\s+for\b|\brequired\s+for\b")
+_TOOLS = re.compile(r"\btools?\b|\bequipment\b|\binstruments?\b|\bdevices?\b|\bwhat\s+(?:is|are)\s+used\b|\bwith\s+what\b|\busing\s+what\b")
+_PROCESS = re.compile(
+    r"\b(?:complete|whole|full|entire|overall|total)\s+(?:assembly\s+)?(?:process|procedure|sequence|routing|route|workflow|operations)\b"
+    r"|\ball\s+(?:the\s+)?(?:steps|operations)\b|\blist\s+(?:the\s+|all\s+)?(?:steps|operations)\b|\b(?:steps|operations)\s+(?:of|for|in)\b"
+    r"|\bassembly\s+(?:process|procedure|sequence|steps)\b|\bhow\s+(?:is|are|do\s+(?:i|you|we))\s+.*\b(?:assembled|assemble|built|build|made|make)\b"
+    r"|\bprocess\s+(?:of|for)\b|\bassembly\s+of\b"
+)
+_DESCRIBE = re.compile(r"^(?:what\s+is|describe|tell\s+me\s+about|explain|show|summari[sz]e)\b")
+
+
+def _role(low: str) -> Optional[str]:
+    text = re.sub(r"\bprevious step assembl(?:y|ies)\b", " ", low)
+    for pattern, role in _ROLE_PATTERNS:
+        if pattern.search(text):
+            return role
+    return None
+
+
+def _kind_list(low: str, catalog: Catalog, parsed: Parsed) -> bool:
+    """'Which valves need an O-ring tool?': a list over one product family ('valve' covers 'check valve')."""
+    families = set(catalog.kinds) | {k.split()[-1] for k in catalog.kinds if k}
+    for kind in sorted(families, key=len, reverse=True):
+        plural = kind + ("es" if kind.endswith(("s", "x", "ch", "sh")) else "s")
+        if re.search(rf"\b(?:which|what|list|name|all)\s+(?:the\s+|of\s+the\s+)?{re.escape(plural)}\b", low) and re.search(rf"\b{_VERBS}\b", low):
+            parsed.kind_filter = kind
+            return True
+    return False
+
+
+def _strip_mentions(text: str, parsed: Parsed, catalog: Catalog) -> str:
+    if parsed.product:
+        kind = catalog.products.get(parsed.product, "")
+        pid = re.escape(parsed.product.lower())
+        text = re.sub(rf"(?:\b(?:of|for|in|by|on)\s+)?(?:the\s+)?(?:assembly\s+(?:process\s+)?of\s+)?(?:the\s+)?(?:{re.escape(kind)}\s+|product\s+)?{pid}(?![\w-])(?:'s)?(?:\s+assembly)?", " ", text)
+    if parsed.unknown_product:
+        text = text.replace(parsed.unknown_product, " ")
+    if parsed.step and parsed.step.kind != "name":
+        text = re.sub(rf"(?:\b(?:in|at|for|of|during|does)\s+)?(?:the\s+)?{re.escape(parsed.step.text)}", " ", text)
+    return text
+
+
+def _clean_feature(text: str) -> Optional[str]:
+    text = re.sub(r"\b(?:the\s+)?(?:assembly|assembling|production|manufacturing)(?:\s+process)?\s+(?:of|for)\b", " ", text)
+    text = re.sub(r"\b(?:during|in|for|as\s+part\s+of)\s+(?:its|the)\s+(?:assembly|process|production)\b", " ", text)
+    text = re.sub(r"\b(?:any|some|a|an|the|its|their|at\s+all|ever)\b", " ", text)
+    text = re.sub(r"\b(?:step|steps|operation|operations|process|stage|station)\b", " ", text)
+    text = re.sub(r"\b(?:to\s+be\s+)?(?:performed|done|carried\s+out|used|required|needed)\b\s*$", " ", text)
+    text = re.sub(r"\s+(?:in|for|of|to|on|by|during|with)\s*$", " ", text)
+    text = re.sub(r"\s+", " ", text).strip(" ,;:-")
+    if not text or len(text) > 80:
+        return None
+    # Only plain words reach the store (bound as literals); anything else is not a feature.
+    if not re.fullmatch(r"[a-z0-9][a-z0-9 ./+\-]*", text):
+        return None
+    return text
+
+
+def _feature_after_verb(low: str, parsed: Parsed, catalog: Catalog) -> Optional[str]:
+    text = _strip_mentions(low, parsed, catalog)
+    m = re.search(rf"\b{_VERBS}\b\s+(.*)$", text)
+    if m:
+        return _clean_feature(m.group(1))
+    m = re.search(r"\bproducts?\s+(?:with|having)\s+(.*)$", text)
+    return _clean_feature(m.group(1)) if m else None
+
+
+def _yesno_feature(low: str, parsed: Parsed, catalog: Catalog) -> Optional[str]:
+    text = _strip_mentions(low, parsed, catalog)
+    m = re.match(r"^(?:is|are|was|will)\s+(?:there\s+)?(.*?)\s+(?:required|needed|necessary|used|involved|included|performed|done|part\s+of|carried\s+out|applied)\b", text)
+    if m and m.group(1).strip():
+        return _clean_feature(m.group(1))
+    m = re.match(r"^(?:is|are)\s+there\s+(.*)$", text)
+    if m:
+        return _clean_feature(m.group(1))
+    m = re.search(rf"\b{_VERBS}\b\s+(.*)$", text)
+    if m:
+        return _clean_feature(m.group(1))
+    return None
