@@ -142,6 +142,7 @@ class LLMClient:
         or None) is sent back with the error, at most `max_reasks` times; then ExternalError.
         """
         validator = _validator(schema)
+        max_reasks = max(0, int(max_reasks))
         key = self._key("json", messages, schema=schema)
         hit = self._cache_get(key)
         # Re-checked because `check` is not part of the key (a callable cannot be hashed).
@@ -183,6 +184,7 @@ class LLMClient:
         model is asked again, at most `max_reasks` times; then ExternalError. A reply with no
         tool call is returned as it is (the model chose to answer in text).
         """
+        max_reasks = max(0, int(max_reasks))
         schemas = {}
         for tool in tools:
             fn = tool.get("function", tool)
