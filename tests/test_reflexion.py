@@ -182,3 +182,21 @@ def test_needs_a_model(monkeypatch):
     with pytest.raises(InputError, match="needs a model") as err:
         solve(problem(), solver="reflexion")
     assert err.value.where == "--model"
+
+
+def test_cli_balance_with_reflexion_solver(scripted_llm, tmp_path, monkeypatch):
+    from typer.testing import CliRunner
+
+    from assemplanner.cli.main import app
+
+    path = tmp_path / "four.json"
+    path.write_text(json.dumps(problem().to_dict()))
+    monkeypatch.setenv("ASSEMPLANNER_API_BASE", scripted_llm.url)
+    scripted_llm.push(json=INFEASIBLE)
+    scripted_llm.push(json={"lesson": LESSON})
+    scripted_llm.push(json=OPTIMAL)
+    result = CliRunner().invoke(app, ["balance", str(path), "--solver", "reflexion", "--model", scripted_llm.model, "--json"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.output)
+    assert data["solver"] == "reflexion" and data["iterations"] == 2 and data["metrics"]["NITC"] == 2
+    assert [s["tasks"] for s in data["stations"]] == [["1", "2"], ["3", "4"]] and data["cycle_time"] == 9
