@@ -578,7 +578,10 @@ class QAEngine:
                 numbers.setdefault(row["pn"].value, []).append(int(row["index"].value))
         if not numbers:
             raise _Unanswerable(f"The document of {product.label} gives no part numbers.")
-        listed = [f"{pn} (step {', '.join(str(i) for i in sorted(set(idx)))})" for pn, idx in sorted(numbers.items(), key=lambda kv: _natural(kv[0]))]
+        listed = [
+            f"{pn} (step{'s' if len(set(idx)) > 1 else ''} {', '.join(str(i) for i in sorted(set(idx)))})"
+            for pn, idx in sorted(numbers.items(), key=lambda kv: _natural(kv[0]))
+        ]
         answer.text = f"{_cap(product.label)} uses {len(numbers)} numbered parts: {_join(listed)}."
         answer.answerable = True
 
@@ -889,13 +892,21 @@ def _match_operation(phrase: str, outline: list[_OutlineStep]) -> list[_OutlineS
         return [s for s in inside if len(_canon(s.operation)) == longest]
     words = [w for w in p.split() if w not in _STOP]
     if words:
-        allw = [s for s in outline if all(any(o.startswith(_stem(w)) for o in _canon(s.operation).split()) for w in words)]
+        allw = [s for s in outline if all(any(_word_match(w, o) for o in _canon(s.operation).split()) for w in words)]
         if allw:
             return allw
     op_type = classify(phrase)
     if op_type not in ("other", "insertion"):
         return [s for s in outline if s.op_type == op_type]
     return []
+
+
+def _word_match(asked: str, word: str) -> bool:
+    """'installation' names 'install', 'marking' names 'mark': shared stems of four letters or more."""
+    a, w = _stem(asked), _stem(word)
+    if a == w:
+        return True
+    return min(len(a), len(w)) >= 4 and (a.startswith(w) or w.startswith(a))
 
 
 _STOP = {"the", "a", "an", "of", "for", "in", "on", "step", "operation", "process", "is", "done", "performed", "that", "which"}

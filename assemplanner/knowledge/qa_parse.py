@@ -120,6 +120,10 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     parsed = Parsed(question, "unknown")
     _find_product(low, catalog, parsed)
     parsed.step = _step_ref(low)
+    # An operation named in words ("after the pin part installation") must not steer the
+    # intent: its words ("part") say nothing about what is asked.
+    if parsed.step is not None and parsed.step.kind == "name":
+        low = low.replace(parsed.step.text, " ")
     parsed.role = _role(low)
 
     if _PRODUCTS_LIST.search(low) or _kind_list(low, catalog, parsed):
@@ -172,6 +176,11 @@ def _find_product(low: str, catalog: Catalog, parsed: Parsed) -> None:
         if catalog.looks_like_product(tok.rstrip(".,;:")) and not re.fullmatch(r"p\d+", tok):
             parsed.unknown_product = tok.rstrip(".,;:")
             return
+    # "of prv1", "does xy12 ...": an identifier where a product belongs (not a part number,
+    # an operation code or a screw size).
+    m = re.search(r"\b(?:of|for|in|does|do|on|about)\s+(?:the\s+)?(?:product\s+)?([a-z]{1,8}-?\d+[a-z0-9-]*)\b", low)
+    if m and not re.fullmatch(r"(?:p|op|m|step|no|hole|line)-?\d+[a-z0-9-]*", m.group(1)):
+        parsed.unknown_product = m.group(1)
 
 
 # ---------------------------------------------------------------------------- steps
@@ -195,9 +204,10 @@ def _step_ref(low: str) -> Optional[StepRef]:
     ref = _base_ref(text)
     if ref is None:
         return None
+    if ref.relation:
+        return StepRef(ref.kind, ref.value, ref.text, ref.relation)
     # A relation word outside the base mention turns "step 3" into "the step after step 3".
     before, after = text[: ref.span[0]], text[ref.span[1]:]
-    around = before + " | " + after
     rel = None
     nxt = [m.start() for m in _REL_NEXT.finditer(before)]
     prv = [m.start() for m in _REL_PREV.finditer(before)]
@@ -207,7 +217,6 @@ def _step_ref(low: str) -> Optional[StepRef]:
         rel = "next"
     elif re.search(r"^\s*(?:is|are)?\s*(?:preceded|before)\b", after):
         rel = "previous"
-    del around
     step = StepRef(ref.kind, ref.value, ref.text, rel)
     return step
 
@@ -218,6 +227,7 @@ class _Base:
     value: Any
     text: str
     span: tuple[int, int]
+    relation: Optional[str] = None  # set when the mention itself says "after the X"
 
 
 def _base_ref(text: str) -> Optional[_Base]:
@@ -254,13 +264,14 @@ def _base_ref(text: str) -> Optional[_Base]:
     # An operation named in words ("the laser marking", "after press-fit"): resolved
     # against the product's outline by the engine.
     m = re.search(
-        r"\b(?:after|before|following|preceding|prior\s+to|follows|precedes)\s+(?:the\s+|a\s+|an\s+)?(.+?)"
+        r"\b(after|before|following|preceding|prior\s+to|follows|precedes)\s+(?:the\s+|a\s+|an\s+)?(.+?)"
         r"(?:\s+(?:step|operation|process))?(?:\s+(?:of|for|in|on)\s+.*)?$",
         text,
     )
-    if m and m.group(1).strip() and not re.fullmatch(r"(?:it|that|this|them|assembly|which)", m.group(1).strip()):
-        phrase = m.group(1).strip()
-        return _Base("name", phrase, phrase, (m.start(), m.start(1)))
+    if m and m.group(2).strip() and not re.fullmatch(r"(?:it|that|this|them|assembly|which)", m.group(2).strip()):
+        phrase = m.group(2).strip()
+        rel = "next" if m.group(1) in ("after", "following", "follows") else "previous"
+        return _Base("name", phrase, phrase, (m.start(), m.end(2)), rel)
     m = re.search(r"\b(?:the|in|during|for|of)\s+(?:the\s+)?([a-z][a-z -]+?)\s+(?:step|operation)\b", text)
     if m and m.group(1).strip() not in ("next", "previous", "following", "preceding", "same", "this", "that", "which", "what", "each"):
         return _Base("name", m.group(1).strip(), m.group(1).strip(), m.span())

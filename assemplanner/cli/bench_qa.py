@@ -1,0 +1,58 @@
+"""`assemplanner bench qa`: the paper's Table 1 on its 559 connector questions (assemplanner.bench.qa)."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import List, Optional
+
+import typer
+
+from assemplanner.cli.common import JsonOpt, console, print_json
+
+
+def register(bench_app: typer.Typer) -> None:
+    bench_app.command("qa")(bench_qa)
+
+
+def bench_qa(
+    gold: Optional[Path] = typer.Option(
+        None, "--gold", help="Structured gold JSONL (default: the vendored benchmarks/data copy).", show_default=False
+    ),
+    documents: Optional[List[Path]] = typer.Option(
+        None, "--document", help="Process document(s) to ingest (default: the paper's data_connector.txt).", show_default=False
+    ),
+    failures: int = typer.Option(10, "--failures", help="How many wrong answers to list.", min=0),
+    as_json: bool = JsonOpt,
+) -> None:
+    """Score the embedded KnowledgeAgent by the gold rules: accuracy per question type, SHA, MHA, PTWA, latency."""
+    from assemplanner.bench.qa import run
+
+    started = time.perf_counter()
+    result = run(gold_path=gold, documents=documents or None, started=started)
+    data = result.to_dict()
+    if as_json:
+        print_json(data)
+        return
+    from rich.table import Table
+
+    table = Table(title="Table 1: KnowledgeAgent accuracy (embedded engine, no model)", title_justify="left")
+    for col in ("N", "question type", "questions", "scored", "correct", "accuracy"):
+        table.add_column(col, justify="left" if col == "question type" else "right")
+    for t in data["types"]:
+        acc = "-" if t["accuracy"] is None else f"{100 * t['accuracy']:.1f}%"
+        table.add_row(str(t["qtype"]), t["type"], str(t["questions"]), str(t["scored"]), str(t["correct"]), acc)
+    con = console()
+    con.print(table)
+    pct = lambda x: "-" if x is None else f"{100 * x:.1f}%"  # noqa: E731
+    lat = data["latency_ms"]
+    con.print(
+        f"SHA (types 4, 6) {pct(data['SHA'])}   MHA (types 1, 2, 3, 5) {pct(data['MHA'])}   "
+        f"PTWA (0.5/0.5) {pct(data['PTWA'])}"
+    )
+    con.print(
+        f"{data['questions']} questions, {data['scored']} scored; latency median {lat['median']:.2f} ms, "
+        f"p95 {lat['p95']:.2f} ms; set-up {data['setup_s']:.2f} s, total {data['total_s']:.2f} s"
+    )
+    for f in data["failures"][:failures]:
+        con.print(f"[red]wrong[/] (type {f['qtype']}) {f['question']}\n   -> {f['answer']}", highlight=False)
