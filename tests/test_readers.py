@@ -196,3 +196,19 @@ def test_binary_empty_undecodable_and_no_heading(tmp_path):
 def _bytes(path: Path, data: bytes) -> Path:
     path.write_bytes(data)
     return path
+
+
+def test_knowledge_base_extends_the_operation_type_table(tmp_path):
+    from assemplanner.knowledge.ingest import ingest_paths
+    from assemplanner.knowledge.store import LocalKnowledgeBase
+
+    kb_dir = tmp_path / "plant"
+    write(kb_dir / "operation_types.json", '{"types": [{"type": "gluing", "patterns": ["glue", "adhesive"]}]}')
+    doc = write(tmp_path / "lamp.txt", "Assembly Process for lamp l1\n1. Glue lens: apply adhesive.\n2. Insert bulb: x.\n")
+    with LocalKnowledgeBase(kb_dir, write=True) as kb:
+        assert ingest_paths(kb, [doc])[0].status == "added"
+        types = [s.op_type for s in kb.load_product("l1").steps]
+    assert types == ["gluing", "insertion"]
+    # Without that table the step falls back to the packaged types.
+    plain, _ = read_document(doc)
+    assert plain.products[0].steps[0].op_type != "gluing"

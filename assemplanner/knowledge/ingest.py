@@ -126,6 +126,14 @@ def ingest_paths(
     progress: Optional[Callable[[Path], None]] = None,
 ) -> list[IngestResult]:
     """Ingest every document under `paths` into a knowledge base opened for writing."""
+    from assemplanner.knowledge.optypes import TABLE_NAME, using_table
+
+    folder = getattr(kb, "folder", None)
+    with using_table(folder / TABLE_NAME if folder else None):
+        return _ingest(kb, paths, fmt, extractor, client, progress)
+
+
+def _ingest(kb, paths, fmt, extractor, client, progress) -> list[IngestResult]:
     results: list[IngestResult] = []
     known = {d.name: d for d in kb.documents()}
     for path in expand_paths([Path(p) for p in paths]):

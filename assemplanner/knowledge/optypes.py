@@ -8,6 +8,8 @@ extend it with its own operation_types.json, whose entries are tried first.
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import json
 import re
 from functools import lru_cache
@@ -15,6 +17,21 @@ from pathlib import Path
 from typing import Optional
 
 _TABLE = Path(__file__).with_name("operation_types.json")
+TABLE_NAME = _TABLE.name
+
+# The knowledge base being ingested may bring its own table; readers call classify() without
+# knowing which knowledge base they read for, so ingest sets it here for the duration.
+_extra_table: contextvars.ContextVar[Optional[str]] = contextvars.ContextVar("extra_table", default=None)
+
+
+@contextlib.contextmanager
+def using_table(path: Optional[Path]):
+    """Classify with the table at `path` (tried first) inside the block, if the file exists."""
+    token = _extra_table.set(str(path) if path is not None and Path(path).is_file() else None)
+    try:
+        yield
+    finally:
+        _extra_table.reset(token)
 
 
 @lru_cache(maxsize=8)
@@ -36,7 +53,7 @@ def load_table(extra: Optional[str] = None) -> tuple[tuple[str, str, tuple[re.Pa
 
 
 def classify(operation: str, description: str = "", extra: Optional[str] = None) -> str:
-    table = load_table(extra)
+    table = load_table(extra or _extra_table.get())
     for text in (operation, description):
         for op_type, _label, patterns in table:
             if any(p.search(text) for p in patterns):
