@@ -150,6 +150,11 @@ class ScriptedLLM:
         return [r for r in self.requests if r["_path"].endswith("/embeddings")]
 
     @property
+    def env(self) -> dict[str, str]:
+        """Environment variables that point `client_from_env` (and the CLI) at this server."""
+        return {"ASSEMPLANNER_MODEL": self.model, "ASSEMPLANNER_API_BASE": self.url}
+
+    @property
     def pending(self) -> int:
         """Queued replies not used yet (a test can assert the script was consumed)."""
         return len(self._queue)

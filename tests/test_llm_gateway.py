@@ -347,3 +347,11 @@ def test_gateway_process_exits_cleanly_without_cost_map_setting(scripted_llm):
     assert out.returncode == 0, out.stderr[-2000:]
     assert out.stdout.strip() == "pong"
     assert out.stderr == ""  # the library never prints, and litellm's banners are off
+
+
+def test_client_from_env_talks_to_the_configured_server(scripted_llm, monkeypatch):
+    for name, value in scripted_llm.env.items():
+        monkeypatch.setenv(name, value)
+    scripted_llm.push("configured")
+    assert client_from_env(None).complete(USER).text == "configured"
+    assert scripted_llm.chat_requests[0]["model"] == "scripted"  # litellm strips the provider prefix

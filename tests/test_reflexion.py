@@ -200,3 +200,14 @@ def test_cli_balance_with_reflexion_solver(scripted_llm, tmp_path, monkeypatch):
     data = json.loads(result.output)
     assert data["solver"] == "reflexion" and data["iterations"] == 2 and data["metrics"]["NITC"] == 2
     assert [s["tasks"] for s in data["stations"]] == [["1", "2"], ["3", "4"]] and data["cycle_time"] == 9
+
+
+def test_memory_merges_lessons_written_by_another_run(tmp_path):
+    path = tmp_path / "lessons.json"
+    a = reflexion.LongTermMemory.load(path)
+    b = reflexion.LongTermMemory.load(path)
+    assert a.add(reflexion.Lesson("Lesson from run A.", problem="four"))
+    assert b.add(reflexion.Lesson("Lesson from run B.", problem="four"))
+    assert not b.add(reflexion.Lesson("lesson from  run a.", problem="four"))  # same lesson, other spacing/case
+    texts = [x["text"] for x in json.loads(path.read_text())["lessons"]]
+    assert sorted(texts) == ["Lesson from run A.", "Lesson from run B."]

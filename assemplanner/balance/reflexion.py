@@ -127,7 +127,12 @@ class LongTermMemory:
 
     def add(self, lesson: Lesson) -> bool:
         """Append and persist; False when the same lesson is already known."""
-        if any(old.text.strip().lower() == lesson.text.strip().lower() for old in self.lessons):
+        if self.path is not None and self.path.exists():
+            # Another run may have written lessons since we loaded: merge rather than overwrite them.
+            on_disk = LongTermMemory.load(self.path).lessons
+            mine = {_norm(x.text) for x in self.lessons}
+            self.lessons += [x for x in on_disk if _norm(x.text) not in mine]
+        if any(_norm(old.text) == _norm(lesson.text) for old in self.lessons):
             return False
         self.lessons.append(lesson)
         self.save()
@@ -147,6 +152,10 @@ class LongTermMemory:
         same = [x for x in self.lessons if x.problem == problem]
         other = [x for x in self.lessons if x.problem != problem]
         return (same[::-1] + other[::-1])[:k]
+
+
+def _norm(text: str) -> str:
+    return " ".join(text.lower().split())
 
 
 @dataclass
