@@ -152,7 +152,7 @@ def test_llm_evaluator_judgement_feeds_the_reflection(scripted_llm):
     kinds = [user_text(r).split(".")[0].split("\n")[0] for r in scripted_llm.chat_requests]
     assert kinds == ["Propose an allocation of the tasks to stations", "Judge this proposal",
                      "Reflect on this attempt and write one lesson",
-                     "Propose an allocation of the tasks to stations", "Judge this proposal"]
+                     "Propose an allocation of the tasks to stations"]  # no judgement once the objective is met
     assert "Evaluator: Task 4 runs before its predecessor 3." in user_text(scripted_llm.chat_requests[2])
 
 

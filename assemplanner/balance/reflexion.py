@@ -259,14 +259,15 @@ def run(
         try:
             stations = _act(client, context, spec, memory.relevant(name), attempts, ids)
             attempt = _environment(spec, stations, iteration, goal, lower)
-            if evaluator == "llm":
+            done = attempt.feasible and attempt.value is not None and attempt.value <= goal + 1e-9
+            if evaluator == "llm" and not done:  # a met objective needs no judgement
                 attempt.feedback += "\nEvaluator: " + _evaluate(client, context, attempt)
             attempts.append(attempt)
             if attempt.feasible:
                 rank = (attempt.value, attempt.metrics.get("TCT", 0), attempt.metrics.get("smoothness_index", 0.0))
                 if best is None or rank < best[0]:
                     best = (rank, attempt)
-                if attempt.value is not None and attempt.value <= goal + 1e-9:
+                if done:
                     met = True
                     stopped_by = "objective"
                     break
