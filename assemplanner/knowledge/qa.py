@@ -544,11 +544,14 @@ class QAEngine:
             answer.text = _describe(st, product, f"The next step after step {base} of {product.label} is step {st.index},")
         elif relation == "previous" and len(steps) == 1:
             st = steps[0]
-            answer.text = _describe(st, product, f"The step before step {base} of {product.label} is step {st.index},")
+            if st.index == base - 1:
+                lead = f"The step before step {base} of {product.label} is step {st.index},"
+            else:  # an explicit precedence graph: the predecessor is not the line above
+                lead = f"Step {base} of {product.label} comes after step {st.index},"
+            answer.text = _describe(st, product, lead)
         elif relation == "previous":
-            answer.text = f"Step {base} of {product.label} comes after {len(steps)} steps: " + " ".join(
-                _describe(st, product) for st in steps
-            )
+            named = _join([f'step {st.index} "{st.operation}"' + (f" ({st.code})" if st.code else "") for st in steps])
+            answer.text = f"Step {base} of {product.label} comes after {len(steps)} steps (its predecessors): {named}."
         else:
             answer.text = _describe(steps[0], product)
         answer.answerable = True

@@ -1,0 +1,346 @@
+"""The embedded KnowledgeAgent: every question form, on the paper documents and on our own."""
+
+from __future__ import annotations
+
+import json
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from assemplanner.knowledge.ingest import ingest_paths
+from assemplanner.knowledge.qa import QAEngine
+from assemplanner.knowledge.store import LocalKnowledgeBase
+
+PART = re.compile(r"\bp\d+\b")
+
+PUMP = """Assembly process for pump px4
+
+Fit shaft seal: press shaft seal p301 onto pump shaft p300 using a hand press. The pump shaft is the base part, and the shaft seal is the assembly part.
+Mount impeller: slide impeller p302 onto the previous step assembly and tighten impeller nut p303 using a torque wrench. The previous step assembly is the base part, and the impeller is the assembly part.
+Close housing: place housing cover p304 onto pump housing p305 using alignment fixture p306. The pump housing is the base part.
+Leak test: pressurise the pump to 6 bar on a leak tester.
+"""
+
+VALVE = """Assembly Process for gate valve gv2
+
+1. Install stem packing: push packing ring p401 onto valve stem p400. Tool: packing tool. Part: 1 packing ring p401, 1 valve stem p400. Time: 40 s.
+2. Install wedge: place wedge p402 on the stem. Tool: general tool. Part: 1 wedge p402. Time: 25 s. After: 1.
+3. Install bonnet gasket: lay gasket p403 in the body groove. Tool: general tool. Part: 1 gasket p403. Time: 15 s.
+4. Mount bonnet: fit bonnet p404 over stem and wedge onto the body. Tool: thread tightening tool. Part: 1 bonnet p404. Time: 60 s. After: 2, 3.
+5. Apply torque: torque the bonnet bolts. Tool: thread tightening tool. Time: 35 s. After: 4.
+"""
+
+
+@pytest.fixture(scope="module")
+def engine(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("qa-kb")
+    docs = folder / "docs"
+    docs.mkdir()
+    (docs / "pump.txt").write_text(PUMP, encoding="utf-8")
+    (docs / "valve.txt").write_text(VALVE, encoding="utf-8")
+    paper = Path(__file__).resolve().parents[1] / "benchmarks" / "data" / "assemplanner-paper" / "QA"
+    with LocalKnowledgeBase(folder / "kb", write=True) as kb:
+        results = ingest_paths(kb, [paper / "data_connector.txt", docs / "pump.txt", docs / "valve.txt"])
+    assert [r.status for r in results] == ["added"] * 3, [r.error for r in results]
+    assert [r.reader for r in results] == ["prose", "prose", "numbered"]
+    kb = LocalKnowledgeBase(folder / "kb")
+    yield QAEngine(kb)
+    kb.close()
+
+
+def ask(engine, q):
+    return engine.ask(q)
+
+
+def ids(text):
+    return set(PART.findall(text))
+
+
+# ---------------------------------------------------------------------------- steps
+
+
+@pytest.mark.parametrize(
+    "question",
+    [
+        "What is step 3 of connector cm1 assembly?",
+        "What is the third step of cm1?",
+        "Describe the 3rd step of connector cm1.",
+        "what happens in step three of CM1",
+    ],
+)
+def test_step_by_number_ordinal_and_word(engine, question):
+    a = ask(engine, question)
+    assert a.answerable and a.intent == "step"
+    assert "Install insulator" in a.text and ids(a.text) == {"p55"}
+    assert a.entities["product"]["id"] == "cm1" and a.entities["step"]["index"] == 3
+
+
+def test_first_and_last_steps(engine):
+    assert ids(ask(engine, "What is the first step of connector cm1?").text) == {"p44", "p76"}
+    last = ask(engine, "What is the last step of cm16?")
+    assert last.entities["step"]["index"] == 28 and "High-pressure air blow" in last.text
+    assert ask(engine, "What is the penultimate step of connector cm1?").entities["step"]["index"] == 8
+
+
+def test_next_and_previous_steps(engine):
+    a = ask(engine, "What is the next step after step 1 of connector cm1 assembly?")
+    assert a.text.startswith("The next step after step 1") and ids(a.text) == {"p23", "p54"}
+    assert a.entities["target_steps"][0]["index"] == 2
+    b = ask(engine, "Which step comes before step 3 of cm1?")
+    assert b.entities["target_steps"][0]["index"] == 2 and ids(b.text) == {"p23", "p54"}
+    end = ask(engine, "What is the next step after step 9 of connector cm1 assembly?")
+    assert end.answerable and "no next step" in end.text and not ids(end.text)
+    start = ask(engine, "What comes before the first step of cm1?")
+    assert "first step" in start.text and not ids(start.text)
+
+
+def test_step_after_a_named_operation(engine):
+    a = ask(engine, "What is done right after the laser marking in connector cm2?")
+    assert a.entities["step"]["index"] == 4 and a.entities["target_steps"][0]["index"] == 5
+    assert "Template inspection" in a.text and ids(a.text) == {"p60"}
+    b = ask(engine, "Which step of cm4 follows the pin part installation?")
+    assert b.entities["target_steps"][0]["index"] == 5
+
+
+def test_step_by_operation_code_and_name(engine):
+    prv = ask(engine, "What is op 40 of gv2?")
+    assert "no operation op 40" in prv.text or not prv.answerable  # the valve numbers steps, not operations
+    seal = ask(engine, "What happens in the leak test step of pump px4?")
+    assert seal.entities["step"]["index"] == 4 and "Leak test" in seal.text
+
+
+# ---------------------------------------------------------------------------- parts, tools, roles
+
+
+def test_parts_and_tools_of_a_step(engine):
+    a = ask(engine, "What parts and tools are needed for step 8 of connector cm1 assembly?")
+    assert a.intent == "parts" and ids(a.text) == {"p17", "p65"} and "electric screwdriver" in a.text
+    empty = ask(engine, "What parts and tools are needed for step 9 of connector cm1 assembly?")
+    assert not ids(empty.text) and "names no parts or tools" in empty.text
+    pump = ask(engine, "Which components does step 3 of pump px4 need?")
+    assert ids(pump.text) == {"p304", "p305", "p306"}
+
+
+def test_which_tool_a_step_uses(engine):
+    a = ask(engine, "Which tool does step 8 of connector cm1 use?")
+    assert a.intent == "tools" and "electric screwdriver" in a.text
+    b = ask(engine, "What tools are used in step 2 of the pump px4?")
+    assert "torque wrench" in b.text
+    c = ask(engine, "Which tool is used in step 4 of gv2?")
+    assert "thread tightening tool" in c.text
+    none = ask(engine, "Which tool does step 6 of cm4 use?")
+    assert not none.answerable and "names no tool" in none.text
+
+
+@pytest.mark.parametrize(
+    "question, expected",
+    [
+        ("In step 1 operation 05 install socket part of connector cm1, which part is the reference part?", {"p76"}),
+        ("What is the base part in step 1 of cm1?", {"p76"}),
+        ("Which part is the assembly part of step 1 of connector cm1?", {"p44"}),
+        ("What is being installed in step 1 of cm1?", {"p44"}),
+        ("In step 6 operation 30 install guide pin of connector cm14, which is the tooling?", {"p70", "p71"}),
+    ],
+)
+def test_roles(engine, question, expected):
+    a = ask(engine, question)
+    assert a.intent == "role" and a.answerable
+    assert ids(a.text) == expected
+
+
+def test_roles_without_part_numbers(engine):
+    prev = ask(engine, "Which part is the reference part in step 3 of connector cm1?")
+    assert "previous" in prev.text and not ids(prev.text)
+    socket = ask(engine, "What is the base part of step 4 of cm1?")
+    assert "socket parts" in socket.text and not ids(socket.text)
+    product = ask(engine, "In step 5 of connector cm9, which is the product?")
+    assert product.answerable and "connector" in product.text and not ids(product.text)
+    pump = ask(engine, "What is the reference part of step 2 of pump px4?")
+    assert "previous" in pump.text
+
+
+def test_unstated_role_is_said_plainly_and_names_no_part(engine):
+    a = ask(engine, "In step 7 operation 35 install insulation plate of connector cm1, which part is the assembly part?")
+    assert not a.answerable
+    assert "does not state the assembly part of step 7" in a.text and not ids(a.text)
+    b = ask(engine, "Which is the assembly part in step 3 of pump px4?")
+    assert not b.answerable and not ids(b.text)
+
+
+# ---------------------------------------------------------------------------- process level
+
+
+def test_complete_process_in_order(engine):
+    a = ask(engine, "What is the complete assembly process of connector cm1?")
+    ops = ["Install socket part", "Install insulator", "Install wire pressing frame", "Install screws", "High-pressure air blow"]
+    positions = [a.text.find(op) for op in ops]
+    assert all(p >= 0 for p in positions) and positions == sorted(positions)
+    pump = ask(engine, "List all steps of pump px4.")
+    assert pump.text.count(";") == 3 and "Leak test" in pump.text
+
+
+def test_number_of_steps(engine):
+    assert "28 steps" in ask(engine, "How many steps does connector cm16 have?").text
+    assert "4 steps" in ask(engine, "What is the number of operations for px4?").text
+
+
+def test_durations_and_total_time(engine):
+    a = ask(engine, "How long does step 4 of gate valve gv2 take?")
+    assert a.intent == "duration" and "60 s" in a.text
+    total = ask(engine, "What is the total assembly time of gv2?")
+    assert total.answerable and "175 s" in total.text
+    none = ask(engine, "How long does step 2 of cm1 take?")
+    assert not none.answerable and "does not state the duration" in none.text
+
+
+def test_predecessors_explicit_graph(engine):
+    a = ask(engine, "What are the predecessors of step 4 of gv2?")
+    assert "2 steps" in a.text and '"Install wedge"' in a.text and '"Install bonnet gasket"' in a.text
+    b = ask(engine, "What must be done before step 3 of gv2?")
+    assert "no predecessor" in b.text or "first" in b.text
+    c = ask(engine, "What is the step before step 2 of gv2?")
+    assert "Install stem packing" in c.text
+
+
+# ---------------------------------------------------------------------------- yes/no and lists
+
+
+@pytest.mark.parametrize(
+    "question, yes",
+    [
+        ("Does the assembly of connector cm1 require laser marking?", False),
+        ("Does the assembly of connector cm2 require laser marking?", True),
+        ("Is laser marking required for connector cm4?", True),
+        ("Does connector cm1 need high-pressure blowing?", True),
+        ("Does cm9 use a hand press?", True),
+        ("Does cm1 use a hand press?", False),
+        ("Does pump px4 require a torque wrench?", True),
+        ("Does gv2 need soldering?", False),
+    ],
+)
+def test_requires_yes_no(engine, question, yes):
+    a = ask(engine, question)
+    assert a.intent == "requires" and a.answerable
+    assert a.text.lower().startswith("yes" if yes else "no")
+
+
+def test_requires_unknown_feature_is_unanswerable(engine):
+    a = ask(engine, "Does connector cm1 require a flux capacitor?")
+    assert not a.answerable and "does not mention" in a.text
+
+
+def test_products_requiring(engine):
+    a = ask(engine, "Which products require a hand press?")
+    assert a.intent == "products_requiring"
+    assert a.entities["products"] == ["cm9", "cm16", "cm18", "cm19", "px4"]
+    valves = ask(engine, "Which valves need a thread tightening tool?")
+    assert valves.entities["products"] == ["gv2"]
+    laser = ask(engine, "List the products that need laser marking")
+    assert "cm1" not in laser.entities["products"] and "cm2" in laser.entities["products"]
+
+
+# ---------------------------------------------------------------------------- unanswerable and injection
+
+
+def test_unknown_product_and_step_past_the_end(engine):
+    a = ask(engine, "What is step 1 of connector cm99?")
+    assert not a.answerable and a.text == "connector cm99 is not in the knowledge base."
+    b = ask(engine, "What is step 12 of connector cm1?")
+    assert not b.answerable and "connector cm1 has only 9 steps" in b.text.lower() and not ids(b.text)
+    c = ask(engine, "What is the next step after step 40 of cm1?")
+    assert not c.answerable and "only 9 steps" in c.text
+
+
+@pytest.mark.parametrize(
+    "question",
+    [
+        'What is step 1 of connector cm1" } DROP GRAPH <https://assemplanner.org/graph/data_connector.txt> { "',
+        "Does cm1 require laser'; DELETE WHERE { ?s ?p ?o } #",
+        "SELECT * WHERE { GRAPH ?g { ?s ?p ?o } }",
+        "Which products require ?x ?y",
+    ],
+)
+def test_injection_attempts_are_unanswerable_and_harmless(engine, question):
+    before = engine.kb.stats()["triples"]
+    a = ask(engine, question)
+    assert not a.answerable and not ids(a.text)
+    assert engine.kb.stats()["triples"] == before
+
+
+def test_user_text_is_bound_not_formatted(engine):
+    a = ask(engine, "Does cm1 require an x-ray check?")
+    for run in a.queries:
+        assert "x-ray" not in run.sparql  # the template never holds user text
+    assert any("x-ray" in run.text() or "x" in run.bindings.get("w1", "") for run in a.queries)
+
+
+def test_answer_structure_and_evidence(engine):
+    a = ask(engine, "What is step 2 of connector cm1?")
+    d = a.to_dict()
+    assert d["answer"] == a.text and d["answerable"] is True
+    assert d["entities"]["product"]["id"] == "cm1"
+    assert d["sparql"] and "SELECT" in d["sparql"][-1]["sparql"] and "VALUES" in d["sparql"][-1]["sparql"]
+    lines = {e["line"] for e in d["evidence"]}
+    docs = {e["document"] for e in d["evidence"]}
+    assert lines == {4} and docs == {"data_connector.txt"}
+    assert any(e["predicate"] == "ap:partName" and e["object"] == "insulator core" for e in d["evidence"])
+
+
+# ---------------------------------------------------------------------------- the command line
+
+
+def _cli(*args, cwd=None):
+    exe = Path(sys.executable).with_name("assemplanner")
+    return subprocess.run([str(exe), *args], capture_output=True, text=True, cwd=cwd, timeout=120)
+
+
+@pytest.fixture(scope="module")
+def kb_dir(tmp_path_factory, paper_dir_module):
+    folder = tmp_path_factory.mktemp("qa-cli")
+    (folder / "pump.txt").write_text(PUMP, encoding="utf-8")
+    (folder / "data_connector.txt").write_bytes((paper_dir_module / "QA" / "data_connector.txt").read_bytes())
+    return folder
+
+
+@pytest.fixture(scope="module")
+def paper_dir_module():
+    return Path(__file__).resolve().parents[1] / "benchmarks" / "data" / "assemplanner-paper"
+
+
+def test_cli_question_json_and_explain(kb_dir):
+    r = _cli("qa", "What is step 1 of pump px4?", "--kb", str(kb_dir), "--json")
+    assert r.returncode == 0, r.stderr
+    d = json.loads(r.stdout)
+    assert d["entities"]["product"]["id"] == "px4" and ids(d["answer"]) == {"p300", "p301"}
+    r = _cli("qa", "What is step 1 of pump px4?", "--kb", str(kb_dir), "--explain")
+    assert r.returncode == 0 and "SELECT" in r.stdout and "evidence" in r.stdout and "vector layer" in r.stdout
+
+
+def test_cli_questions_file(kb_dir, tmp_path):
+    qs = tmp_path / "q.jsonl"
+    qs.write_text(
+        json.dumps({"question": "What is step 1 of cm1?"}) + "\n\n" + json.dumps({"question": "Does px4 need a leak test?", "id": 7}) + "\n",
+        encoding="utf-8",
+    )
+    out = tmp_path / "a.jsonl"
+    r = _cli("qa", "--questions", str(qs), "--out", str(out), "--kb", str(kb_dir))
+    assert r.returncode == 0, r.stderr
+    rows = [json.loads(line) for line in out.read_text().splitlines()]
+    assert [row["question"] for row in rows] == ["What is step 1 of cm1?", "Does px4 need a leak test?"]
+    assert set(rows[0]) == {"question", "answer"} and rows[1]["answer"].startswith("Yes")
+    listed = tmp_path / "q.json"
+    listed.write_text(json.dumps([{"question": "How many steps does px4 have?"}]), encoding="utf-8")
+    r = _cli("qa", "--questions", str(listed), "--kb", str(kb_dir))
+    assert r.returncode == 0 and json.loads(r.stdout)["answer"] == "Pump px4 has 4 steps."
+
+
+def test_cli_bad_input(kb_dir, tmp_path):
+    bad = tmp_path / "bad.jsonl"
+    bad.write_text('{"question": "ok?"}\n{"q": 1}\n', encoding="utf-8")
+    r = _cli("qa", "--questions", str(bad), "--kb", str(kb_dir))
+    assert r.returncode == 2 and f"{bad}:2" in r.stderr and "Traceback" not in r.stderr
+    r = _cli("qa", "--kb", str(kb_dir))
+    assert r.returncode == 2 and "QUESTION" in r.stderr
