@@ -282,7 +282,7 @@ class QAEngine:
     def ask(self, question: str, *, explain: bool = False, use_model: bool = True) -> Answer:
         started = time.perf_counter()
         answer = self._embedded(question)
-        if explain or (answer.intent in ("unknown",) and not (self.model or self._client)):
+        if explain or (answer.intent == "unknown" and not (self.model or self._client)):
             self._attach_retrieval(answer)
         if use_model and (self.model or self._client):
             from assemplanner.knowledge.qa_llm import answer_with_model

@@ -362,9 +362,10 @@ class Retriever:
 
         client = self._embedding_client
         if client is None:
-            from assemplanner.llm import LLMClient
+            from assemplanner.llm import client_from_env
 
-            client = self._embedding_client = LLMClient(self.embedding_model)
+            # The same configuration as the chat model ($ASSEMPLANNER_API_BASE, key, cache).
+            client = self._embedding_client = client_from_env(self.embedding_model)
         return np.asarray(client.embed(texts), dtype=np.float32)
 
     # -- querying
