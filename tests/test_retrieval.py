@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
 from llm_server import scripted_llm  # noqa: F401
 
@@ -110,10 +111,16 @@ def test_dense_embeddings_through_the_gateway(scripted_llm, kb_folder):
         r = Retriever(kb, embedding_client=client, index_dir=kb_folder / "dense.index")
         result = r.retrieve("insulator core p76", k=3)
         assert result.method == "tfidf+dense"
-        # The scripted vectors are arbitrary; half the score is still TF-IDF, which carries exact IDs.
-        assert any(h.item.iri.endswith("/part/p76") for h in result.hits)
-        plain = {h.item.iri: h.score for h in Retriever(kb, index_dir=kb_folder / "plain.index").search("insulator core p76", k=3)}
-        assert any(abs(plain.get(h.item.iri, 0) - h.score) > 1e-6 for h in result.hits)  # the dense half counts
+        # The score is the mean of the TF-IDF cosine and the dense cosine (the scripted
+        # server's vectors are deterministic, so the expectation can be computed here).
+        plain = Retriever(kb, index_dir=kb_folder / "plain.index")
+        plain.ensure()
+        tfidf = plain._sparse.scores("insulator core p76")
+        q = np.array(scripted_llm.vector("insulator core p76"))
+        for h in result.hits:
+            i = next(k for k, it in enumerate(plain.items) if it.iri == h.item.iri)
+            dense = float(q @ np.array(scripted_llm.vector(h.item.text)))
+            assert h.score == pytest.approx(0.5 * tfidf[i] + 0.5 * dense, abs=1e-4)
         items = len(r.items)
         texts = [t for req in scripted_llm.embedding_requests for t in (req["input"] if isinstance(req["input"], list) else [req["input"]])]
         assert len(texts) == items + 1  # every item once, then the question
