@@ -61,6 +61,8 @@ class Model:
         from ortools.sat.python import cp_model
 
         self.cp_model = cp_model
+        self.solver = None
+        self.stopped = False
         self.ctx, self.c, self.m = ctx, c, m
         inst, side = ctx.inst, ctx.side
         n = inst.n
@@ -145,7 +147,9 @@ class Model:
     def run(self, time_limit: float, workers: int) -> tuple[str, Any]:
         if self.trivially_infeasible:
             return INFEASIBLE, None
-        solver = self.cp_model.CpSolver()
+        solver = self.solver = self.cp_model.CpSolver()
+        if self.stopped:
+            return UNKNOWN, None
         solver.parameters.max_time_in_seconds = max(0.01, time_limit)
         solver.parameters.num_workers = workers
         st = solver.Solve(self.model)
@@ -154,6 +158,11 @@ class Model:
         if st == self.cp_model.INFEASIBLE:
             return INFEASIBLE, solver
         return UNKNOWN, solver
+
+    def stop(self) -> None:
+        self.stopped = True
+        if self.solver is not None:
+            self.solver.StopSearch()
 
     def plan_from(self, solver) -> list[list[int]]:
         plan: list[list[int]] = [[] for _ in range(self.m)]
@@ -164,13 +173,62 @@ class Model:
 
 
 def feasible(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float, workers: int,
-             hint: Optional[list[list[int]]] = None) -> Check:
+             hint: Optional[list[list[int]]] = None, portfolio: bool = True) -> Check:
+    """Is there a plan on m stations with loads <= c? Pure SALBP tries the station-oriented
+    search first (a proof either way when it finishes), then CP-SAT with the time left."""
+    if ctx.side.trivial and portfolio:
+        return _portfolio(ctx, c, m, nonempty, time_limit, hint)
     model = Model(ctx, c, m, nonempty)
     model.hint(hint)
     status, solver = model.run(time_limit, workers)
     if status in (FEASIBLE, "optimal"):
         return Check(FEASIBLE, model.plan_from(solver))
     return Check(status)
+
+
+def _portfolio(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float,
+               hint: Optional[list[list[int]]]) -> Check:
+    """CP-SAT (one worker, in a thread: it releases the GIL) races the station-oriented search
+    (this thread); the first decisive answer stops the other."""
+    import threading
+
+    from assemplanner.balance import search
+
+    model = Model(ctx, c, m, nonempty)
+    model.hint(hint)
+    result: dict[str, Any] = {}
+    done = threading.Event()
+
+    def cp() -> None:
+        try:
+            status, solver = model.run(time_limit, 1)
+            result["status"] = status
+            if status in (FEASIBLE, "optimal"):
+                result["plan"] = model.plan_from(solver)
+        finally:
+            done.set()
+
+    th = threading.Thread(target=cp, daemon=True)
+    th.start()
+    try:
+        status, plan = search.feasible(ctx.inst, c, m, time_limit, stop=done.is_set)
+    except BaseException:
+        model.stop()
+        th.join()
+        raise
+    if status == search.FEASIBLE and nonempty and any(not st for st in plan):
+        plan = _split_to_fill(ctx, plan, m)
+        if plan is None:
+            status = search.UNKNOWN
+    if status in (search.FEASIBLE, search.INFEASIBLE):
+        model.stop()
+        th.join()
+        return Check(FEASIBLE, plan) if status == search.FEASIBLE else Check(INFEASIBLE)
+    th.join()
+    cp_status = result.get("status", UNKNOWN)
+    if cp_status in (FEASIBLE, "optimal"):
+        return Check(FEASIBLE, result["plan"])
+    return Check(cp_status if cp_status in (INFEASIBLE,) else UNKNOWN)
 
 
 def run_tie_break(ctx: H.Context, plan: list[list[int]], c: int, nonempty: bool, deadline: float, workers: int) -> tuple[list[list[int]], str]:
@@ -272,33 +330,34 @@ def solve(problem: Problem, objective: str, time_limit: float = 10.0, workers: i
         nonempty = spec.fixed
         ub = max(sum(inst.times[i] for i in st) for st in plan) if plan is not None else None
         hi = (ub - 1) if ub is not None else (spec.c if spec.c is not None else inst.total)
-        lo = lb
+        proven = lb  # every c below `proven` is infeasible
+        lo = lb  # bisection floor (may pass `proven` after an undecided check)
         first = True
-        timed_out = False
         while lo <= hi and _time.monotonic() < deadline:
             mid = lo if first else (lo + hi) // 2
             first = False
             iterations += 1
-            res = feasible(ctx, mid, m, nonempty, deadline - _time.monotonic(), workers, hint=plan)
+            left = deadline - _time.monotonic()
+            # The first check (at the bound) is the one most likely to be optimal; later ones
+            # share what is left, so an undecided check never eats the whole budget.
+            budget = left if mid == hi else left * 0.5
+            res = feasible(ctx, mid, m, nonempty, budget, workers, hint=plan)
             if res.status == FEASIBLE:
                 plan = res.plan
                 hi = max(sum(inst.times[i] for i in st) for st in plan) - 1
             elif res.status == INFEASIBLE:
+                proven = max(proven, mid + 1)  # feasibility is monotone in c
                 lo = mid + 1
             else:
-                timed_out = True
-                break
-        if lo <= hi and not timed_out:
-            timed_out = True  # time ran out between checks
+                lo = mid + 1  # undecided: look for better plans above it
         if plan is None:
-            if not timed_out:
+            if proven > hi and (spec.c is None or proven > spec.c):
                 raise CheckFailed(f"no plan meets the constraints on {m} stations"
                                   + (f" within cycle time {spec.seconds(spec.c):g} s" if spec.c is not None else ""))
             raise CheckFailed(f"no plan found within the time limit of {time_limit:g} s", "--time-limit")
-        lb = lo if not timed_out else lb_max(lb, lo)
         value = max(sum(inst.times[i] for i in st) for st in plan)
-        status = "optimal" if value <= lo else "feasible"
-        lb = min(lo, value)
+        status = "optimal" if value <= proven else "feasible"
+        lb = min(proven, value)
         cap = value
     tb = ""
     if tie_break_stages and status in ("optimal", "feasible") and _time.monotonic() < deadline:
@@ -310,13 +369,9 @@ def solve(problem: Problem, objective: str, time_limit: float = 10.0, workers: i
     lb_out = lb if spec.objective == "salbp1" else spec.seconds(lb)
     return make_solution(
         spec.problem, spec.objective, "exact", [[ids[i] for i in st] for st in tasks], status=status,
-        lower_bound=lb_out, lower_bound_reason=spec.lb_reason if lb == spec.lb else "CP-SAT proof",
+        lower_bound=lb_out, lower_bound_reason=spec.lb_reason if lb == spec.lb else _proof(spec, lb),
         iterations=max(1, iterations), time_seconds=_time.monotonic() - start, tie_break=tb,
     )
-
-
-def lb_max(a: int, b: int) -> int:
-    return max(a, b)
 
 
 def _station_tools_ok(ctx: H.Context, plan: list[list[int]]) -> bool:
@@ -325,3 +380,29 @@ def _station_tools_ok(ctx: H.Context, plan: list[list[int]]) -> bool:
         if k in st_tools and any(not ctx.side.tools[i] <= st_tools[k] for i in st):
             return False
     return True
+
+
+def _proof(spec: Spec, lb: int) -> str:
+    if spec.objective == "salbp1":
+        return f"CP-SAT proved {lb - 1} stations infeasible"
+    return f"CP-SAT proved cycle time {spec.seconds(lb - 1):g} s infeasible"
+
+
+def _split_to_fill(ctx: H.Context, plan: list[list[int]], m: int) -> Optional[list[list[int]]]:
+    """Cut stations so that all m are used (pure SALBP: cutting a station in topological order keeps precedence)."""
+    topo = {x: p for p, x in enumerate(ctx.inst.topo)}
+    plan = [sorted(st, key=topo.__getitem__) for st in plan if st]
+    t = ctx.inst.times
+    while len(plan) < m:
+        k = max((k for k in range(len(plan)) if len(plan[k]) > 1), key=lambda k: sum(t[i] for i in plan[k]), default=None)
+        if k is None:
+            return None
+        st = plan[k]
+        half, acc, cut = sum(t[i] for i in st) / 2, 0, 1
+        for j in range(len(st) - 1):
+            acc += t[st[j]]
+            cut = j + 1
+            if acc >= half:
+                break
+        plan[k:k + 1] = [st[:cut], st[cut:]]
+    return plan

@@ -4,6 +4,7 @@
 - `.IN2` (Scholl 1993, "Data of assembly line balancing problems"): line 1 the number of
   tasks n, then n task times, then "i,j" precedence pairs, ended by "-1,-1". The file holds
   only the graph; the cycle time or station count comes from the command line / table.
+  Anything after the terminator is a remark (Scholl's files cite their source there).
 - `.alb` (Otto, Otto & Scholl 2013, SALBPGen): tagged sections `<number of tasks>`,
   `<cycle time>`, `<order strength>` (decimal comma), `<task times>` ("task time" lines),
   `<precedence relations>` ("i,j" lines), `<end>`.
@@ -27,10 +28,14 @@ def read_problem(path: Path | str) -> Problem:
     if not path.is_file():
         raise InputError(f"no such problem file: {path}", str(path))
     suffix = path.suffix.lower()
+    raw = path.read_bytes()
     try:
-        text = path.read_text(encoding="utf-8-sig")
+        text = raw.decode("utf-8-sig")
     except UnicodeDecodeError:
-        raise InputError("the file is not UTF-8 text", str(path)) from None
+        if suffix == ".json":
+            raise InputError("the file is not UTF-8 text", str(path)) from None
+        # Scholl's files carry German comments in a DOS code page after the terminator.
+        text = raw.decode("latin-1")
     if suffix == ".json":
         return read_json_text(text, str(path))
     if suffix == ".in2":
@@ -86,7 +91,7 @@ def read_in2_text(text: str, source: str, name: str = "") -> Problem:
     for ln, tok in lines[1 + n:]:
         where = f"{source}:{ln}"
         if ended:
-            raise InputError("text after the -1,-1 terminator", where)
+            break  # free-text remarks (source, corrections) follow the terminator in Scholl's files
         parts = tok.replace(";", ",").split(",")
         if len(parts) != 2:
             raise InputError(f"expected a precedence pair 'i,j', got {tok!r}", where)
