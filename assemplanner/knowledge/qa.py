@@ -717,10 +717,14 @@ class QAEngine:
         scope = None
         if parsed.step is not None:
             scope = self._resolve_step(parsed, product, answer)
-        hits = self._feature_hits(answer, feature, product)
+        hits = self._feature_matches(answer, feature, product)
         if scope is not None:
             hits = [h for h in hits if h["s"] == scope.iri]
         where = f"step {scope.index} of {product.label}" if scope else product.label
+        if hits and scope is not None:
+            answer.text = f"Yes, {where} ({scope.operation}) requires {feature}."
+            answer.answerable = True
+            return
         if hits:
             steps = sorted({(h["index"], h["op"]) for h in hits})
             listed = _join([f"step {i} ({op})" for i, op in steps])
@@ -731,7 +735,9 @@ class QAEngine:
             raise _Unanswerable(
                 f"The knowledge base does not mention \"{feature}\" in any process, so it cannot say whether {where} requires it."
             )
-        answer.text = f"No, {where} does not require {feature}: none of its steps mentions it."
+        answer.text = f"No, {where} does not require {feature}: " + (
+            "the step does not mention it." if scope is not None else "none of its steps mentions it."
+        )
         answer.answerable = True
 
     def _do_products_requiring(self, parsed: Parsed, answer: Answer) -> None:
@@ -739,7 +745,7 @@ class QAEngine:
         if not feature:
             raise _Unanswerable("The question does not say which operation or tool the products should require.")
         answer.entities["feature"] = feature
-        hits = self._feature_hits(answer, feature, None)
+        hits = self._feature_matches(answer, feature, None)
         by_product: dict[str, list[int]] = {}
         kinds: dict[str, str] = {}
         for h in hits:
@@ -786,8 +792,12 @@ class QAEngine:
             if known is None or row["g"].value != known.graph:
                 continue
             how = row["how"].value
-            if how != "operation type" and not (phrase and phrase.search(row["text"].value)):
-                continue
+            if how == "description":  # long text: the words as a phrase
+                if not (phrase and phrase.search(row["text"].value)):
+                    continue
+            elif how != "operation type":  # a name: every word, in any order ("continuity ... test")
+                if not all(re.search(r"\b" + re.escape(w), row["text"].value, re.IGNORECASE) for w in stems):
+                    continue
             key = (pid, row["s"].value)
             if key in seen:
                 continue
@@ -800,6 +810,22 @@ class QAEngine:
                 Evidence(row["s"].value, "ap:operationName", row["op"].value, v.document_name_from_graph(row["g"].value))
             )
         return hits
+
+    def _feature_matches(self, answer: Answer, feature: str, product: Optional[_Product]) -> list[dict[str, Any]]:
+        """Steps that mention the feature; its operation type stands in only where its words appear nowhere.
+
+        "continuity test" must not match every inspection step, but "engraving" may find the
+        laser-marking steps when no document uses the word.
+        """
+        hits = self._feature_hits(answer, feature, product)
+        lexical = [h for h in hits if h["how"] != "operation type"]
+        if lexical:
+            return lexical
+        typed = [h for h in hits if h["how"] == "operation type"]
+        if not typed or product is None:
+            return typed
+        anywhere = [h for h in self._feature_hits(answer, feature, None) if h["how"] != "operation type"]
+        return [] if anywhere else typed
 
     def _feature_known(self, answer: Answer, feature: str) -> bool:
         if _feature_type(feature):

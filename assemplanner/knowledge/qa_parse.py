@@ -146,11 +146,11 @@ def parse(question: str, catalog: Catalog) -> Parsed:
         parsed.intent = "tools"
     elif parsed.step is not None:
         parsed.intent = "step"
-    elif _PROCESS.search(low) or (parsed.product and _DESCRIBE.search(low)):
-        parsed.intent = "process"
-    elif parsed.step is None and parsed.product and re.search(r"\b(?:next|after|follow|before|previous|preced)", low):
+    elif parsed.product and re.search(r"\b(?:next|after|follows?|following|before|previous|preceding|precedes?)\b", low):
         parsed.intent = "step"
         parsed.notes.append("a step to start from is missing")
+    elif _PROCESS.search(low) or (parsed.product and _DESCRIBE.search(low)):
+        parsed.intent = "process"
     return parsed
 
 
@@ -272,9 +272,15 @@ def _base_ref(text: str) -> Optional[_Base]:
         phrase = m.group(2).strip()
         rel = "next" if m.group(1) in ("after", "following", "follows") else "previous"
         return _Base("name", phrase, phrase, (m.start(), m.end(2)), rel)
-    m = re.search(r"\b(?:the|in|during|for|of)\s+(?:the\s+)?([a-z][a-z -]+?)\s+(?:step|operation)\b", text)
-    if m and m.group(1).strip() not in ("next", "previous", "following", "preceding", "same", "this", "that", "which", "what", "each"):
-        return _Base("name", m.group(1).strip(), m.group(1).strip(), m.span())
+    m = re.search(r"\b(?:the|in|during|for|of)\s+((?:[a-z][a-z-]*\s+){0,5}?[a-z][a-z-]*)\s+(?:step|operation)\b", text)
+    if m:
+        # Only the words right before "step": "the reference part of the snap-fit step" -> "snap-fit".
+        words = m.group(1).split()
+        cut = max((i for i, w in enumerate(words) if w in ("the", "of", "in", "for", "during", "a", "an", "is", "which", "what")), default=-1)
+        phrase = " ".join(words[cut + 1:])
+        if phrase and phrase not in ("next", "previous", "following", "preceding", "same", "this", "that", "each", "any", "every"):
+            start = m.start(1) + m.group(1).rfind(phrase)
+            return _Base("name", phrase, phrase, (start, m.end()))
     return None
 
 
@@ -283,13 +289,13 @@ def _base_ref(text: str) -> Optional[_Base]:
 
 _ROLE_PATTERNS = [
     (re.compile(r"\b(?:reference|base|datum|carrier|host)\s+(?:part|component|piece)s?\b|\bwhat\s+is\s+it\s+(?:installed|assembled|mounted|fitted)\s+(?:on|onto|into|in)\b|\b(?:onto|into)\s+what\b"), "base"),
-    (re.compile(r"\bassembly\s+(?:part|component|piece)s?\b|\bassembled\s+part\b|\bwhat\s+(?:part\s+)?(?:is|gets|are)\s+(?:being\s+)?(?:installed|assembled|mounted|inserted|fitted|added)\b"), "assembly"),
+    (re.compile(r"\bassembly\s+(?:part|component|piece)s?\b|\bassembled\s+part\b|\b(?:what|which)\s+(?:parts?\s+|components?\s+)?(?:is|gets|are|get)\s+(?:being\s+)?(?:installed|assembled|mounted|inserted|fitted|added)\b"), "assembly"),
     (re.compile(r"\btooling\b|\bfixtures?\b|\bjigs?\b"), "tooling"),
     (re.compile(r"\b(?:which|what)\s+(?:part\s+|one\s+)?is\s+the\s+(?:finished\s+)?product\s*(?:$|,|;|\bin\b)|\bproduct\s+role\b|\brole\s+of\s+the\s+product\b"), "product"),
 ]
 
 _PRODUCTS_LIST = re.compile(
-    r"\b(?:which|what|list|name|show|find)\b(?:\s+(?:all|the|of\s+the))*\s+products?\b"
+    r"\b(?:which|what|list|name|show|find|any)\b(?:\s+(?:all|the|of\s+the))*\s+products?\b"
     r"|\bproducts?\s+(?:that|which|requiring|needing|using|with|involving)\b"
     r"|\bhow\s+many\s+products\b"
 )
@@ -322,7 +328,7 @@ def _kind_list(low: str, catalog: Catalog, parsed: Parsed) -> bool:
     families = set(catalog.kinds) | {k.split()[-1] for k in catalog.kinds if k}
     for kind in sorted(families, key=len, reverse=True):
         plural = kind + ("es" if kind.endswith(("s", "x", "ch", "sh")) else "s")
-        if re.search(rf"\b(?:which|what|list|name|all)\s+(?:the\s+|of\s+the\s+)?{re.escape(plural)}\b", low) and re.search(rf"\b{_VERBS}\b", low):
+        if re.search(rf"\b(?:which|what|list|name|all|any)\s+(?:the\s+|of\s+the\s+)?{re.escape(plural)}\b", low) and re.search(rf"\b{_VERBS}\b", low):
             parsed.kind_filter = kind
             return True
     return False
