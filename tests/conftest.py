@@ -21,9 +21,12 @@ PAPER = SHARED / "assemplanner-paper"
 
 sys.path.insert(0, str(TESTS))
 # Never let a test touch the user's own knowledge base or model settings.
-os.environ.pop("ASSEMPLANNER_KB", None)
-os.environ.pop("ASSEMPLANNER_MODEL", None)
-os.environ.pop("ASSEMPLANNER_ENDPOINT", None)
+for _name in (
+    "ASSEMPLANNER_KB", "ASSEMPLANNER_MODEL", "ASSEMPLANNER_ENDPOINT", "ASSEMPLANNER_ENDPOINT_QUERY",
+    "ASSEMPLANNER_ENDPOINT_UPDATE", "ASSEMPLANNER_API_BASE", "ASSEMPLANNER_API_KEY", "ASSEMPLANNER_LLM_CACHE",
+    "ASSEMPLANNER_LLM_TIMEOUT", "ASSEMPLANNER_LOCK_TIMEOUT",
+):
+    os.environ.pop(_name, None)
 os.environ["LITELLM_LOCAL_MODEL_COST_MAP"] = "True"
 
 

@@ -8,12 +8,19 @@ statements go to the embedded store and to a remote SPARQL endpoint.
 
 from __future__ import annotations
 
+import re
 from typing import Iterable, Iterator
 
 from assemplanner.knowledge import vocab as v
 from assemplanner.knowledge.model import Document, Product
 
 _ESCAPES = {"\\": "\\\\", '"': '\\"', "\n": "\\n", "\r": "\\r", "\t": "\\t"}
+_NEEDS_ESCAPE = re.compile(r'[\\"\x00-\x1f\x7f]')
+
+
+def _escape(m: "re.Match[str]") -> str:
+    c = m.group(0)
+    return _ESCAPES.get(c) or f"\\u{ord(c):04X}"
 
 
 def iri(value: str) -> str:
@@ -32,7 +39,9 @@ def literal(value: object) -> str:
         text = f"{value:.6f}".rstrip("0")
         text = text + "0" if text.endswith(".") else text
         return f'"{text}"^^<{v.XSD}decimal>'
-    text = "".join(_ESCAPES.get(c, c) if c in _ESCAPES or ord(c) >= 0x20 else f"\\u{ord(c):04X}" for c in str(value))
+    text = str(value)
+    if _NEEDS_ESCAPE.search(text):
+        text = _NEEDS_ESCAPE.sub(_escape, text)
     return f'"{text}"'
 
 
