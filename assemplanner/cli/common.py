@@ -35,6 +35,24 @@ ModelOpt = typer.Option(
 )
 
 
+def register_modules(app: typer.Typer, names: tuple[str, ...]) -> None:
+    """Let each `assemplanner.cli.<name>` module add its commands to `app` via its `register(app)`.
+
+    A module that does not exist is skipped, so the tree stays usable while a command group
+    is being built; an import error inside an existing module is not hidden.
+    """
+    import importlib
+
+    for name in names:
+        try:
+            module = importlib.import_module(f"assemplanner.cli.{name}")
+        except ModuleNotFoundError as exc:
+            if exc.name == f"assemplanner.cli.{name}":
+                continue
+            raise
+        module.register(app)
+
+
 def console(stderr: bool = False):
     from rich.console import Console
 

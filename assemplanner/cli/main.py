@@ -11,6 +11,7 @@ import sys
 import typer
 
 from assemplanner import __version__
+from assemplanner.cli.common import register_modules
 
 app = typer.Typer(
     name="assemplanner",
@@ -37,22 +38,7 @@ def _root(
     """AssemPlanner command line."""
 
 
-def _register() -> None:
-    import importlib
-
-    # Each module adds its commands to `app`; a module that does not exist yet is skipped
-    # so that the tree stays usable while command groups are being built.
-    for name in ("kb", "qa", "balance", "bench"):
-        try:
-            module = importlib.import_module(f"assemplanner.cli.{name}")
-        except ModuleNotFoundError as exc:
-            if exc.name == f"assemplanner.cli.{name}":
-                continue
-            raise
-        module.register(app)
-
-
-_register()
+register_modules(app, ("kb", "qa", "balance", "bench"))
 
 
 def run() -> None:
