@@ -178,6 +178,7 @@ def test_complete_process_in_order(engine):
     ops = ["Install socket part", "Install insulator", "Install wire pressing frame", "Install screws", "High-pressure air blow"]
     positions = [a.text.find(op) for op in ops]
     assert all(p >= 0 for p in positions) and positions == sorted(positions)
+    assert ask(engine, "Give the operation sequence of cm12").intent == "process"
     pump = ask(engine, "List all steps of pump px4.")
     assert pump.text.count(";") == 3 and "Leak test" in pump.text
 
@@ -225,6 +226,20 @@ def test_requires_yes_no(engine, question, yes):
     a = ask(engine, question)
     assert a.intent == "requires" and a.answerable
     assert a.text.lower().startswith("yes" if yes else "no")
+
+
+def test_feature_words_before_operation_type(engine):
+    # "continuity test" is named in cm17's operation; the inspection type must not add the other checks
+    a = ask(engine, "Is a continuity test performed on cm17?")
+    assert a.text.startswith("Yes") and "step 4" in a.text and "step 2" not in a.text
+    assert ask(engine, "Is the connector cm4 laser marked?").text.startswith("Yes")
+    # no document says "engraving": the operation type (laser marking) stands in
+    assert ask(engine, "Does cm2 require engraving?").text.startswith("Yes")
+    assert ask(engine, "Does cm1 require engraving?").text.startswith("No")
+    snap = ask(engine, "Which connectors are snap-fitted?")
+    assert snap.entities["products"] == ["cm6", "cm7", "cm10", "cm11", "cm12", "cm13", "cm14"]
+    tested = ask(engine, "Which products are tested for continuity?")
+    assert tested.entities["products"] == ["cm4", "cm16", "cm17", "cm18", "cm19"]
 
 
 def test_requires_unknown_feature_is_unanswerable(engine):
@@ -308,6 +323,14 @@ def kb_dir(tmp_path_factory, paper_dir_module):
 @pytest.fixture(scope="module")
 def paper_dir_module():
     return Path(__file__).resolve().parents[1] / "benchmarks" / "data" / "assemplanner-paper"
+
+
+def test_explain_seeds_the_subgraph_with_the_resolved_step(engine):
+    a = engine.ask("Which part is the reference part in step 1 of cm1?", explain=True)
+    hits = a.to_dict()["retrieval"]["hits"]
+    assert hits[0]["iri"].endswith("/product/cm1/step/1") and hits[0]["score"] == 1.0
+    sub = a.to_dict()["retrieval"]["subgraph"]
+    assert any(t["predicate"] == "ap:role" and t["object"] == "ap:BasePart" and t["line"] == 3 for t in sub)
 
 
 def test_cli_question_json_and_explain(kb_dir):

@@ -798,7 +798,7 @@ class QAEngine:
             elif how != "operation type":  # a name: every word, in any order ("continuity ... test")
                 if not all(re.search(r"\b" + re.escape(w), row["text"].value, re.IGNORECASE) for w in stems):
                     continue
-            key = (pid, row["s"].value)
+            key = (pid, row["s"].value, how == "operation type")  # a type hit must not hide a word hit
             if key in seen:
                 continue
             seen.add(key)
@@ -835,9 +835,11 @@ class QAEngine:
     # -- retrieval for explain and for questions the engine cannot interpret
 
     def _attach_retrieval(self, answer: Answer) -> None:
+        seeds = [e["iri"] for key in ("step", "product") if isinstance(e := answer.entities.get(key), dict) and e.get("iri")]
+        seeds = [t["iri"] for t in answer.entities.get("target_steps", [])] + seeds
         try:
             retriever = self.retriever()
-            result = retriever.retrieve(answer.question)
+            result = retriever.retrieve(answer.question, seeds=seeds)
         except Exception as exc:  # retrieval is an aid here; the answer stands without it
             from assemplanner.errors import AssemPlannerError
 

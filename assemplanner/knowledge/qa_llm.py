@@ -54,7 +54,9 @@ def build_context(engine: "QAEngine", question: str, embedded: "Answer") -> tupl
     for ev in embedded.evidence[:40]:
         lines.append(f"{_short(ev.subject)} {ev.predicate} {ev.object}{_src(ev.document, ev.line)}")
         sources.append(ev)
-    result = engine.retriever().retrieve(question)
+    seeds = [t["iri"] for t in embedded.entities.get("target_steps", [])]
+    seeds += [e["iri"] for key in ("step", "product") if isinstance(e := embedded.entities.get(key), dict) and e.get("iri")]
+    result = engine.retriever().retrieve(question, seeds=seeds)
     for h in result.hits:
         lines.append(f"{h.item.kind} {_short(h.item.iri)}: {h.item.text}{_src(h.item.document, h.item.line)}")
         sources.append(Evidence(h.item.iri, "retrieval:hit", h.item.text, h.item.document, h.item.line))

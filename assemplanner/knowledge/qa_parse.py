@@ -311,6 +311,7 @@ _PROCESS = re.compile(
     r"|\ball\s+(?:the\s+)?(?:steps|operations)\b|\blist\s+(?:the\s+|all\s+)?(?:steps|operations)\b|\b(?:steps|operations)\s+(?:of|for|in)\b"
     r"|\bassembly\s+(?:process|procedure|sequence|steps)\b|\bhow\s+(?:is|are|do\s+(?:i|you|we))\s+.*\b(?:assembled|assemble|built|build|made|make)\b"
     r"|\bprocess\s+(?:of|for)\b|\bassembly\s+of\b"
+    r"|\b(?:operation|operations|assembly|process|step|work)\s+(?:sequence|order|list|flow|plan)\b|\bsequence\s+of\s+(?:operations|steps)\b"
 )
 _DESCRIBE = re.compile(r"^(?:what\s+is|describe|tell\s+me\s+about|explain|show|summari[sz]e)\b")
 
@@ -328,7 +329,7 @@ def _kind_list(low: str, catalog: Catalog, parsed: Parsed) -> bool:
     families = set(catalog.kinds) | {k.split()[-1] for k in catalog.kinds if k}
     for kind in sorted(families, key=len, reverse=True):
         plural = kind + ("es" if kind.endswith(("s", "x", "ch", "sh")) else "s")
-        if re.search(rf"\b(?:which|what|list|name|all|any)\s+(?:the\s+|of\s+the\s+)?{re.escape(plural)}\b", low) and re.search(rf"\b{_VERBS}\b", low):
+        if re.search(rf"\b(?:which|what|list|name|all|any)\s+(?:the\s+|of\s+the\s+)?{re.escape(plural)}\b", low) and re.search(rf"\b(?:{_VERBS}|are|get|is)\b", low):
             parsed.kind_filter = kind
             return True
     return False
@@ -368,6 +369,9 @@ def _feature_after_verb(low: str, parsed: Parsed, catalog: Catalog) -> Optional[
     if m:
         return _clean_feature(m.group(1))
     m = re.search(r"\bproducts?\s+(?:with|having)\s+(.*)$", text)
+    if m:
+        return _clean_feature(m.group(1))
+    m = re.search(r"\b(?:are|get|gets|is)\s+(.*)$", text)  # "which connectors are snap-fitted"
     return _clean_feature(m.group(1)) if m else None
 
 
@@ -380,6 +384,10 @@ def _yesno_feature(low: str, parsed: Parsed, catalog: Catalog) -> Optional[str]:
     if m:
         return _clean_feature(m.group(1))
     m = re.search(rf"\b{_VERBS}\b\s+(.*)$", text)
+    if m:
+        return _clean_feature(m.group(1))
+    # "Is connector cm4 laser marked?": what is left after the product is the feature.
+    m = re.match(r"^(?:is|are|was|were|does|do)\s+(?:it\s+)?(.+)$", text)
     if m:
         return _clean_feature(m.group(1))
     return None

@@ -415,11 +415,20 @@ class Retriever:
                 continue
             seen.add(key)
             line = lines.get(s) or lines.get(usage_step.get(s, "")) or (lines.get(o) if r["o"].kind == "uri" else None)
+            if r["o"].kind == "uri" and o.startswith(v.NS):
+                o = _compact(o)  # ap:BasePart reads better than its IRI; data IRIs stay whole
             out.append(Triple(s, _compact(pred), o, v.document_name_from_graph(r["g"].value), line))
         return out, [(sparql, {}, len(rows))]
 
-    def retrieve(self, question: str, k: int = 6) -> RetrievalResult:
-        hits = self.search(question, k)
+    def retrieve(self, question: str, k: int = 6, seeds: Optional[list[str]] = None) -> RetrievalResult:
+        """Vector hits, after `seeds` (IRIs the question was already resolved to, scored 1.0), and their subgraph."""
+        hits: list[Hit] = []
+        if seeds:
+            self.ensure()
+            by_iri = {it.iri: it for it in self.items}
+            hits = [Hit(by_iri[s], 1.0) for s in dict.fromkeys(seeds) if s in by_iri]
+        taken = {h.item.iri for h in hits}
+        hits += [h for h in self.search(question, k + len(taken)) if h.item.iri not in taken][: max(0, k - len(hits))]
         triples, queries = self.expand(hits)
         method = "tfidf+dense" if self._dense is not None else "tfidf"
         info = {
