@@ -162,6 +162,16 @@ def test_roles_without_part_numbers(engine):
     assert "previous" in pump.text
 
 
+def test_role_of_a_named_part(engine):
+    a = ask(engine, "What is the role of the inspection plate in step 5 of cm2?")
+    assert a.intent == "part_role" and a.answerable and "inspection plate p60 is the tooling" in a.text
+    assert "base (reference) part" in ask(engine, "What role does p76 play in step 1 of cm1?").text
+    unstated = ask(engine, "What is the role of the insulation plate in step 7 of cm1?")
+    assert not unstated.answerable and "does not state the role" in unstated.text and not ids(unstated.text)
+    absent = ask(engine, "What is the role of the hammer in step 1 of cm1?")
+    assert not absent.answerable and "does not mention the hammer" in absent.text
+
+
 def test_unstated_role_is_said_plainly_and_names_no_part(engine):
     a = ask(engine, "In step 7 operation 35 install insulation plate of connector cm1, which part is the assembly part?")
     assert not a.answerable

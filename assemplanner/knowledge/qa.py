@@ -646,6 +646,33 @@ class QAEngine:
         answer.text = " ".join(sentences)
         answer.answerable = stated
 
+    def _do_part_role(self, parsed: Parsed, answer: Answer) -> None:
+        product = self._product(parsed, answer)
+        name = parsed.feature or ""
+        answer.entities["part"] = name
+        sentences = []
+        stated = False
+        for st in self._targets(parsed, product, answer):
+            head = f"step {st.index} of {product.label} ({st.operation})"
+            wanted = _canon(name)
+            found = [
+                u for u in st.usages
+                if (u.number and u.number.lower() == wanted)
+                or (wanted and (_canon(u.name) == wanted or _canon(u.name).endswith(" " + wanted) or wanted.endswith(" " + _canon(u.name))))
+                or (u.previous and "previous" in wanted)
+            ]
+            if not found:
+                sentences.append(f"{_cap(head)} does not mention the {name}.")
+                continue
+            for u in found:
+                if u.role:
+                    stated = True
+                    sentences.append(f"In {head}, the {u.label().removeprefix('the ')} is the {ROLE_NAMES[u.role]}.")
+                else:
+                    sentences.append(f"The document does not state the role of the {u.name} in {head}.")
+        answer.text = " ".join(sentences)
+        answer.answerable = stated
+
     def _do_process(self, parsed: Parsed, answer: Answer) -> None:
         product = self._product(parsed, answer)
         rows = self._select(answer, PROCESS_QUERY, prod=Term("uri", product.iri))

@@ -138,6 +138,9 @@ def parse(question: str, catalog: Catalog) -> Parsed:
         parsed.intent = "total_time" if parsed.step is None else "duration"
     elif _DURATION.search(low) and parsed.step is not None:
         parsed.intent = "duration"
+    elif (m := _PART_ROLE.search(low)) and parsed.step is not None:
+        parsed.intent = "part_role"
+        parsed.feature = _clean_feature(m.group(1)) or m.group(1).strip()
     elif parsed.role and (parsed.step is not None or parsed.product):
         parsed.intent = "role"
     elif _PARTS.search(low):
@@ -298,6 +301,10 @@ _PRODUCTS_LIST = re.compile(
     r"\b(?:which|what|list|name|show|find|any)\b(?:\s+(?:all|the|of\s+the))*\s+products?\b"
     r"|\bproducts?\s+(?:that|which|requiring|needing|using|with|involving)\b"
     r"|\bhow\s+many\s+products\b"
+)
+# "What is the role of the inspection plate in step 5?", "What role does p60 play in step 5?"
+_PART_ROLE = re.compile(
+    r"\brole\s+(?:of|does|do)\s+(?:the\s+)?([a-z0-9][a-z0-9 -]*?)\s+(?:play\s+|have\s+)?(?:in|at|during|for|of)\s+(?:the\s+)?(?:step|operation|\d|first|last|[a-z]+th\b)"
 )
 _YESNO = re.compile(r"^(?:does|do|did|is|are|will|would|must|should|can|has|have|shall)\b")
 _VERBS = r"(?:require|requires|required|need|needs|needed|use|uses|used|involve|involves|involved|include|includes|included|have|has|contain|contains|call\s+for|calls\s+for|undergo|undergoes|go\s+through|goes\s+through|employ|employs|necessitate)"
