@@ -136,3 +136,18 @@ def test_detect_prefers_other_layouts_for_numbered_text(paper_dir):
     valve = (paper_dir / "QA" / "data_valve.txt").read_text(encoding="utf-8")
     connector = (paper_dir / "QA" / "data_connector.txt").read_text(encoding="utf-8")
     assert prose.detect(valve) < 0.5 < prose.detect(connector)
+
+
+def test_bullets_reference_part_and_ids_in_role_sentences():
+    text = (
+        "## Assembly process for motor m-7\n"
+        "- Press bearing: press bearing p12 into end shield p11. The end shield p11 is the reference part, and the bearing is the assembly part.\n"
+        "• Fit rotor: fit rotor p13 using rotor jig p14 and a soft mallet. The rotor jig is the fixture.\n"
+    )
+    [motor] = prose.read(text, "motor.md")
+    assert (motor.kind, motor.id) == ("motor", "m-7")
+    s1, s2 = motor.steps
+    assert s1.operation == "Press bearing" and s1.text.startswith("- Press bearing")
+    assert _usage(s1, "p11").role == "base" and _usage(s1, "p12").role == "assembly"
+    assert _usage(s2, "p14").role == "tooling" and _usage(s2, "p13").role is None
+    assert s2.tools == ["soft mallet"]

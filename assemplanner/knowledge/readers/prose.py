@@ -119,7 +119,9 @@ def read(text: str, source: str) -> list[Product]:
             continue
         if current is None:
             continue  # a title or preamble before the first product heading
-        current.steps.append(_step(len(current.steps) + 1, line, lineno))
+        # A bulleted list ("- Install ...", "• Install ...") is the same list of steps.
+        body = re.sub(r"^(?:[-*\u2022\u2013]\s+)", "", line)
+        current.steps.append(_step(len(current.steps) + 1, body, lineno, line))
     if not products:
         first = next((i for i, ln in enumerate(text.splitlines(), start=1) if ln.strip()), 1)
         raise InputError(
@@ -141,7 +143,7 @@ def _split_heading(rest: str) -> Optional[tuple[str, str]]:
     return kind.lower(), pid
 
 
-def _step(index: int, line: str, lineno: int) -> Step:
+def _step(index: int, line: str, lineno: int, raw: Optional[str] = None) -> Step:
     if ":" in line:
         operation, description = line.split(":", 1)
         operation, description = operation.strip(), description.strip()
@@ -157,7 +159,7 @@ def _step(index: int, line: str, lineno: int) -> Step:
         tools=tools,
         parts=parts,
         line=lineno,
-        text=line,
+        text=raw if raw is not None else line,
     )
 
 
