@@ -67,7 +67,9 @@ class Model:
         inst, side = ctx.inst, ctx.side
         n = inst.n
         self.model = model = cp_model.CpModel()
-        self.trivially_infeasible = False
+        self.trivially_infeasible = inst.total > m * c or inst.tmax > c
+        if self.trivially_infeasible:
+            return
         w = bounds.windows(inst, c, m)
         dom: list[list[int]] = []
         for i in range(n):
@@ -157,6 +159,8 @@ class Model:
             return (FEASIBLE if st == self.cp_model.FEASIBLE or not self.model.HasObjective() else "optimal"), solver
         if st == self.cp_model.INFEASIBLE:
             return INFEASIBLE, solver
+        if st == self.cp_model.MODEL_INVALID:  # a bug in this module, never the user's input
+            raise RuntimeError(f"CP-SAT rejected the model: {self.model.Validate()}")
         return UNKNOWN, solver
 
     def stop(self) -> None:

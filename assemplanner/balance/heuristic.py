@@ -264,7 +264,7 @@ def improve_max_load(ctx: Context, plan: Plan, m: int, deadline: float) -> Plan:
                         a.move(i, dest)
                         a.move(j, k)
                         ok = (a.window(i)[0] <= dest <= a.window(i)[1] and a.window(j)[0] <= k <= a.window(j)[1]
-                              and a.station_ok(dest, (), ()) and a.station_ok(k, (), ()) and a.copies_ok())
+                              and a.station_ok(dest, (i,), (i,)) and a.station_ok(k, (j,), (j,)) and a.copies_ok())
                         if ok and score() < cur:
                             cur = score()
                             improved = True
@@ -401,7 +401,6 @@ def salbp2(ctx: Context, m: int, lo: int, hi: Optional[int], budget: float, seed
     deadline = _time.monotonic() + budget
     u = ctx.units.inst
     lo = max(lo, u.tmax)
-    top = hi if hi is not None else max(u.total, lo)
     best: Optional[Plan] = None
     best_c = None
     # Find a feasible cycle time, then bisect downwards over constructions.
@@ -411,9 +410,10 @@ def salbp2(ctx: Context, m: int, lo: int, hi: Optional[int], budget: float, seed
         if plan is not None:
             best, best_c = plan, max(loads_of_units(ctx, plan))
             break
-        if c >= top:
+        if c >= u.total:
             return None
-        c = min(top, c + max(1, (c + 9) // 10))
+        # Step up past `top` if need be: a plan above the limit still seeds the local search.
+        c = min(u.total, c + max(1, (c + 9) // 10))
     low = lo
     high = best_c - 1
     while low <= high and _time.monotonic() < deadline:

@@ -47,7 +47,7 @@ def station_tool_order(task_tools: Iterable[Sequence[str]]) -> list[str]:
 
 def compute(stations: Sequence[Sequence[str]], times: Mapping[str, float], tools: Mapping[str, Sequence[str]], iterations: int = 1) -> dict[str, Any]:
     """Metrics of a plan: `stations` lists task IDs per station in order."""
-    loads = [sum(times[t] for t in st) for st in stations]
+    loads = [sum(times.get(t, 0.0) for t in st) for st in stations]
     m = len(stations)
     ct = max(loads) if loads else 0.0
     total = sum(loads)

@@ -1,0 +1,107 @@
+"""`assemplanner balance`, `bench balance` and `bench salbp` through the real console entry."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+VALVE = REPO / "benchmarks" / "data" / "valve" / "valve_table2.json"
+SALBP = Path(__file__).resolve().parents[2] / "shared" / "datasets" / "salbp"
+
+
+def run(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "assemplanner", *args], capture_output=True, text=True, timeout=300,
+                          env={**__import__("os").environ, "COLUMNS": "160"})
+
+
+def test_balance_file_json():
+    r = run("balance", str(VALVE), "--json")
+    assert r.returncode == 0, r.stderr
+    data = json.loads(r.stdout)
+    assert data["status"] == "optimal"
+    assert data["cycle_time"] == 240
+    assert data["lower_bound"] == 240
+    assert len(data["stations"]) == 5
+    st = data["stations"][0]
+    assert set(st) >= {"index", "tasks", "load", "tools"}
+    assert sorted(t for s in data["stations"] for t in s["tasks"]) == sorted(str(i) for i in range(1, 13))
+    assert set(data["metrics"]) >= {"CT", "LBR", "NWU", "TCT", "NITC", "idle_time", "smoothness_index"}
+
+
+def test_balance_table_output_and_options():
+    r = run("balance", str(VALVE), "--stations", "4", "--cycle-time", "300", "--solver", "heuristic")
+    assert r.returncode == 0, r.stderr
+    assert "Station" in r.stdout and "LBR" in r.stdout and "█" in r.stdout
+    r = run("balance", str(VALVE), "--objective", "salbp1", "--cycle-time", "300", "--stations", "6", "--json")
+    assert r.returncode == 0, r.stderr
+    data = json.loads(r.stdout)
+    assert data["objective"] == "salbp1" and data["metrics"]["CT"] <= 300
+
+
+def test_balance_infeasible_exit_1():
+    r = run("balance", str(VALVE), "--cycle-time", "140")
+    assert r.returncode == 1
+    assert "cycle time 140 s is below the longest task, 147 s" in r.stderr
+    assert "Traceback" not in r.stderr
+    r = run("balance", str(VALVE), "--cycle-time", "220")
+    assert r.returncode == 1 and "5 stations need at least 227 s" in r.stderr
+
+
+def test_balance_bad_input_exit_2(tmp_path):
+    bad = tmp_path / "bad.IN2"
+    bad.write_text("3\n1\nx\n", encoding="utf-8")
+    r = run("balance", str(bad), "--stations", "2")
+    assert r.returncode == 2 and f"{bad}:3" in r.stderr
+    r = run("balance", str(VALVE), "--solver", "magic")
+    assert r.returncode == 2 and "unknown solver" in r.stderr
+
+
+def test_balance_product_from_knowledge_base():
+    r = run("balance", "prv1", "--stations", "5", "--cycle-time", "250", "--json")
+    if r.returncode == 2 and "knowledge" in r.stderr.lower() and "prv1" not in r.stderr:
+        pytest.skip(f"knowledge base not available: {r.stderr.strip()}")
+    assert r.returncode == 0, r.stderr
+    data = json.loads(r.stdout)
+    assert data["status"] == "optimal"
+    assert data["metrics"]["NWU"] == 5
+    assert data["cycle_time"] <= 250
+
+
+def test_bench_balance_json():
+    r = run("bench", "balance", "--json", "--time-limit", "20")
+    assert r.returncode == 0, r.stderr
+    data = json.loads(r.stdout)
+    rows = {(x["variant"], x["method"]): x for x in data["rows"]}
+    assert rows["table2", "exact"]["CT"] == 240 and rows["table2", "exact"]["status"] == "optimal"
+    assert rows["dataset", "exact"]["status"] == "optimal"
+    assert rows["table2", "heuristic"]["CT"] >= 240
+    assert {p["method"] for p in data["paper"]} == {"LineBalanceAgent (paper)", "DQN (paper)"}
+
+
+@pytest.mark.skipif(not SALBP.is_dir(), reason=f"shared SALBP data not found at {SALBP}")
+def test_bench_salbp_scholl_and_otto():
+    r = run("bench", "salbp", str(SALBP / "scholl" / "instances"), "--optima", str(SALBP / "scholl" / "salbp1_optima.csv"),
+            "--every", "40", "--time-limit", "5", "--json")
+    assert r.returncode == 0, r.stderr
+    data = json.loads(r.stdout)
+    s = data["summary"]
+    assert s["instances"] == len(data["results"]) >= 5
+    assert s["wrong_optimal"] == 0
+    for res in data["results"]:
+        if res["status"] == "optimal" and res["known"] is not None:
+            assert res["matched"] is True
+    r = run("bench", "salbp", str(SALBP / "otto2013" / "small_n20"), "--limit", "3", "--json")
+    assert r.returncode == 0, r.stderr
+    data = json.loads(r.stdout)
+    assert data["summary"]["instances"] == 3 and data["summary"]["matched_known_optimum"] == 3
+
+
+def test_bench_salbp_needs_table_for_in2(tmp_path):
+    (tmp_path / "G.IN2").write_text("2\n1\n2\n1,2\n-1,-1\n", encoding="utf-8")
+    r = run("bench", "salbp", str(tmp_path))
+    assert r.returncode == 2 and "--optima" in r.stderr
