@@ -33,6 +33,15 @@ VALVE = """Assembly Process for gate valve gv2
 5. Apply torque: torque the bonnet bolts. Tool: thread tightening tool. Time: 35 s. After: 4.
 """
 
+GEARBOX = """# Assembly process for gearbox gb1
+
+| Op | Operation | Description | Tools | Parts | Time (s) | After |
+|----|-----------|-------------|-------|-------|----------|-------|
+| 10 | Press bearing | Press the bearing into the housing. | hand press | 1 bearing p501 (assembly); 1 housing p500 (base) | 30 | |
+| 20 | Insert shaft | Insert the input shaft through the bearing. | general tool | 1 input shaft p502 (assembly) | 20 | 10 |
+| 30 | Close cover | Fit the cover and tighten its screws. | torque driver | 1 cover p503 (assembly); 4 screw p504 | 45 | 20 |
+"""
+
 
 @pytest.fixture(scope="module")
 def engine(tmp_path_factory):
@@ -41,11 +50,12 @@ def engine(tmp_path_factory):
     docs.mkdir()
     (docs / "pump.txt").write_text(PUMP, encoding="utf-8")
     (docs / "valve.txt").write_text(VALVE, encoding="utf-8")
+    (docs / "gearbox.md").write_text(GEARBOX, encoding="utf-8")
     paper = Path(__file__).resolve().parents[1] / "benchmarks" / "data" / "assemplanner-paper" / "QA"
     with LocalKnowledgeBase(folder / "kb", write=True) as kb:
-        results = ingest_paths(kb, [paper / "data_connector.txt", docs / "pump.txt", docs / "valve.txt"])
-    assert [r.status for r in results] == ["added"] * 3, [r.error for r in results]
-    assert [r.reader for r in results] == ["prose", "prose", "numbered"]
+        results = ingest_paths(kb, [paper / "data_connector.txt", docs / "pump.txt", docs / "valve.txt", docs / "gearbox.md"])
+    assert [r.status for r in results] == ["added"] * 4, [r.error for r in results]
+    assert [r.reader for r in results] == ["prose", "prose", "numbered", "markdown"]
     kb = LocalKnowledgeBase(folder / "kb")
     yield QAEngine(kb)
     kb.close()
@@ -106,8 +116,17 @@ def test_step_after_a_named_operation(engine):
 
 
 def test_step_by_operation_code_and_name(engine):
-    prv = ask(engine, "What is op 40 of gv2?")
-    assert "no operation op 40" in prv.text or not prv.answerable  # the valve numbers steps, not operations
+    # gb1 numbers its operations 10, 20, 30: "op 20" and "operation 20" are the code
+    assert ask(engine, "What is op 20 of gearbox gb1?").entities["step"]["index"] == 2
+    assert "Close cover" in ask(engine, "What happens in operation 30 of gb1?").text
+    after = ask(engine, "What comes after op 10 of gb1?")
+    assert after.entities["target_steps"][0]["index"] == 2 and "p502" in after.text
+    missing = ask(engine, "What is op 25 of gb1?")
+    assert not missing.answerable and "no operation op 25" in missing.text
+    # gv2 has no operation codes: "operation 2" can only be the second step
+    assert ask(engine, "What is operation 2 of gv2?").entities["step"]["index"] == 2
+    far = ask(engine, "What is op 40 of gv2?")
+    assert not far.answerable and "only 5 steps" in far.text
     seal = ask(engine, "What happens in the leak test step of pump px4?")
     assert seal.entities["step"]["index"] == 4 and "Leak test" in seal.text
 
@@ -203,6 +222,8 @@ def test_durations_and_total_time(engine):
     assert a.intent == "duration" and "60 s" in a.text
     total = ask(engine, "What is the total assembly time of gv2?")
     assert total.answerable and "175 s" in total.text
+    assert "95 s" in ask(engine, "What is the cycle time of gearbox gb1?").text
+    assert "45 s" in ask(engine, "How long does op 30 of gb1 take?").text
     none = ask(engine, "How long does step 2 of cm1 take?")
     assert not none.answerable and "does not state the duration" in none.text
 
@@ -260,7 +281,7 @@ def test_requires_unknown_feature_is_unanswerable(engine):
 def test_products_requiring(engine):
     a = ask(engine, "Which products require a hand press?")
     assert a.intent == "products_requiring"
-    assert a.entities["products"] == ["cm9", "cm16", "cm18", "cm19", "px4"]
+    assert a.entities["products"] == ["cm9", "cm16", "cm18", "cm19", "gb1", "px4"]
     valves = ask(engine, "Which valves need a thread tightening tool?")
     assert valves.entities["products"] == ["gv2"]
     laser = ask(engine, "List the products that need laser marking")

@@ -405,11 +405,16 @@ class QAEngine:
         elif ref.kind == "code":
             want = _code_number(ref.value)
             found = next((s for s in outline if s.code and _code_number(s.code) == want), None)
-            if found is None:
-                if not any(s.code for s in outline):
+            if found is None and not any(s.code for s in outline):
+                # No operation codes in this document: "operation 3" can only mean the third.
+                found = next((s for s in outline if s.index == want), None)
+                if found is None:
                     raise _Unanswerable(
-                        f"The document of {product.label} does not number its operations, so it has no operation {ref.value}."
+                        f"{_cap(product.label)} has only {n} step{'s' if n != 1 else ''} and its document gives no "
+                        f"operation codes; there is no operation {want}."
                     )
+                answer.notes.append(f"the document gives no operation codes; operation {want} is read as step {want}")
+            elif found is None:
                 raise _Unanswerable(f"{_cap(product.label)} has no operation {ref.value}.")
         elif ref.kind == "name":
             matches = _match_operation(ref.value, outline)

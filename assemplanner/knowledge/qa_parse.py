@@ -235,7 +235,9 @@ class _Base:
 
 def _base_ref(text: str) -> Optional[_Base]:
     patterns: list[tuple[str, str]] = [
-        (rf"\b{_STEPWORD}\s*(?:no\.?|number|#)?\s*(\d+)\b(?!\s*(?:s\b|sec|seconds|mm|%))", "index"),
+        # "operation 60" is left to the code rule below: documents that number operations
+        # (op 10, 20, ...) mean the code; the engine falls back to the position otherwise.
+        (r"\b(?:step|process\s+step|stage|task)\s*(?:no\.?|number|#)?\s*(\d+)\b(?!\s*(?:s\b|sec|seconds|mm|%))", "index"),
         (rf"\b(\d+)\s*(?:st|nd|rd|th)\s+{_STEPWORD}\b", "index"),
         (rf"\b{_STEPWORD}\s+({_CARD})\b", "card"),
         (rf"\b(?:second|2nd)[- ]to[- ]last\s+{_STEPWORD}\b|\bpenultimate\s+{_STEPWORD}\b|\bnext[- ]to[- ]last\s+{_STEPWORD}\b", "penultimate"),
@@ -261,7 +263,7 @@ def _base_ref(text: str) -> Optional[_Base]:
             return _Base("last", None, m.group(0).strip(), m.span())
         if kind == "penultimate":
             return _Base("penultimate", None, m.group(0).strip(), m.span())
-    m = re.search(r"\bop(?:eration)?\.?\s*(?:code\s*|no\.?\s*|number\s*)?(\d+)\b", text)
+    m = re.search(r"\bop(?:eration)?\.?\s*(?:code\s*|no\.?\s*|number\s*|#\s*)?(\d+)\b(?!\s*(?:s\b|sec|seconds|mm|%))", text)
     if m:
         return _Base("code", f"op {int(m.group(1))}", m.group(0).strip(), m.span())
     # An operation named in words ("the laser marking", "after press-fit"): resolved
