@@ -259,7 +259,8 @@ def _name_before(prefix: str, op_words: set[str]) -> tuple[str, Optional[float]]
         bare = word.strip("\"'")
         low = bare.lower()
         if re.fullmatch(r"\d+(?:\.\d+)?", low) or low in NUMBER_WORDS:
-            qty = float(low) if low[0].isdigit() else float(NUMBER_WORDS[low])
+            number = float(low) if low[0].isdigit() else float(NUMBER_WORDS[low])
+            qty = int(number) if number.is_integer() else number  # "6 springs" stays 6 in JSON, not 6.0
             at_clause_start = False
             break
         # "sheet contact A p32": a capital A is a designation, not the article.
