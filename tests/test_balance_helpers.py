@@ -1,4 +1,4 @@
-"""Helpers for the balance tests: the valve case and an independent brute-force optimum."""
+"""Helpers for the balance tests (the valve case, an independent brute-force optimum) and their own check."""
 
 from __future__ import annotations
 
@@ -57,3 +57,14 @@ def min_cycle_brute(times: list[int], prec: list[tuple[int, int]], m: int) -> in
     while min_stations_brute(times, prec, c) > m:
         c += 1
     return c
+
+
+def test_brute_force_reference_on_hand_cases():
+    # chain 1 -> 2 -> 3 with times 4, 4, 4 at c = 8: {1, 2}, {3}
+    assert min_stations_brute([4, 4, 4], [(1, 2), (2, 3)], 8) == 2
+    # no precedence, times 5, 5, 3, 3 at c = 8: two stations
+    assert min_stations_brute([5, 5, 3, 3], [], 8) == 2
+    assert min_stations_brute([5, 5, 3, 3], [], 7) == 3
+    assert min_cycle_brute([5, 5, 3, 3], [], 2) == 8
+    # precedence can force more: 3 -> 1 means 3 opens the line
+    assert min_cycle_brute([5, 1, 5], [(1, 2), (2, 3)], 2) == 6

@@ -8,7 +8,7 @@ import random
 from pathlib import Path
 
 import pytest
-from balance_helpers import min_stations_brute
+from test_balance_helpers import min_stations_brute
 
 from assemplanner.balance import exact, search
 from assemplanner.balance.formats import read_problem

@@ -5,7 +5,7 @@ from __future__ import annotations
 import random
 
 import pytest
-from balance_helpers import VALVE_TABLE2, VALVE_TIMES, min_cycle_brute, min_stations_brute, valve_problem
+from test_balance_helpers import VALVE_TABLE2, VALVE_TIMES, min_cycle_brute, min_stations_brute, valve_problem
 
 from assemplanner.balance import solvers
 from assemplanner.balance.formats import read_problem
