@@ -316,6 +316,13 @@ def test_injection_attempts_are_unanswerable_and_harmless(engine, question):
     assert engine.kb.stats()["triples"] == before
 
 
+def test_uninterpretable_question_gets_evidence_and_a_note(engine):
+    a = ask(engine, "Tell me something about the claw check tooling")
+    assert a.intent == "unknown" and not a.answerable and "--model" in a.text
+    assert a.retrieval and a.retrieval["hits"][0]["text"].startswith("part p")  # the claw check tooling parts
+    assert a.evidence and all(e.document == "data_connector.txt" for e in a.evidence)
+
+
 def test_user_text_is_bound_not_formatted(engine):
     a = ask(engine, "Does cm1 require an x-ray check?")
     for run in a.queries:
@@ -389,6 +396,12 @@ def test_cli_questions_file(kb_dir, tmp_path):
     listed.write_text(json.dumps([{"question": "How many steps does px4 have?"}]), encoding="utf-8")
     r = _cli("qa", "--questions", str(listed), "--kb", str(kb_dir))
     assert r.returncode == 0 and json.loads(r.stdout)["answer"] == "Pump px4 has 4 steps."
+
+
+def test_cli_default_knowledge_base():
+    r = _cli("qa", "What is the total assembly time of prv1?")
+    assert r.returncode == 0, r.stderr
+    assert "1135 s" in r.stdout  # the paper's Table 2 times, summed
 
 
 def test_cli_bad_input(kb_dir, tmp_path):
