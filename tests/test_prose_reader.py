@@ -58,7 +58,8 @@ def test_quantities(connector):
     assert _usage(connector["cm1"].steps[3], "p2").quantity == 2
     assert _usage(connector["cm7"].steps[1], "p29").quantity == 6
     assert _usage(connector["cm7"].steps[1], "p29").name == "positioning springs"
-    assert _usage(connector["cm1"].steps[0], "p44").quantity is None
+    assert _usage(connector["cm1"].steps[0], "p44").quantity == 1  # "single positive sheet-type socket part p44"
+    assert _usage(connector["cm1"].steps[0], "p76").quantity is None
 
 
 def test_previous_assembly_and_idless_parts(connector):

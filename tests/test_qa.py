@@ -212,6 +212,24 @@ def test_complete_process_in_order(engine):
     assert pump.text.count(";") == 3 and "Leak test" in pump.text
 
 
+def test_which_step_mentions_a_tool_part_or_operation(engine):
+    a = ask(engine, "Which step uses the electric screwdriver in cm13?")
+    assert a.intent == "which_step" and a.entities["steps"] == [4]
+    assert ask(engine, "In which step of cm9 is the flat rivet punch used?").entities["steps"] == [4]
+    assert ask(engine, "When is laser marking done in cm5?").entities["steps"] == [5]
+    assert ask(engine, "What step of cm18 uses p80?").entities["steps"] == [12]
+    none = ask(engine, "Which step of cm1 uses a hand press?")
+    assert not none.answerable and "No step of connector cm1 mentions hand press" in none.text
+
+
+def test_quantities(engine):
+    a = ask(engine, "How many positioning springs are installed in step 2 of cm7?")
+    assert a.intent == "quantity" and a.answerable and "6 positioning springs p29" in a.text
+    assert "1 positive sheet-type socket part p44" in ask(engine, "How many socket parts are installed in step 1 of cm1?").text
+    none = ask(engine, "How many insulator cores are used in step 1 of cm1?")
+    assert not none.answerable and "does not give the quantity" in none.text
+
+
 def test_number_of_steps(engine):
     assert "28 steps" in ask(engine, "How many steps does connector cm16 have?").text
     assert "4 steps" in ask(engine, "What is the number of operations for px4?").text

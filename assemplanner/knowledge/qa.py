@@ -678,6 +678,45 @@ class QAEngine:
         answer.text = " ".join(sentences)
         answer.answerable = stated
 
+    def _do_which_step(self, parsed: Parsed, answer: Answer) -> None:
+        product = self._product(parsed, answer)
+        feature = parsed.feature or ""
+        if not feature:
+            raise _Unanswerable(f"The question does not say which operation, part or tool of {product.label} to look for.")
+        answer.entities["feature"] = feature
+        hits = self._feature_matches(answer, feature, product)
+        if not hits:
+            if not self._feature_known(answer, feature):
+                raise _Unanswerable(f"The knowledge base does not mention \"{feature}\" in any process.")
+            raise _Unanswerable(f"No step of {product.label} mentions {feature}.")
+        steps = sorted({(h["index"], h["op"]) for h in hits})
+        listed = _join([f"step {i} ({op})" for i, op in steps])
+        answer.entities["steps"] = [i for i, _ in steps]
+        answer.text = f"{_cap(product.label)} mentions {feature} in {listed}."
+        answer.answerable = True
+
+    def _do_quantity(self, parsed: Parsed, answer: Answer) -> None:
+        product = self._product(parsed, answer)
+        name = parsed.feature or ""
+        answer.entities["part"] = name
+        sentences = []
+        known = False
+        wanted = " ".join(_stem(w) for w in _canon(name).split())
+        for st in self._targets(parsed, product, answer):
+            head = f"step {st.index} of {product.label} ({st.operation})"
+            found = [u for u in st.usages if wanted and " ".join(_stem(w) for w in _canon(u.name).split()).endswith(wanted)]
+            if not found:
+                sentences.append(f"{_cap(head)} does not mention {name}.")
+                continue
+            for u in found:
+                if u.quantity is not None:
+                    known = True
+                    sentences.append(f"{_cap(head)} uses {_num(u.quantity)} {u.name}" + (f" {u.number}." if u.number else "."))
+                else:
+                    sentences.append(f"The document does not give the quantity of the {u.name} in {head}.")
+        answer.text = " ".join(sentences)
+        answer.answerable = known
+
     def _do_process(self, parsed: Parsed, answer: Answer) -> None:
         product = self._product(parsed, answer)
         rows = self._select(answer, PROCESS_QUERY, prod=Term("uri", product.iri))
@@ -980,10 +1019,23 @@ def _canon(text: str) -> str:
 
 
 def _stem(word: str) -> str:
-    for suffix in ("ing", "ed", "es", "s"):
-        if len(word) > len(suffix) + 2 and word.endswith(suffix):
-            return word[: -len(suffix)]
-    return word
+    """A crude English stem, enough to match 'marking'/'mark', 'cores'/'core', 'fitted'/'fit'."""
+    w = word
+    if len(w) > 5 and w.endswith("ing"):
+        w = w[:-3]
+    elif len(w) > 4 and w.endswith("ed"):
+        w = w[:-2]
+    elif len(w) > 4 and w.endswith("ies"):
+        return w[:-3] + "y"
+    elif w.endswith(("ches", "shes", "sses", "xes", "zes")):
+        return w[:-2]
+    elif len(w) > 3 and w.endswith("s") and not w.endswith("ss"):
+        return w[:-1]
+    else:
+        return w
+    if len(w) > 2 and w[-1] == w[-2] and w[-1] in "bdgmnpt":  # "fitted" -> "fitt" -> "fit"
+        w = w[:-1]
+    return w
 
 
 def _feature_words(feature: str) -> list[str]:

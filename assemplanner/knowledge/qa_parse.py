@@ -132,8 +132,14 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     elif _YESNO.match(low) and (feat := _yesno_feature(low, parsed, catalog)):
         parsed.intent = "requires"
         parsed.feature = feat
+    elif (m := _QUANTITY.search(low)) and parsed.step is not None:
+        parsed.intent = "quantity"
+        parsed.feature = _clean_feature(m.group(1))
     elif _COUNT.search(low):
         parsed.intent = "count"
+    elif parsed.step is None and parsed.product and _WHICH_STEP.search(low):
+        parsed.intent = "which_step"
+        parsed.feature = _which_step_feature(low, parsed, catalog)
     elif _TOTAL.search(low) or (_DURATION.search(low) and parsed.step is None):
         parsed.intent = "total_time" if parsed.step is None else "duration"
     elif _DURATION.search(low) and parsed.step is not None:
@@ -308,6 +314,13 @@ _PRODUCTS_LIST = re.compile(
 _PART_ROLE = re.compile(
     r"\brole\s+(?:of|does|do)\s+(?:the\s+)?([a-z0-9][a-z0-9 -]*?)\s+(?:play\s+|have\s+)?(?:in|at|during|for|of)\s+(?:the\s+)?(?:step|operation|\d|first|last|[a-z]+th\b)"
 )
+# "Which step uses the electric screwdriver in cm13?", "When is laser marking done in cm5?"
+_WHICH_STEP = re.compile(
+    r"^(?:(?:in|at|during|on)\s+)?(?:which|what)\s+(?:steps?|operations?|stages?)\b(?!\s+(?:comes?|follows?|is\s+(?:next|after|before)))"
+    r"|^when\s+(?:is|are|does|do|will)\b|^where\s+in\b"
+)
+# "How many positioning springs are installed in step 2?"
+_QUANTITY = re.compile(r"\bhow\s+many\s+(?!steps\b|operations\b|stages\b|products\b|parts\b|tools\b)([a-z][a-z0-9 -]*?)\s+(?:are|is|get|do|does|will)\b")
 _YESNO = re.compile(r"^(?:does|do|did|is|are|will|would|must|should|can|has|have|shall)\b")
 _VERBS = r"(?:require|requires|required|need|needs|needed|use|uses|used|involve|involves|involved|include|includes|included|have|has|contain|contains|call\s+for|calls\s+for|undergo|undergoes|go\s+through|goes\s+through|employ|employs|necessitate)"
 _COUNT = re.compile(r"\bhow\s+many\s+(?:process\s+|assembly\s+)?(?:steps|operations|stages)\b|\bnumber\s+of\s+(?:process\s+|assembly\s+)?(?:steps|operations)\b|\bstep\s+count\b|\bhow\s+long\s+is\s+the\s+(?:process|sequence)\b")
@@ -382,6 +395,13 @@ def _feature_after_verb(low: str, parsed: Parsed, catalog: Catalog) -> Optional[
         return _clean_feature(m.group(1))
     m = re.search(r"\b(?:are|get|gets|is)\s+(.*)$", text)  # "which connectors are snap-fitted"
     return _clean_feature(m.group(1)) if m else None
+
+
+def _which_step_feature(low: str, parsed: Parsed, catalog: Catalog) -> Optional[str]:
+    text = _strip_mentions(low, parsed, catalog)
+    text = re.sub(r"^(?:(?:in|at|during|on)\s+)?(?:which|what)\s+(?:steps?|operations?|stages?)\s*(?:of\s*)?|^when\s+|^where\s+in\s+", " ", text.strip())
+    text = re.sub(r"\b(?:uses?|used|using|is|are|does|do|done|performed|carried\s+out|happens?|needed|required|involves?|included?|includes|takes?\s+place|applied|installed|there)\b", " ", text)
+    return _clean_feature(text)
 
 
 def _yesno_feature(low: str, parsed: Parsed, catalog: Catalog) -> Optional[str]:

@@ -263,6 +263,10 @@ def _name_before(prefix: str, op_words: set[str]) -> tuple[str, Optional[float]]
             qty = int(number) if number.is_integer() else number  # "6 springs" stays 6 in JSON, not 6.0
             at_clause_start = False
             break
+        if low == "single":  # "single locking plate p30": one, as the document says
+            qty = 1
+            at_clause_start = False
+            break
         # "sheet contact A p32": a capital A is a designation, not the article.
         if (low in _BOUNDARY and bare != "A") or re.fullmatch(r"\d+%", low):
             at_clause_start = False
