@@ -291,6 +291,12 @@ def test_feature_words_before_operation_type(engine):
     assert tested.entities["products"] == ["cm4", "cm16", "cm17", "cm18", "cm19"]
 
 
+def test_feature_words_are_whole_words(engine):
+    # "pressing" is in "wire pressing frame" (step 4), not in "High-pressure air blow"
+    assert ask(engine, "Does cm1 need pressing?").text == "Yes, connector cm1 requires pressing: step 4 (Install wire pressing frame)."
+    assert "step 4 (Install pin part)" in ask(engine, "Does cm4 need an installation of the pin part?").text
+
+
 def test_requires_unknown_feature_is_unanswerable(engine):
     a = ask(engine, "Does connector cm1 require a flux capacitor?")
     assert not a.answerable and "does not mention" in a.text

@@ -867,7 +867,7 @@ class QAEngine:
                 if not (phrase and phrase.search(row["text"].value)):
                     continue
             elif how != "operation type":  # a name: every word, in any order ("continuity ... test")
-                if not all(re.search(r"\b" + re.escape(w), row["text"].value, re.IGNORECASE) for w in stems):
+                if not all(re.search(_word_pattern(w), row["text"].value, re.IGNORECASE) for w in stems):
                     continue
             key = (pid, row["s"].value, how == "operation type")  # a type hit must not hide a word hit
             if key in seen:
@@ -1021,6 +1021,10 @@ def _canon(text: str) -> str:
 def _stem(word: str) -> str:
     """A crude English stem, enough to match 'marking'/'mark', 'cores'/'core', 'fitted'/'fit'."""
     w = word
+    if len(w) > 7 and w.endswith("ation"):  # "installation" -> "install"
+        return w[:-5]
+    if len(w) > 6 and w.endswith("ion") and w[-4] in "ct":  # "inspection" -> "inspect"
+        return w[:-3]
     if len(w) > 5 and w.endswith("ing"):
         w = w[:-3]
     elif len(w) > 4 and w.endswith("ed"):
@@ -1044,12 +1048,20 @@ def _feature_words(feature: str) -> list[str]:
     return [_stem(w) for w in words[:6]]
 
 
+_SUFFIX = r"(?:s|es|ed|d|ing|ings|e|er|ers|ion|ions|ation|ations)?"
+
+
+def _word_pattern(stem: str) -> str:
+    """A stem as a whole word with its usual endings: 'press' matches 'pressing', not 'pressure'."""
+    return r"\b" + re.escape(stem) + re.escape(stem[-1]) + "?" + _SUFFIX + r"\b"
+
+
 def _phrase_pattern(stems: list[str]) -> Optional["re.Pattern[str]"]:
-    """The stems as a phrase: word starts, in order, at most one other word between two of them."""
+    """The stems as a phrase: whole words, in order, at most two other words between two of them."""
     if not stems:
         return None
-    gap = r"\w*(?:[\s-]+\w+)?[\s-]+"
-    return re.compile(r"\b" + gap.join(re.escape(w) for w in stems) + r"\w*", re.IGNORECASE)
+    gap = r"(?:[\s-]+\w+){0,2}[\s-]+"
+    return re.compile(gap.join(_word_pattern(w) for w in stems), re.IGNORECASE)
 
 
 def _feature_type(feature: str) -> Optional[str]:
