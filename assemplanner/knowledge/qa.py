@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 from typing import Any, Optional
 
 from assemplanner.knowledge import vocab as v
-from assemplanner.knowledge.qa_parse import ROLE_NAMES, Catalog, Parsed, StepRef, parse
+from assemplanner.knowledge.qa_parse import ROLE_NAMES, Catalog, Parsed, parse
 from assemplanner.knowledge.store import KnowledgeBase, Term, bind
 
 PART_ID = re.compile(r"\bp\d+\b", re.IGNORECASE)

@@ -14,8 +14,6 @@ from __future__ import annotations
 import re
 from typing import TYPE_CHECKING, Any, Optional
 
-from assemplanner.errors import ExternalError
-
 if TYPE_CHECKING:
     from assemplanner.knowledge.qa import Answer, QAEngine
 
@@ -91,10 +89,7 @@ def answer_with_model(engine: "QAEngine", question: str, embedded: "Answer") -> 
         {"role": "system", "content": SYSTEM},
         {"role": "user", "content": f"Context:\n{context_text}\n\nQuestion: {question}"},
     ]
-    try:
-        reply = client.complete_json(messages, ANSWER_SCHEMA, check=check)
-    except ExternalError:
-        raise
+    reply = client.complete_json(messages, ANSWER_SCHEMA, check=check)  # ExternalError names the model
     data = reply.data
     cited = [sources[c - 1] for c in data["citations"] if sources[c - 1] is not None]
     answer = Answer(
