@@ -354,6 +354,19 @@ def test_user_text_is_bound_not_formatted(engine):
     assert any("x-ray" in run.text() or "x" in run.bindings.get("w1", "") for run in a.queries)
 
 
+def test_refresh_sees_new_documents(tmp_path):
+    with LocalKnowledgeBase(tmp_path / "kb", write=True) as kb:
+        (tmp_path / "pump.txt").write_text(PUMP, encoding="utf-8")
+        ingest_paths(kb, [tmp_path / "pump.txt"])
+        engine = QAEngine(kb)
+        assert "4 steps" in engine.ask("How many steps does px4 have?").text
+        (tmp_path / "valve.txt").write_text(VALVE, encoding="utf-8")
+        ingest_paths(kb, [tmp_path / "valve.txt"])
+        assert not engine.ask("How many steps does gv2 have?").answerable  # the cached catalog
+        engine.refresh()
+        assert engine.ask("How many steps does gv2 have?").text == "Gate valve gv2 has 5 steps."
+
+
 def test_answer_structure_and_evidence(engine):
     a = ask(engine, "What is step 2 of connector cm1?")
     d = a.to_dict()

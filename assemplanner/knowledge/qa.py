@@ -291,6 +291,12 @@ class QAEngine:
         answer.elapsed_ms = (time.perf_counter() - started) * 1000
         return answer
 
+    def refresh(self) -> None:
+        """Forget the cached catalog, outlines and index (after documents were ingested or removed)."""
+        self._catalog = None
+        self._outlines.clear()
+        self._retriever = None
+
     def catalog(self) -> dict[str, _Product]:
         if self._catalog is None:
             products: dict[str, _Product] = {}
