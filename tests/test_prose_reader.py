@@ -152,3 +152,15 @@ def test_bullets_reference_part_and_ids_in_role_sentences():
     assert _usage(s1, "p11").role == "base" and _usage(s1, "p12").role == "assembly"
     assert _usage(s2, "p14").role == "tooling" and _usage(s2, "p13").role is None
     assert s2.tools == ["soft mallet"]
+
+
+def test_role_verbs_and_tools_named_with_a():
+    text = (
+        "Assembly process for gearbox g2\n"
+        "Tighten cover: tighten cover screws p7 with a torque wrench. The housing serves as the base part.\n"
+        "Seat bearing: press bearing p8 flush with the housing face. The bearing is used as the assembly part.\n"
+    )
+    [g2] = prose.read(text, "g2.txt")
+    s1, s2 = g2.steps
+    assert s1.tools == ["torque wrench"] and _usage(s1, name="housing").role == "base"
+    assert s2.tools == [] and _usage(s2, "p8").role == "assembly"

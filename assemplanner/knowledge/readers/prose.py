@@ -68,9 +68,17 @@ _ROLE_WORDS = [
     (re.compile(r"^(?:finished\s+)?products?$"), "product"),
 ]
 _ROLE_CLAUSE = re.compile(
-    r"^(?:and\s+|while\s+|whereas\s+)?(?P<subj>.+?)\s+(?:is|are)\s+(?:the|a|an)\s+(?P<role>[a-z][a-z -]*?)\s*$",
+    r"^(?:and\s+|while\s+|whereas\s+)?(?P<subj>.+?)\s+"
+    r"(?:is|are|serves?\s+as|acts?\s+as|is\s+used\s+as|are\s+used\s+as|functions?\s+as)\s+(?:the|a|an)\s+"
+    r"(?P<role>[a-z][a-z -]*?)\s*$",
     re.IGNORECASE,
 )
+# "tighten with a torque wrench": a tool, when the phrase ends in a tool's name.
+_WITH_A = re.compile(r"\bwith\s+an?\s+(?P<body>[^;:,]*)", re.IGNORECASE)
+_TOOL_NOUNS = {
+    "wrench", "screwdriver", "press", "gauge", "tool", "fixture", "hammer", "mallet", "iron", "gun", "jig", "tester",
+    "driver", "key", "pliers", "tweezers", "punch", "crimper", "cutter", "meter", "microscope", "camera", "nutrunner",
+}
 _USING = re.compile(r"\busing\s+(?P<body>[^;:]*)", re.IGNORECASE)
 _ON_A = re.compile(r"\bon\s+an?\s+(?P<body>[^;:,]*)", re.IGNORECASE)
 _ITEM_END = re.compile(
@@ -229,6 +237,10 @@ def _parts_and_tools(body: str, operation: str) -> tuple[list[PartUsage], list[s
         for m in _ON_A.finditer(sentence):
             items = _items(m.group("body"))
             if items and not PART_ID.search(items[0]):
+                _add_tool(tools, items[0])
+        for m in _WITH_A.finditer(sentence):
+            items = _items(m.group("body"))
+            if items and not PART_ID.search(items[0]) and items[0].split()[-1].lower() in _TOOL_NOUNS:
                 _add_tool(tools, items[0])
 
     # Role sentences are the document's own word and override the "using" default.
