@@ -215,7 +215,7 @@ def _portfolio(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float
     th = threading.Thread(target=cp, daemon=True)
     th.start()
     try:
-        status, plan = search.feasible(ctx.inst, c, m, time_limit, stop=done.is_set)
+        status, plan = _search_both_ways(ctx, c, m, time_limit, done.is_set)
     except BaseException:
         model.stop()
         th.join()
@@ -233,6 +233,29 @@ def _portfolio(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float
     if cp_status in (FEASIBLE, "optimal"):
         return Check(FEASIBLE, result["plan"])
     return Check(cp_status if cp_status in (INFEASIBLE,) else UNKNOWN)
+
+
+def _search_both_ways(ctx: H.Context, c: int, m: int, time_limit: float, stop) -> tuple[str, Optional[list[list[int]]]]:
+    """The station-oriented search forwards and on the reversed graph (often far easier one
+    way, Scholl & Klein 1997), in alternating slices that double in length."""
+    from assemplanner.balance import search
+
+    deadline = _time.monotonic() + time_limit
+    rev = ctx.inst.reversed()
+    slice_ = 0.1
+    while True:
+        for backwards in (False, True):
+            left = deadline - _time.monotonic()
+            if left <= 0 or stop():
+                return search.UNKNOWN, None
+            status, plan = search.feasible(rev if backwards else ctx.inst, c, m, min(slice_, left), stop=stop)
+            if status == search.INFEASIBLE:
+                return status, None
+            if status == search.FEASIBLE:
+                if backwards:
+                    plan = [list(reversed(st)) for st in reversed(plan)]
+                return status, plan
+        slice_ *= 2
 
 
 def run_tie_break(ctx: H.Context, plan: list[list[int]], c: int, nonempty: bool, deadline: float, workers: int) -> tuple[list[list[int]], str]:
