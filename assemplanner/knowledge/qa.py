@@ -370,7 +370,7 @@ class QAEngine:
     def _outline(self, product: _Product, answer: Answer) -> list[_OutlineStep]:
         if product.id not in self._outlines:
             steps: dict[str, _OutlineStep] = {}
-            rows = self._select(answer, OUTLINE_QUERY, p=Term("uri", product.iri))
+            rows = self._select(answer, OUTLINE_QUERY, p=_node(product.iri))
             for row in rows:
                 if row["g"].value != product.graph:
                     continue
@@ -439,13 +439,13 @@ class QAEngine:
         base = self._resolve_step(parsed, product, answer)
         relation = parsed.step.relation if parsed.step else None
         if relation == "next":
-            steps = self._subgraphs(answer, NEXT_QUERY, cur=Term("uri", base.iri))
+            steps = self._subgraphs(answer, NEXT_QUERY, cur=_node(base.iri))
             if not steps:
                 raise _NoSuchNeighbour(
                     f"There is no next step: step {base.index} ({base.operation}) is the last step of {product.label}."
                 )
         elif relation == "previous":
-            steps = self._subgraphs(answer, PRED_QUERY, cur=Term("uri", base.iri))
+            steps = self._subgraphs(answer, PRED_QUERY, cur=_node(base.iri))
             if not steps:
                 first = base.index == self._outline(product, answer)[0].index
                 raise _NoSuchNeighbour(
@@ -453,7 +453,7 @@ class QAEngine:
                     + ("it is the first step." if first else "the document gives it no predecessor.")
                 )
         else:
-            steps = self._subgraphs(answer, STEP_QUERY, s=Term("uri", base.iri))
+            steps = self._subgraphs(answer, STEP_QUERY, s=_node(base.iri))
         if relation:
             answer.entities["target_steps"] = [{"index": s.index, "iri": s.iri, "operation": s.operation} for s in steps]
         for s in steps:
@@ -585,7 +585,7 @@ class QAEngine:
         answer.answerable = True
 
     def _product_parts(self, product: _Product, answer: Answer) -> None:
-        rows = self._select(answer, PROCESS_QUERY, prod=Term("uri", product.iri))
+        rows = self._select(answer, PROCESS_QUERY, prod=_node(product.iri))
         numbers: dict[str, list[int]] = {}
         for row in rows:
             if row.get("pn"):
@@ -725,7 +725,7 @@ class QAEngine:
 
     def _do_process(self, parsed: Parsed, answer: Answer) -> None:
         product = self._product(parsed, answer)
-        rows = self._select(answer, PROCESS_QUERY, prod=Term("uri", product.iri))
+        rows = self._select(answer, PROCESS_QUERY, prod=_node(product.iri))
         steps: dict[int, dict[str, Any]] = {}
         for row in rows:
             i = int(row["index"].value)
@@ -747,7 +747,7 @@ class QAEngine:
 
     def _do_count(self, parsed: Parsed, answer: Answer) -> None:
         product = self._product(parsed, answer)
-        rows = self._select(answer, COUNT_QUERY, prod=Term("uri", product.iri))
+        rows = self._select(answer, COUNT_QUERY, prod=_node(product.iri))
         n = int(rows[0]["n"].value) if rows else 0
         answer.evidence.append(Evidence(product.iri, "ap:hasStep", f"{n} steps", v.document_name_from_graph(product.graph)))
         answer.text = f"{_cap(product.label)} has {n} step{'s' if n != 1 else ''}."
@@ -768,7 +768,7 @@ class QAEngine:
 
     def _do_total_time(self, parsed: Parsed, answer: Answer) -> None:
         product = self._product(parsed, answer)
-        rows = self._select(answer, TIMES_QUERY, prod=Term("uri", product.iri))
+        rows = self._select(answer, TIMES_QUERY, prod=_node(product.iri))
         n = len(self._outline(product, answer))
         if not rows:
             raise _Unanswerable(f"The document does not state step times for {product.label}.")
@@ -857,7 +857,7 @@ class QAEngine:
         if op_type:
             bindings["wtype"] = op_type
         if product is not None:
-            bindings["prod"] = Term("uri", product.iri)
+            bindings["prod"] = _node(product.iri)
         rows = self._select(answer, feature_query(len(stems), bool(op_type)), **bindings)
         phrase = _phrase_pattern(stems)
         catalog = self.catalog()
@@ -931,6 +931,14 @@ class QAEngine:
 
 
 # ---------------------------------------------------------------------------- helpers
+
+
+def _node(value: str) -> Term:
+    """A store IRI as a binding; rdf.iri refuses anything that is not a plain IRI (a hostile server's reply)."""
+    from assemplanner.knowledge.rdf import iri
+
+    iri(value)
+    return Term("uri", value)
 
 
 def answer_question(kb: KnowledgeBase, question: str, **kwargs: Any) -> Answer:
