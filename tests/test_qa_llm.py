@@ -91,3 +91,25 @@ def test_cli_model_and_embedding_model_end_to_end(scripted_llm, kb_folder):
     assert d["retrieval"]["method"] == "tfidf+dense"
     assert scripted_llm.embedding_requests  # items and question were embedded through the gateway
     assert (kb_folder.parent / "kb" / "store.index" / "meta.json").exists()
+
+
+def test_bench_scores_the_llm_path(scripted_llm, tmp_path, monkeypatch):
+    from assemplanner.bench.qa import run
+
+    monkeypatch.setenv("ASSEMPLANNER_API_BASE", scripted_llm.url)
+    monkeypatch.setenv("ASSEMPLANNER_API_KEY", "test")
+    doc = tmp_path / "pump.txt"
+    doc.write_text(PUMP, encoding="utf-8")
+    rows = [
+        {"question": "What is step 1 of pump px4?", "qtype": 1, "operation": "Fit shaft seal", "ids": ["p300", "p301"]},
+        {"question": "Does the assembly of pump px4 require laser marking?", "qtype": 6, "value": False},
+    ]
+    gold = tmp_path / "gold.jsonl"
+    gold.write_text("".join(json.dumps(r) + "\n" for r in rows), encoding="utf-8")
+    scripted_llm.rule("step 1 of pump", json={"answer": "Fit shaft seal: shaft seal p301 onto pump shaft p300.", "citations": [1], "answerable": True})
+    scripted_llm.rule("laser marking", json={"answer": "Yes, it needs laser marking.", "citations": [1], "answerable": True})
+    d = run(gold_path=gold, documents=[doc], model=scripted_llm.model).to_dict()
+    assert d["engine"] == f"llm ({scripted_llm.model})"
+    by_type = {t["qtype"]: t["accuracy"] for t in d["types"]}
+    assert by_type[1] == 1.0 and by_type[6] == 0.0  # the scripted model was wrong on purpose
+    assert len(scripted_llm.chat_requests) == 2

@@ -141,6 +141,7 @@ class BenchResult:
     failures: list[dict[str, Any]] = field(default_factory=list)
     gold_path: str = ""
     documents: list[str] = field(default_factory=list)
+    model: Optional[str] = None
 
     def _mean(self, qtypes: Iterable[int]) -> Optional[float]:
         vals = [t.accuracy for t in self.types if t.qtype in qtypes and t.accuracy is not None]
@@ -166,7 +167,7 @@ class BenchResult:
             "benchmark": "qa",
             "gold": self.gold_path,
             "documents": self.documents,
-            "engine": "embedded",
+            "engine": f"llm ({self.model})" if self.model else "embedded",
             "types": [t.to_dict() for t in self.types],
             "questions": sum(t.count for t in self.types),
             "scored": sum(t.scored for t in self.types),
@@ -246,4 +247,5 @@ def run(
         failures=failures,
         gold_path=str(gold_path),
         documents=[str(d) for d in documents],
+        model=model,
     )

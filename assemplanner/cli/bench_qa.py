@@ -23,20 +23,25 @@ def bench_qa(
         None, "--document", help="Process document(s) to ingest (default: the paper's data_connector.txt).", show_default=False
     ),
     failures: int = typer.Option(10, "--failures", help="How many wrong answers to list.", min=0),
+    model: Optional[str] = typer.Option(
+        None, "--model", help="Score the LLM path with this litellm model (only when given: $ASSEMPLANNER_MODEL is ignored here, "
+        "so the default figures are always the embedded engine's).", show_default=False
+    ),
     as_json: bool = JsonOpt,
 ) -> None:
     """Score the embedded KnowledgeAgent by the gold rules: accuracy per question type, SHA, MHA, PTWA, latency."""
     from assemplanner.bench.qa import run
 
     started = time.perf_counter()
-    result = run(gold_path=gold, documents=documents or None, started=started)
+    result = run(gold_path=gold, documents=documents or None, model=model, started=started)
     data = result.to_dict()
     if as_json:
         print_json(data)
         return
     from rich.table import Table
 
-    table = Table(title="Table 1: KnowledgeAgent accuracy (embedded engine, no model)", title_justify="left")
+    engine = f"LLM path, {model}" if model else "embedded engine, no model"
+    table = Table(title=f"Table 1: KnowledgeAgent accuracy ({engine})", title_justify="left")
     for col in ("N", "question type", "questions", "scored", "correct", "accuracy"):
         table.add_column(col, justify="left" if col == "question type" else "right")
     for t in data["types"]:
