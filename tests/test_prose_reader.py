@@ -164,3 +164,9 @@ def test_role_verbs_and_tools_named_with_a():
     s1, s2 = g2.steps
     assert s1.tools == ["torque wrench"] and _usage(s1, name="housing").role == "base"
     assert s2.tools == [] and _usage(s2, "p8").role == "assembly"
+
+
+def test_heading_with_a_full_stop_and_a_sentence_that_is_not_a_heading():
+    text = "Assembly process for the connector is described below.\nAssembly process for connector k5.\nLaser marking.\n"
+    [k5] = prose.read(text, "k5.txt")
+    assert (k5.kind, k5.id, len(k5.steps), k5.line) == ("connector", "k5", 1, 2)

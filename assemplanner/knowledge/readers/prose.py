@@ -144,8 +144,13 @@ def read(text: str, source: str) -> list[Product]:
 
 def _split_heading(rest: str) -> Optional[tuple[str, str]]:
     words = rest.split()
-    if not words or len(words) > 8 or rest.endswith("."):
+    if not words or len(words) > 8:
         return None
+    if rest.endswith("."):
+        # "Assembly process for connector cm1." is a heading; "... for the connector is below." is not.
+        if not re.search(r"\d", words[-1]):
+            return None
+        words[-1] = words[-1].rstrip(".")
     pid = words[-1].strip(" :")
     kind = " ".join(words[:-1]).strip() or "product"
     return kind.lower(), pid
