@@ -52,6 +52,9 @@ ITEM_QUERIES = {
     "tools": P + """SELECT ?g ?t ?label WHERE { GRAPH ?g { ?t a ap:Tool ; rdfs:label ?label } }""",
 }
 
+FINGERPRINT_QUERY = P + """SELECT ?name ?sha WHERE {
+  GRAPH ?g { ?d a ap:Document ; ap:documentName ?name . OPTIONAL { ?d ap:sha256 ?sha } } }"""
+
 # One hop around each hit: what it says, what points at it, and a step's part usages
 # (a usage is the edge "step uses part" with its attributes: name, quantity, role).
 EXPAND_QUERY = P + """SELECT ?g ?hit ?s ?p ?o WHERE {
@@ -264,7 +267,9 @@ class Retriever:
     # -- index life cycle
 
     def document_fingerprint(self) -> str:
-        docs = sorted((d.name, d.sha256) for d in self.kb.documents())
+        """sha256 of the documents' (name, sha256) pairs: the same set as kb.documents(), without its triple counts."""
+        rows = self.kb.select(FINGERPRINT_QUERY)
+        docs = sorted((r["name"].value, r["sha"].value if r.get("sha") else "") for r in rows)
         return hashlib.sha256(json.dumps(docs).encode()).hexdigest()
 
     def ensure(self) -> None:
