@@ -177,6 +177,8 @@ def test_roles_without_part_numbers(engine):
     assert "socket parts" in socket.text and not ids(socket.text)
     product = ask(engine, "In step 5 of connector cm9, which is the product?")
     assert product.answerable and "connector" in product.text and not ids(product.text)
+    assert ask(engine, "What is the product of step 5 of cm9?").intent == "role"
+    assert ask(engine, "Which product needs soldering?").entities["products"] == ["cm16", "cm18"]
     pump = ask(engine, "What is the reference part of step 2 of pump px4?")
     assert "previous" in pump.text
 

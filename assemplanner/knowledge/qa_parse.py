@@ -302,11 +302,15 @@ _ROLE_PATTERNS = [
     (re.compile(r"\b(?:reference|base|datum|carrier|host)\s+(?:part|component|piece)s?\b|\bwhat\s+is\s+it\s+(?:installed|assembled|mounted|fitted)\s+(?:on|onto|into|in)\b|\b(?:onto|into)\s+what\b"), "base"),
     (re.compile(r"\bassembly\s+(?:part|component|piece)s?\b|\bassembled\s+part\b|\b(?:what|which)\s+(?:parts?\s+|components?\s+)?(?:is|gets|are|get)\s+(?:being\s+)?(?:installed|assembled|mounted|inserted|fitted|added)\b"), "assembly"),
     (re.compile(r"\btooling\b|\bfixtures?\b|\bjigs?\b"), "tooling"),
-    (re.compile(r"\b(?:which|what)\s+(?:part\s+|one\s+)?is\s+the\s+(?:finished\s+)?product\s*(?:$|,|;|\bin\b)|\bproduct\s+role\b|\brole\s+of\s+the\s+product\b"), "product"),
+    (re.compile(
+        r"\b(?:which|what)\s+(?:part\s+|one\s+)?is\s+the\s+(?:finished\s+)?product\s*(?:$|,|;|\bin\b"
+        r"|\bof\s+(?:the\s+)?(?:step|operation|\d+(?:st|nd|rd|th)|first|second|third|last|final)\b)"
+        r"|\bproduct\s+role\b|\brole\s+of\s+the\s+product\b"), "product"),
 ]
 
 _PRODUCTS_LIST = re.compile(
-    r"\b(?:which|what|list|name|show|find|any)\b(?:\s+(?:all|the|of\s+the))*\s+products?\b"
+    r"\b(?:which|what|list|name|show|find|any)\b(?:\s+(?:all|the|of\s+the))*\s+products\b"
+    r"|\b(?:which|what|list|name|show|find|any)\b(?:\s+(?:all|the|of\s+the))*\s+product\s+(?:requires?|needs?|uses?|has|have|involves?)\b"
     r"|\bproducts?\s+(?:that|which|requiring|needing|using|with|involving)\b"
     r"|\bhow\s+many\s+products\b"
 )
