@@ -2,44 +2,11 @@
 
 from __future__ import annotations
 
-import os
-import shutil
-import socket
-import subprocess
-import sys
-import time
-import urllib.request
 
-import pytest
 
 from kbtools import cli, cli_json, write
 
-OXIGRAPH = shutil.which("oxigraph", path=os.path.dirname(sys.executable)) or shutil.which("oxigraph")
-
-
-@pytest.fixture
-def endpoint(tmp_path):
-    if not OXIGRAPH:
-        pytest.fail("the oxigraph server (PyPI package 'oxigraph', a test dependency) is not installed")
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        port = s.getsockname()[1]
-    proc = subprocess.Popen([OXIGRAPH, "serve", "--location", str(tmp_path / "server"), "--bind", f"127.0.0.1:{port}"],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    url = f"http://127.0.0.1:{port}"
-    deadline = time.monotonic() + 20
-    while True:
-        try:
-            urllib.request.urlopen(url + "/query?query=ASK%7B%7D", timeout=1).read()
-            break
-        except OSError:
-            if time.monotonic() > deadline or proc.poll() is not None:
-                proc.kill()
-                pytest.fail(f"oxigraph serve did not start: {proc.stderr.read().decode()[:500]}")
-            time.sleep(0.1)
-    yield url
-    proc.terminate()
-    proc.wait(timeout=10)
+from oxigraph_server import endpoint, free_port  # noqa: F401
 
 
 def test_every_command_through_the_endpoint(endpoint, paper_dir, tmp_path):
@@ -67,10 +34,7 @@ def test_every_command_through_the_endpoint(endpoint, paper_dir, tmp_path):
 
 
 def test_unreachable_endpoint_is_one_clear_error():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        port = s.getsockname()[1]
-    res = cli("kb", "list", "--endpoint", f"http://127.0.0.1:{port}")
+    res = cli("kb", "list", "--endpoint", f"http://127.0.0.1:{free_port()}")
     assert res.returncode == 2
     assert "cannot reach the SPARQL server" in res.stderr and "Traceback" not in res.stderr
     res = cli("kb", "list", "--endpoint", "ftp://nowhere")

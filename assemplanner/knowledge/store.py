@@ -71,10 +71,10 @@ class Term:
         return d
 
     def n3(self) -> str:
-        from assemplanner.knowledge.rdf import literal
+        from assemplanner.knowledge.rdf import iri, literal
 
         if self.kind == "uri":
-            return f"<{self.value}>"
+            return iri(self.value)
         if self.kind == "bnode":
             return f"_:{self.value}"
         if self.kind == "literal":
@@ -193,6 +193,14 @@ class KnowledgeBase:
             )
             for r in rows
         ]
+
+    def fingerprints(self) -> dict[str, str]:
+        """Document name -> sha256: what changed, without counting triples (cheap)."""
+        rows = self.select(
+            v.SPARQL_PREFIXES
+            + "SELECT ?name ?sha WHERE { GRAPH ?g { ?d a ap:Document ; ap:documentName ?name . OPTIONAL { ?d ap:sha256 ?sha } } }"
+        )
+        return {r["name"].value: r["sha"].value if r.get("sha") else "" for r in rows}
 
     def document(self, name: str) -> Optional[DocumentInfo]:
         return next((d for d in self.documents() if d.name == name), None)
@@ -349,6 +357,9 @@ def bind(sparql: str, bindings: dict[str, Any]) -> str:
 
     User text never reaches a query unescaped: strings become escaped literals, so a
     crafted value can only ever be a (strange) string.
+
+    The VALUES block joins the outermost WHERE group, so a FILTER that uses a bound variable
+    must stand in that group too: inside `GRAPH ?g { ... }` it cannot see the binding.
     """
     if not bindings:
         return sparql
@@ -669,7 +680,7 @@ def open_knowledge_base(
     docs = packaged_kb_documents()
     kb = LocalKnowledgeBase(folder, write=write)
     if not write:
-        known = {d.name: d.sha256 for d in kb.documents()}
+        known = kb.fingerprints()
         stale = [p for p in docs if known.get(p.name) != hashlib.sha256(p.read_bytes()).hexdigest()]
         if stale:
             kb.close()
