@@ -66,5 +66,5 @@ def test_brute_force_reference_on_hand_cases():
     assert min_stations_brute([5, 5, 3, 3], [], 8) == 2
     assert min_stations_brute([5, 5, 3, 3], [], 7) == 3
     assert min_cycle_brute([5, 5, 3, 3], [], 2) == 8
-    # precedence can force more: 3 -> 1 means 3 opens the line
+    # a chain 5 -> 1 -> 5 on two stations: the 1 s task joins one of the 5 s tasks
     assert min_cycle_brute([5, 1, 5], [(1, 2), (2, 3)], 2) == 6

@@ -17,7 +17,7 @@ import random
 import time as _time
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import Callable, Optional
+from typing import Optional
 
 from assemplanner.balance.graph import Instance
 from assemplanner.balance.side import Side, Units, make_units
@@ -285,7 +285,6 @@ def improve_ties(ctx: Context, plan: Plan, cap: int, deadline: float, keep_empty
     m = len(plan)
     a = Assignment(ctx, plan, m)
     times = ctx.units.inst.times
-    T = ctx.units.tools
 
     def pairs() -> int:
         return sum(len(a.tools_at(k)) for k in range(m))
@@ -313,7 +312,6 @@ def improve_ties(ctx: Context, plan: Plan, cap: int, deadline: float, keep_empty
                 a.move(i, k)
             if _time.monotonic() > deadline:
                 break
-    del T
     return a.plan()
 
 
@@ -454,5 +452,3 @@ def finish(ctx: Context, unit_plan: Plan) -> Plan:
     """Units -> tasks, each station sequenced for the fewest tool loads."""
     return [sequence_station(ctx, st) for st in expand(ctx, unit_plan)]
 
-
-Solver = Callable[..., object]

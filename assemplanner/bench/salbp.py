@@ -13,7 +13,7 @@ from __future__ import annotations
 import csv
 import statistics
 import time as _time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any, Callable, Optional
 
