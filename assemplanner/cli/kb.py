@@ -186,7 +186,8 @@ def query(
         raise InputError(f"unknown format {out_format!r} (expected table, json or csv)", "--format")
     if as_json:
         out_format = "json"
-    text = sparql if "prefix ap:" in sparql.lower() else vocab.SPARQL_PREFIXES + sparql
+    # Prefixes go on the query's first line so that syntax errors keep the user's line numbers.
+    text = sparql if "prefix ap:" in sparql.lower() else vocab.SPARQL_PREFIXES.replace("\n", " ") + sparql
     with open_kb(kb, endpoint) as store:
         result = store.query(text)
     if out_format == "json":

@@ -76,6 +76,8 @@ def read_document(path: Path, fmt: str = "auto", extractor: str = "rules", clien
         doc = Document(name=name, source=source, reader="rdf", sha256=sha)
         return doc, _rdf_graphs(doc, data, path.suffix.lower())
     text = decode(data, source)
+    if not text.strip():
+        raise InputError("the document is empty", f"{source}:1")
     if extractor == "llm":
         from assemplanner.knowledge.readers.llm_extractor import extract
 
