@@ -178,8 +178,8 @@ class Model:
 
 def feasible(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float, workers: int,
              hint: Optional[list[list[int]]] = None, portfolio: bool = True) -> Check:
-    """Is there a plan on m stations with loads <= c? Pure SALBP tries the station-oriented
-    search first (a proof either way when it finishes), then CP-SAT with the time left."""
+    """Is there a plan on m stations with loads <= c? For pure SALBP the station-oriented
+    search races CP-SAT (`_portfolio`); with side constraints CP-SAT decides alone."""
     if ctx.side.trivial and portfolio:
         return _portfolio(ctx, c, m, nonempty, time_limit, hint)
     model = Model(ctx, c, m, nonempty)
