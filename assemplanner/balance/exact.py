@@ -330,22 +330,34 @@ def solve(problem: Problem, objective: str, time_limit: float = 10.0, workers: i
         c = spec.c
         ub = len([s for s in plan if s]) if plan is not None else None
         top = (ub - 1) if ub is not None else (spec.m if spec.m is not None else inst.n + len(spec.problem.station_tools))
-        m = lb
-        proven = True
-        while m <= top:
+        # Downwards from the incumbent: each feasible answer is a better plan at once, and the
+        # first infeasible m proves m + 1 optimal (feasibility is monotone in m).
+        m = top
+        while m >= lb and _time.monotonic() < deadline:
             iterations += 1
-            res = feasible(ctx, c, m, False, deadline - _time.monotonic(), workers, hint=None)
+            left = deadline - _time.monotonic()
+            res = feasible(ctx, c, m, False, left if m == lb else left * 0.5, workers, hint=None)
             if res.status == FEASIBLE:
                 plan = [s for s in res.plan if s]
-                break
+                m = len(plan) - 1
+                continue
             if res.status == INFEASIBLE:
                 lb = m + 1
-                m += 1
-                continue
-            proven = False
+                break  # m + 1 is optimal
+            # Undecided: spend what is left proving the bound upwards (lb, lb + 1, ...).
+            while plan is not None and lb < len(plan) and _time.monotonic() < deadline:
+                iterations += 1
+                res = feasible(ctx, c, lb, False, deadline - _time.monotonic(), workers, hint=None)
+                if res.status == INFEASIBLE:
+                    lb += 1
+                elif res.status == FEASIBLE:
+                    plan = [s for s in res.plan if s]
+                    break
+                else:
+                    break
             break
         if plan is None:
-            if proven:
+            if lb > top:
                 raise CheckFailed(f"no plan meets the constraints with cycle time {spec.seconds(c):g} s"
                                   + (f" on at most {spec.m} stations" if spec.m else ""))
             raise CheckFailed(f"no plan found within the time limit of {time_limit:g} s (lower bound {lb} stations)", "--time-limit")

@@ -6,7 +6,7 @@ After Scholl & Klein's SALOME (1997) and Sewell & Jacobson's branch, bound and r
 where every station is maximal); the idle time left for the remaining stations is the
 budget m*c - sum t, so every station needs load >= c - idle left; a task whose latest
 station L_i (from its tail bound) has passed prunes the branch; the remaining tasks must
-fit the remaining stations by the bin-packing bounds LB1/LB2; and every set of assigned
+fit the remaining stations by the bin-packing bounds LB1-LB3; and every set of assigned
 tasks that failed is remembered with the station count it failed at, so it is never
 searched again (BB&R's memory). Station subsets are enumerated once each, in a
 topological order that puts high positional weight first, so the first dive is the
@@ -61,11 +61,21 @@ def feasible(inst: Instance, c: int, m: int, time_limit: float, node_limit: Opti
             deadline_mask[k] |= 1 << i
     big_mask = 0
     half_mask = 0
+    # LB3 classes (weights in sixths): > 2c/3: 6, = 2c/3: 4, in (c/3, 2c/3): 3, = c/3: 2
+    w6_masks = [0, 0, 0, 0]
     for i in range(n):
         if 2 * t[i] > c:
             big_mask |= 1 << i
         elif 2 * t[i] == c:
             half_mask |= 1 << i
+        if 3 * t[i] > 2 * c:
+            w6_masks[0] |= 1 << i
+        elif 3 * t[i] == 2 * c:
+            w6_masks[1] |= 1 << i
+        elif 3 * t[i] > c:
+            w6_masks[2] |= 1 << i
+        elif 3 * t[i] == c:
+            w6_masks[3] |= 1 << i
     earliest = w.earliest
     full = (1 << n) - 1
     idle_budget = m * c - total
@@ -78,7 +88,9 @@ def feasible(inst: Instance, c: int, m: int, time_limit: float, node_limit: Opti
         rest = full & ~assigned
         big = bin(rest & big_mask).count("1")
         half = bin(rest & half_mask).count("1")
-        return max(-(-rest_time // c), big + (half + 1) // 2)
+        w6 = (6 * bin(rest & w6_masks[0]).count("1") + 4 * bin(rest & w6_masks[1]).count("1")
+              + 3 * bin(rest & w6_masks[2]).count("1") + 2 * bin(rest & w6_masks[3]).count("1"))
+        return max(-(-rest_time // c), big + (half + 1) // 2, -(-w6 // 6))
 
     def station(k: int, assigned: int, used_time: int) -> bool:
         """Fill stations k, k+1, ... given the assigned set; True if a plan is found."""
