@@ -211,3 +211,24 @@ def test_memory_merges_lessons_written_by_another_run(tmp_path):
     assert not b.add(reflexion.Lesson("lesson from  run a.", problem="four"))  # same lesson, other spacing/case
     texts = [x["text"] for x in json.loads(path.read_text())["lessons"]]
     assert sorted(texts) == ["Lesson from run A.", "Lesson from run B."]
+
+
+def test_cli_reflexion_budget_and_memory_options(scripted_llm, tmp_path, monkeypatch):
+    from typer.testing import CliRunner
+
+    from assemplanner.cli.main import app
+
+    path = tmp_path / "four.json"
+    path.write_text(json.dumps(problem().to_dict()))
+    memory = tmp_path / "lessons.json"
+    monkeypatch.setenv("ASSEMPLANNER_API_BASE", scripted_llm.url)
+    scripted_llm.push(json=INFEASIBLE)
+    scripted_llm.push(json={"lesson": LESSON})
+    args = ["balance", str(path), "--solver", "reflexion", "--model", scripted_llm.model,
+            "--iterations", "1", "--memory", str(memory), "--json"]
+    result = CliRunner().invoke(app, args)
+    # One proposal, and it breaks precedence: no checked plan, so the command fails (exit 1) ...
+    assert result.exit_code == 1
+    assert len(scripted_llm.chat_requests) == 2  # the Actor once, then Self-Reflexion
+    # ... and the lesson is in the long-term memory file for the next run.
+    assert LESSON in memory.read_text()

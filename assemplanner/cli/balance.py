@@ -27,7 +27,8 @@ def load_problem(target: str, kb: Optional[Path], endpoint: Optional[str]):
         return read_problem(path)
     from assemplanner.cli.common import open_kb
 
-    product = open_kb(kb, endpoint).load_product(target)
+    with open_kb(kb, endpoint) as store:
+        product = store.load_product(target)
     return Problem.from_product(product)
 
 
@@ -44,6 +45,10 @@ def balance(
     kb: Optional[Path] = KbOpt,
     endpoint: Optional[str] = EndpointOpt,
     model: Optional[str] = ModelOpt,
+    iterations: int = typer.Option(8, "--iterations", min=1, help="reflexion: the Actor's proposal budget."),
+    memory: Optional[Path] = typer.Option(None, "--memory", help="reflexion: long-term memory file (JSON; lessons are kept across runs)."),
+    target_value: Optional[float] = typer.Option(None, "--target", help="reflexion: stop at this objective value (default: the proven lower bound)."),
+    evaluator: str = typer.Option("metrics", "--evaluator", help="reflexion: metrics or llm (an LLM judges the feedback)."),
 ) -> None:
     """Balance an assembly line: stations, tasks in order, loads, tools, and the metrics."""
     from assemplanner.balance.solvers import solve
@@ -64,7 +69,8 @@ def balance(
         problem = problem.copy_with(**changes)
     options: dict[str, Any] = {"tie_break": tie_break}
     if solver == "reflexion":
-        options["model"] = model_from(model)
+        options.update(model=model_from(model), max_iterations=iterations, memory_path=memory,
+                       target=target_value, evaluator=evaluator)
     sol = solve(problem, objective=objective, solver=solver, time_limit=time_limit, **options)
     if json_out:
         data = sol.to_dict()
