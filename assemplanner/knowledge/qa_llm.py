@@ -14,6 +14,8 @@ from __future__ import annotations
 import re
 from typing import TYPE_CHECKING, Any, Optional
 
+from assemplanner.knowledge.retrieval import _short, _src
+
 if TYPE_CHECKING:
     from assemplanner.knowledge.qa import Answer, QAEngine
 
@@ -107,15 +109,3 @@ def answer_with_model(engine: "QAEngine", question: str, embedded: "Answer") -> 
     )
     answer.entities = {**embedded.entities, "usage": reply.usage, "cached": reply.cached}
     return answer
-
-
-def _src(document: Optional[str], line: Optional[int]) -> str:
-    if not document:
-        return ""
-    return f" ({document}:{line})" if line else f" ({document})"
-
-
-def _short(iri: str) -> str:
-    from assemplanner.knowledge import vocab as v
-
-    return iri[len(v.ID):] if iri.startswith(v.ID) else iri
