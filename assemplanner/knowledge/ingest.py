@@ -137,7 +137,7 @@ def ingest_paths(
 
 def _ingest(kb, paths, fmt, extractor, client, progress) -> list[IngestResult]:
     results: list[IngestResult] = []
-    known = {d.name: d for d in kb.documents()}
+    known = kb.fingerprints()  # name -> (sha256, reader)
     for path in expand_paths([Path(p) for p in paths]):
         if progress:
             progress(path)
@@ -150,20 +150,15 @@ def _ingest(kb, paths, fmt, extractor, client, progress) -> list[IngestResult]:
             result.triples = sum(len(s) for s in graphs.values())
             before = known.get(doc.name)
             restored = [g for g in graphs if g != v.graph_iri(doc.name)]
-            if before and before.sha256 == doc.sha256 and before.reader == doc.reader and not restored:
+            if before == (doc.sha256, doc.reader) and not restored:
                 result.status = "unchanged"
             else:
                 kb.write_graphs(graphs)
                 result.status = "replaced" if before else "added"
-                known = {d.name: d for d in kb.documents()} if restored else {**known, doc.name: _info(doc, graphs)}
+                # A restored export may bring other documents' graphs: then ask the store again.
+                known = kb.fingerprints() if restored else {**known, doc.name: (doc.sha256, doc.reader)}
         except AssemPlannerError as exc:
             result.error = str(exc)
         results.append(result)
     return results
 
-
-def _info(doc: Document, graphs: dict[str, list[str]]):
-    from assemplanner.knowledge.store import DocumentInfo
-
-    g = v.graph_iri(doc.name)
-    return DocumentInfo(doc.name, g, doc.sha256, doc.reader, doc.source, len(graphs.get(g, [])))

@@ -16,6 +16,8 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Optional
 
+from assemplanner.errors import InputError
+
 _TABLE = Path(__file__).with_name("operation_types.json")
 TABLE_NAME = _TABLE.name
 
@@ -40,8 +42,6 @@ def load_table(extra: Optional[str] = None) -> tuple[tuple[str, str, tuple[re.Pa
     entries = []
     paths = ([Path(extra)] if extra else []) + [_TABLE]
     for path in paths:
-        from assemplanner.errors import InputError
-
         try:
             data = json.loads(path.read_text(encoding="utf-8"))
             for item in data["types"]:

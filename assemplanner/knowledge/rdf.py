@@ -1,18 +1,17 @@
 """The mapping between the document model and RDF (vocabulary: vocab.ttl).
 
 `document_triples` turns a checked Document into N-Triples statements, all destined for the
-document's own named graph; `product_from_rows` rebuilds a Product from the store, which is
-how balancing and planning read processes. Terms are written as N-Triples text so the same
+document's own named graph; `PRODUCT_QUERY` is how `KnowledgeBase.load_product` reads a process back,
+for balancing and planning. Terms are written as N-Triples text so the same
 statements go to the embedded store and to a remote SPARQL endpoint.
 """
 
 from __future__ import annotations
 
 import re
-from typing import Iterable, Iterator
 
 from assemplanner.knowledge import vocab as v
-from assemplanner.knowledge.model import Document, Product
+from assemplanner.knowledge.model import Document
 
 _ESCAPES = {"\\": "\\\\", '"': '\\"', "\n": "\\n", "\r": "\\r", "\t": "\\t"}
 _NEEDS_ESCAPE = re.compile(r'[\\"\x00-\x1f\x7f]')
@@ -134,19 +133,14 @@ def document_triples(doc: Document) -> list[str]:
     return list(dict.fromkeys(out))  # a tool or part named twice in a document is one statement
 
 
-def nquads(statements: Iterable[str], graph: str) -> Iterator[str]:
-    g = iri(graph)
-    for st in statements:
-        yield st[:-1] + g + " .\n"
-
-
 PRODUCT_QUERY = v.SPARQL_PREFIXES + """
-SELECT ?kind ?title ?line ?doc ?step ?index ?op ?desc ?code ?type ?dur ?sline ?text ?g WHERE {
+SELECT ?kind ?title ?line ?src ?doc ?step ?index ?op ?desc ?code ?type ?dur ?sline ?text ?g WHERE {
   GRAPH ?g {
     ?p a ap:Product ; ap:productId ?pid .
     OPTIONAL { ?p ap:productKind ?kind }
     OPTIONAL { ?p dcterms:title ?title }
     OPTIONAL { ?p ap:sourceLine ?line }
+    OPTIONAL { ?p ap:precedenceSource ?src }
     ?p ap:hasStep ?step . ?step ap:stepIndex ?index ; ap:operationName ?op .
     OPTIONAL { ?step dcterms:description ?desc }
     OPTIONAL { ?step ap:operationCode ?code }

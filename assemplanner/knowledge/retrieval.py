@@ -14,7 +14,7 @@
 
 The index lives beside the store (`<kb>/store.index/`; for a remote endpoint under
 $ASSEMPLANNER_HOME/indexes/) and is rebuilt when the document set changes: its fingerprint
-is the sha256 of the documents' names and sha256 sums (`KnowledgeBase.documents()`).
+is the sha256 of the documents' names and sha256 sums (`KnowledgeBase.fingerprints()`).
 """
 
 from __future__ import annotations
@@ -51,9 +51,6 @@ ITEM_QUERIES = {
     "parts": P + """SELECT ?g ?part ?pn ?name WHERE { GRAPH ?g { ?part a ap:Part ; ap:partNumber ?pn . OPTIONAL { ?part rdfs:label ?name } } }""",
     "tools": P + """SELECT ?g ?t ?label WHERE { GRAPH ?g { ?t a ap:Tool ; rdfs:label ?label } }""",
 }
-
-FINGERPRINT_QUERY = P + """SELECT ?name ?sha WHERE {
-  GRAPH ?g { ?d a ap:Document ; ap:documentName ?name . OPTIONAL { ?d ap:sha256 ?sha } } }"""
 
 # One hop around each hit: what it says, what points at it, and a step's part usages
 # (a usage is the edge "step uses part" with its attributes: name, quantity, role).
@@ -267,9 +264,8 @@ class Retriever:
     # -- index life cycle
 
     def document_fingerprint(self) -> str:
-        """sha256 of the documents' (name, sha256) pairs: the same set as kb.documents(), without its triple counts."""
-        rows = self.kb.select(FINGERPRINT_QUERY)
-        docs = sorted((r["name"].value, r["sha"].value if r.get("sha") else "") for r in rows)
+        """sha256 of the documents' (name, sha256) pairs (`KnowledgeBase.fingerprints`)."""
+        docs = sorted((name, sha) for name, (sha, _reader) in self.kb.fingerprints().items())
         return hashlib.sha256(json.dumps(docs).encode()).hexdigest()
 
     def ensure(self) -> None:

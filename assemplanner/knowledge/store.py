@@ -27,7 +27,7 @@ import urllib.parse
 import urllib.request
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable, Iterable, Iterator, Optional
+from typing import Any, Callable, Iterable, Optional
 
 from assemplanner.errors import ExternalError, InputError, StoreBusy
 from assemplanner.knowledge import vocab as v
@@ -194,13 +194,17 @@ class KnowledgeBase:
             for r in rows
         ]
 
-    def fingerprints(self) -> dict[str, str]:
-        """Document name -> sha256: what changed, without counting triples (cheap)."""
+    def fingerprints(self) -> dict[str, tuple[str, str]]:
+        """Document name -> (sha256, reader): what changed, without counting triples (cheap)."""
         rows = self.select(
             v.SPARQL_PREFIXES
-            + "SELECT ?name ?sha WHERE { GRAPH ?g { ?d a ap:Document ; ap:documentName ?name . OPTIONAL { ?d ap:sha256 ?sha } } }"
+            + """SELECT ?name ?sha ?reader WHERE { GRAPH ?g { ?d a ap:Document ; ap:documentName ?name .
+                 OPTIONAL { ?d ap:sha256 ?sha } OPTIONAL { ?d ap:reader ?reader } } }"""
         )
-        return {r["name"].value: r["sha"].value if r.get("sha") else "" for r in rows}
+        return {
+            r["name"].value: (r["sha"].value if r.get("sha") else "", r["reader"].value if r.get("reader") else "")
+            for r in rows
+        }
 
     def document(self, name: str) -> Optional[DocumentInfo]:
         return next((d for d in self.documents() if d.name == name), None)
@@ -275,21 +279,20 @@ class KnowledgeBase:
                 line=r["sline"].python() if r.get("sline") else None,
                 text=r["text"].value if r.get("text") else "",
             )
-        by_iri = steps
         for r in self.select(
             v.SPARQL_PREFIXES
             + "SELECT ?s ?pred WHERE { GRAPH ?g { ?s ap:predecessor ?pred } } ",
             g=Term("uri", graph),
         ):
-            if r["s"].value in by_iri and r["pred"].value in by_iri:
-                step = by_iri[r["s"].value]
-                step.predecessors = sorted((step.predecessors or []) + [by_iri[r["pred"].value].index])
+            if r["s"].value in steps and r["pred"].value in steps:
+                step = steps[r["s"].value]
+                step.predecessors = sorted((step.predecessors or []) + [steps[r["pred"].value].index])
         for r in self.select(
             v.SPARQL_PREFIXES + "SELECT ?s ?name WHERE { GRAPH ?g { ?s ap:usesTool ?t . ?t rdfs:label ?name } }",
             g=Term("uri", graph),
         ):
-            if r["s"].value in by_iri:
-                by_iri[r["s"].value].tools.append(r["name"].value)
+            if r["s"].value in steps:
+                steps[r["s"].value].tools.append(r["name"].value)
         usage_rows = self.select(
             v.SPARQL_PREFIXES
             + """SELECT ?s ?k ?name ?num ?qty ?role ?prev WHERE { GRAPH ?g {
@@ -300,8 +303,8 @@ class KnowledgeBase:
             g=Term("uri", graph),
         )
         for r in usage_rows:
-            if r["s"].value in by_iri:
-                by_iri[r["s"].value].parts.append(
+            if r["s"].value in steps:
+                steps[r["s"].value].parts.append(
                     PartUsage(
                         name=r["name"].value,
                         part_number=r["num"].value if r.get("num") else None,
@@ -316,18 +319,11 @@ class KnowledgeBase:
         # The store keeps the effective precedence; a document-order chain reads back as implicit.
         chain = [(a.index, b.index) for a, b in zip(product.steps, product.steps[1:])]
         explicit = [(p, s.index) for s in product.steps for p in (s.predecessors or [])]
-        if sorted(explicit) == sorted(chain) and self._precedence_source(graph, product_id) != "explicit":
+        source = first["src"].value if first.get("src") else ""
+        if sorted(explicit) == sorted(chain) and source != "explicit":
             for s in product.steps:
                 s.predecessors = None
         return product
-
-    def _precedence_source(self, graph: str, product_id: str) -> str:
-        rows = self.select(
-            v.SPARQL_PREFIXES + "SELECT ?src WHERE { GRAPH ?g { ?p ap:productId ?pid ; ap:precedenceSource ?src } }",
-            g=Term("uri", graph),
-            pid=product_id,
-        )
-        return rows[0]["src"].value if rows else ""
 
     def stats(self) -> dict[str, Any]:
         def count(pattern: str) -> int:
@@ -495,18 +491,11 @@ class LocalKnowledgeBase(KnowledgeBase):
             raise InputError(f"update failed: {exc}", self.location) from None
 
     def dump(self, fmt: str) -> bytes:
-        import pyoxigraph as ox
-
         if self._store is None:
             return b""
-        rdf_format = _OX_FORMATS[fmt]()
-        if fmt in ("nquads", "trig"):
-            return self._store.dump(format=rdf_format)
-        # Triple formats: the union of the named graphs.
-        data = self._store.dump(format=ox.RdfFormat.N_QUADS)
-        quads = ox.parse(data, format=ox.RdfFormat.N_QUADS)
-        triples = {ox.Triple(q.subject, q.predicate, q.object) for q in quads}
-        return ox.serialize(sorted(triples, key=str), format=rdf_format, prefixes=v.PREFIXES if fmt == "turtle" else None)
+        if fmt in QUAD_FORMATS:
+            return self._store.dump(format=_OX_FORMATS[fmt]())
+        return _serialize_union(self._store, fmt)
 
 
 def _ox_format(name: str):
@@ -526,6 +515,15 @@ _OX_FORMATS = {
     "jsonld": _ox_format("JSON_LD") ,
 }
 EXPORT_FORMATS = tuple(_OX_FORMATS)
+QUAD_FORMATS = ("nquads", "trig")  # these keep each document's named graph
+
+
+def _serialize_union(quads: Iterable[Any], fmt: str) -> bytes:
+    """A triple format: the union of the named graphs, sorted so that exports are stable."""
+    import pyoxigraph as ox
+
+    triples = {ox.Triple(q.subject, q.predicate, q.object) for q in quads}
+    return ox.serialize(sorted(triples, key=str), format=_OX_FORMATS[fmt](), prefixes=v.PREFIXES if fmt == "turtle" else None)
 
 
 # ---------------------------------------------------------------------------- remote endpoint
@@ -601,12 +599,9 @@ class RemoteKnowledgeBase(KnowledgeBase):
             rows = self.select("SELECT ?s ?p ?o WHERE { GRAPH ?g { ?s ?p ?o } }", g=Term("uri", doc.graph))
             for r in rows:
                 quads.append(_quad(r["s"], r["p"], r["o"], doc.graph))
-        local = ox.Store()
-        local.extend(quads)
-        if fmt in ("nquads", "trig"):
-            return local.dump(format=_OX_FORMATS[fmt]())
-        triples = {ox.Triple(q.subject, q.predicate, q.object) for q in quads}
-        return ox.serialize(sorted(triples, key=str), format=_OX_FORMATS[fmt](), prefixes=v.PREFIXES if fmt == "turtle" else None)
+        if fmt in QUAD_FORMATS:
+            return ox.serialize(quads, format=_OX_FORMATS[fmt]())
+        return _serialize_union(quads, fmt)
 
 
 def _quad(s: Term, p: Term, o: Term, graph: str):
@@ -680,7 +675,7 @@ def open_knowledge_base(
     docs = packaged_kb_documents()
     kb = LocalKnowledgeBase(folder, write=write)
     if not write:
-        known = kb.fingerprints()
+        known = {name: sha for name, (sha, _reader) in kb.fingerprints().items()}
         stale = [p for p in docs if known.get(p.name) != hashlib.sha256(p.read_bytes()).hexdigest()]
         if stale:
             kb.close()
