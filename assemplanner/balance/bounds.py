@@ -2,7 +2,9 @@
 
 - Bin-packing bounds on the number of stations for cycle time c: LB1 = ceil(sum t / c);
   LB2 counts tasks longer than c/2 (no two share a station); LB3 weights tasks by thirds
-  (> 2c/3: 1, = 2c/3: 2/3, in (c/3, 2c/3): 1/2, = c/3: 1/3).
+  (> 2c/3: 1, = 2c/3: 2/3, in (c/3, 2c/3): 1/2, = c/3: 1/3); Martello & Toth's L2 (1990):
+  for every threshold k <= c/2, the tasks above c - k and those in (c/2, c - k] each need a
+  station, and the tasks in [k, c/2] that do not fit the latter's idle time need more.
 - Station windows: task i cannot sit before station E_i = LB(i and its predecessors) nor
   after L_i = m + 1 - LB(i and its successors); a task with E_i > L_i proves m too small.
   Also m >= E_i - 1 + LB(i and its successors) for every i (the precedence-path bound).
@@ -47,7 +49,29 @@ def bin_lb(times: list[int], c: int) -> int:
             w6 += 2
     lb2 = big + _ceil_div(half, 2)
     lb3 = _ceil_div(w6, 6)
-    return max(lb1, lb2, lb3)
+    return max(lb1, lb2, lb3, martello_toth_l2(times, c))
+
+
+def martello_toth_l2(times: list[int], c: int) -> int:
+    """L2 for item sizes `times` (each <= c) and bin capacity c."""
+    a = sorted(times, reverse=True)
+    r = len(a)
+    ps = [0]
+    for v in a:
+        ps.append(ps[-1] + v)
+    ph = 0
+    while ph < r and 2 * a[ph] > c:
+        ph += 1
+    best, p1, p3 = 0, 0, r
+    for k in [0] + sorted({v for v in a[ph:]}):
+        while p1 < ph and a[p1] > c - k:
+            p1 += 1
+        while p3 > ph and a[p3 - 1] < k:
+            p3 -= 1
+        free2 = (ph - p1) * c - (ps[ph] - ps[p1])
+        extra = (ps[p3] - ps[ph]) - free2
+        best = max(best, ph + (_ceil_div(extra, c) if extra > 0 else 0))
+    return best
 
 
 @dataclass

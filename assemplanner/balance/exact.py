@@ -201,7 +201,7 @@ def _portfolio(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float
     model = Model(ctx, c, m, nonempty)
     model.hint(hint)
     result: dict[str, Any] = {}
-    done = threading.Event()
+    done = bytearray(1)  # set when CP-SAT has answered: the search then stops
 
     def cp() -> None:
         try:
@@ -210,12 +210,12 @@ def _portfolio(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float
             if status in (FEASIBLE, "optimal"):
                 result["plan"] = model.plan_from(solver)
         finally:
-            done.set()
+            done[0] = 1
 
     th = threading.Thread(target=cp, daemon=True)
     th.start()
     try:
-        status, plan = _search_both_ways(ctx, c, m, time_limit, done.is_set)
+        status, plan = _search_both_ways(ctx, c, m, time_limit, done)
     except BaseException:
         model.stop()
         th.join()
@@ -235,7 +235,7 @@ def _portfolio(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float
     return Check(cp_status if cp_status in (INFEASIBLE,) else UNKNOWN)
 
 
-def _search_both_ways(ctx: H.Context, c: int, m: int, time_limit: float, stop) -> tuple[str, Optional[list[list[int]]]]:
+def _search_both_ways(ctx: H.Context, c: int, m: int, time_limit: float, stop: bytearray) -> tuple[str, Optional[list[list[int]]]]:
     """The station-oriented search forwards and on the reversed graph (often far easier one
     way, Scholl & Klein 1997), in alternating slices that double in length."""
     from assemplanner.balance import search
@@ -246,7 +246,7 @@ def _search_both_ways(ctx: H.Context, c: int, m: int, time_limit: float, stop) -
     while True:
         for backwards in (False, True):
             left = deadline - _time.monotonic()
-            if left <= 0 or stop():
+            if left <= 0 or stop[0]:
                 return search.UNKNOWN, None
             status, plan = search.feasible(rev if backwards else ctx.inst, c, m, min(slice_, left), stop=stop)
             if status == search.INFEASIBLE:

@@ -14,12 +14,17 @@ ranked-positional-weight heuristic.
 
 The search is complete: "infeasible" is a proof. It handles only pure SALBP (no side
 constraints); the exact solver uses CP-SAT for the rest and when this search runs out of time.
+
+Two engines run the same method: the compiled core `_bbr.c` (built at install time when a C
+compiler is there; it also applies Jackson's task-dominance rule and tries each station's
+loads fullest first) and this module's pure-Python search, the fallback. `ENGINE` says which
+one `feasible` uses.
 """
 
 from __future__ import annotations
 
 import time as _time
-from typing import Callable, Optional
+from typing import Optional
 
 from assemplanner.balance import bounds
 from assemplanner.balance.graph import Instance
@@ -27,13 +32,48 @@ from assemplanner.balance.graph import Instance
 FEASIBLE, INFEASIBLE, UNKNOWN = "feasible", "infeasible", "unknown"
 
 
+try:
+    from assemplanner.balance import _bbr
+except ImportError:  # installed without a C compiler
+    _bbr = None
+
+ENGINE = "compiled" if _bbr is not None else "python"
+
+
 class _Timeout(Exception):
     pass
 
 
 def feasible(inst: Instance, c: int, m: int, time_limit: float, node_limit: Optional[int] = None,
-             stop: Optional[Callable[[], bool]] = None) -> tuple[str, Optional[list[list[int]]]]:
-    """('feasible', stations) | ('infeasible', None) | ('unknown', None)."""
+             stop: Optional[bytearray] = None, engine: Optional[str] = None) -> tuple[str, Optional[list[list[int]]]]:
+    """('feasible', stations) | ('infeasible', None) | ('unknown', None).
+
+    `stop`: a one-byte flag another thread sets to end the search early (answer 'unknown').
+    `engine`: 'compiled' or 'python'; default `ENGINE`."""
+    engine = engine or ENGINE
+    if engine == "compiled":
+        if _bbr is None:
+            raise RuntimeError("the compiled search core is not installed")
+        order = priority_order(inst)
+        code, plan, _nodes = _bbr.feasible(inst.times, inst.preds, order, c, m, time_limit,
+                                           stop=stop, node_limit=node_limit or 0)
+        if code == 1:
+            return FEASIBLE, plan
+        return (INFEASIBLE, None) if code == 0 else (UNKNOWN, None)
+    return _feasible_python(inst, c, m, time_limit, node_limit, stop)
+
+
+def priority_order(inst: Instance) -> list[int]:
+    """Positional weight descending, kept topological (the order loads are enumerated in)."""
+    topo_pos = {x: k for k, x in enumerate(inst.topo)}
+    order = sorted(range(inst.n), key=lambda i: (-inst.tail[i], topo_pos[i]))
+    # A predecessor's tail is strictly larger when times > 0; zero-time tasks can tie, so
+    # fix with a stable topological pass.
+    return _topological_by(inst, order)
+
+
+def _feasible_python(inst: Instance, c: int, m: int, time_limit: float, node_limit: Optional[int],
+                     stop: Optional[bytearray]) -> tuple[str, Optional[list[list[int]]]]:
     n = inst.n
     t = inst.times
     total = inst.total
@@ -42,12 +82,7 @@ def feasible(inst: Instance, c: int, m: int, time_limit: float, node_limit: Opti
     w = bounds.windows(inst, c, m)
     if any(w.earliest[i] > w.latest[i] for i in range(n)):
         return INFEASIBLE, None
-    # Global order: positional weight descending, then topological position.
-    topo_pos = {x: k for k, x in enumerate(inst.topo)}
-    order = sorted(range(n), key=lambda i: (-inst.tail[i], topo_pos[i]))
-    # Reorder must stay topological: a predecessor's tail is strictly larger when times > 0;
-    # zero-time tasks can tie, so fix with a stable topological pass.
-    order = _topological_by(inst, order)
+    order = priority_order(inst)
     rank = {x: k for k, x in enumerate(order)}
     pred_mask = [0] * n
     for j in range(n):
@@ -102,7 +137,7 @@ def feasible(inst: Instance, c: int, m: int, time_limit: float, node_limit: Opti
         if prev is not None and prev <= k:
             return False
         nodes[0] += 1
-        if nodes[0] & 1023 == 0 and (_time.monotonic() > deadline or (stop is not None and stop())):
+        if nodes[0] & 1023 == 0 and (_time.monotonic() > deadline or (stop is not None and stop[0])):
             raise _Timeout
         if node_limit is not None and nodes[0] > node_limit:
             raise _Timeout
@@ -119,7 +154,7 @@ def feasible(inst: Instance, c: int, m: int, time_limit: float, node_limit: Opti
         def extend(smask: int, load: int, last_rank: int, cand: list[int]) -> bool:
             # cand: available tasks (rank order) given assigned | smask
             nodes[0] += 1
-            if nodes[0] & 4095 == 0 and (_time.monotonic() > deadline or (stop is not None and stop())):
+            if nodes[0] & 4095 == 0 and (_time.monotonic() > deadline or (stop is not None and stop[0])):
                 raise _Timeout
             fits_any = False
             for i in cand:

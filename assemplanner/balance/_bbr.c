@@ -1,0 +1,642 @@
+/* Station-oriented branch, bound and remember for SALBP feasibility: can the tasks be
+ * placed on at most m stations with cycle time c?  The compiled core of
+ * `assemplanner.balance.search` (which documents the method and holds the pure-Python
+ * fallback); written after Scholl & Klein's SALOME (1997) and Sewell & Jacobson's BB&R (2012).
+ *
+ * Tasks are renumbered internally in a topological order that puts long positional
+ * weights first, so a bitset iterated from low to high bits is that priority order and every
+ * successor of a task has a higher index.  Stations are filled one after another.  Each
+ * station gets a maximal load (no further available task fits), at least as large as the
+ * idle time left allows, with every task whose latest station has come placed, and not
+ * dominated in Jackson's sense (a load holding j is dropped when an available task i with
+ * t_i >= t_j and succ*(i) >= succ*(j) could replace j).  The remaining tasks must fit the
+ * remaining stations by the bin-packing bounds LB1-LB3, and every set of assigned tasks
+ * that was searched is remembered with its station number, so it is never searched again.
+ * The loads of a station are all generated first and tried fullest first.
+ *
+ * The search is complete: "infeasible" is a proof.  It holds no Python objects while it
+ * runs, so it releases the GIL (the exact solver races CP-SAT in another thread).
+ */
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+typedef uint64_t word;
+
+enum { FOUND = 1, FAIL = 0, ABORT = -1 };
+
+typedef struct {
+    int n, W, c, m;
+    long long total, idle_budget;
+    int *t;            /* times, internal order */
+    int *earliest;     /* E_i, 1-based */
+    word *pred;        /* n*W direct predecessors */
+    int **succ;        /* direct successors */
+    int *nsucc;
+    word *dom;         /* n*W: tasks that dominate task j */
+    word *deadline;    /* (m+2)*W: tasks whose latest station is <= k */
+    word *full;
+    word *big, *half, *w6[4];
+    uint64_t *zob;
+    int *by_time;      /* tasks by time, descending (for L2) */
+    int *sizes;        /* scratch: remaining sizes, descending */
+    long long *ps;     /* scratch: prefix sums */
+    word *sinks;       /* tasks without successors */
+    /* scratch for generating the loads of one station */
+    word *avail;       /* (n+2)*W, one bitset per extension depth */
+    word *S;           /* current load */
+    /* children pool: each child is [key, hash, S...] */
+    word *pool;
+    size_t pool_len, pool_cap, pool_max;
+    /* memory of searched states */
+    uint64_t *mh;      /* hash, 0 = empty */
+    word *mset;        /* W per slot */
+    int *mk;           /* station number it was searched at */
+    size_t mcap, mcount, mmax;
+    /* assigned sets along the path and the plan */
+    word *path;        /* (m+2)*W */
+    word *plan;        /* m*W */
+    long long nodes, node_limit;
+    double deadline_time;
+    volatile const char *stop;
+    int aborted;
+} Ctx;
+
+static double now(void) {
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+static uint64_t splitmix(uint64_t *x) {
+    uint64_t z = (*x += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+}
+
+#define BIT(s, i) (((s)[(i) >> 6] >> ((i) & 63)) & 1ULL)
+#define SET(s, i) ((s)[(i) >> 6] |= 1ULL << ((i) & 63))
+#define CLR(s, i) ((s)[(i) >> 6] &= ~(1ULL << ((i) & 63)))
+
+static int pop_and_not(const word *a, const word *notb, int W) {
+    int s = 0;
+    for (int w = 0; w < W; w++) s += __builtin_popcountll(a[w] & ~notb[w]);
+    return s;
+}
+
+/* Martello & Toth's bin-packing bound L2 for sizes a[0..r-1] sorted descending (all <= c):
+ * for a threshold k <= c/2, items above c - k and those in (c/2, c - k] each need a bin
+ * (J1, J2), and the items in [k, c/2] (J3) that do not fit J2's free space need more bins.
+ * ps: r + 1 prefix-sum slots of scratch. */
+static int l2_bound(const int *a, int r, int c, long long *ps) {
+    ps[0] = 0;
+    for (int j = 0; j < r; j++) ps[j + 1] = ps[j] + a[j];
+    int ph = 0;
+    while (ph < r && 2LL * a[ph] > c) ph++;
+    int best = 0, p1 = 0, p3 = r, prev = -1;
+    for (int j = r; j >= ph; j--) {  /* k = 0, then every distinct size <= c/2, ascending */
+        int k = j == r ? 0 : a[j];
+        if (k == prev) continue;
+        prev = k;
+        while (p1 < ph && a[p1] > c - k) p1++;
+        while (p3 > ph && a[p3 - 1] < k) p3--;
+        long long free2 = (long long)(ph - p1) * c - (ps[ph] - ps[p1]);
+        long long extra = (ps[p3] - ps[ph]) - free2;
+        int v = ph + (extra > 0 ? (int)((extra + c - 1) / c) : 0);
+        if (v > best) best = v;
+    }
+    return best;
+}
+
+/* max(LB1, LB2, LB3) for the tasks in set s (total time `sum`). */
+static int bin_lb_set(const Ctx *x, const word *s, long long sum, int c) {
+    if (sum <= 0) return 0;
+    int r = 0;
+    for (int q = 0; q < x->n; q++)
+        if (BIT(s, x->by_time[q])) x->sizes[r++] = x->t[x->by_time[q]];
+    int l2 = l2_bound(x->sizes, r, c, x->ps);
+    int big = 0, half = 0;
+    long long w6 = 0;
+    for (int w = 0; w < x->W; w++) {
+        word b = s[w];
+        while (b) {
+            int i = (w << 6) + __builtin_ctzll(b);
+            b &= b - 1;
+            long long ti = x->t[i];
+            if (2 * ti > c) big++;
+            else if (2 * ti == c) half++;
+            if (3 * ti > 2 * c) w6 += 6;
+            else if (3 * ti == 2 * c) w6 += 4;
+            else if (3 * ti > c) w6 += 3;
+            else if (3 * ti == c) w6 += 2;
+        }
+    }
+    int lb = (int)((sum + c - 1) / c);
+    int lb2 = big + (half + 1) / 2;
+    int lb3 = (int)((w6 + 5) / 6);
+    if (lb2 > lb) lb = lb2;
+    if (lb3 > lb) lb = lb3;
+    return l2 > lb ? l2 : lb;
+}
+
+/* Bound on the stations the tasks outside `assigned` need. */
+static int lb_rest(const Ctx *x, const word *assigned, long long rest_time) {
+    int W = x->W, c = x->c;
+    int lb = (int)((rest_time + c - 1) / c);
+    int big = pop_and_not(x->big, assigned, W), half = pop_and_not(x->half, assigned, W);
+    int lb2 = big + (half + 1) / 2;
+    long long w6 = 6LL * pop_and_not(x->w6[0], assigned, W) + 4LL * pop_and_not(x->w6[1], assigned, W)
+                 + 3LL * pop_and_not(x->w6[2], assigned, W) + 2LL * pop_and_not(x->w6[3], assigned, W);
+    int lb3 = (int)((w6 + 5) / 6);
+    if (lb2 > lb) lb = lb2;
+    if (lb3 > lb) lb = lb3;
+    int r = 0;
+    for (int q = 0; q < x->n; q++) {
+        int i = x->by_time[q];
+        if (!BIT(assigned, i)) x->sizes[r++] = x->t[i];
+    }
+    int l2 = l2_bound(x->sizes, r, c, x->ps);
+    return l2 > lb ? l2 : lb;
+}
+
+/* ---- memory ---- */
+
+static int mem_find(const Ctx *x, const word *s, uint64_t h, size_t *slot) {
+    h |= 1; /* 0 marks an empty slot */
+    size_t mask = x->mcap - 1, p = h & mask;
+    while (x->mh[p]) {
+        if (x->mh[p] == h && memcmp(x->mset + p * x->W, s, x->W * sizeof(word)) == 0) {
+            *slot = p;
+            return 1;
+        }
+        p = (p + 1) & mask;
+    }
+    *slot = p;
+    return 0;
+}
+
+static int mem_grow(Ctx *x) {
+    size_t ncap = x->mcap * 2, mask = ncap - 1;
+    uint64_t *nh = calloc(ncap, sizeof(uint64_t));
+    word *ns = malloc(ncap * x->W * sizeof(word));
+    int *nk = malloc(ncap * sizeof(int));
+    if (!nh || !ns || !nk) { free(nh); free(ns); free(nk); return 0; }
+    for (size_t p = 0; p < x->mcap; p++) {
+        if (!x->mh[p]) continue;
+        size_t q = x->mh[p] & mask;
+        while (nh[q]) q = (q + 1) & mask;
+        nh[q] = x->mh[p];
+        memcpy(ns + q * x->W, x->mset + p * x->W, x->W * sizeof(word));
+        nk[q] = x->mk[p];
+    }
+    free(x->mh); free(x->mset); free(x->mk);
+    x->mh = nh; x->mset = ns; x->mk = nk; x->mcap = ncap;
+    return 1;
+}
+
+static void mem_put(Ctx *x, const word *s, uint64_t h, int k) {
+    size_t slot;
+    h |= 1;
+    if (mem_find(x, s, h, &slot)) {
+        if (k < x->mk[slot]) x->mk[slot] = k;
+        return;
+    }
+    if (2 * (x->mcount + 1) > x->mcap) {
+        if (2 * x->mcap > x->mmax || !mem_grow(x)) return; /* full: forget, stay correct */
+        mem_find(x, s, h, &slot);
+    }
+    x->mh[slot] = h;
+    memcpy(x->mset + slot * x->W, s, x->W * sizeof(word));
+    x->mk[slot] = k;
+    x->mcount++;
+}
+
+/* ---- loads of one station ---- */
+
+static int tick(Ctx *x) {
+    x->nodes++;
+    if ((x->nodes & 1023) == 0) {
+        if ((x->stop && *x->stop) || now() > x->deadline_time) x->aborted = 1;
+    }
+    if (x->node_limit && x->nodes > x->node_limit) x->aborted = 1;
+    return x->aborted;
+}
+
+static int push_child(Ctx *x, int load, uint64_t hS, uint64_t seq) {
+    size_t need = x->pool_len + x->W + 2;
+    if (need > x->pool_cap) {
+        size_t ncap = x->pool_cap ? x->pool_cap * 2 : 4096;
+        while (ncap < need) ncap *= 2;
+        if (ncap > x->pool_max) { x->aborted = 1; return 0; }
+        word *np = realloc(x->pool, ncap * sizeof(word));
+        if (!np) { x->aborted = 1; return 0; }
+        x->pool = np;
+        x->pool_cap = ncap;
+    }
+    word *e = x->pool + x->pool_len;
+    e[0] = ((uint64_t)(x->c - load) << 32) | (seq & 0xffffffffULL);
+    e[1] = hS;
+    memcpy(e + 2, x->S, x->W * sizeof(word));
+    x->pool_len = need;
+    return 1;
+}
+
+/* Extend the load S (time `load`, highest task `last`) of station k from the available
+ * tasks avail[d]; push every maximal, admissible, undominated load. */
+static void extend(Ctx *x, int k, const word *A, int load, int last, int d, int min_load, uint64_t hS, uint64_t *seq) {
+    if (tick(x)) return;
+    int W = x->W, c = x->c;
+    const word *av = x->avail + (size_t)d * W;
+    word *nav = x->avail + (size_t)(d + 1) * W;
+    int fits_any = 0;
+    for (int w = 0; w < W; w++) {
+        word b = av[w];
+        while (b) {
+            int i = (w << 6) + __builtin_ctzll(b);
+            b &= b - 1;
+            if (load + x->t[i] > c || x->earliest[i] > k) continue;
+            fits_any = 1;
+            if (i <= last) continue;
+            SET(x->S, i);
+            memcpy(nav, av, W * sizeof(word));
+            CLR(nav, i);
+            for (int q = 0; q < x->nsucc[i]; q++) {
+                int s = x->succ[i][q];
+                const word *ps = x->pred + (size_t)s * W;
+                int ok = 1;
+                for (int v = 0; v < W; v++)
+                    if (ps[v] & ~(A[v] | x->S[v])) { ok = 0; break; }
+                if (ok) SET(nav, s);
+            }
+            extend(x, k, A, load + x->t[i], i, d + 1, min_load, hS ^ x->zob[i], seq);
+            CLR(x->S, i);
+            if (x->aborted) return;
+        }
+    }
+    if (fits_any || load == 0 || load < min_load) return;
+    const word *dl = x->deadline + (size_t)k * W;
+    for (int w = 0; w < W; w++)
+        if (dl[w] & ~(A[w] | x->S[w])) return;
+    /* A load of tasks without successors can move to the end of the line, so it is only
+     * tried when every task left has no successors either. */
+    int sink_load = 1, others = 0;
+    for (int w = 0; w < W; w++) {
+        if (x->S[w] & ~x->sinks[w]) { sink_load = 0; break; }
+        if (x->full[w] & ~(A[w] | x->S[w]) & ~x->sinks[w]) others = 1;
+    }
+    if (sink_load && others) return;
+    /* Jackson dominance: j in S replaceable by an available dominating task i. */
+    for (int w = 0; w < W; w++) {
+        word b = x->S[w];
+        while (b) {
+            int j = (w << 6) + __builtin_ctzll(b);
+            b &= b - 1;
+            const word *dj = x->dom + (size_t)j * W;
+            for (int v = 0; v < W; v++) {
+                word cand = dj[v] & av[v];
+                while (cand) {
+                    int i = (v << 6) + __builtin_ctzll(cand);
+                    cand &= cand - 1;
+                    if (load - x->t[j] + x->t[i] <= c && x->earliest[i] <= k) return;
+                }
+            }
+        }
+    }
+    push_child(x, load, hS, (*seq)++);
+}
+
+static int cmp_child(const void *a, const void *b) {
+    word ka = *(const word *)a, kb = *(const word *)b;
+    return ka < kb ? -1 : ka > kb;
+}
+
+/* ---- stations ---- */
+
+static int station(Ctx *x, int k, long long used, uint64_t hA) {
+    int W = x->W;
+    word *A = x->path + (size_t)(k - 1) * W;
+    int done = 1;
+    for (int w = 0; w < W; w++)
+        if (A[w] != x->full[w]) { done = 0; break; }
+    if (done) return FOUND;
+    if (k > x->m) return FAIL;
+    size_t slot;
+    if (mem_find(x, A, hA, &slot) && x->mk[slot] <= k) return FAIL;
+    if (tick(x)) return ABORT;
+    long long rest = x->total - used;
+    if (k - 1 + lb_rest(x, A, rest) > x->m) {
+        mem_put(x, A, hA, k);
+        return FAIL;
+    }
+    long long idle_used = (long long)(k - 1) * x->c - used;
+    long long min_load = x->c - (x->idle_budget - idle_used);
+    /* available tasks: unassigned, all predecessors assigned */
+    word *av = x->avail;
+    memset(av, 0, W * sizeof(word));
+    for (int i = 0; i < x->n; i++) {
+        if (BIT(A, i)) continue;
+        const word *pi = x->pred + (size_t)i * W;
+        int ok = 1;
+        for (int v = 0; v < W; v++)
+            if (pi[v] & ~A[v]) { ok = 0; break; }
+        if (ok) SET(av, i);
+    }
+    memset(x->S, 0, W * sizeof(word));
+    size_t start = x->pool_len;
+    uint64_t seq = 0;
+    extend(x, k, A, 0, -1, 0, (int)(min_load > 0 ? min_load : 0), 0, &seq);
+    if (x->aborted) { x->pool_len = start; return ABORT; }
+    size_t esz = W + 2, count = (x->pool_len - start) / esz;
+    qsort(x->pool + start, count, esz * sizeof(word), cmp_child);
+    word *B = x->path + (size_t)k * W;
+    int result = FAIL;
+    for (size_t ci = 0; ci < count; ci++) {
+        const word *e = x->pool + start + ci * esz; /* pool may move: re-read each time */
+        int load = x->c - (int)(e[0] >> 32);
+        for (int w = 0; w < W; w++) B[w] = A[w] | e[2 + w];
+        int r = station(x, k + 1, used + load, hA ^ e[1]);
+        if (r == FOUND) {
+            e = x->pool + start + ci * esz;
+            memcpy(x->plan + (size_t)(k - 1) * W, e + 2, W * sizeof(word));
+            result = FOUND;
+            break;
+        }
+        if (r == ABORT) { result = ABORT; break; }
+    }
+    x->pool_len = start;
+    if (result == FAIL) mem_put(x, A, hA, k);
+    return result;
+}
+
+/* ---- set-up ---- */
+
+static void ctx_free(Ctx *x) {
+    free(x->t); free(x->earliest); free(x->pred); free(x->nsucc); free(x->dom); free(x->deadline);
+    free(x->full); free(x->sinks); free(x->big); free(x->half);
+    free(x->by_time); free(x->sizes); free(x->ps);
+    for (int q = 0; q < 4; q++) free(x->w6[q]);
+    free(x->zob); free(x->avail); free(x->S); free(x->pool); free(x->mh); free(x->mset); free(x->mk);
+    free(x->path); free(x->plan);
+    if (x->succ) for (int i = 0; i < x->n; i++) free(x->succ[i]);
+    free(x->succ);
+}
+
+/* Run the decision search. Inputs are in internal order already. Returns FOUND/FAIL/ABORT. */
+static int run(Ctx *x) {
+    int n = x->n, W = x->W, m = x->m, c = x->c;
+    for (int i = 0; i < n; i++) if (x->t[i] > c) return FAIL;
+    if (x->total > (long long)m * c) return FAIL;
+    x->idle_budget = (long long)m * c - x->total;
+    x->by_time = malloc((n + 1) * sizeof(int));
+    x->sizes = malloc((n + 1) * sizeof(int));
+    x->ps = malloc((n + 2) * sizeof(long long));
+    if (!x->by_time || !x->sizes || !x->ps) return ABORT;
+    for (int i = 0; i < n; i++) {  /* insertion sort, longest first */
+        int q = i;
+        while (q > 0 && x->t[x->by_time[q - 1]] < x->t[i]) { x->by_time[q] = x->by_time[q - 1]; q--; }
+        x->by_time[q] = i;
+    }
+    /* transitive closures (internal order is topological) */
+    word *allp = calloc((size_t)n * W, sizeof(word)), *alls = calloc((size_t)n * W, sizeof(word));
+    x->earliest = malloc(n * sizeof(int));
+    int *latest = malloc(n * sizeof(int));
+    x->dom = calloc((size_t)n * W, sizeof(word));
+    x->deadline = calloc((size_t)(m + 2) * W, sizeof(word));
+    if (!allp || !alls || !x->earliest || !latest || !x->dom || !x->deadline) {
+        free(allp); free(alls); free(latest); return ABORT;
+    }
+    for (int i = 0; i < n; i++) {
+        word *pi = allp + (size_t)i * W;
+        const word *di = x->pred + (size_t)i * W;
+        for (int p = 0; p < i; p++)
+            if (BIT(di, p)) {
+                for (int v = 0; v < W; v++) pi[v] |= allp[(size_t)p * W + v];
+                SET(pi, p);
+            }
+    }
+    for (int i = n - 1; i >= 0; i--) {
+        word *si = alls + (size_t)i * W;
+        for (int q = 0; q < x->nsucc[i]; q++) {
+            int s = x->succ[i][q];
+            for (int v = 0; v < W; v++) si[v] |= alls[(size_t)s * W + v];
+            SET(si, s);
+        }
+    }
+    word *tmp = malloc(W * sizeof(word));
+    int result = FAIL;
+    for (int i = 0; i < n; i++) {
+        long long sp = x->t[i], ss = x->t[i];
+        for (int v = 0; v < W; v++) tmp[v] = allp[(size_t)i * W + v];
+        for (int p = 0; p < n; p++) if (BIT(tmp, p)) sp += x->t[p];
+        SET(tmp, i);
+        x->earliest[i] = bin_lb_set(x, tmp, sp, c);
+        for (int v = 0; v < W; v++) tmp[v] = alls[(size_t)i * W + v];
+        for (int p = 0; p < n; p++) if (BIT(tmp, p)) ss += x->t[p];
+        SET(tmp, i);
+        latest[i] = m + 1 - bin_lb_set(x, tmp, ss, c);
+        if (x->earliest[i] < 1) x->earliest[i] = 1;
+        if (x->earliest[i] > latest[i]) goto out; /* FAIL: window empty */
+        for (int k = latest[i] < 1 ? 1 : latest[i]; k <= m + 1; k++) SET(x->deadline + (size_t)k * W, i);
+    }
+    /* Jackson dominance: i dominates j when t_i >= t_j and succ*(i) >= succ*(j), ties by index */
+    for (int j = 0; j < n; j++) {
+        const word *sj = alls + (size_t)j * W;
+        for (int i = 0; i < n; i++) {
+            if (i == j || x->t[i] < x->t[j]) continue;
+            const word *si = alls + (size_t)i * W;
+            int sup = 1, eq = 1;
+            for (int v = 0; v < W; v++) {
+                if (sj[v] & ~si[v]) { sup = 0; break; }
+                if (sj[v] != si[v]) eq = 0;
+            }
+            if (!sup) continue;
+            if (x->t[i] == x->t[j] && eq && i > j) continue;
+            SET(x->dom + (size_t)j * W, i);
+        }
+    }
+    x->full = calloc(W, sizeof(word));
+    x->sinks = calloc(W, sizeof(word));
+    x->big = calloc(W, sizeof(word)); x->half = calloc(W, sizeof(word));
+    for (int q = 0; q < 4; q++) x->w6[q] = calloc(W, sizeof(word));
+    x->zob = malloc(n * sizeof(uint64_t) + 8);
+    x->avail = calloc((size_t)(n + 2) * W, sizeof(word));
+    x->S = calloc(W, sizeof(word));
+    x->path = calloc((size_t)(m + 2) * W, sizeof(word));
+    x->plan = calloc((size_t)(m + 1) * W, sizeof(word));
+    x->mcap = 1 << 16;
+    x->mh = calloc(x->mcap, sizeof(uint64_t));
+    x->mset = malloc(x->mcap * W * sizeof(word));
+    x->mk = malloc(x->mcap * sizeof(int));
+    if (!x->full || !x->sinks || !x->big || !x->half || !x->w6[3] || !x->zob || !x->avail || !x->S || !x->path
+        || !x->plan || !x->mh || !x->mset || !x->mk) { result = ABORT; goto out; }
+    uint64_t seed = 0x5EEDULL;
+    for (int i = 0; i < n; i++) {
+        long long ti = x->t[i];
+        SET(x->full, i);
+        if (x->nsucc[i] == 0) SET(x->sinks, i);
+        if (2 * ti > c) SET(x->big, i);
+        else if (2 * ti == c) SET(x->half, i);
+        if (3 * ti > 2 * c) SET(x->w6[0], i);
+        else if (3 * ti == 2 * c) SET(x->w6[1], i);
+        else if (3 * ti > c) SET(x->w6[2], i);
+        else if (3 * ti == c) SET(x->w6[3], i);
+        do x->zob[i] = splitmix(&seed); while (x->zob[i] == 0);
+    }
+    result = station(x, 1, 0, 0x9E3779B97F4A7C15ULL);
+    if (x->aborted && result != FOUND) result = ABORT;
+out:
+    free(allp); free(alls); free(latest); free(tmp);
+    return result;
+}
+
+/* ---- Python binding ---- */
+
+static int int_list(PyObject *seq, int **out, Py_ssize_t *len) {
+    PyObject *f = PySequence_Fast(seq, "expected a sequence of integers");
+    if (!f) return 0;
+    Py_ssize_t n = PySequence_Fast_GET_SIZE(f);
+    int *a = malloc((n ? n : 1) * sizeof(int));
+    if (!a) { Py_DECREF(f); PyErr_NoMemory(); return 0; }
+    for (Py_ssize_t i = 0; i < n; i++) {
+        long v = PyLong_AsLong(PySequence_Fast_GET_ITEM(f, i));
+        if (v == -1 && PyErr_Occurred()) { free(a); Py_DECREF(f); return 0; }
+        a[i] = (int)v;
+    }
+    Py_DECREF(f);
+    *out = a;
+    *len = n;
+    return 1;
+}
+
+PyDoc_STRVAR(feasible_doc,
+"feasible(times, preds, order, c, m, time_limit, stop=None, node_limit=0, memory_mb=1024)\n"
+"-> (status, stations, nodes)\n\n"
+"times[i], preds[i] (direct predecessors) in the caller's numbering; order: a topological\n"
+"order (the search's priority). status is 1 (feasible: stations lists tasks per station, in\n"
+"order), 0 (proved infeasible) or -1 (time, node or memory limit, or stop[0] set).");
+
+static PyObject *py_feasible(PyObject *self, PyObject *args, PyObject *kw) {
+    static char *names[] = {"times", "preds", "order", "c", "m", "time_limit", "stop", "node_limit", "memory_mb", NULL};
+    PyObject *times_o, *preds_o, *order_o, *stop_o = Py_None;
+    int c, m;
+    double time_limit;
+    long long node_limit = 0;
+    long long memory_mb = 1024;
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "OOOiid|OLL", names, &times_o, &preds_o, &order_o, &c, &m,
+                                     &time_limit, &stop_o, &node_limit, &memory_mb))
+        return NULL;
+    Ctx x;
+    memset(&x, 0, sizeof x);
+    int *times = NULL, *order = NULL, *rank = NULL;
+    Py_ssize_t n, n2;
+    Py_buffer stopbuf = {0};
+    int have_stop = 0;
+    PyObject *result = NULL;
+    if (!int_list(times_o, &times, &n)) return NULL;
+    if (!int_list(order_o, &order, &n2)) { free(times); return NULL; }
+    if (n2 != n || PySequence_Size(preds_o) != n) {
+        PyErr_SetString(PyExc_ValueError, "times, preds and order must have the same length");
+        goto fail;
+    }
+    if (c <= 0 || m < 0) { PyErr_SetString(PyExc_ValueError, "c must be positive and m non-negative"); goto fail; }
+    x.n = (int)n;
+    x.W = (int)((n + 63) / 64);
+    if (x.W == 0) x.W = 1;
+    x.c = c;
+    x.m = m;
+    rank = malloc((n ? n : 1) * sizeof(int));
+    for (Py_ssize_t i = 0; i < n; i++) rank[i] = -1;
+    for (Py_ssize_t r = 0; r < n; r++) {
+        if (order[r] < 0 || order[r] >= n || rank[order[r]] != -1) {
+            PyErr_SetString(PyExc_ValueError, "order must be a permutation of the tasks");
+            goto fail;
+        }
+        rank[order[r]] = (int)r;
+    }
+    x.t = malloc((n ? n : 1) * sizeof(int));
+    x.pred = calloc((size_t)(n ? n : 1) * x.W, sizeof(word));
+    x.succ = calloc(n ? n : 1, sizeof(int *));
+    x.nsucc = calloc(n ? n : 1, sizeof(int));
+    for (Py_ssize_t i = 0; i < n; i++) {
+        x.t[rank[i]] = times[i];
+        x.total += times[i];
+        if (times[i] < 0) { PyErr_SetString(PyExc_ValueError, "task times must be non-negative"); goto fail; }
+    }
+    for (Py_ssize_t j = 0; j < n; j++) {
+        PyObject *pj = PySequence_GetItem(preds_o, j);
+        if (!pj) goto fail;
+        int *pl; Py_ssize_t np;
+        int ok = int_list(pj, &pl, &np);
+        Py_DECREF(pj);
+        if (!ok) goto fail;
+        for (Py_ssize_t q = 0; q < np; q++) {
+            int i = pl[q];
+            if (i < 0 || i >= n || rank[i] >= rank[j]) {
+                free(pl);
+                PyErr_SetString(PyExc_ValueError, "order must be topological and predecessors in range");
+                goto fail;
+            }
+            word *pr = x.pred + (size_t)rank[j] * x.W;
+            if (!BIT(pr, rank[i])) { SET(pr, rank[i]); x.nsucc[rank[i]]++; }
+        }
+        free(pl);
+    }
+    for (Py_ssize_t i = 0; i < n; i++) {
+        x.succ[i] = malloc((x.nsucc[i] ? x.nsucc[i] : 1) * sizeof(int));
+        x.nsucc[i] = 0;
+    }
+    for (int j = 0; j < x.n; j++)
+        for (int i = 0; i < j; i++)
+            if (BIT(x.pred + (size_t)j * x.W, i)) x.succ[i][x.nsucc[i]++] = j;
+    if (stop_o != Py_None) {
+        if (PyObject_GetBuffer(stop_o, &stopbuf, PyBUF_SIMPLE) < 0) goto fail;
+        have_stop = 1;
+        if (stopbuf.len < 1) { PyErr_SetString(PyExc_ValueError, "stop must hold at least one byte"); goto fail; }
+        x.stop = (volatile const char *)stopbuf.buf;
+    }
+    x.node_limit = node_limit;
+    x.pool_max = (size_t)(memory_mb > 0 ? memory_mb : 1024) * (1 << 20) / sizeof(word) / 2;
+    x.mmax = (size_t)(memory_mb > 0 ? memory_mb : 1024) * (1 << 20) / 2 / ((x.W + 2) * sizeof(word));
+    int status;
+    Py_BEGIN_ALLOW_THREADS
+    x.deadline_time = now() + time_limit;
+    status = run(&x);
+    Py_END_ALLOW_THREADS
+    PyObject *plan = Py_None;
+    Py_INCREF(Py_None);
+    if (status == FOUND) {
+        Py_DECREF(plan);
+        plan = PyList_New(0);
+        for (int k = 0; k < m && plan; k++) {
+            PyObject *st = PyList_New(0);
+            const word *s = x.plan + (size_t)k * x.W;
+            for (int r = 0; r < x.n; r++)
+                if (BIT(s, r)) {
+                    PyObject *v = PyLong_FromLong(order[r]);
+                    PyList_Append(st, v);
+                    Py_DECREF(v);
+                }
+            PyList_Append(plan, st);
+            Py_DECREF(st);
+        }
+    }
+    result = Py_BuildValue("(iNL)", status == FOUND ? 1 : status == FAIL ? 0 : -1, plan, x.nodes);
+fail:
+    if (have_stop) PyBuffer_Release(&stopbuf);
+    ctx_free(&x);
+    free(times); free(order); free(rank);
+    return result;
+}
+
+static PyMethodDef methods[] = {
+    {"feasible", (PyCFunction)(void (*)(void))py_feasible, METH_VARARGS | METH_KEYWORDS, feasible_doc},
+    {NULL, NULL, 0, NULL},
+};
+
+static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_bbr", "Compiled SALBP feasibility search.", -1, methods};
+
+PyMODINIT_FUNC PyInit__bbr(void) { return PyModule_Create(&module); }
