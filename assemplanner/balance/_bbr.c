@@ -12,7 +12,8 @@
  * t_i >= t_j and succ*(i) >= succ*(j) could replace j).  The remaining tasks must fit the
  * remaining stations by the bin-packing bounds LB1-LB3, and every set of assigned tasks
  * that was searched is remembered with its station number, so it is never searched again.
- * The loads of a station are all generated first and tried fullest first.
+ * The loads of a station are all generated first and tried fullest first (then those with
+ * the fewest tasks, which keeps small tasks for filling later stations).
  *
  * The search is complete: "infeasible" is a proof.  It holds no Python objects while it
  * runs, so it releases the GIL (the exact solver races CP-SAT in another thread).
@@ -48,7 +49,8 @@ typedef struct {
     /* scratch for generating the loads of one station */
     word *avail;       /* (n+2)*W, one bitset per extension depth */
     word *S;           /* current load */
-    /* children pool: each child is [key, hash, S...] */
+    long long *reach;  /* reach[i]: time of the tasks >= i that could still join this station */
+    /* children pool: each child is [idle, size and sequence, hash, S...] */
     word *pool;
     size_t pool_len, pool_cap, pool_max;
     /* memory of searched states */
@@ -227,7 +229,7 @@ static int tick(Ctx *x) {
 }
 
 static int push_child(Ctx *x, int load, uint64_t hS, uint64_t seq) {
-    size_t need = x->pool_len + x->W + 2;
+    size_t need = x->pool_len + x->W + 3;
     if (need > x->pool_cap) {
         size_t ncap = x->pool_cap ? x->pool_cap * 2 : 4096;
         while (ncap < need) ncap *= 2;
@@ -238,9 +240,12 @@ static int push_child(Ctx *x, int load, uint64_t hS, uint64_t seq) {
         x->pool_cap = ncap;
     }
     word *e = x->pool + x->pool_len;
-    e[0] = ((uint64_t)(x->c - load) << 32) | (seq & 0xffffffffULL);
-    e[1] = hS;
-    memcpy(e + 2, x->S, x->W * sizeof(word));
+    int size = 0;
+    for (int w = 0; w < x->W; w++) size += __builtin_popcountll(x->S[w]);
+    e[0] = (uint64_t)(x->c - load);            /* fullest first, */
+    e[1] = ((uint64_t)size << 40) | (seq & 0xffffffffffULL);  /* then fewest tasks, then generation order */
+    e[2] = hS;
+    memcpy(e + 3, x->S, x->W * sizeof(word));
     x->pool_len = need;
     return 1;
 }
@@ -249,6 +254,8 @@ static int push_child(Ctx *x, int load, uint64_t hS, uint64_t seq) {
  * tasks avail[d]; push every maximal, admissible, undominated load. */
 static void extend(Ctx *x, int k, const word *A, int load, int last, int d, int min_load, uint64_t hS, uint64_t *seq) {
     if (tick(x)) return;
+    /* Tasks join in increasing index, so the load can grow at most by reach[last + 1]. */
+    if (load + x->reach[last + 1] < min_load) return;
     int W = x->W, c = x->c;
     const word *av = x->avail + (size_t)d * W;
     word *nav = x->avail + (size_t)(d + 1) * W;
@@ -310,8 +317,9 @@ static void extend(Ctx *x, int k, const word *A, int load, int last, int d, int 
 }
 
 static int cmp_child(const void *a, const void *b) {
-    word ka = *(const word *)a, kb = *(const word *)b;
-    return ka < kb ? -1 : ka > kb;
+    const word *ea = a, *eb = b;
+    if (ea[0] != eb[0]) return ea[0] < eb[0] ? -1 : 1;
+    return ea[1] < eb[1] ? -1 : ea[1] > eb[1];
 }
 
 /* ---- stations ---- */
@@ -346,22 +354,25 @@ static int station(Ctx *x, int k, long long used, uint64_t hA) {
         if (ok) SET(av, i);
     }
     memset(x->S, 0, W * sizeof(word));
+    x->reach[x->n] = 0;
+    for (int i = x->n - 1; i >= 0; i--)
+        x->reach[i] = x->reach[i + 1] + (!BIT(A, i) && x->earliest[i] <= k ? x->t[i] : 0);
     size_t start = x->pool_len;
     uint64_t seq = 0;
     extend(x, k, A, 0, -1, 0, (int)(min_load > 0 ? min_load : 0), 0, &seq);
     if (x->aborted) { x->pool_len = start; return ABORT; }
-    size_t esz = W + 2, count = (x->pool_len - start) / esz;
+    size_t esz = W + 3, count = (x->pool_len - start) / esz;
     qsort(x->pool + start, count, esz * sizeof(word), cmp_child);
     word *B = x->path + (size_t)k * W;
     int result = FAIL;
     for (size_t ci = 0; ci < count; ci++) {
         const word *e = x->pool + start + ci * esz; /* pool may move: re-read each time */
-        int load = x->c - (int)(e[0] >> 32);
-        for (int w = 0; w < W; w++) B[w] = A[w] | e[2 + w];
-        int r = station(x, k + 1, used + load, hA ^ e[1]);
+        int load = x->c - (int)e[0];
+        for (int w = 0; w < W; w++) B[w] = A[w] | e[3 + w];
+        int r = station(x, k + 1, used + load, hA ^ e[2]);
         if (r == FOUND) {
             e = x->pool + start + ci * esz;
-            memcpy(x->plan + (size_t)(k - 1) * W, e + 2, W * sizeof(word));
+            memcpy(x->plan + (size_t)(k - 1) * W, e + 3, W * sizeof(word));
             result = FOUND;
             break;
         }
@@ -379,7 +390,7 @@ static void ctx_free(Ctx *x) {
     free(x->full); free(x->sinks); free(x->big); free(x->half);
     free(x->by_time); free(x->sizes); free(x->ps);
     for (int q = 0; q < 4; q++) free(x->w6[q]);
-    free(x->zob); free(x->avail); free(x->S); free(x->pool); free(x->mh); free(x->mset); free(x->mk);
+    free(x->zob); free(x->avail); free(x->S); free(x->reach); free(x->pool); free(x->mh); free(x->mset); free(x->mk);
     free(x->path); free(x->plan);
     if (x->succ) for (int i = 0; i < x->n; i++) free(x->succ[i]);
     free(x->succ);
@@ -465,13 +476,14 @@ static int run(Ctx *x) {
     x->zob = malloc(n * sizeof(uint64_t) + 8);
     x->avail = calloc((size_t)(n + 2) * W, sizeof(word));
     x->S = calloc(W, sizeof(word));
+    x->reach = malloc((n + 2) * sizeof(long long));
     x->path = calloc((size_t)(m + 2) * W, sizeof(word));
     x->plan = calloc((size_t)(m + 1) * W, sizeof(word));
     x->mcap = 1 << 16;
     x->mh = calloc(x->mcap, sizeof(uint64_t));
     x->mset = malloc(x->mcap * W * sizeof(word));
     x->mk = malloc(x->mcap * sizeof(int));
-    if (!x->full || !x->sinks || !x->big || !x->half || !x->w6[3] || !x->zob || !x->avail || !x->S || !x->path
+    if (!x->full || !x->sinks || !x->big || !x->half || !x->w6[3] || !x->zob || !x->avail || !x->S || !x->reach || !x->path
         || !x->plan || !x->mh || !x->mset || !x->mk) { result = ABORT; goto out; }
     uint64_t seed = 0x5EEDULL;
     for (int i = 0; i < n; i++) {

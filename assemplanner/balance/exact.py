@@ -368,29 +368,42 @@ def solve(problem: Problem, objective: str, time_limit: float = 10.0, workers: i
         m = spec.m
         nonempty = spec.fixed
         ub = max(sum(inst.times[i] for i in st) for st in plan) if plan is not None else None
-        hi = (ub - 1) if ub is not None else (spec.c if spec.c is not None else inst.total)
+        hi = ub if ub is not None else (spec.c if spec.c is not None else inst.total)
         proven = lb  # every c below `proven` is infeasible
-        lo = lb  # bisection floor (may pass `proven` after an undecided check)
-        first = True
-        while lo <= hi and _time.monotonic() < deadline:
-            mid = lo if first else (lo + hi) // 2
-            first = False
+        best = ub  # the incumbent's cycle time
+
+        def check(cv: int, budget: float) -> str:
+            nonlocal plan, best, proven, iterations
             iterations += 1
-            left = deadline - _time.monotonic()
-            # The first check (at the bound) is the one most likely to be optimal; later ones
-            # share what is left, so an undecided check never eats the whole budget.
-            budget = left if mid == hi else left * 0.5
-            res = feasible(ctx, mid, m, nonempty, budget, workers, hint=plan)
+            res = feasible(ctx, cv, m, nonempty, budget, workers, hint=plan)
             if res.status == FEASIBLE:
                 plan = res.plan
-                hi = max(sum(inst.times[i] for i in st) for st in plan) - 1
+                best = max(sum(inst.times[i] for i in st) for st in plan)
             elif res.status == INFEASIBLE:
-                proven = max(proven, mid + 1)  # feasibility is monotone in c
-                lo = mid + 1
-            else:
-                lo = mid + 1  # undecided: look for better plans above it
+                proven = max(proven, cv + 1)  # feasibility is monotone in c
+            return res.status
+
+        # 1. The bound itself: often optimal, and then a plan there ends the search.
+        if best is None or proven < best:
+            check(proven, (deadline - _time.monotonic()) * (0.25 if best is not None else 1.0))
+        # 2. Down from the incumbent: a check at best - 1 finds a better plan or proves the
+        #    incumbent optimal; while the gap is wide, bisection probes with a small share of
+        #    the budget raise the bound or lower the incumbent faster.
+        probing = True
+        while best is not None and proven < best and _time.monotonic() < deadline:
+            left = deadline - _time.monotonic()
+            if probing and best - proven > 4:
+                if check((proven + best) // 2, left * 0.15) == UNKNOWN:
+                    probing = False
+                continue
+            if check(best - 1, left) == UNKNOWN:
+                break
+        while best is None and proven <= hi and _time.monotonic() < deadline:
+            # No plan yet (side constraints): look upwards from the bound.
+            if check(proven, deadline - _time.monotonic()) == UNKNOWN:
+                break
         if plan is None:
-            if proven > hi and (spec.c is None or proven > spec.c):
+            if proven > hi:
                 raise CheckFailed(f"no plan meets the constraints on {m} stations"
                                   + (f" within cycle time {spec.seconds(spec.c):g} s" if spec.c is not None else ""))
             raise CheckFailed(f"no plan found within the time limit of {time_limit:g} s", "--time-limit")
