@@ -84,8 +84,13 @@ def test_otto_n20_sample():
             assert int(r["lower_bound"]) <= sol.value <= int(r["upper_bound"]) or sol.status != "optimal"
 
 
+ENGINES = [pytest.param("compiled", marks=pytest.mark.skipif(search._bbr is None, reason="the C search core was not built")),
+           "python"]
+
+
+@pytest.mark.parametrize("engine", ENGINES)
 @pytest.mark.parametrize("seed", range(8))
-def test_search_agrees_with_cp_sat_and_brute_force(seed):
+def test_search_agrees_with_cp_sat_and_brute_force(seed, engine):
     rng = random.Random(seed)
     n = 10
     times = [rng.randint(1, 12) for _ in range(n)]
@@ -98,7 +103,7 @@ def test_search_agrees_with_cp_sat_and_brute_force(seed):
     for m in (best - 1, best):
         if m < 1:
             continue
-        status, plan = search.feasible(inst, c, m, time_limit=30)
+        status, plan = search.feasible(inst, c, m, time_limit=30, engine=engine)
         cp = exact.feasible(ctx, c, m, False, 30, 1, portfolio=False)
         expected = "feasible" if m >= best else "infeasible"
         assert status == expected
@@ -108,3 +113,69 @@ def test_search_agrees_with_cp_sat_and_brute_force(seed):
             assert all(sum(times[i] for i in st) <= c for st in plan)
             where = {i: k for k, st in enumerate(plan) for i in st}
             assert all(where[a - 1] <= where[b - 1] for a, b in prec)
+
+
+def _random_instance(rng: random.Random, n: int, density: float) -> tuple[Instance, list[int], list[tuple[int, int]]]:
+    times = [rng.choice([rng.randint(1, 5), rng.randint(5, 30)]) for _ in range(n)]
+    prec = [(i, j) for i in range(n) for j in range(i + 1, n) if rng.random() < density]
+    perm = list(range(n))
+    rng.shuffle(perm)  # task numbering unrelated to the topological order
+    p = Problem(tasks=[Task(f"t{perm[i]}", times[i]) for i in range(n)],
+                precedence=[(f"t{perm[a]}", f"t{perm[b]}") for a, b in prec])
+    inst = Instance.from_problem(p)
+    return inst, inst.times, [(a, b) for a in range(n) for b in inst.succs[a]]
+
+
+def _assert_plan(inst: Instance, plan: list[list[int]], c: int, m: int) -> None:
+    assert len([st for st in plan if st]) <= m
+    assert sorted(i for st in plan for i in st) == list(range(inst.n))
+    assert all(sum(inst.times[i] for i in st) <= c for st in plan)
+    where = {i: k for k, st in enumerate(plan) for i in st}
+    assert all(where[a] <= where[b] for a in range(inst.n) for b in inst.succs[a])
+
+
+@pytest.mark.skipif(search._bbr is None, reason="the C search core was not built")
+@pytest.mark.parametrize("seed", range(12))
+def test_compiled_and_python_search_agree(seed):
+    """Both engines are complete, so they must give the same answer at every (c, m) near
+    the optimum; the compiled one prunes more (dominance, sink stations, L2), which must
+    never cost a solution."""
+    rng = random.Random(1000 + seed)
+    inst, times, _ = _random_instance(rng, rng.randint(14, 24), rng.choice([0.05, 0.15, 0.3]))
+    c = max(times) + rng.randint(0, 25)
+    lb = -(-sum(times) // c)
+    for m in (lb, lb + 1, lb + 2):
+        fast, plan = search.feasible(inst, c, m, time_limit=60, engine="compiled")
+        slow, _ = search.feasible(inst, c, m, time_limit=60, engine="python")
+        assert fast == slow, (seed, c, m)
+        assert fast in ("feasible", "infeasible")
+        if plan is not None:
+            _assert_plan(inst, plan, c, m)
+
+
+@pytest.mark.skipif(search._bbr is None, reason="the C search core was not built")
+def test_compiled_core_rejects_bad_input():
+    times, preds = [3, 4, 5], [[], [0], [1]]
+    with pytest.raises(ValueError, match="topological"):
+        search._bbr.feasible(times, preds, [2, 1, 0], 10, 2, 1.0)
+    with pytest.raises(ValueError, match="permutation"):
+        search._bbr.feasible(times, preds, [0, 0, 1], 10, 2, 1.0)
+    with pytest.raises(ValueError, match="same length"):
+        search._bbr.feasible(times, preds[:2], [0, 1, 2], 10, 2, 1.0)
+    with pytest.raises(ValueError, match="positive"):
+        search._bbr.feasible(times, preds, [0, 1, 2], 0, 2, 1.0)
+    assert search._bbr.feasible(times, preds, [0, 1, 2], 12, 1, 1.0)[:2] == (1, [[0, 1, 2]])
+    assert search._bbr.feasible(times, preds, [0, 1, 2], 11, 1, 1.0)[0] == 0
+    assert search._bbr.feasible([], [], [], 5, 0, 1.0)[:2] == (1, [])
+
+
+@needs_data
+@pytest.mark.skipif(search._bbr is None, reason="the C search core was not built")
+def test_compiled_core_stops_when_flagged():
+    """The exact solver races CP-SAT and sets the flag when CP-SAT answers first; a search
+    that needs more than a few thousand nodes (WEE-MAG at c = 49 on its bound, 31 stations,
+    is infeasible only by a long proof) must then answer 'unknown', not 'infeasible'."""
+    inst = Instance.from_problem(read_problem(SALBP / "scholl" / "instances" / "WEE-MAG.IN2"))
+    flag = bytearray(b"\x01")
+    assert search.feasible(inst, 49, 31, time_limit=60, stop=flag, engine="compiled") == ("unknown", None)
+    assert search.feasible(inst, 49, 31, time_limit=60, node_limit=5000, engine="compiled") == ("unknown", None)

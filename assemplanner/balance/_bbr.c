@@ -65,6 +65,7 @@ typedef struct {
     double deadline_time;
     volatile const char *stop;
     int aborted;
+    int best_first;    /* 1: cyclic best-first search, 0: depth-first */
 } Ctx;
 
 static double now(void) {
@@ -322,24 +323,10 @@ static int cmp_child(const void *a, const void *b) {
     return ea[1] < eb[1] ? -1 : ea[1] > eb[1];
 }
 
-/* ---- stations ---- */
-
-static int station(Ctx *x, int k, long long used, uint64_t hA) {
+/* Generate the loads of station k after the assigned set A (time `used`) into the pool
+ * (from its current end); -1 when the search must stop, else the number of loads. */
+static long long gen_loads(Ctx *x, int k, const word *A, long long used) {
     int W = x->W;
-    word *A = x->path + (size_t)(k - 1) * W;
-    int done = 1;
-    for (int w = 0; w < W; w++)
-        if (A[w] != x->full[w]) { done = 0; break; }
-    if (done) return FOUND;
-    if (k > x->m) return FAIL;
-    size_t slot;
-    if (mem_find(x, A, hA, &slot) && x->mk[slot] <= k) return FAIL;
-    if (tick(x)) return ABORT;
-    long long rest = x->total - used;
-    if (k - 1 + lb_rest(x, A, rest) > x->m) {
-        mem_put(x, A, hA, k);
-        return FAIL;
-    }
     long long idle_used = (long long)(k - 1) * x->c - used;
     long long min_load = x->c - (x->idle_budget - idle_used);
     /* available tasks: unassigned, all predecessors assigned */
@@ -360,7 +347,30 @@ static int station(Ctx *x, int k, long long used, uint64_t hA) {
     size_t start = x->pool_len;
     uint64_t seq = 0;
     extend(x, k, A, 0, -1, 0, (int)(min_load > 0 ? min_load : 0), 0, &seq);
-    if (x->aborted) { x->pool_len = start; return ABORT; }
+    if (x->aborted) { x->pool_len = start; return -1; }
+    return (long long)((x->pool_len - start) / (W + 3));
+}
+
+/* ---- depth-first ---- */
+
+static int station(Ctx *x, int k, long long used, uint64_t hA) {
+    int W = x->W;
+    word *A = x->path + (size_t)(k - 1) * W;
+    int done = 1;
+    for (int w = 0; w < W; w++)
+        if (A[w] != x->full[w]) { done = 0; break; }
+    if (done) return FOUND;
+    if (k > x->m) return FAIL;
+    size_t slot;
+    if (mem_find(x, A, hA, &slot) && x->mk[slot] <= k) return FAIL;
+    if (tick(x)) return ABORT;
+    long long rest = x->total - used;
+    if (k - 1 + lb_rest(x, A, rest) > x->m) {
+        mem_put(x, A, hA, k);
+        return FAIL;
+    }
+    size_t start = x->pool_len;
+    if (gen_loads(x, k, A, used) < 0) return ABORT;
     size_t esz = W + 3, count = (x->pool_len - start) / esz;
     qsort(x->pool + start, count, esz * sizeof(word), cmp_child);
     word *B = x->path + (size_t)k * W;
@@ -380,6 +390,161 @@ static int station(Ctx *x, int k, long long used, uint64_t hA) {
     }
     x->pool_len = start;
     if (result == FAIL) mem_put(x, A, hA, k);
+    return result;
+}
+
+/* ---- cyclic best-first ---- */
+/* States (assigned set, next station k) wait in one heap per station, best (least idle so
+ * far, then fewest tasks) first; the search takes the best state of each station in turn,
+ * so it neither dives into one corner (depth-first) nor floods one level (breadth-first).
+ * Every state is generated at most once per station number thanks to the memory. */
+
+typedef struct { word idle, tie; size_t idx; } Item;
+typedef struct { Item *a; size_t len, cap; } Heap;
+
+static int item_less(const Item *p, const Item *q) {
+    return p->idle != q->idle ? p->idle < q->idle : p->tie < q->tie;
+}
+
+static int heap_push(Heap *h, Item it) {
+    if (h->len == h->cap) {
+        size_t ncap = h->cap ? h->cap * 2 : 1024;
+        Item *na = realloc(h->a, ncap * sizeof(Item));
+        if (!na) return 0;
+        h->a = na;
+        h->cap = ncap;
+    }
+    size_t i = h->len++;
+    while (i > 0) {
+        size_t p = (i - 1) / 2;
+        if (!item_less(&it, &h->a[p])) break;
+        h->a[i] = h->a[p];
+        i = p;
+    }
+    h->a[i] = it;
+    return 1;
+}
+
+static Item heap_pop(Heap *h) {
+    Item top = h->a[0], last = h->a[--h->len];
+    size_t i = 0;
+    for (;;) {
+        size_t l = 2 * i + 1, r = l + 1, b = i;
+        const Item *bv = &last;
+        if (l < h->len && item_less(&h->a[l], bv)) { b = l; bv = &h->a[l]; }
+        if (r < h->len && item_less(&h->a[r], bv)) b = r;
+        if (b == i) break;
+        h->a[i] = h->a[b];
+        i = b;
+    }
+    if (h->len) h->a[i] = last;
+    return top;
+}
+
+typedef struct {
+    word *set;         /* W per state */
+    long long *used;
+    uint64_t *hash;
+    size_t *parent;
+    int *k;
+    size_t len, cap, max;
+} States;
+
+static size_t state_add(States *st, int W, const word *set, long long used, uint64_t h, size_t parent, int k) {
+    if (st->len == st->cap) {
+        size_t ncap = st->cap ? st->cap * 2 : 4096;
+        if (ncap > st->max) return (size_t)-1;
+        word *ns = realloc(st->set, ncap * W * sizeof(word));
+        if (ns) st->set = ns;
+        long long *nu = realloc(st->used, ncap * sizeof(long long));
+        if (nu) st->used = nu;
+        uint64_t *nh = realloc(st->hash, ncap * sizeof(uint64_t));
+        if (nh) st->hash = nh;
+        size_t *np = realloc(st->parent, ncap * sizeof(size_t));
+        if (np) st->parent = np;
+        int *nk = realloc(st->k, ncap * sizeof(int));
+        if (nk) st->k = nk;
+        if (!ns || !nu || !nh || !np || !nk) return (size_t)-1;
+        st->cap = ncap;
+    }
+    size_t i = st->len++;
+    memcpy(st->set + i * W, set, W * sizeof(word));
+    st->used[i] = used;
+    st->hash[i] = h;
+    st->parent[i] = parent;
+    st->k[i] = k;
+    return i;
+}
+
+static int best_first(Ctx *x) {
+    int W = x->W, m = x->m, result = FAIL;
+    States st = {0};
+    st.max = x->mmax;
+    Heap *heaps = calloc(m + 2, sizeof(Heap));
+    word *B = malloc(W * sizeof(word));
+    if (!heaps || !B) { free(heaps); free(B); return ABORT; }
+    memset(B, 0, W * sizeof(word));
+    uint64_t h0 = 0x9E3779B97F4A7C15ULL, seq = 0;
+    size_t root = state_add(&st, W, B, 0, h0, (size_t)-1, 1);
+    if (root == (size_t)-1 || !heap_push(&heaps[1], (Item){0, 0, root})) { result = ABORT; goto done; }
+    mem_put(x, B, h0, 1);
+    int level = 1;
+    for (;;) {
+        int l = 0;
+        for (int q = 0; q < m; q++) {
+            int cand = (level - 1 + q) % m + 1;
+            if (heaps[cand].len) { l = cand; break; }
+        }
+        if (!l) break;  /* every state searched: infeasible */
+        level = l % m + 1;
+        size_t s = heap_pop(&heaps[l]).idx;
+        const word *A = st.set + s * W;
+        int k = st.k[s];
+        size_t slot;
+        if (mem_find(x, A, st.hash[s], &slot) && x->mk[slot] < k) continue;  /* reached with fewer stations */
+        if (tick(x)) { result = ABORT; break; }
+        long long used = st.used[s];
+        uint64_t hA = st.hash[s];
+        if (k - 1 + lb_rest(x, A, x->total - used) > m) continue;
+        size_t start = x->pool_len;
+        long long count = gen_loads(x, k, st.set + s * W, used);
+        if (count < 0) { result = ABORT; break; }
+        for (long long ci = 0; ci < count && result == FAIL; ci++) {
+            const word *e = x->pool + start + ci * (W + 3);
+            A = st.set + s * W;  /* the state store may have moved */
+            int done = 1;
+            for (int w = 0; w < W; w++) {
+                B[w] = A[w] | e[3 + w];
+                if (B[w] != x->full[w]) done = 0;
+            }
+            long long used2 = used + (x->c - (long long)e[0]);
+            if (done) {
+                memcpy(x->plan + (size_t)(k - 1) * W, e + 3, W * sizeof(word));
+                for (size_t q = s; st.parent[q] != (size_t)-1; q = st.parent[q]) {
+                    const word *cur = st.set + q * W, *par = st.set + st.parent[q] * W;
+                    for (int w = 0; w < W; w++) x->plan[(size_t)(st.k[q] - 2) * W + w] = cur[w] & ~par[w];
+                }
+                result = FOUND;
+                break;
+            }
+            if (k + 1 > m) continue;
+            uint64_t hB = hA ^ e[2];
+            if (mem_find(x, B, hB, &slot) && x->mk[slot] <= k + 1) continue;
+            mem_put(x, B, hB, k + 1);
+            if (k + lb_rest(x, B, x->total - used2) > m) continue;
+            size_t ns = state_add(&st, W, B, used2, hB, s, k + 1);
+            int size = 0;
+            for (int w = 0; w < W; w++) size += __builtin_popcountll(B[w]);
+            Item it = {(word)((long long)k * x->c - used2), ((word)size << 40) | (seq++ & 0xffffffffffULL), ns};
+            if (ns == (size_t)-1 || !heap_push(&heaps[k + 1], it)) { result = ABORT; break; }
+        }
+        x->pool_len = start;
+        if (result != FAIL) break;
+    }
+done:
+    for (int l = 0; l <= m + 1; l++) free(heaps[l].a);
+    free(heaps); free(B);
+    free(st.set); free(st.used); free(st.hash); free(st.parent); free(st.k);
     return result;
 }
 
@@ -498,7 +663,7 @@ static int run(Ctx *x) {
         else if (3 * ti == c) SET(x->w6[3], i);
         do x->zob[i] = splitmix(&seed); while (x->zob[i] == 0);
     }
-    result = station(x, 1, 0, 0x9E3779B97F4A7C15ULL);
+    result = x->best_first ? best_first(x) : station(x, 1, 0, 0x9E3779B97F4A7C15ULL);
     if (x->aborted && result != FOUND) result = ABORT;
 out:
     free(allp); free(alls); free(latest); free(tmp);
@@ -525,21 +690,24 @@ static int int_list(PyObject *seq, int **out, Py_ssize_t *len) {
 }
 
 PyDoc_STRVAR(feasible_doc,
-"feasible(times, preds, order, c, m, time_limit, stop=None, node_limit=0, memory_mb=1024)\n"
+"feasible(times, preds, order, c, m, time_limit, stop=None, node_limit=0, memory_mb=1024,\n"
+"         best_first=False)\n"
 "-> (status, stations, nodes)\n\n"
 "times[i], preds[i] (direct predecessors) in the caller's numbering; order: a topological\n"
 "order (the search's priority). status is 1 (feasible: stations lists tasks per station, in\n"
 "order), 0 (proved infeasible) or -1 (time, node or memory limit, or stop[0] set).");
 
 static PyObject *py_feasible(PyObject *self, PyObject *args, PyObject *kw) {
-    static char *names[] = {"times", "preds", "order", "c", "m", "time_limit", "stop", "node_limit", "memory_mb", NULL};
+    static char *names[] = {"times", "preds", "order", "c", "m", "time_limit", "stop", "node_limit", "memory_mb",
+                            "best_first", NULL};
     PyObject *times_o, *preds_o, *order_o, *stop_o = Py_None;
     int c, m;
     double time_limit;
     long long node_limit = 0;
     long long memory_mb = 1024;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "OOOiid|OLL", names, &times_o, &preds_o, &order_o, &c, &m,
-                                     &time_limit, &stop_o, &node_limit, &memory_mb))
+    int best_first_flag = 0;
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "OOOiid|OLLp", names, &times_o, &preds_o, &order_o, &c, &m,
+                                     &time_limit, &stop_o, &node_limit, &memory_mb, &best_first_flag))
         return NULL;
     Ctx x;
     memset(&x, 0, sizeof x);
@@ -611,6 +779,7 @@ static PyObject *py_feasible(PyObject *self, PyObject *args, PyObject *kw) {
         x.stop = (volatile const char *)stopbuf.buf;
     }
     x.node_limit = node_limit;
+    x.best_first = best_first_flag;
     x.pool_max = (size_t)(memory_mb > 0 ? memory_mb : 1024) * (1 << 20) / sizeof(word) / 2;
     x.mmax = (size_t)(memory_mb > 0 ? memory_mb : 1024) * (1 << 20) / 2 / ((x.W + 2) * sizeof(word));
     int status;

@@ -237,18 +237,25 @@ def _portfolio(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float
 
 def _search_both_ways(ctx: H.Context, c: int, m: int, time_limit: float, stop: bytearray) -> tuple[str, Optional[list[list[int]]]]:
     """The station-oriented search forwards and on the reversed graph (often far easier one
-    way, Scholl & Klein 1997), in alternating slices that double in length."""
+    way, Scholl & Klein 1997), depth-first and (compiled engine) cyclic best-first, in
+    rounds of slices that double in length. Depth-first gets the larger slices: both orders
+    need the same search to prove infeasibility, best-first only finds plans sooner on some
+    long lines."""
     from assemplanner.balance import search
 
     deadline = _time.monotonic() + time_limit
     rev = ctx.inst.reversed()
+    variants = [(False, False, 1.0), (True, False, 1.0)]
+    if search.ENGINE == "compiled":
+        variants += [(False, True, 0.5), (True, True, 0.5)]
     slice_ = 0.1
     while True:
-        for backwards in (False, True):
+        for backwards, best_first, share in variants:
             left = deadline - _time.monotonic()
             if left <= 0 or stop[0]:
                 return search.UNKNOWN, None
-            status, plan = search.feasible(rev if backwards else ctx.inst, c, m, min(slice_, left), stop=stop)
+            status, plan = search.feasible(rev if backwards else ctx.inst, c, m, min(slice_ * share, left),
+                                           stop=stop, best_first=best_first)
             if status == search.INFEASIBLE:
                 return status, None
             if status == search.FEASIBLE:

@@ -45,18 +45,21 @@ class _Timeout(Exception):
 
 
 def feasible(inst: Instance, c: int, m: int, time_limit: float, node_limit: Optional[int] = None,
-             stop: Optional[bytearray] = None, engine: Optional[str] = None) -> tuple[str, Optional[list[list[int]]]]:
+             stop: Optional[bytearray] = None, engine: Optional[str] = None,
+             best_first: bool = False) -> tuple[str, Optional[list[list[int]]]]:
     """('feasible', stations) | ('infeasible', None) | ('unknown', None).
 
     `stop`: a one-byte flag another thread sets to end the search early (answer 'unknown').
-    `engine`: 'compiled' or 'python'; default `ENGINE`."""
+    `engine`: 'compiled' or 'python'; default `ENGINE`. `best_first` (compiled only): cyclic
+    best-first order instead of depth-first (same states, same proofs; finds plans sooner
+    on long lines)."""
     engine = engine or ENGINE
     if engine == "compiled":
         if _bbr is None:
             raise RuntimeError("the compiled search core is not installed")
         order = priority_order(inst)
         code, plan, _nodes = _bbr.feasible(inst.times, inst.preds, order, c, m, time_limit,
-                                           stop=stop, node_limit=node_limit or 0)
+                                           stop=stop, node_limit=node_limit or 0, best_first=best_first)
         if code == 1:
             return FEASIBLE, plan
         return (INFEASIBLE, None) if code == 0 else (UNKNOWN, None)
