@@ -65,7 +65,7 @@ typedef struct {
     double deadline_time;
     volatile const char *stop;
     int aborted;
-    int best_first;    /* 1: cyclic best-first search, 0: depth-first */
+    int strategy;      /* 0: depth-first, 1: cyclic best-first */
 } Ctx;
 
 static double now(void) {
@@ -663,7 +663,7 @@ static int run(Ctx *x) {
         else if (3 * ti == c) SET(x->w6[3], i);
         do x->zob[i] = splitmix(&seed); while (x->zob[i] == 0);
     }
-    result = x->best_first ? best_first(x) : station(x, 1, 0, 0x9E3779B97F4A7C15ULL);
+    result = x->strategy == 1 ? best_first(x) : station(x, 1, 0, 0x9E3779B97F4A7C15ULL);
     if (x->aborted && result != FOUND) result = ABORT;
 out:
     free(allp); free(alls); free(latest); free(tmp);
@@ -691,23 +691,24 @@ static int int_list(PyObject *seq, int **out, Py_ssize_t *len) {
 
 PyDoc_STRVAR(feasible_doc,
 "feasible(times, preds, order, c, m, time_limit, stop=None, node_limit=0, memory_mb=1024,\n"
-"         best_first=False)\n"
+"         strategy=0)\n"
 "-> (status, stations, nodes)\n\n"
 "times[i], preds[i] (direct predecessors) in the caller's numbering; order: a topological\n"
 "order (the search's priority). status is 1 (feasible: stations lists tasks per station, in\n"
-"order), 0 (proved infeasible) or -1 (time, node or memory limit, or stop[0] set).");
+"order), 0 (proved infeasible) or -1 (time, node or memory limit, or stop[0] set).\n"
+"strategy: 0 depth-first, 1 cyclic best-first (both complete).");
 
 static PyObject *py_feasible(PyObject *self, PyObject *args, PyObject *kw) {
     static char *names[] = {"times", "preds", "order", "c", "m", "time_limit", "stop", "node_limit", "memory_mb",
-                            "best_first", NULL};
+                            "strategy", NULL};
     PyObject *times_o, *preds_o, *order_o, *stop_o = Py_None;
     int c, m;
     double time_limit;
     long long node_limit = 0;
     long long memory_mb = 1024;
-    int best_first_flag = 0;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "OOOiid|OLLp", names, &times_o, &preds_o, &order_o, &c, &m,
-                                     &time_limit, &stop_o, &node_limit, &memory_mb, &best_first_flag))
+    int strategy = 0;
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "OOOiid|OLLi", names, &times_o, &preds_o, &order_o, &c, &m,
+                                     &time_limit, &stop_o, &node_limit, &memory_mb, &strategy))
         return NULL;
     Ctx x;
     memset(&x, 0, sizeof x);
@@ -779,7 +780,8 @@ static PyObject *py_feasible(PyObject *self, PyObject *args, PyObject *kw) {
         x.stop = (volatile const char *)stopbuf.buf;
     }
     x.node_limit = node_limit;
-    x.best_first = best_first_flag;
+    if (strategy < 0 || strategy > 1) { PyErr_SetString(PyExc_ValueError, "strategy must be 0 or 1"); goto fail; }
+    x.strategy = strategy;
     x.pool_max = (size_t)(memory_mb > 0 ? memory_mb : 1024) * (1 << 20) / sizeof(word) / 2;
     x.mmax = (size_t)(memory_mb > 0 ? memory_mb : 1024) * (1 << 20) / 2 / ((x.W + 2) * sizeof(word));
     int status;

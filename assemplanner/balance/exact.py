@@ -237,25 +237,25 @@ def _portfolio(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float
 
 def _search_both_ways(ctx: H.Context, c: int, m: int, time_limit: float, stop: bytearray) -> tuple[str, Optional[list[list[int]]]]:
     """The station-oriented search forwards and on the reversed graph (often far easier one
-    way, Scholl & Klein 1997), depth-first and (compiled engine) cyclic best-first, in
-    rounds of slices that double in length. Depth-first gets the larger slices: both orders
+    way, Scholl & Klein 1997), depth-first and, with the compiled engine, cyclic best-first,
+    in rounds of slices that double in length. Depth-first gets the larger slices: both
     need the same search to prove infeasibility, best-first only finds plans sooner on some
     long lines."""
     from assemplanner.balance import search
 
     deadline = _time.monotonic() + time_limit
     rev = ctx.inst.reversed()
-    variants = [(False, False, 1.0), (True, False, 1.0)]
+    variants = [(False, "depth-first", 1.0), (True, "depth-first", 1.0)]
     if search.ENGINE == "compiled":
-        variants += [(False, True, 0.5), (True, True, 0.5)]
+        variants += [(False, "best-first", 0.5), (True, "best-first", 0.5)]
     slice_ = 0.1
     while True:
-        for backwards, best_first, share in variants:
+        for backwards, strategy, share in variants:
             left = deadline - _time.monotonic()
             if left <= 0 or stop[0]:
                 return search.UNKNOWN, None
             status, plan = search.feasible(rev if backwards else ctx.inst, c, m, min(slice_ * share, left),
-                                           stop=stop, best_first=best_first)
+                                           stop=stop, strategy=strategy)
             if status == search.INFEASIBLE:
                 return status, None
             if status == search.FEASIBLE:
@@ -393,9 +393,10 @@ def solve(problem: Problem, objective: str, time_limit: float = 10.0, workers: i
         # 1. The bound itself: often optimal, and then a plan there ends the search.
         if best is None or proven < best:
             check(proven, (deadline - _time.monotonic()) * (0.25 if best is not None else 1.0))
-        # 2. Down from the incumbent: a check at best - 1 finds a better plan or proves the
-        #    incumbent optimal; while the gap is wide, bisection probes with a small share of
-        #    the budget raise the bound or lower the incumbent faster.
+        # 2. Close the gap from both ends: the lowest open value with a small share (a proof
+        #    there is often quick one way round, and a plan there is optimal), then best - 1
+        #    (a better plan, or the proof that the incumbent is optimal). While the gap is
+        #    wide, bisection probes raise the bound or lower the incumbent faster.
         probing = True
         while best is not None and proven < best and _time.monotonic() < deadline:
             left = deadline - _time.monotonic()
@@ -403,7 +404,13 @@ def solve(problem: Problem, objective: str, time_limit: float = 10.0, workers: i
                 if check((proven + best) // 2, left * 0.15) == UNKNOWN:
                     probing = False
                 continue
-            if check(best - 1, left) == UNKNOWN:
+            low = UNKNOWN
+            if best - 1 > proven:
+                low = check(proven, left * 0.2)
+                if proven >= best:
+                    break
+            high = check(best - 1, (deadline - _time.monotonic()) * (0.5 if low != UNKNOWN else 1.0))
+            if low == UNKNOWN and high == UNKNOWN:
                 break
         while best is None and proven <= hi and _time.monotonic() < deadline:
             # No plan yet (side constraints): look upwards from the bound.

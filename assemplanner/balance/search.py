@@ -38,6 +38,7 @@ except ImportError:  # installed without a C compiler
     _bbr = None
 
 ENGINE = "compiled" if _bbr is not None else "python"
+STRATEGIES = ("depth-first", "best-first")  # the compiled core's codes 0, 1
 
 
 class _Timeout(Exception):
@@ -46,20 +47,20 @@ class _Timeout(Exception):
 
 def feasible(inst: Instance, c: int, m: int, time_limit: float, node_limit: Optional[int] = None,
              stop: Optional[bytearray] = None, engine: Optional[str] = None,
-             best_first: bool = False) -> tuple[str, Optional[list[list[int]]]]:
+             strategy: str = "depth-first") -> tuple[str, Optional[list[list[int]]]]:
     """('feasible', stations) | ('infeasible', None) | ('unknown', None).
 
     `stop`: a one-byte flag another thread sets to end the search early (answer 'unknown').
-    `engine`: 'compiled' or 'python'; default `ENGINE`. `best_first` (compiled only): cyclic
-    best-first order instead of depth-first (same states, same proofs; finds plans sooner
-    on long lines)."""
+    `engine`: 'compiled' or 'python'; default `ENGINE`. `strategy` (compiled engine; the
+    Python one is depth-first only): 'depth-first' or 'best-first' (cyclic best-first: the
+    same states and proofs, finds plans sooner on some long lines)."""
     engine = engine or ENGINE
     if engine == "compiled":
         if _bbr is None:
             raise RuntimeError("the compiled search core is not installed")
         order = priority_order(inst)
-        code, plan, _nodes = _bbr.feasible(inst.times, inst.preds, order, c, m, time_limit,
-                                           stop=stop, node_limit=node_limit or 0, best_first=best_first)
+        code, plan, _nodes = _bbr.feasible(inst.times, inst.preds, order, c, m, time_limit, stop=stop,
+                                           node_limit=node_limit or 0, strategy=STRATEGIES.index(strategy))
         if code == 1:
             return FEASIBLE, plan
         return (INFEASIBLE, None) if code == 0 else (UNKNOWN, None)

@@ -105,7 +105,8 @@ def bench_salbp(
     c.print(f"{s['instances']} instances, {s['time_limit']:g} s each: {s['optimal']} proven optimal, "
             f"{s['feasible_only']} feasible only, {s['errors']} errors; known optimum matched "
             f"{s['matched_known_optimum']}/{s['with_known_optimum']}; wrong 'optimal': {s['wrong_optimal']}; "
-            f"time median {s['time_median']} s, mean {s['time_mean']} s, max {s['time_max']} s.")
+            f"time median {s['time_median']} s, mean {s['time_mean']} s, max {s['time_max']} s; "
+            f"{s['solved_within_1s']} proven within 1 s; search engine: {s['search_engine']}.")
 
 
 def _write(out: Path, folder: Path, results, time_limit: float) -> None:
