@@ -65,7 +65,11 @@ typedef struct {
     double deadline_time;
     volatile const char *stop;
     int aborted;
-    int strategy;      /* 0: depth-first, 1: cyclic best-first */
+    int strategy;      /* 0: depth-first, 1: cyclic best-first, 2: lazy depth-first */
+    int found;         /* lazy depth-first: a plan is complete, unwind */
+    word *lazy_avail, *lazy_S;   /* lazy depth-first: scratch per station */
+    long long *lazy_reach, *used_at;
+    uint64_t *hash_at;
 } Ctx;
 
 static double now(void) {
@@ -251,6 +255,8 @@ static int push_child(Ctx *x, int load, uint64_t hS, uint64_t seq) {
     return 1;
 }
 
+static void lazy_descend(Ctx *x, int k, const word *A, int load, uint64_t hS);
+
 /* Extend the load S (time `load`, highest task `last`) of station k from the available
  * tasks avail[d]; push every maximal, admissible, undominated load. */
 static void extend(Ctx *x, int k, const word *A, int load, int last, int d, int min_load, uint64_t hS, uint64_t *seq) {
@@ -281,6 +287,7 @@ static void extend(Ctx *x, int k, const word *A, int load, int last, int d, int 
                 if (ok) SET(nav, s);
             }
             extend(x, k, A, load + x->t[i], i, d + 1, min_load, hS ^ x->zob[i], seq);
+            if (x->found) return;  /* S holds this station's load of the plan */
             CLR(x->S, i);
             if (x->aborted) return;
         }
@@ -314,6 +321,10 @@ static void extend(Ctx *x, int k, const word *A, int load, int last, int d, int 
             }
         }
     }
+    if (x->strategy == 2) {
+        lazy_descend(x, k, A, load, hS);
+        return;
+    }
     push_child(x, load, hS, (*seq)++);
 }
 
@@ -323,13 +334,12 @@ static int cmp_child(const void *a, const void *b) {
     return ea[1] < eb[1] ? -1 : ea[1] > eb[1];
 }
 
-/* Generate the loads of station k after the assigned set A (time `used`) into the pool
- * (from its current end); -1 when the search must stop, else the number of loads. */
-static long long gen_loads(Ctx *x, int k, const word *A, long long used) {
+/* Available tasks (unassigned, predecessors assigned) and reach sums for station k after
+ * the assigned set A, into the current scratch; returns the minimum load of station k. */
+static int prepare_station(Ctx *x, int k, const word *A, long long used) {
     int W = x->W;
     long long idle_used = (long long)(k - 1) * x->c - used;
     long long min_load = x->c - (x->idle_budget - idle_used);
-    /* available tasks: unassigned, all predecessors assigned */
     word *av = x->avail;
     memset(av, 0, W * sizeof(word));
     for (int i = 0; i < x->n; i++) {
@@ -344,11 +354,18 @@ static long long gen_loads(Ctx *x, int k, const word *A, long long used) {
     x->reach[x->n] = 0;
     for (int i = x->n - 1; i >= 0; i--)
         x->reach[i] = x->reach[i + 1] + (!BIT(A, i) && x->earliest[i] <= k ? x->t[i] : 0);
+    return (int)(min_load > 0 ? min_load : 0);
+}
+
+/* Generate the loads of station k after the assigned set A (time `used`) into the pool
+ * (from its current end); -1 when the search must stop, else the number of loads. */
+static long long gen_loads(Ctx *x, int k, const word *A, long long used) {
+    int min_load = prepare_station(x, k, A, used);
     size_t start = x->pool_len;
     uint64_t seq = 0;
-    extend(x, k, A, 0, -1, 0, (int)(min_load > 0 ? min_load : 0), 0, &seq);
+    extend(x, k, A, 0, -1, 0, min_load, 0, &seq);
     if (x->aborted) { x->pool_len = start; return -1; }
-    return (long long)((x->pool_len - start) / (W + 3));
+    return (long long)((x->pool_len - start) / (x->W + 3));
 }
 
 /* ---- depth-first ---- */
@@ -391,6 +408,57 @@ static int station(Ctx *x, int k, long long used, uint64_t hA) {
     x->pool_len = start;
     if (result == FAIL) mem_put(x, A, hA, k);
     return result;
+}
+
+/* ---- lazy depth-first ---- */
+/* Depth-first again, but each maximal load is followed the moment it is found, in the
+ * positional-weight order of the enumeration (the pure-Python search's order): no station's
+ * loads are all generated first, which matters when a station can take a dozen tasks and
+ * has millions of loads. Each station keeps its own scratch. */
+
+static int station_lazy(Ctx *x, int k, long long used, uint64_t hA) {
+    int W = x->W;
+    const word *A = x->path + (size_t)(k - 1) * W;
+    int done = 1;
+    for (int w = 0; w < W; w++)
+        if (A[w] != x->full[w]) { done = 0; break; }
+    if (done) return FOUND;
+    if (k > x->m) return FAIL;
+    size_t slot;
+    if (mem_find(x, A, hA, &slot) && x->mk[slot] <= k) return FAIL;
+    if (tick(x)) return ABORT;
+    if (k - 1 + lb_rest(x, A, x->total - used) > x->m) {
+        mem_put(x, A, hA, k);
+        return FAIL;
+    }
+    x->avail = x->lazy_avail + (size_t)k * (x->n + 2) * W;
+    x->S = x->lazy_S + (size_t)k * W;
+    x->reach = x->lazy_reach + (size_t)k * (x->n + 2);
+    x->used_at[k] = used;
+    x->hash_at[k] = hA;
+    int min_load = prepare_station(x, k, A, used);
+    uint64_t seq = 0;
+    extend(x, k, A, 0, -1, 0, min_load, 0, &seq);
+    if (x->found) return FOUND;
+    if (x->aborted) return ABORT;
+    mem_put(x, A, hA, k);
+    return FAIL;
+}
+
+static void lazy_descend(Ctx *x, int k, const word *A, int load, uint64_t hS) {
+    int W = x->W;
+    word *S = x->S, *av = x->avail;
+    long long *reach = x->reach;
+    word *B = x->path + (size_t)k * W;
+    for (int w = 0; w < W; w++) B[w] = A[w] | S[w];
+    int r = station_lazy(x, k + 1, x->used_at[k] + load, x->hash_at[k] ^ hS);
+    x->S = S; x->avail = av; x->reach = reach;  /* this station's scratch again */
+    if (r == FOUND) {
+        memcpy(x->plan + (size_t)(k - 1) * W, S, W * sizeof(word));
+        x->found = 1;
+    } else if (r == ABORT) {
+        x->aborted = 1;
+    }
 }
 
 /* ---- cyclic best-first ---- */
@@ -510,6 +578,7 @@ static int best_first(Ctx *x) {
         long long count = gen_loads(x, k, st.set + s * W, used);
         if (count < 0) { result = ABORT; break; }
         for (long long ci = 0; ci < count && result == FAIL; ci++) {
+            if (tick(x)) { result = ABORT; break; }  /* a state can have millions of loads */
             const word *e = x->pool + start + ci * (W + 3);
             A = st.set + s * W;  /* the state store may have moved */
             int done = 1;
@@ -557,6 +626,7 @@ static void ctx_free(Ctx *x) {
     for (int q = 0; q < 4; q++) free(x->w6[q]);
     free(x->zob); free(x->avail); free(x->S); free(x->reach); free(x->pool); free(x->mh); free(x->mset); free(x->mk);
     free(x->path); free(x->plan);
+    free(x->lazy_avail); free(x->lazy_S); free(x->lazy_reach); free(x->used_at); free(x->hash_at);
     if (x->succ) for (int i = 0; i < x->n; i++) free(x->succ[i]);
     free(x->succ);
 }
@@ -663,7 +733,21 @@ static int run(Ctx *x) {
         else if (3 * ti == c) SET(x->w6[3], i);
         do x->zob[i] = splitmix(&seed); while (x->zob[i] == 0);
     }
-    result = x->strategy == 1 ? best_first(x) : station(x, 1, 0, 0x9E3779B97F4A7C15ULL);
+    if (x->strategy == 2) {
+        size_t per = (size_t)(n + 2) * W;
+        x->lazy_avail = malloc((size_t)(m + 2) * per * sizeof(word));
+        x->lazy_S = malloc((size_t)(m + 2) * W * sizeof(word));
+        x->lazy_reach = malloc((size_t)(m + 2) * (n + 2) * sizeof(long long));
+        x->used_at = malloc((m + 2) * sizeof(long long));
+        x->hash_at = malloc((m + 2) * sizeof(uint64_t));
+        if (!x->lazy_avail || !x->lazy_S || !x->lazy_reach || !x->used_at || !x->hash_at) { result = ABORT; goto out; }
+        word *avail0 = x->avail, *S0 = x->S;
+        long long *reach0 = x->reach;
+        result = station_lazy(x, 1, 0, 0x9E3779B97F4A7C15ULL);
+        x->avail = avail0; x->S = S0; x->reach = reach0;  /* freed by ctx_free */
+    } else {
+        result = x->strategy == 1 ? best_first(x) : station(x, 1, 0, 0x9E3779B97F4A7C15ULL);
+    }
     if (x->aborted && result != FOUND) result = ABORT;
 out:
     free(allp); free(alls); free(latest); free(tmp);
@@ -696,7 +780,8 @@ PyDoc_STRVAR(feasible_doc,
 "times[i], preds[i] (direct predecessors) in the caller's numbering; order: a topological\n"
 "order (the search's priority). status is 1 (feasible: stations lists tasks per station, in\n"
 "order), 0 (proved infeasible) or -1 (time, node or memory limit, or stop[0] set).\n"
-"strategy: 0 depth-first, 1 cyclic best-first (both complete).");
+"strategy: 0 depth-first (fullest loads first), 1 cyclic best-first, 2 lazy depth-first\n"
+"(loads followed as enumerated); all three are complete.");
 
 static PyObject *py_feasible(PyObject *self, PyObject *args, PyObject *kw) {
     static char *names[] = {"times", "preds", "order", "c", "m", "time_limit", "stop", "node_limit", "memory_mb",
@@ -780,7 +865,7 @@ static PyObject *py_feasible(PyObject *self, PyObject *args, PyObject *kw) {
         x.stop = (volatile const char *)stopbuf.buf;
     }
     x.node_limit = node_limit;
-    if (strategy < 0 || strategy > 1) { PyErr_SetString(PyExc_ValueError, "strategy must be 0 or 1"); goto fail; }
+    if (strategy < 0 || strategy > 2) { PyErr_SetString(PyExc_ValueError, "strategy must be 0, 1 or 2"); goto fail; }
     x.strategy = strategy;
     x.pool_max = (size_t)(memory_mb > 0 ? memory_mb : 1024) * (1 << 20) / sizeof(word) / 2;
     x.mmax = (size_t)(memory_mb > 0 ? memory_mb : 1024) * (1 << 20) / 2 / ((x.W + 2) * sizeof(word));

@@ -237,17 +237,19 @@ def _portfolio(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float
 
 def _search_both_ways(ctx: H.Context, c: int, m: int, time_limit: float, stop: bytearray) -> tuple[str, Optional[list[list[int]]]]:
     """The station-oriented search forwards and on the reversed graph (often far easier one
-    way, Scholl & Klein 1997), depth-first and, with the compiled engine, cyclic best-first,
-    in rounds of slices that double in length. Depth-first gets the larger slices: both
-    need the same search to prove infeasibility, best-first only finds plans sooner on some
-    long lines."""
+    way, Scholl & Klein 1997) and, with the compiled engine, in its three orders (lazy and
+    sorted depth-first, cyclic best-first), in rounds of slices that double in length. Each
+    order finds plans soonest on some lines (lazy where stations take many tasks, sorted
+    where the fullest loads matter, best-first on some long lines); all prove infeasibility
+    alike, so best-first, which holds the most memory, gets the smaller slices."""
     from assemplanner.balance import search
 
     deadline = _time.monotonic() + time_limit
     rev = ctx.inst.reversed()
-    variants = [(False, "depth-first", 1.0), (True, "depth-first", 1.0)]
+    variants = [(False, "lazy", 1.0), (True, "lazy", 1.0)]
     if search.ENGINE == "compiled":
-        variants += [(False, "best-first", 0.5), (True, "best-first", 0.5)]
+        variants += [(False, "depth-first", 1.0), (True, "depth-first", 1.0),
+                     (False, "best-first", 0.5), (True, "best-first", 0.5)]
     slice_ = 0.1
     while True:
         for backwards, strategy, share in variants:

@@ -38,7 +38,7 @@ except ImportError:  # installed without a C compiler
     _bbr = None
 
 ENGINE = "compiled" if _bbr is not None else "python"
-STRATEGIES = ("depth-first", "best-first")  # the compiled core's codes 0, 1
+STRATEGIES = ("depth-first", "best-first", "lazy")  # the compiled core's codes 0, 1, 2
 
 
 class _Timeout(Exception):
@@ -52,8 +52,10 @@ def feasible(inst: Instance, c: int, m: int, time_limit: float, node_limit: Opti
 
     `stop`: a one-byte flag another thread sets to end the search early (answer 'unknown').
     `engine`: 'compiled' or 'python'; default `ENGINE`. `strategy` (compiled engine; the
-    Python one is depth-first only): 'depth-first' or 'best-first' (cyclic best-first: the
-    same states and proofs, finds plans sooner on some long lines)."""
+    Python one is lazy depth-first only): 'depth-first' (each station's loads generated, then
+    tried fullest first), 'best-first' (cyclic best-first over the same states) or 'lazy'
+    (depth-first, each load followed as soon as it is enumerated). All three are complete;
+    which finds a plan first depends on the line."""
     engine = engine or ENGINE
     if engine == "compiled":
         if _bbr is None:
