@@ -1,8 +1,10 @@
 """The compiled search core against the pure-Python fallback on the same decision checks.
 
-For a sample of Scholl SALBP-1 instances, each engine answers "do m stations suffice at cycle
-time c?" at the known optimum m (feasible) and at m - 1 (infeasible, a proof), depth-first,
-forwards. Reports per check the time of each engine and the ratio, then the median ratio.
+For a sample of Scholl SALBP-1 instances on the larger graphs, each engine answers "do m
+stations suffice at cycle time c?" at the known optimum m (feasible) and at m - 1
+(infeasible, a proof), in the same order (lazy depth-first, forwards). Reports per check the
+time of each engine and the ratio (checks both decide, with the compiled core above 1 ms:
+below that the call overhead is what is measured), then the median ratio.
 Usage: python benchmarks/bench_engines.py [SALBP_DIR] [TIME_LIMIT]   (writes
 benchmarks/results/engines.json)
 """
@@ -23,12 +25,12 @@ from assemplanner.balance.graph import Instance
 ROOT = Path(__file__).resolve().parent
 DATA = Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT.parents[1] / "shared" / "datasets" / "salbp"
 LIMIT = float(sys.argv[2]) if len(sys.argv) > 2 else 30.0
-GRAPHS = ("JAESCHKE", "JACKSON", "MITCHELL", "HESKIA", "SAWYER30", "KILBRID", "TONGE70", "BUXEY", "LUTZ1", "GUNTHER")
+GRAPHS = ("TONGE70", "WEE-MAG", "ARC83", "LUTZ2", "MUKHERJE", "ARC111", "BARTHOL2", "SCHOLL")
 
 
 def timed(inst: Instance, c: int, m: int, engine: str) -> tuple[str, float]:
     start = time.perf_counter()
-    status, _ = search.feasible(inst, c, m, LIMIT, engine=engine)
+    status, _ = search.feasible(inst, c, m, LIMIT, engine=engine, strategy="lazy")
     return status, time.perf_counter() - start
 
 
@@ -38,7 +40,7 @@ def main() -> None:
     with open(DATA / "scholl" / "salbp1_optima.csv", newline="") as fh:
         rows = [r for r in csv.DictReader(fh) if r["instance"] in GRAPHS and r["optimal_stations"]]
     checks = []
-    for r in rows[::2]:
+    for r in rows[::4]:
         inst = Instance.from_problem(read_problem(DATA / "scholl" / "instances" / f"{r['instance']}.IN2"))
         c, m = int(r["cycle_time"]), int(r["optimal_stations"])
         for mm in (m, m - 1):
@@ -46,7 +48,7 @@ def main() -> None:
             slow, ts = timed(inst, c, mm, "python")
             row = {"instance": r["instance"], "c": c, "m": mm, "compiled": fast, "python": slow,
                    "compiled_s": round(tf, 5), "python_s": round(ts, 5),
-                   "ratio": round(ts / tf, 1) if fast == slow != "unknown" and tf > 0 else None}
+                   "ratio": round(ts / tf, 1) if fast == slow != "unknown" and tf > 1e-3 else None}
             checks.append(row)
             print(f"{r['instance']:10} c={c:<5} m={mm:<3} compiled {fast:10} {tf:8.4f}s  python {slow:10} {ts:8.4f}s"
                   + (f"  x{row['ratio']}" if row["ratio"] else ""), flush=True)
