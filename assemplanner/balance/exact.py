@@ -395,25 +395,29 @@ def solve(problem: Problem, objective: str, time_limit: float = 10.0, workers: i
         # 1. The bound itself: often optimal, and then a plan there ends the search.
         if best is None or proven < best:
             check(proven, (deadline - _time.monotonic()) * (0.25 if best is not None else 1.0))
-        # 2. Close the gap from both ends: the lowest open value with a small share (a proof
-        #    there is often quick one way round, and a plan there is optimal), then best - 1
-        #    (a better plan, or the proof that the incumbent is optimal). While the gap is
-        #    wide, bisection probes raise the bound or lower the incumbent faster.
-        probing = True
-        while best is not None and proven < best and _time.monotonic() < deadline:
+        # 2. Close the gap from both ends. The lowest open value gets one check with a fair
+        #    share each time the bound rises (a proof there is often immediate one way round
+        #    the graph, and a plan there is optimal); the rest goes to checks below the
+        #    incumbent whose step doubles while they keep finding plans (a plan only one
+        #    below the last is common, and each check costs a set-up), back to 1 after an
+        #    undecided or infeasible one; an undecided check at incumbent - 1 ends the search.
+        step, low_tried = 1, False
+        while best is not None and proven < best and deadline - _time.monotonic() > 0.05:
             left = deadline - _time.monotonic()
-            if probing and best - proven > 4:
-                if check((proven + best) // 2, left * 0.15) == UNKNOWN:
-                    probing = False
+            if not low_tried and best - 1 > proven:
+                low_tried = True
+                check(proven, left * 0.3)
                 continue
-            low = UNKNOWN
-            if best - 1 > proven:
-                low = check(proven, left * 0.2)
-                if proven >= best:
-                    break
-            high = check(best - 1, (deadline - _time.monotonic()) * (0.5 if low != UNKNOWN else 1.0))
-            if low == UNKNOWN and high == UNKNOWN:
+            cv = max(proven, best - step)
+            status = check(cv, left if cv in (proven, best - 1) else left * 0.5)
+            if status == FEASIBLE:
+                step *= 2
+            elif status == INFEASIBLE:
+                step, low_tried = 1, False
+            elif cv == best - 1:
                 break
+            else:
+                step = 1
         while best is None and proven <= hi and _time.monotonic() < deadline:
             # No plan yet (side constraints): look upwards from the bound.
             if check(proven, deadline - _time.monotonic()) == UNKNOWN:
