@@ -370,22 +370,30 @@ static long long gen_loads(Ctx *x, int k, const word *A, long long used) {
 
 /* ---- depth-first ---- */
 
-static int station(Ctx *x, int k, long long used, uint64_t hA) {
-    int W = x->W;
-    word *A = x->path + (size_t)(k - 1) * W;
+/* The tests a depth-first node opens with: all placed, out of stations, searched before
+ * with as few stations, out of time, or bounded out. GO_ON when the node must be searched. */
+enum { GO_ON = 2 };
+static int enter(Ctx *x, int k, const word *A, long long used, uint64_t hA) {
     int done = 1;
-    for (int w = 0; w < W; w++)
+    for (int w = 0; w < x->W; w++)
         if (A[w] != x->full[w]) { done = 0; break; }
     if (done) return FOUND;
     if (k > x->m) return FAIL;
     size_t slot;
     if (mem_find(x, A, hA, &slot) && x->mk[slot] <= k) return FAIL;
     if (tick(x)) return ABORT;
-    long long rest = x->total - used;
-    if (k - 1 + lb_rest(x, A, rest) > x->m) {
+    if (k - 1 + lb_rest(x, A, x->total - used) > x->m) {
         mem_put(x, A, hA, k);
         return FAIL;
     }
+    return GO_ON;
+}
+
+static int station(Ctx *x, int k, long long used, uint64_t hA) {
+    int W = x->W;
+    word *A = x->path + (size_t)(k - 1) * W;
+    int entry = enter(x, k, A, used, hA);
+    if (entry != GO_ON) return entry;
     size_t start = x->pool_len;
     if (gen_loads(x, k, A, used) < 0) return ABORT;
     size_t esz = W + 3, count = (x->pool_len - start) / esz;
@@ -419,18 +427,8 @@ static int station(Ctx *x, int k, long long used, uint64_t hA) {
 static int station_lazy(Ctx *x, int k, long long used, uint64_t hA) {
     int W = x->W;
     const word *A = x->path + (size_t)(k - 1) * W;
-    int done = 1;
-    for (int w = 0; w < W; w++)
-        if (A[w] != x->full[w]) { done = 0; break; }
-    if (done) return FOUND;
-    if (k > x->m) return FAIL;
-    size_t slot;
-    if (mem_find(x, A, hA, &slot) && x->mk[slot] <= k) return FAIL;
-    if (tick(x)) return ABORT;
-    if (k - 1 + lb_rest(x, A, x->total - used) > x->m) {
-        mem_put(x, A, hA, k);
-        return FAIL;
-    }
+    int entry = enter(x, k, A, used, hA);
+    if (entry != GO_ON) return entry;
     x->avail = x->lazy_avail + (size_t)k * (x->n + 2) * W;
     x->S = x->lazy_S + (size_t)k * W;
     x->reach = x->lazy_reach + (size_t)k * (x->n + 2);
