@@ -393,15 +393,16 @@ def solve(problem: Problem, objective: str, time_limit: float = 10.0, workers: i
             return res.status
 
         # 1. The bound itself: often optimal, and then a plan there ends the search.
+        bound_check = UNKNOWN
         if best is None or proven < best:
-            check(proven, (deadline - _time.monotonic()) * (0.25 if best is not None else 1.0))
+            bound_check = check(proven, (deadline - _time.monotonic()) * (0.25 if best is not None else 1.0))
         # 2. Close the gap from both ends. The lowest open value gets one check with a fair
         #    share each time the bound rises (a proof there is often immediate one way round
         #    the graph, and a plan there is optimal); the rest goes to checks below the
         #    incumbent whose step doubles while they keep finding plans (a plan only one
         #    below the last is common, and each check costs a set-up), back to 1 after an
         #    undecided or infeasible one; an undecided check at incumbent - 1 ends the search.
-        step, low_tried = 1, False
+        step, low_tried = 1, bound_check == UNKNOWN  # an undecided bound check was that check
         while best is not None and proven < best and deadline - _time.monotonic() > 0.05:
             left = deadline - _time.monotonic()
             if not low_tried and best - 1 > proven:
