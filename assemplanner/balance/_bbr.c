@@ -89,12 +89,6 @@ static uint64_t splitmix(uint64_t *x) {
 #define SET(s, i) ((s)[(i) >> 6] |= 1ULL << ((i) & 63))
 #define CLR(s, i) ((s)[(i) >> 6] &= ~(1ULL << ((i) & 63)))
 
-static int pop_and_not(const word *a, const word *notb, int W) {
-    int s = 0;
-    for (int w = 0; w < W; w++) s += __builtin_popcountll(a[w] & ~notb[w]);
-    return s;
-}
-
 /* Martello & Toth's bin-packing bound L2 for sizes a[0..r-1] sorted descending (all <= c):
  * for a threshold k <= c/2, items above c - k and those in (c/2, c - k] each need a bin
  * (J1, J2), and the items in [k, c/2] (J3) that do not fit J2's free space need more bins.
@@ -119,54 +113,35 @@ static int l2_bound(const int *a, int r, int c, long long *ps) {
     return best;
 }
 
-/* max(LB1, LB2, LB3) for the tasks in set s (total time `sum`). */
-static int bin_lb_set(const Ctx *x, const word *s, long long sum, int c) {
+/* max(LB1, LB2, LB3, L2): the stations the tasks of s need or, with `outside`, the tasks not
+ * in s (at every node: the tasks left to place). */
+static int bin_lb(const Ctx *x, const word *s, int outside) {
+    int W = x->W, c = x->c, r = 0;
+    long long sum = 0;
+    for (int q = 0; q < x->n; q++) {
+        int i = x->by_time[q];
+        if ((int)BIT(s, i) != outside) {
+            x->sizes[r++] = x->t[i];
+            sum += x->t[i];
+        }
+    }
     if (sum <= 0) return 0;
-    int r = 0;
-    for (int q = 0; q < x->n; q++)
-        if (BIT(s, x->by_time[q])) x->sizes[r++] = x->t[x->by_time[q]];
-    int l2 = l2_bound(x->sizes, r, c, x->ps);
+    word flip = outside ? ~0ULL : 0;
     int big = 0, half = 0;
     long long w6 = 0;
-    for (int w = 0; w < x->W; w++) {
-        word b = s[w];
-        while (b) {
-            int i = (w << 6) + __builtin_ctzll(b);
-            b &= b - 1;
-            long long ti = x->t[i];
-            if (2 * ti > c) big++;
-            else if (2 * ti == c) half++;
-            if (3 * ti > 2 * c) w6 += 6;
-            else if (3 * ti == 2 * c) w6 += 4;
-            else if (3 * ti > c) w6 += 3;
-            else if (3 * ti == c) w6 += 2;
-        }
+    for (int w = 0; w < W; w++) {
+        word in = (s[w] ^ flip) & x->full[w];
+        big += __builtin_popcountll(x->big[w] & in);
+        half += __builtin_popcountll(x->half[w] & in);
+        w6 += 6LL * __builtin_popcountll(x->w6[0][w] & in) + 4LL * __builtin_popcountll(x->w6[1][w] & in)
+            + 3LL * __builtin_popcountll(x->w6[2][w] & in) + 2LL * __builtin_popcountll(x->w6[3][w] & in);
     }
     int lb = (int)((sum + c - 1) / c);
     int lb2 = big + (half + 1) / 2;
     int lb3 = (int)((w6 + 5) / 6);
-    if (lb2 > lb) lb = lb2;
-    if (lb3 > lb) lb = lb3;
-    return l2 > lb ? l2 : lb;
-}
-
-/* Bound on the stations the tasks outside `assigned` need. */
-static int lb_rest(const Ctx *x, const word *assigned, long long rest_time) {
-    int W = x->W, c = x->c;
-    int lb = (int)((rest_time + c - 1) / c);
-    int big = pop_and_not(x->big, assigned, W), half = pop_and_not(x->half, assigned, W);
-    int lb2 = big + (half + 1) / 2;
-    long long w6 = 6LL * pop_and_not(x->w6[0], assigned, W) + 4LL * pop_and_not(x->w6[1], assigned, W)
-                 + 3LL * pop_and_not(x->w6[2], assigned, W) + 2LL * pop_and_not(x->w6[3], assigned, W);
-    int lb3 = (int)((w6 + 5) / 6);
-    if (lb2 > lb) lb = lb2;
-    if (lb3 > lb) lb = lb3;
-    int r = 0;
-    for (int q = 0; q < x->n; q++) {
-        int i = x->by_time[q];
-        if (!BIT(assigned, i)) x->sizes[r++] = x->t[i];
-    }
     int l2 = l2_bound(x->sizes, r, c, x->ps);
+    if (lb2 > lb) lb = lb2;
+    if (lb3 > lb) lb = lb3;
     return l2 > lb ? l2 : lb;
 }
 
@@ -382,7 +357,7 @@ static int enter(Ctx *x, int k, const word *A, long long used, uint64_t hA) {
     size_t slot;
     if (mem_find(x, A, hA, &slot) && x->mk[slot] <= k) return FAIL;
     if (tick(x)) return ABORT;
-    if (k - 1 + lb_rest(x, A, x->total - used) > x->m) {
+    if (k - 1 + bin_lb(x, A, 1) > x->m) {
         mem_put(x, A, hA, k);
         return FAIL;
     }
@@ -571,7 +546,7 @@ static int best_first(Ctx *x) {
         if (tick(x)) { result = ABORT; break; }
         long long used = st.used[s];
         uint64_t hA = st.hash[s];
-        if (k - 1 + lb_rest(x, A, x->total - used) > m) continue;
+        if (k - 1 + bin_lb(x, A, 1) > m) continue;
         size_t start = x->pool_len;
         long long count = gen_loads(x, k, st.set + s * W, used);
         if (count < 0) { result = ABORT; break; }
@@ -598,7 +573,7 @@ static int best_first(Ctx *x) {
             uint64_t hB = hA ^ e[2];
             if (mem_find(x, B, hB, &slot) && x->mk[slot] <= k + 1) continue;
             mem_put(x, B, hB, k + 1);
-            if (k + lb_rest(x, B, x->total - used2) > m) continue;
+            if (k + bin_lb(x, B, 1) > m) continue;
             size_t ns = state_add(&st, W, B, used2, hB, s, k + 1);
             int size = 0;
             for (int w = 0; w < W; w++) size += __builtin_popcountll(B[w]);
@@ -644,6 +619,35 @@ static int run(Ctx *x) {
         while (q > 0 && x->t[x->by_time[q - 1]] < x->t[i]) { x->by_time[q] = x->by_time[q - 1]; q--; }
         x->by_time[q] = i;
     }
+    x->full = calloc(W, sizeof(word));
+    x->sinks = calloc(W, sizeof(word));
+    x->big = calloc(W, sizeof(word)); x->half = calloc(W, sizeof(word));
+    for (int q = 0; q < 4; q++) x->w6[q] = calloc(W, sizeof(word));
+    x->zob = malloc(n * sizeof(uint64_t) + 8);
+    x->avail = calloc((size_t)(n + 2) * W, sizeof(word));
+    x->S = calloc(W, sizeof(word));
+    x->reach = malloc((n + 2) * sizeof(long long));
+    x->path = calloc((size_t)(m + 2) * W, sizeof(word));
+    x->plan = calloc((size_t)(m + 1) * W, sizeof(word));
+    x->mcap = 1 << 16;
+    x->mh = calloc(x->mcap, sizeof(uint64_t));
+    x->mset = malloc(x->mcap * W * sizeof(word));
+    x->mk = malloc(x->mcap * sizeof(int));
+    if (!x->full || !x->sinks || !x->big || !x->half || !x->w6[0] || !x->w6[1] || !x->w6[2] || !x->w6[3] || !x->zob || !x->avail || !x->S || !x->reach || !x->path
+        || !x->plan || !x->mh || !x->mset || !x->mk) return ABORT;
+    uint64_t seed = 0x5EEDULL;
+    for (int i = 0; i < n; i++) {
+        long long ti = x->t[i];
+        SET(x->full, i);
+        if (x->nsucc[i] == 0) SET(x->sinks, i);
+        if (2 * ti > c) SET(x->big, i);
+        else if (2 * ti == c) SET(x->half, i);
+        if (3 * ti > 2 * c) SET(x->w6[0], i);
+        else if (3 * ti == 2 * c) SET(x->w6[1], i);
+        else if (3 * ti > c) SET(x->w6[2], i);
+        else if (3 * ti == c) SET(x->w6[3], i);
+        do x->zob[i] = splitmix(&seed); while (x->zob[i] == 0);
+    }
     /* transitive closures (internal order is topological) */
     word *allp = calloc((size_t)n * W, sizeof(word)), *alls = calloc((size_t)n * W, sizeof(word));
     x->earliest = malloc(n * sizeof(int));
@@ -673,15 +677,12 @@ static int run(Ctx *x) {
     word *tmp = malloc(W * sizeof(word));
     int result = FAIL;
     for (int i = 0; i < n; i++) {
-        long long sp = x->t[i], ss = x->t[i];
-        for (int v = 0; v < W; v++) tmp[v] = allp[(size_t)i * W + v];
-        for (int p = 0; p < n; p++) if (BIT(tmp, p)) sp += x->t[p];
+        memcpy(tmp, allp + (size_t)i * W, W * sizeof(word));
         SET(tmp, i);
-        x->earliest[i] = bin_lb_set(x, tmp, sp, c);
-        for (int v = 0; v < W; v++) tmp[v] = alls[(size_t)i * W + v];
-        for (int p = 0; p < n; p++) if (BIT(tmp, p)) ss += x->t[p];
+        x->earliest[i] = bin_lb(x, tmp, 0);
+        memcpy(tmp, alls + (size_t)i * W, W * sizeof(word));
         SET(tmp, i);
-        latest[i] = m + 1 - bin_lb_set(x, tmp, ss, c);
+        latest[i] = m + 1 - bin_lb(x, tmp, 0);
         if (x->earliest[i] < 1) x->earliest[i] = 1;
         if (x->earliest[i] > latest[i]) goto out; /* FAIL: window empty */
         for (int k = latest[i] < 1 ? 1 : latest[i]; k <= m + 1; k++) SET(x->deadline + (size_t)k * W, i);
@@ -701,35 +702,6 @@ static int run(Ctx *x) {
             if (x->t[i] == x->t[j] && eq && i > j) continue;
             SET(x->dom + (size_t)j * W, i);
         }
-    }
-    x->full = calloc(W, sizeof(word));
-    x->sinks = calloc(W, sizeof(word));
-    x->big = calloc(W, sizeof(word)); x->half = calloc(W, sizeof(word));
-    for (int q = 0; q < 4; q++) x->w6[q] = calloc(W, sizeof(word));
-    x->zob = malloc(n * sizeof(uint64_t) + 8);
-    x->avail = calloc((size_t)(n + 2) * W, sizeof(word));
-    x->S = calloc(W, sizeof(word));
-    x->reach = malloc((n + 2) * sizeof(long long));
-    x->path = calloc((size_t)(m + 2) * W, sizeof(word));
-    x->plan = calloc((size_t)(m + 1) * W, sizeof(word));
-    x->mcap = 1 << 16;
-    x->mh = calloc(x->mcap, sizeof(uint64_t));
-    x->mset = malloc(x->mcap * W * sizeof(word));
-    x->mk = malloc(x->mcap * sizeof(int));
-    if (!x->full || !x->sinks || !x->big || !x->half || !x->w6[3] || !x->zob || !x->avail || !x->S || !x->reach || !x->path
-        || !x->plan || !x->mh || !x->mset || !x->mk) { result = ABORT; goto out; }
-    uint64_t seed = 0x5EEDULL;
-    for (int i = 0; i < n; i++) {
-        long long ti = x->t[i];
-        SET(x->full, i);
-        if (x->nsucc[i] == 0) SET(x->sinks, i);
-        if (2 * ti > c) SET(x->big, i);
-        else if (2 * ti == c) SET(x->half, i);
-        if (3 * ti > 2 * c) SET(x->w6[0], i);
-        else if (3 * ti == 2 * c) SET(x->w6[1], i);
-        else if (3 * ti > c) SET(x->w6[2], i);
-        else if (3 * ti == c) SET(x->w6[3], i);
-        do x->zob[i] = splitmix(&seed); while (x->zob[i] == 0);
     }
     if (x->strategy == 2) {
         size_t per = (size_t)(n + 2) * W;
