@@ -377,7 +377,7 @@ def solve(problem: Problem, objective: str, time_limit: float = 10.0, workers: i
         m = spec.m
         nonempty = spec.fixed
         ub = max(sum(inst.times[i] for i in st) for st in plan) if plan is not None else None
-        hi = ub if ub is not None else (spec.c if spec.c is not None else inst.total)
+        hi = spec.c if spec.c is not None else inst.total  # the largest c to try when there is no plan
         proven = lb  # every c below `proven` is infeasible
         best = ub  # the incumbent's cycle time
 

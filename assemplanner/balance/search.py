@@ -15,10 +15,10 @@ ranked-positional-weight heuristic.
 The search is complete: "infeasible" is a proof. It handles only pure SALBP (no side
 constraints); the exact solver uses CP-SAT for the rest and when this search runs out of time.
 
-Two engines run the same method: the compiled core `_bbr.c` (built at install time when a C
-compiler is there; it also applies Jackson's task-dominance rule and tries each station's
-loads fullest first) and this module's pure-Python search, the fallback. `ENGINE` says which
-one `feasible` uses.
+Two engines run the method: the compiled core `_bbr.c` (built at install time when a C
+compiler is there; it adds Jackson's task dominance, the sink-station rule and the L2 bound,
+and searches in three orders, see `feasible`) and this module's pure-Python search, the
+fallback (the lazy depth-first order). `ENGINE` says which one `feasible` uses.
 """
 
 from __future__ import annotations
