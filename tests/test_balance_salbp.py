@@ -115,15 +115,14 @@ def test_search_agrees_with_cp_sat_and_brute_force(seed, engine):
             assert all(where[a - 1] <= where[b - 1] for a, b in prec)
 
 
-def _random_instance(rng: random.Random, n: int, density: float) -> tuple[Instance, list[int], list[tuple[int, int]]]:
+def _random_instance(rng: random.Random, n: int, density: float) -> Instance:
     times = [rng.choice([rng.randint(1, 5), rng.randint(5, 30)]) for _ in range(n)]
     prec = [(i, j) for i in range(n) for j in range(i + 1, n) if rng.random() < density]
     perm = list(range(n))
     rng.shuffle(perm)  # task numbering unrelated to the topological order
     p = Problem(tasks=[Task(f"t{perm[i]}", times[i]) for i in range(n)],
                 precedence=[(f"t{perm[a]}", f"t{perm[b]}") for a, b in prec])
-    inst = Instance.from_problem(p)
-    return inst, inst.times, [(a, b) for a in range(n) for b in inst.succs[a]]
+    return Instance.from_problem(p)
 
 
 def _assert_plan(inst: Instance, plan: list[list[int]], c: int, m: int) -> None:
@@ -141,9 +140,9 @@ def test_compiled_and_python_search_agree(seed):
     the optimum; the compiled one prunes more (dominance, sink stations, L2), which must
     never cost a solution."""
     rng = random.Random(1000 + seed)
-    inst, times, _ = _random_instance(rng, rng.randint(14, 24), rng.choice([0.05, 0.15, 0.3]))
-    c = max(times) + rng.randint(0, 25)
-    lb = -(-sum(times) // c)
+    inst = _random_instance(rng, rng.randint(14, 24), rng.choice([0.05, 0.15, 0.3]))
+    c = inst.tmax + rng.randint(0, 25)
+    lb = -(-inst.total // c)
     for m in (lb, lb + 1, lb + 2):
         fast, plan = search.feasible(inst, c, m, time_limit=60, engine="compiled")
         slow, _ = search.feasible(inst, c, m, time_limit=60, engine="python")
