@@ -180,21 +180,25 @@ static int mem_grow(Ctx *x) {
     return 1;
 }
 
-static void mem_put(Ctx *x, const word *s, uint64_t h, int k) {
+/* Record that set s was reached at station k. Returns 0 when it had already been reached
+ * with k or fewer stations (nothing to search), else 1. */
+static int mem_put(Ctx *x, const word *s, uint64_t h, int k) {
     size_t slot;
     h |= 1;
     if (mem_find(x, s, h, &slot)) {
-        if (k < x->mk[slot]) x->mk[slot] = k;
-        return;
+        if (x->mk[slot] <= k) return 0;
+        x->mk[slot] = k;
+        return 1;
     }
     if (2 * (x->mcount + 1) > x->mcap) {
-        if (2 * x->mcap > x->mmax || !mem_grow(x)) return; /* full: forget, stay correct */
+        if (2 * x->mcap > x->mmax || !mem_grow(x)) return 1; /* full: forget, stay correct */
         mem_find(x, s, h, &slot);
     }
     x->mh[slot] = h;
     memcpy(x->mset + slot * x->W, s, x->W * sizeof(word));
     x->mk[slot] = k;
     x->mcount++;
+    return 1;
 }
 
 /* ---- loads of one station ---- */
@@ -571,8 +575,7 @@ static int best_first(Ctx *x) {
             }
             if (k + 1 > m) continue;
             uint64_t hB = hA ^ e[2];
-            if (mem_find(x, B, hB, &slot) && x->mk[slot] <= k + 1) continue;
-            mem_put(x, B, hB, k + 1);
+            if (!mem_put(x, B, hB, k + 1)) continue;
             if (k + bin_lb(x, B, 1) > m) continue;
             size_t ns = state_add(&st, W, B, used2, hB, s, k + 1);
             int size = 0;
