@@ -573,7 +573,7 @@ class QAEngine:
             return self._product_parts(product, answer)
         sentences = []
         for st in self._targets(parsed, product, answer):
-            head = f"Step {st.index} of {product.label} ({st.operation})"
+            head = _cap(_step_head(st, product))
             parts = [_with_role(u) for u in st.usages if not (u.previous and not u.role)]
             if not parts and not st.tools:
                 sentences.append(f"{head} names no parts or tools.")
@@ -608,7 +608,7 @@ class QAEngine:
         for st in self._targets(parsed, product, answer):
             tooling = [u.label() for u in st.usages if u.role == "tooling"]
             named = st.tools + tooling
-            head = f"step {st.index} of {product.label} ({st.operation})"
+            head = _step_head(st, product)
             if named:
                 any_tool = True
                 sentences.append(f"{_cap(head)} uses {_join(named)}.")
@@ -627,7 +627,7 @@ class QAEngine:
         stated = False
         for st in self._targets(parsed, product, answer):
             holders = [u for u in st.usages if u.role == role]
-            head = f"step {st.index} of {product.label} ({st.operation})"
+            head = _step_head(st, product)
             name = ROLE_NAMES[role]
             if holders:
                 stated = True
@@ -664,7 +664,7 @@ class QAEngine:
         sentences = []
         stated = False
         for st in self._targets(parsed, product, answer):
-            head = f"step {st.index} of {product.label} ({st.operation})"
+            head = _step_head(st, product)
             wanted = _canon(name)
             found = [
                 u for u in st.usages
@@ -709,7 +709,7 @@ class QAEngine:
         known = False
         wanted = " ".join(_stem(w) for w in _canon(name).split())
         for st in self._targets(parsed, product, answer):
-            head = f"step {st.index} of {product.label} ({st.operation})"
+            head = _step_head(st, product)
             found = [u for u in st.usages if wanted and " ".join(_stem(w) for w in _canon(u.name).split()).endswith(wanted)]
             if not found:
                 sentences.append(f"{_cap(head)} does not mention {name}.")
@@ -759,10 +759,10 @@ class QAEngine:
         known = False
         for st in self._targets(parsed, product, answer):
             if st.duration is None:
-                sentences.append(f"The document does not state the duration of step {st.index} of {product.label} ({st.operation}).")
+                sentences.append(f"The document does not state the duration of {_step_head(st, product)}.")
             else:
                 known = True
-                sentences.append(f"Step {st.index} of {product.label} ({st.operation}) takes {_num(st.duration)} s.")
+                sentences.append(f"{_cap(_step_head(st, product))} takes {_num(st.duration)} s.")
         answer.text = " ".join(sentences)
         answer.answerable = known
 
@@ -1103,6 +1103,11 @@ def _join(items: list[str]) -> str:
 
 def _num(x: float) -> str:
     return str(int(x)) if float(x).is_integer() else f"{x:g}"
+
+
+def _step_head(st: _StepData, product: _Product) -> str:
+    """How every answer names a step: "step 8 of connector cm1 (insert pin)"."""
+    return f"step {st.index} of {product.label} ({st.operation})"
 
 
 def _cap(text: str) -> str:
