@@ -25,7 +25,7 @@ import os
 import re
 import tempfile
 import zlib
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any, Optional
 
@@ -75,7 +75,7 @@ class Item:
     line: Optional[int] = None
 
     def to_dict(self) -> dict[str, Any]:
-        return {"iri": self.iri, "kind": self.kind, "text": self.text, "document": self.document, "line": self.line}
+        return asdict(self)
 
 
 @dataclass
@@ -96,7 +96,7 @@ class Triple:
     line: Optional[int] = None
 
     def to_dict(self) -> dict[str, Any]:
-        return {"subject": self.subject, "predicate": self.predicate, "object": self.object, "document": self.document, "line": self.line}
+        return asdict(self)
 
 
 @dataclass
