@@ -161,6 +161,9 @@ def test_problem_json_round_trip():
         ({"tasks": [{"id": "1", "time": 1}], "colour": 1}, "unknown key 'colour'"),
         ({"tasks": [{"id": "1", "time": 1}], "must_share": [["1"]]}, "two or more"),
         ({"tasks": [{"id": "1", "time": 1}], "stations": 0}, "positive integer"),
+        ({"tasks": [{"id": "1", "time": 3e9}]}, r"add up to 3e\+09 s, more than the solvers handle \(2147483647 s"),
+        ({"tasks": [{"id": "1", "time": 2.25}, {"id": "2", "time": 3e7}]}, r"\(21474836.47 s at a resolution of 1/100 s\)"),
+        ({"tasks": [{"id": "1", "time": 5}], "cycle_time": 8e9}, "cycle time 8e\\+09 s is more than the solvers handle"),
     ],
 )
 def test_problem_rejects(data, needle):

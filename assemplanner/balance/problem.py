@@ -148,6 +148,16 @@ class Problem:
         for k in self.station_tools:
             if not isinstance(k, int) or k < 1:
                 raise InputError(f"station_tools keys are 1-based station numbers, got {k!r}", where)
+        # The solvers count in integer units of 1/scale s, in 32-bit integers (the compiled
+        # search) and as squared loads in CP-SAT's 64-bit ones: bound the total and the limit.
+        s = self.scale()
+        most = (2**31 - 1) / s
+        if self.total_time() > most:
+            raise InputError(f"the task times add up to {self.total_time():g} s, more than the solvers handle "
+                             f"({most:.10g} s at a resolution of 1/{s} s)", where)
+        if self.cycle_time is not None and self.cycle_time > most:
+            raise InputError(f"cycle time {self.cycle_time:g} s is more than the solvers handle "
+                             f"({most:.10g} s at a resolution of 1/{s} s)", where or "--cycle-time")
 
     # ------------------------------------------------------------------ JSON
     def to_dict(self) -> dict[str, Any]:
