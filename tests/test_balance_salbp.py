@@ -161,6 +161,8 @@ def test_compiled_core_rejects_bad_input():
         search._bbr.feasible(times, preds, [0, 0, 1], 10, 2, 1.0)
     with pytest.raises(ValueError, match="same length"):
         search._bbr.feasible(times, preds[:2], [0, 1, 2], 10, 2, 1.0)
+    with pytest.raises(ValueError, match="32-bit range"):
+        search._bbr.feasible([3, 2**31, 5], preds, [0, 1, 2], 10, 2, 1.0)
     with pytest.raises(ValueError, match="positive"):
         search._bbr.feasible(times, preds, [0, 1, 2], 0, 2, 1.0)
     assert search._bbr.feasible(times, preds, [0, 1, 2], 12, 1, 1.0)[:2] == (1, [[0, 1, 2]])

@@ -20,6 +20,7 @@
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
+#include <limits.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -738,6 +739,10 @@ static int int_list(PyObject *seq, int **out, Py_ssize_t *len) {
     for (Py_ssize_t i = 0; i < n; i++) {
         long v = PyLong_AsLong(PySequence_Fast_GET_ITEM(f, i));
         if (v == -1 && PyErr_Occurred()) { free(a); Py_DECREF(f); return 0; }
+        if (v > INT_MAX || v < INT_MIN) {
+            PyErr_SetString(PyExc_ValueError, "an integer is out of the 32-bit range");
+            free(a); Py_DECREF(f); return 0;
+        }
         a[i] = (int)v;
     }
     Py_DECREF(f);
