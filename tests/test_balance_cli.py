@@ -105,3 +105,23 @@ def test_bench_salbp_needs_table_for_in2(tmp_path):
     (tmp_path / "G.IN2").write_text("2\n1\n2\n1,2\n-1,-1\n", encoding="utf-8")
     r = run("bench", "salbp", str(tmp_path))
     assert r.returncode == 2 and "--optima" in r.stderr
+
+
+def test_bench_salbp_bad_optima_table(tmp_path):
+    (tmp_path / "G.IN2").write_text("2\n1\n2\n1,2\n-1,-1\n", encoding="utf-8")
+    table = tmp_path / "optima.csv"
+    table.write_text("garbage;columns\nG;5\n", encoding="utf-8")
+    r = run("bench", "salbp", str(tmp_path), "--optima", str(table))
+    assert r.returncode == 2, r.stderr
+    assert f"{table}:1: the optima table needs the columns instance" in r.stderr
+    assert "Traceback" not in r.stderr
+
+
+def test_bench_salbp_exits_1_when_instances_fail(tmp_path):
+    (tmp_path / "good.alb").write_text("<number of tasks>\n2\n<cycle time>\n5\n<task times>\n1 3\n2 2\n<end>\n", encoding="utf-8")
+    (tmp_path / "bad.alb").write_text("<number of tasks>\n2\n<task times>\n1 3\n2 x\n<end>\n", encoding="utf-8")
+    r = run("bench", "salbp", str(tmp_path), "--json")
+    assert r.returncode == 1, r.stderr
+    data = json.loads(r.stdout)  # the report is still printed in full
+    assert data["summary"]["errors"] == 1 and data["summary"]["optimal"] == 1
+    assert "1 instances could not be read or solved" in r.stderr

@@ -81,6 +81,7 @@ def load_cases(folder: Path, optima: Optional[Path], objective: Optional[str]) -
             raise InputError(f"no such optima table: {optima}", "--optima")
         with open(optima, newline="", encoding="utf-8") as fh:
             table = list(csv.DictReader(fh))
+        _check_columns(Path(optima), table, kind)
     by_stem = {p.stem.lower(): p for p in files}
     cases: list[Case] = []
     if kind == ".in2":
@@ -111,6 +112,18 @@ def load_cases(folder: Path, optima: Optional[Path], objective: Optional[str]) -
             case.known_ub = _int(row.get("upper_bound", ""))
         cases.append(case)
     return cases
+
+
+def _check_columns(path: Path, table: list[dict[str, str]], kind: str) -> None:
+    """One clear error for a table the harness cannot read (wrong file, wrong delimiter)."""
+    cols = set(table[0]) if table else set()
+    if kind == ".in2":
+        need = [("instance", "cycle_time", "optimal_stations"), ("instance", "stations", "optimal_cycle_time")]
+    else:
+        need = [("instance",)]
+    if not any(set(n) <= cols for n in need):
+        wanted = " or ".join(", ".join(n) for n in need)
+        raise InputError(f"{path}:1: the optima table needs the columns {wanted}", "--optima")
 
 
 def _natural(p: Path) -> tuple:

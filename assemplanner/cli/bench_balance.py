@@ -9,6 +9,7 @@ from typing import Optional
 import typer
 
 from assemplanner.cli.common import JsonOpt, ModelOpt, console, print_json
+from assemplanner.errors import CheckFailed
 
 
 def bench_balance(
@@ -63,7 +64,9 @@ def bench_salbp(
     out: Optional[Path] = typer.Option(None, "--out", help="Also write the JSON report here (written after every instance)."),
     json_out: bool = JsonOpt,
 ) -> None:
-    """Run a folder of SALBP instances; per instance and in total: status, value, known optimum, matched, time."""
+    """Run a folder of SALBP instances; per instance and in total: status, value, known optimum, matched, time.
+
+    Exits 1 when an instance could not be read or solved, or a claimed optimum contradicts the table."""
     from assemplanner.bench.salbp import load_cases, run_case, summarise
 
     cases = load_cases(folder, optima, objective)[offset::every]
@@ -86,11 +89,19 @@ def bench_salbp(
     report = {"folder": str(folder), "summary": summarise(results, time_limit), "results": [r.to_dict() for r in results]}
     if json_out:
         print_json(report)
-        return
+    else:
+        _print_salbp(report, results)
+    s = report["summary"]
+    if s["errors"] or s["wrong_optimal"]:
+        raise CheckFailed(f"{s['errors']} instances could not be read or solved, {s['wrong_optimal']} wrong 'optimal' "
+                          "(see the table)")
+
+
+def _print_salbp(report: dict, results: list) -> None:
     from rich.table import Table
 
     c = console()
-    table = Table(title=f"SALBP benchmark: {folder}", title_justify="left")
+    table = Table(title=f"SALBP benchmark: {report['folder']}", title_justify="left")
     for col in ("Instance", "Status", "Value", "Bound", "Known", "Matched", "Time (s)"):
         table.add_column(col, justify="left" if col in ("Instance", "Status") else "right")
     for r in results:
