@@ -1,7 +1,8 @@
-"""Only the compiled search core lives here; everything else is in pyproject.toml.
+"""Only the compiled search cores live here; everything else is in pyproject.toml.
 
-The extension is optional: without a C compiler the package installs and
-`assemplanner.balance.search` falls back to its pure-Python search (same answers, slower).
+The extensions are optional: without a C compiler the package installs and
+`assemplanner.balance.search` and `assemplanner.balance.tabu` fall back to their pure-Python
+searches (same answers, slower).
 """
 
 from setuptools import Extension, setup
@@ -13,6 +14,12 @@ setup(
             ["assemplanner/balance/_bbr.c"],
             extra_compile_args=["-O3", "-std=gnu99", "-Wall", "-Wno-unused-function"],
             optional=True,
-        )
+        ),
+        Extension(
+            "assemplanner.balance._tabu",
+            ["assemplanner/balance/_tabu.c"],
+            extra_compile_args=["-O3", "-std=gnu99", "-Wall"],
+            optional=True,
+        ),
     ]
 )

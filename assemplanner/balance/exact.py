@@ -177,11 +177,12 @@ class Model:
 
 
 def feasible(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float, workers: int,
-             hint: Optional[list[list[int]]] = None, portfolio: bool = True) -> Check:
+             hint: Optional[list[list[int]]] = None, portfolio: bool = True,
+             rotation: Optional[Rotation] = None) -> Check:
     """Is there a plan on m stations with loads <= c? For pure SALBP the station-oriented
     search races CP-SAT (`_portfolio`); with side constraints CP-SAT decides alone."""
     if ctx.side.trivial and portfolio:
-        return _portfolio(ctx, c, m, nonempty, time_limit, hint)
+        return _portfolio(ctx, c, m, nonempty, time_limit, hint, rotation)
     model = Model(ctx, c, m, nonempty)
     model.hint(hint)
     status, solver = model.run(time_limit, workers)
@@ -191,7 +192,7 @@ def feasible(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float, 
 
 
 def _portfolio(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float,
-               hint: Optional[list[list[int]]]) -> Check:
+               hint: Optional[list[list[int]]], rotation: Optional[Rotation] = None) -> Check:
     """CP-SAT (one worker, in a thread: it releases the GIL) races the station-oriented search
     (this thread); the first decisive answer stops the other."""
     import threading
@@ -215,7 +216,7 @@ def _portfolio(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float
     th = threading.Thread(target=cp, daemon=True)
     th.start()
     try:
-        status, plan = _search_both_ways(ctx, c, m, time_limit, done)
+        status, plan = _search_both_ways(ctx, c, m, time_limit, done, hint, rotation)
     except BaseException:
         model.stop()
         th.join()
@@ -235,34 +236,67 @@ def _portfolio(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float
     return Check(cp_status if cp_status in (INFEASIBLE,) else UNKNOWN)
 
 
-def _search_both_ways(ctx: H.Context, c: int, m: int, time_limit: float, stop: bytearray) -> tuple[str, Optional[list[list[int]]]]:
+class Rotation:
+    """The variants of the pure-SALBP search (direction, order, share of a slice) and which
+    one answered the last check of this solve. Checks of one line at nearby values tend to
+    be decided by the same variant (a proof that is immediate forwards can take minutes
+    backwards), so that one goes first with a triple share."""
+
+    def __init__(self) -> None:
+        from assemplanner.balance import search
+
+        self.variants = [(False, "lazy", 1.0), (True, "lazy", 1.0)]
+        if search.ENGINE == "compiled":
+            self.variants += [(False, "depth-first", 1.0), (True, "depth-first", 1.0),
+                              (False, "best-first", 0.5), (True, "best-first", 0.5)]
+        self.last: Optional[tuple[bool, str]] = None
+
+    def order(self, with_tabu: bool) -> list[tuple[bool, str, float]]:
+        out = ([(False, "tabu", 1.0)] if with_tabu else []) + self.variants
+        for k, (backwards, strategy, share) in enumerate(out):
+            if (backwards, strategy) == self.last:
+                return [(backwards, strategy, 3 * share)] + out[:k] + out[k + 1:]
+        return out
+
+
+def _search_both_ways(ctx: H.Context, c: int, m: int, time_limit: float, stop: bytearray,
+                      hint: Optional[list[list[int]]] = None,
+                      rotation: Optional[Rotation] = None) -> tuple[str, Optional[list[list[int]]]]:
     """The station-oriented search forwards and on the reversed graph (often far easier one
     way, Scholl & Klein 1997) and, with the compiled engine, in its three orders (lazy and
-    sorted depth-first, cyclic best-first), in rounds of slices that double in length. Each
-    order finds plans soonest on some lines (lazy where stations take many tasks, sorted
-    where the fullest loads matter, best-first on some long lines); all prove infeasibility
-    alike, so best-first, which holds the most memory, gets the smaller slices."""
-    from assemplanner.balance import search
+    sorted depth-first, cyclic best-first), plus the tabu search from `hint` (a plan at a
+    larger c or on more stations), in rounds of slices that double in length. Each order
+    finds plans soonest on some lines (lazy where stations take many tasks, sorted where the
+    fullest loads matter, best-first on some long lines, tabu where the plan is tight); the
+    three orders prove infeasibility alike, so best-first, which holds the most memory, gets
+    the smaller slices. `rotation` carries what answered the previous check."""
+    from assemplanner.balance import search, tabu
 
+    rotation = rotation or Rotation()
     deadline = _time.monotonic() + time_limit
     rev = ctx.inst.reversed()
-    variants = [(False, "lazy", 1.0), (True, "lazy", 1.0)]
-    if search.ENGINE == "compiled":
-        variants += [(False, "depth-first", 1.0), (True, "depth-first", 1.0),
-                     (False, "best-first", 0.5), (True, "best-first", 0.5)]
+    variants = rotation.order(hint is not None)
     slice_ = 0.1
+    rounds = 0
     while True:
+        rounds += 1
         for backwards, strategy, share in variants:
             left = deadline - _time.monotonic()
             if left <= 0 or stop[0]:
                 return search.UNKNOWN, None
-            status, plan = search.feasible(rev if backwards else ctx.inst, c, m, min(slice_ * share, left),
-                                           stop=stop, strategy=strategy)
-            if status == search.INFEASIBLE:
-                return status, None
-            if status == search.FEASIBLE:
-                if backwards:
+            budget = min(slice_ * share, left)
+            if strategy == "tabu":
+                status = search.UNKNOWN
+                plan = tabu.search(ctx.inst, c, m, hint, budget, stop=stop, seed=rounds)
+                if plan is not None:
+                    status = search.FEASIBLE
+            else:
+                status, plan = search.feasible(rev if backwards else ctx.inst, c, m, budget,
+                                               stop=stop, strategy=strategy)
+                if status == search.FEASIBLE and backwards:
                     plan = [list(reversed(st)) for st in reversed(plan)]
+            if status != search.UNKNOWN:
+                rotation.last = (backwards, strategy)
                 return status, plan
         slice_ *= 2
 
@@ -335,6 +369,7 @@ def solve(problem: Problem, objective: str, time_limit: float = 10.0, workers: i
     lb = spec.lb
     status = "feasible"
     iterations = 0
+    rotation = Rotation()
     if spec.objective == "salbp1":
         c = spec.c
         ub = len([s for s in plan if s]) if plan is not None else None
@@ -345,7 +380,7 @@ def solve(problem: Problem, objective: str, time_limit: float = 10.0, workers: i
         while m >= lb and _time.monotonic() < deadline:
             iterations += 1
             left = deadline - _time.monotonic()
-            res = feasible(ctx, c, m, False, left if m == lb else left * 0.5, workers, hint=None)
+            res = feasible(ctx, c, m, False, left if m == lb else left * 0.5, workers, hint=plan, rotation=rotation)
             if res.status == FEASIBLE:
                 plan = [s for s in res.plan if s]
                 m = len(plan) - 1
@@ -356,7 +391,7 @@ def solve(problem: Problem, objective: str, time_limit: float = 10.0, workers: i
             # Undecided: spend what is left proving the bound upwards (lb, lb + 1, ...).
             while plan is not None and lb < len(plan) and _time.monotonic() < deadline:
                 iterations += 1
-                res = feasible(ctx, c, lb, False, deadline - _time.monotonic(), workers, hint=None)
+                res = feasible(ctx, c, lb, False, deadline - _time.monotonic(), workers, hint=plan, rotation=rotation)
                 if res.status == INFEASIBLE:
                     lb += 1
                 elif res.status == FEASIBLE:
@@ -384,7 +419,7 @@ def solve(problem: Problem, objective: str, time_limit: float = 10.0, workers: i
         def check(cv: int, budget: float) -> str:
             nonlocal plan, best, proven, iterations
             iterations += 1
-            res = feasible(ctx, cv, m, nonempty, budget, workers, hint=plan)
+            res = feasible(ctx, cv, m, nonempty, budget, workers, hint=plan, rotation=rotation)
             if res.status == FEASIBLE:
                 plan = res.plan
                 best = max(sum(inst.times[i] for i in st) for st in plan)
