@@ -1,8 +1,13 @@
-"""Helpers for the balance tests (the valve case, an independent brute-force optimum) and their own check."""
+"""Helpers for the balance tests (the valve case, an independent brute-force optimum, random
+instances, a plan check) and their own check."""
 
 from __future__ import annotations
 
+import random
 from itertools import combinations
+
+from assemplanner.balance.graph import Instance
+from assemplanner.balance.problem import Problem, Task
 
 VALVE_TIMES = [124, 82, 71, 94, 72, 67, 78, 102, 138, 102, 147, 58]
 # Paper Table 2: 2 after 1; 3 after 12; 5 after 3 and 4; 6, 7 after 5; 9 after 8; 11 after 9, 10; 12 after 11.
@@ -10,7 +15,6 @@ VALVE_TABLE2 = [(1, 2), (12, 3), (3, 5), (4, 5), (5, 6), (5, 7), (8, 9), (9, 11)
 
 
 def valve_problem(**kw):
-    from assemplanner.balance.problem import Problem, Task
 
     tasks = [Task(id=str(i + 1), time=t) for i, t in enumerate(VALVE_TIMES)]
     return Problem(tasks=tasks, precedence=[(str(a), str(b)) for a, b in VALVE_TABLE2], **kw)
@@ -57,6 +61,24 @@ def min_cycle_brute(times: list[int], prec: list[tuple[int, int]], m: int) -> in
     while min_stations_brute(times, prec, c) > m:
         c += 1
     return c
+
+
+def random_instance(rng: random.Random, n: int, density: float) -> Instance:
+    times = [rng.choice([rng.randint(1, 5), rng.randint(5, 30)]) for _ in range(n)]
+    prec = [(i, j) for i in range(n) for j in range(i + 1, n) if rng.random() < density]
+    perm = list(range(n))
+    rng.shuffle(perm)  # task numbering unrelated to the topological order
+    p = Problem(tasks=[Task(f"t{perm[i]}", times[i]) for i in range(n)],
+                precedence=[(f"t{perm[a]}", f"t{perm[b]}") for a, b in prec])
+    return Instance.from_problem(p)
+
+
+def assert_plan(inst: Instance, plan: list[list[int]], c: int, m: int) -> None:
+    assert len([st for st in plan if st]) <= m
+    assert sorted(i for st in plan for i in st) == list(range(inst.n))
+    assert all(sum(inst.times[i] for i in st) <= c for st in plan)
+    where = {i: k for k, st in enumerate(plan) for i in st}
+    assert all(where[a] <= where[b] for a in range(inst.n) for b in inst.succs[a])
 
 
 def test_brute_force_reference_on_hand_cases():

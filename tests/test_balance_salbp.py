@@ -8,7 +8,7 @@ import random
 from pathlib import Path
 
 import pytest
-from test_balance_helpers import min_stations_brute
+from test_balance_helpers import assert_plan, min_stations_brute, random_instance
 
 from assemplanner.balance import exact, search
 from assemplanner.balance.formats import read_problem
@@ -115,24 +115,6 @@ def test_search_agrees_with_cp_sat_and_brute_force(seed, engine):
             assert all(where[a - 1] <= where[b - 1] for a, b in prec)
 
 
-def _random_instance(rng: random.Random, n: int, density: float) -> Instance:
-    times = [rng.choice([rng.randint(1, 5), rng.randint(5, 30)]) for _ in range(n)]
-    prec = [(i, j) for i in range(n) for j in range(i + 1, n) if rng.random() < density]
-    perm = list(range(n))
-    rng.shuffle(perm)  # task numbering unrelated to the topological order
-    p = Problem(tasks=[Task(f"t{perm[i]}", times[i]) for i in range(n)],
-                precedence=[(f"t{perm[a]}", f"t{perm[b]}") for a, b in prec])
-    return Instance.from_problem(p)
-
-
-def _assert_plan(inst: Instance, plan: list[list[int]], c: int, m: int) -> None:
-    assert len([st for st in plan if st]) <= m
-    assert sorted(i for st in plan for i in st) == list(range(inst.n))
-    assert all(sum(inst.times[i] for i in st) <= c for st in plan)
-    where = {i: k for k, st in enumerate(plan) for i in st}
-    assert all(where[a] <= where[b] for a in range(inst.n) for b in inst.succs[a])
-
-
 @pytest.mark.skipif(search._bbr is None, reason="the C search core was not built")
 @pytest.mark.parametrize("seed", range(12))
 def test_compiled_and_python_search_agree(seed):
@@ -140,7 +122,7 @@ def test_compiled_and_python_search_agree(seed):
     the optimum; the compiled one prunes more (dominance, sink stations, L2), which must
     never cost a solution."""
     rng = random.Random(1000 + seed)
-    inst = _random_instance(rng, rng.randint(14, 24), rng.choice([0.05, 0.15, 0.3]))
+    inst = random_instance(rng, rng.randint(14, 24), rng.choice([0.05, 0.15, 0.3]))
     c = inst.tmax + rng.randint(0, 25)
     lb = -(-inst.total // c)
     for m in (lb, lb + 1, lb + 2):
@@ -149,7 +131,7 @@ def test_compiled_and_python_search_agree(seed):
         assert fast == slow, (seed, c, m)
         assert fast in ("feasible", "infeasible")
         if plan is not None:
-            _assert_plan(inst, plan, c, m)
+            assert_plan(inst, plan, c, m)
 
 
 @pytest.mark.skipif(search._bbr is None, reason="the C search core was not built")
