@@ -89,11 +89,14 @@ def test_compiled_tabu_rejects_bad_input_and_stops_when_flagged():
     assert overload > 0 and stations[0] <= stations[1] <= stations[2]
 
 
-def test_rotation_puts_the_last_decisive_variant_first_with_a_triple_share():
+def test_rotation_boosts_the_last_decisive_search_variant_after_the_tabu_search():
     rot = exact.Rotation()
-    assert rot.order(True)[0] == (False, "tabu", 1.0)
+    assert rot.order(True) == [(False, "tabu", 1.0)] + rot.variants
     assert rot.order(False) == rot.variants
-    rot.last = (True, "lazy")
-    first, *rest = rot.order(True)
-    assert first == (True, "lazy", 3.0)
-    assert (True, "lazy", 1.0) not in rest and len(rest) == len(rot.variants)
+    rot.decided(True, "lazy")
+    rot.decided(False, "tabu")  # the tabu search proves nothing: it is not remembered
+    tabu_first, boosted, *rest = rot.order(True)
+    assert tabu_first == (False, "tabu", 1.0)
+    assert boosted == (True, "lazy", 3.0)
+    assert (True, "lazy", 1.0) not in rest and len(rest) == len(rot.variants) - 1
+    assert rot.order(False)[0] == (True, "lazy", 3.0)

@@ -238,9 +238,11 @@ def _portfolio(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float
 
 class Rotation:
     """The variants of the pure-SALBP search (direction, order, share of a slice) and which
-    one answered the last check of this solve. Checks of one line at nearby values tend to
-    be decided by the same variant (a proof that is immediate forwards can take minutes
-    backwards), so that one goes first with a triple share."""
+    search variant decided the last check of this solve. Checks of one line at nearby values
+    tend to be decided by the same variant (a proof that is immediate forwards can take
+    minutes backwards), so that one gets a triple share, right after the tabu search (which
+    takes one share: it finds a plan near the incumbent within a few hundredths of a second
+    or seldom at all, and proves nothing, so it is never the one remembered)."""
 
     def __init__(self) -> None:
         from assemplanner.balance import search
@@ -252,11 +254,16 @@ class Rotation:
         self.last: Optional[tuple[bool, str]] = None
 
     def order(self, with_tabu: bool) -> list[tuple[bool, str, float]]:
-        out = ([(False, "tabu", 1.0)] if with_tabu else []) + self.variants
+        out = list(self.variants)
         for k, (backwards, strategy, share) in enumerate(out):
             if (backwards, strategy) == self.last:
-                return [(backwards, strategy, 3 * share)] + out[:k] + out[k + 1:]
-        return out
+                out = [(backwards, strategy, 3 * share)] + out[:k] + out[k + 1:]
+                break
+        return ([(False, "tabu", 1.0)] if with_tabu else []) + out
+
+    def decided(self, backwards: bool, strategy: str) -> None:
+        if strategy != "tabu":
+            self.last = (backwards, strategy)
 
 
 def _search_both_ways(ctx: H.Context, c: int, m: int, time_limit: float, stop: bytearray,
@@ -296,7 +303,7 @@ def _search_both_ways(ctx: H.Context, c: int, m: int, time_limit: float, stop: b
                 if status == search.FEASIBLE and backwards:
                     plan = [list(reversed(st)) for st in reversed(plan)]
             if status != search.UNKNOWN:
-                rotation.last = (backwards, strategy)
+                rotation.decided(backwards, strategy)
                 return status, plan
         slice_ *= 2
 
