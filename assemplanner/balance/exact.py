@@ -34,6 +34,7 @@ from assemplanner.balance.spec import Spec, prepare
 from assemplanner.errors import CheckFailed
 
 FEASIBLE, INFEASIBLE, UNKNOWN = "feasible", "infeasible", "unknown"
+SPECULATIVE_SHARE = 0.5  # of the time left, for a SALBP-2 check below incumbent - 1
 
 
 @dataclass
@@ -194,40 +195,54 @@ def feasible(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float, 
 def _portfolio(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float,
                hint: Optional[list[list[int]]], rotation: Optional[Rotation] = None) -> Check:
     """CP-SAT (one worker, in a thread: it releases the GIL) races the station-oriented search
-    (this thread); the first decisive answer stops the other."""
+    (this thread); the first decisive answer stops the other. The thread also builds the
+    model (half a second on a 300-task line), so the search starts at once."""
     import threading
 
     from assemplanner.balance import search
 
-    model = Model(ctx, c, m, nonempty)
-    model.hint(hint)
+    deadline = _time.monotonic() + time_limit
     result: dict[str, Any] = {}
     done = bytearray(1)  # set when CP-SAT has answered: the search then stops
+    lock = threading.Lock()
+    cancelled = False
 
     def cp() -> None:
         try:
-            status, solver = model.run(time_limit, 1)
+            model = Model(ctx, c, m, nonempty)
+            model.hint(hint)
+            with lock:
+                if cancelled:
+                    return
+                result["model"] = model
+            status, solver = model.run(deadline - _time.monotonic(), 1)
             result["status"] = status
             if status in (FEASIBLE, "optimal"):
                 result["plan"] = model.plan_from(solver)
         finally:
             done[0] = 1
 
+    def stop_cp() -> None:
+        nonlocal cancelled
+        with lock:
+            cancelled = True
+            if "model" in result:
+                result["model"].stop()
+        th.join()
+
     th = threading.Thread(target=cp, daemon=True)
     th.start()
     try:
         status, plan = _search_both_ways(ctx, c, m, time_limit, done, hint, rotation)
     except BaseException:
-        model.stop()
-        th.join()
+        stop_cp()
         raise
     if status == search.FEASIBLE and nonempty and any(not st for st in plan):
         plan = _split_to_fill(ctx, plan, m)
         if plan is None:
             status = search.UNKNOWN
     if status in (search.FEASIBLE, search.INFEASIBLE):
-        model.stop()
-        th.join()
+        stop_cp()
         return Check(FEASIBLE, plan) if status == search.FEASIBLE else Check(INFEASIBLE)
     th.join()
     cp_status = result.get("status", UNKNOWN)
@@ -445,14 +460,22 @@ def solve(problem: Problem, objective: str, time_limit: float = 10.0, workers: i
         #    below the last is common, and each check costs a set-up), back to 1 after an
         #    undecided or infeasible one; an undecided check at incumbent - 1 ends the search.
         step, low_tried = 1, bound_check == UNKNOWN  # an undecided bound check was that check
+        # The largest value whose check was undecided: values up to it are checked again only
+        # as incumbent - 1 (a second try at a hard value rarely decides it, while the values
+        # between it and the incumbent are often easy; ARC83 m = 8 has its optimum there).
+        hard = proven if bound_check == UNKNOWN else None
         while best is not None and proven < best and deadline - _time.monotonic() > 0.05:
             left = deadline - _time.monotonic()
             if not low_tried and best - 1 > proven:
                 low_tried = True
-                check(proven, left * 0.3)
-                continue
+                if hard is None or proven > hard:
+                    if check(proven, left * 0.3) == UNKNOWN:
+                        hard = proven
+                    continue
             cv = max(proven, best - step)
-            status = check(cv, left if cv in (proven, best - 1) else left * 0.5)
+            if hard is not None and cv <= hard < best - 1:
+                cv = hard + 1
+            status = check(cv, left if cv in (proven, best - 1) else left * SPECULATIVE_SHARE)
             if status == FEASIBLE:
                 step *= 2
             elif status == INFEASIBLE:
@@ -460,7 +483,7 @@ def solve(problem: Problem, objective: str, time_limit: float = 10.0, workers: i
             elif cv == best - 1:
                 break
             else:
-                step = 1
+                step, hard = 1, max(cv, hard if hard is not None else cv)
         while best is None and proven <= hi and _time.monotonic() < deadline:
             # No plan yet (side constraints): look upwards from the bound.
             if check(proven, deadline - _time.monotonic()) == UNKNOWN:
