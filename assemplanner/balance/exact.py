@@ -196,7 +196,12 @@ def _portfolio(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float
                hint: Optional[list[list[int]]], rotation: Optional[Rotation] = None) -> Check:
     """CP-SAT (one worker, in a thread: it releases the GIL) races the station-oriented search
     (this thread); the first decisive answer stops the other. The thread also builds the
-    model (half a second on a 300-task line), so the search starts at once."""
+    model (half a second on a 300-task line), so the search starts at once. Here CP-SAT's
+    part is proofs (on the Scholl SALBP-2 set it decided 45 checks, all infeasible; the
+    searches found every plan), and a hint slows those: ARC83 m = 11 at c = 7083 takes 2 s
+    without one and 1 to 9 s with a plan at 7084..7090 as the hint. So `hint` goes to the
+    tabu search only. Nor does the model require every station to be used (14 s instead of
+    2 s there): a plan with empty stations is split to fill them, as the search's are."""
     import threading
 
     from assemplanner.balance import search
@@ -209,8 +214,7 @@ def _portfolio(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float
 
     def cp() -> None:
         try:
-            model = Model(ctx, c, m, nonempty)
-            model.hint(hint)
+            model = Model(ctx, c, m, False)
             with lock:
                 if cancelled:
                     return
@@ -237,18 +241,19 @@ def _portfolio(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float
     except BaseException:
         stop_cp()
         raise
-    if status == search.FEASIBLE and nonempty and any(not st for st in plan):
-        plan = _split_to_fill(ctx, plan, m)
-        if plan is None:
-            status = search.UNKNOWN
     if status in (search.FEASIBLE, search.INFEASIBLE):
         stop_cp()
-        return Check(FEASIBLE, plan) if status == search.FEASIBLE else Check(INFEASIBLE)
-    th.join()
-    cp_status = result.get("status", UNKNOWN)
-    if cp_status in (FEASIBLE, "optimal"):
-        return Check(FEASIBLE, result["plan"])
-    return Check(cp_status if cp_status in (INFEASIBLE,) else UNKNOWN)
+    else:
+        th.join()
+        status, plan = result.get("status", UNKNOWN), result.get("plan")
+        status = FEASIBLE if status == "optimal" else status
+    if status == FEASIBLE and nonempty and any(not st for st in plan):
+        plan = _split_to_fill(ctx, plan, m)
+        if plan is None:
+            status = UNKNOWN
+    if status == FEASIBLE:
+        return Check(FEASIBLE, plan)
+    return Check(INFEASIBLE if status == INFEASIBLE else UNKNOWN)
 
 
 class Rotation:

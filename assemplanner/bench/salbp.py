@@ -179,7 +179,7 @@ def run_case(case: Case, time_limit: float, solver: str = "exact", **options: An
 
 
 def summarise(results: list[Result], time_limit: float) -> dict[str, Any]:
-    from assemplanner.balance.search import ENGINE
+    from assemplanner.balance import search, tabu
 
     times = [r.time_seconds for r in results]
     with_known = [r for r in results if r.known is not None]
@@ -198,7 +198,8 @@ def summarise(results: list[Result], time_limit: float) -> dict[str, Any]:
         "time_max": round(max(times), 4) if times else None,
         "solved_within_1s": sum(r.status == "optimal" and r.time_seconds <= 1 for r in results),
         "time_quartiles": [round(q, 4) for q in statistics.quantiles(times, n=4)] if len(times) > 1 else None,
-        "search_engine": ENGINE,  # compiled core or the pure-Python fallback
+        # compiled cores or the pure-Python fallbacks (both are built, or neither, at install)
+        "search_engine": search.ENGINE if search.ENGINE == tabu.ENGINE else f"search {search.ENGINE}, tabu {tabu.ENGINE}",
     }
 
 
