@@ -197,11 +197,12 @@ def _portfolio(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float
     """CP-SAT (one worker, in a thread: it releases the GIL) races the station-oriented search
     (this thread); the first decisive answer stops the other. The thread also builds the
     model (half a second on a 300-task line), so the search starts at once. Here CP-SAT's
-    part is proofs (on the Scholl SALBP-2 set it decided 45 checks, all infeasible; the
-    searches found every plan), and a hint slows those: ARC83 m = 11 at c = 7083 takes 2 s
-    without one and 1 to 9 s with a plan at 7084..7090 as the hint. So `hint` goes to the
-    tabu search only. Nor does the model require every station to be used (14 s instead of
-    2 s there): a plan with empty stations is split to fill them, as the search's are."""
+    part is proofs (on every fourth row of the Scholl SALBP-2 set it decided 45 checks, all
+    infeasible; the searches found every plan), and a hint slows those: ARC83 m = 11 at
+    c = 7083 takes 2 s without one and 1 to 9 s with a plan at 7084..7090 as the hint. So
+    `hint` goes to the tabu search only. Nor does the model require every station to be used
+    (14 s instead of 2 s there): a plan with empty stations is split to fill them, as the
+    search's are."""
     import threading
 
     from assemplanner.balance import search
