@@ -12,12 +12,14 @@ setup(
         Extension(
             "assemplanner.balance._bbr",
             ["assemplanner/balance/_bbr.c"],
+            depends=["assemplanner/balance/_core.h"],
             extra_compile_args=["-O3", "-std=gnu99", "-Wall", "-Wno-unused-function"],
             optional=True,
         ),
         Extension(
             "assemplanner.balance._tabu",
             ["assemplanner/balance/_tabu.c"],
+            depends=["assemplanner/balance/_core.h"],
             extra_compile_args=["-O3", "-std=gnu99", "-Wall"],
             optional=True,
         ),

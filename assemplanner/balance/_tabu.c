@@ -12,13 +12,7 @@
  * It only finds plans (overload 0); it proves nothing.  It holds no Python objects while it
  * runs, so it releases the GIL.
  */
-#define PY_SSIZE_T_CLEAN
-#include <Python.h>
-#include <limits.h>
-#include <stdint.h>
-#include <stdlib.h>
-#include <string.h>
-#include <time.h>
+#include "_core.h"
 
 typedef struct {
     int n, m, c;
@@ -31,19 +25,6 @@ typedef struct {
     long long *tabu;         /* tabu[i * m + k]: iteration until which i may not enter k */
     uint64_t rng;
 } Tabu;
-
-static double now(void) {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + ts.tv_nsec * 1e-9;
-}
-
-static uint64_t next_random(uint64_t *x) {  /* splitmix64 */
-    uint64_t z = (*x += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-}
 
 static long long over(long long load, int c) { return load > c ? load - c : 0; }
 
@@ -124,7 +105,7 @@ static long long run(Tabu *s, int *best_st, double deadline, long long iter_limi
                     mv.dq = 2 * ti * (L2 - L + ti);
                     mv.i = i; mv.k2 = k2; mv.j = -1;
                     if (!tabu_in || f + mv.d < best) {
-                        mv.r = next_random(&s->rng);
+                        mv.r = splitmix(&s->rng);
                         if (!have || better(&mv, &bestm)) { bestm = mv; have = 1; }
                     }
                     for (int q = 0; q < s->cnt[k2]; q++) {
@@ -137,7 +118,7 @@ static long long run(Tabu *s, int *best_st, double deadline, long long iter_limi
                         mv.dq = 2 * delta * (L2 - L + delta);
                         mv.j = j;
                         if ((tabu_in || s->tabu[(size_t)j * m + k] > it) && f + mv.d >= best) continue;
-                        mv.r = next_random(&s->rng);
+                        mv.r = splitmix(&s->rng);
                         if (!have || better(&mv, &bestm)) { bestm = mv; have = 1; }
                     }
                 }
@@ -149,10 +130,10 @@ static long long run(Tabu *s, int *best_st, double deadline, long long iter_limi
         }
         const int k = s->st[bestm.i];
         move_task(s, bestm.i, bestm.k2);
-        s->tabu[(size_t)bestm.i * m + k] = it + 5 + (long long)(next_random(&s->rng) % 11);
+        s->tabu[(size_t)bestm.i * m + k] = it + 5 + (long long)(splitmix(&s->rng) % 11);
         if (bestm.j >= 0) {
             move_task(s, bestm.j, k);
-            s->tabu[(size_t)bestm.j * m + bestm.k2] = it + 5 + (long long)(next_random(&s->rng) % 11);
+            s->tabu[(size_t)bestm.j * m + bestm.k2] = it + 5 + (long long)(splitmix(&s->rng) % 11);
         }
         f += bestm.d;
         if (f < best) {
@@ -165,27 +146,6 @@ static long long run(Tabu *s, int *best_st, double deadline, long long iter_limi
 }
 
 /* ---- Python binding ---- */
-
-static int int_list(PyObject *seq, int **out, Py_ssize_t *len) {
-    PyObject *f = PySequence_Fast(seq, "expected a sequence of integers");
-    if (!f) return 0;
-    Py_ssize_t n = PySequence_Fast_GET_SIZE(f);
-    int *a = malloc((n ? n : 1) * sizeof(int));
-    if (!a) { Py_DECREF(f); PyErr_NoMemory(); return 0; }
-    for (Py_ssize_t i = 0; i < n; i++) {
-        long v = PyLong_AsLong(PySequence_Fast_GET_ITEM(f, i));
-        if (v == -1 && PyErr_Occurred()) { free(a); Py_DECREF(f); return 0; }
-        if (v > INT_MAX || v < INT_MIN) {
-            PyErr_SetString(PyExc_ValueError, "an integer is out of the 32-bit range");
-            free(a); Py_DECREF(f); return 0;
-        }
-        a[i] = (int)v;
-    }
-    Py_DECREF(f);
-    *out = a;
-    *len = n;
-    return 1;
-}
 
 PyDoc_STRVAR(search_doc,
 "search(times, preds, m, c, stations, time_limit, seed=0, stop=None, iter_limit=0)\n"
