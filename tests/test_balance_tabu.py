@@ -53,6 +53,12 @@ def test_tabu_finds_nothing_below_the_optimum(seed, engine):
     assert tabu.search(inst, c - 1, m, loose, time_limit=0.3, engine=engine) is None
 
 
+def test_a_line_too_large_for_the_tables_is_skipped_not_an_error(monkeypatch):
+    inst, m, c, loose = _tight_case(0)
+    monkeypatch.setattr(tabu, "MAX_TASKS_TIMES_STATIONS", inst.n * m - 1)
+    assert tabu.search(inst, c, m, loose, time_limit=5) is None
+
+
 def test_start_stations_merge_the_lightest_neighbours_and_pad():
     inst = random_instance(random.Random(3), 6, 0.0)
     t = inst.times
@@ -81,6 +87,8 @@ def test_compiled_tabu_rejects_bad_input_and_stops_when_flagged():
         core.search(times, preds, 0, 10, [0, 0, 0], 1.0)
     with pytest.raises(ValueError, match="32-bit range"):
         core.search([3, 2**31, 5], preds, 2, 10, [0, 0, 1], 1.0)
+    with pytest.raises(MemoryError, match="tasks times stations"):
+        core.search([1], [[]], tabu.MAX_TASKS_TIMES_STATIONS + 1, 10, [0], 1.0)
     overload, stations, _ = core.search(times, preds, 2, 7, [0, 0, 0], 1.0)
     assert overload == 0 and stations == [0, 0, 1]
     # Impossible (each of 3 tasks alone exceeds c = 2 on 3 stations): only the flag or the

@@ -14,6 +14,8 @@
  */
 #include "_core.h"
 
+#define MAX_TASKS_TIMES_STATIONS 1e7  /* tabu.MAX_TASKS_TIMES_STATIONS */
+
 typedef struct {
     int n, m, c;
     const int *t;
@@ -180,7 +182,10 @@ static PyObject *py_search(PyObject *self, PyObject *args, PyObject *kw) {
         goto fail;
     }
     if (m <= 0 || c <= 0) { PyErr_SetString(PyExc_ValueError, "m and c must be positive"); goto fail; }
-    if ((double)n * m > 5e7) { PyErr_SetString(PyExc_MemoryError, "too many tasks times stations"); goto fail; }
+    if ((double)n * m > MAX_TASKS_TIMES_STATIONS) {  /* 12 bytes each: 120 MB */
+        PyErr_SetString(PyExc_MemoryError, "too many tasks times stations");
+        goto fail;
+    }
     for (Py_ssize_t i = 0; i < n; i++) {
         if (times[i] < 0) { PyErr_SetString(PyExc_ValueError, "task times must be non-negative"); goto fail; }
         if (st[i] < 0 || st[i] >= m) { PyErr_SetString(PyExc_ValueError, "a start station is out of range"); goto fail; }

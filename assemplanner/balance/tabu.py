@@ -34,6 +34,7 @@ except ImportError:  # installed without a C compiler
 
 ENGINE = "compiled" if _tabu is not None else "python"
 RESTART_ITERATIONS = 5000
+MAX_TASKS_TIMES_STATIONS = 10**7  # the compiled core's tables hold 12 bytes per (task, station)
 
 
 def start_stations(inst: Instance, plan: list[list[int]], m: int) -> list[int]:
@@ -56,11 +57,12 @@ def search(inst: Instance, c: int, m: int, plan: list[list[int]], time_limit: fl
            stop: Optional[bytearray] = None, seed: int = 0,
            engine: Optional[str] = None) -> Optional[list[list[int]]]:
     """A plan (tasks per station, m stations) with every load <= c found from `plan` (a valid
-    plan on any number of stations), or None when the time runs out or `stop[0]` is set."""
+    plan on any number of stations), or None when the time runs out, `stop[0]` is set, or
+    the line is too large for the search's tables (more than MAX_TASKS_TIMES_STATIONS)."""
     engine = engine or ENGINE
     if engine == "compiled" and _tabu is None:
         raise RuntimeError("the compiled tabu search is not installed")
-    if m <= 0 or inst.tmax > c or inst.total > m * c:
+    if m <= 0 or inst.tmax > c or inst.total > m * c or inst.n * m > MAX_TASKS_TIMES_STATIONS:
         return None
     start = start_stations(inst, plan, m)
     deadline = _time.monotonic() + time_limit
