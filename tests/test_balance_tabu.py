@@ -108,3 +108,14 @@ def test_rotation_boosts_the_last_decisive_search_variant_after_the_tabu_search(
     assert boosted == (True, "lazy", 3.0)
     assert (True, "lazy", 1.0) not in rest and len(rest) == len(rot.variants) - 1
     assert rot.order(False)[0] == (True, "lazy", 3.0)
+
+
+def test_rotation_computes_each_lines_priority_orders_once():
+    inst = random_instance(random.Random(11), 18, 0.15)
+    rot = exact.Rotation()
+    first = rot.lines(inst)
+    assert rot.lines(inst) is first
+    line, rev, fwd, bwd = first
+    assert line is inst and fwd == search.priority_order(inst) and bwd == search.priority_order(rev)
+    other = random_instance(random.Random(12), 10, 0.1)
+    assert rot.lines(other)[0] is other  # a new line gets its own

@@ -28,6 +28,7 @@ from typing import Any, Optional
 
 from assemplanner.balance import bounds
 from assemplanner.balance import heuristic as H
+from assemplanner.balance.graph import Instance
 from assemplanner.balance.problem import Problem
 from assemplanner.balance.solution import Solution
 from assemplanner.balance.spec import Spec, prepare
@@ -273,6 +274,16 @@ class Rotation:
             self.variants += [(False, "depth-first", 1.0), (True, "depth-first", 1.0),
                               (False, "best-first", 0.5), (True, "best-first", 0.5)]
         self.last: Optional[tuple[bool, str]] = None
+        self._lines: Optional[tuple[Instance, Instance, list[int], list[int]]] = None
+
+    def lines(self, inst: Instance) -> tuple[Instance, Instance, list[int], list[int]]:
+        """The line and its reversal with their priority orders, computed once per solve."""
+        from assemplanner.balance import search
+
+        if self._lines is None or self._lines[0] is not inst:
+            rev = inst.reversed()
+            self._lines = (inst, rev, search.priority_order(inst), search.priority_order(rev))
+        return self._lines
 
     def order(self, with_tabu: bool) -> list[tuple[bool, str, float]]:
         out = list(self.variants)
@@ -302,7 +313,7 @@ def _search_both_ways(ctx: H.Context, c: int, m: int, time_limit: float, stop: b
 
     rotation = rotation or Rotation()
     deadline = _time.monotonic() + time_limit
-    rev = ctx.inst.reversed()
+    inst, rev, order_fwd, order_bwd = rotation.lines(ctx.inst)
     variants = rotation.order(hint is not None)
     slice_ = 0.1
     rounds = 0
@@ -319,8 +330,8 @@ def _search_both_ways(ctx: H.Context, c: int, m: int, time_limit: float, stop: b
                 if plan is not None:
                     status = search.FEASIBLE
             else:
-                status, plan = search.feasible(rev if backwards else ctx.inst, c, m, budget,
-                                               stop=stop, strategy=strategy)
+                status, plan = search.feasible(rev if backwards else inst, c, m, budget, stop=stop,
+                                               strategy=strategy, order=order_bwd if backwards else order_fwd)
                 if status == search.FEASIBLE and backwards:
                     plan = [list(reversed(st)) for st in reversed(plan)]
             if status != search.UNKNOWN:

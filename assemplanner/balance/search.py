@@ -47,7 +47,7 @@ class _Timeout(Exception):
 
 def feasible(inst: Instance, c: int, m: int, time_limit: float, node_limit: Optional[int] = None,
              stop: Optional[bytearray] = None, engine: Optional[str] = None,
-             strategy: str = "depth-first") -> tuple[str, Optional[list[list[int]]]]:
+             strategy: str = "depth-first", order: Optional[list[int]] = None) -> tuple[str, Optional[list[list[int]]]]:
     """('feasible', stations) | ('infeasible', None) | ('unknown', None).
 
     `stop`: a one-byte flag another thread sets to end the search early (answer 'unknown').
@@ -55,18 +55,20 @@ def feasible(inst: Instance, c: int, m: int, time_limit: float, node_limit: Opti
     Python one is lazy depth-first only): 'depth-first' (each station's loads generated, then
     tried fullest first), 'best-first' (cyclic best-first over the same states) or 'lazy'
     (depth-first, each load followed as soon as it is enumerated). All three are complete;
-    which finds a plan first depends on the line."""
+    which finds a plan first depends on the line. `order`: `priority_order(inst)`, when the
+    caller has it already (it costs 20 ms on a 300-task line, and the exact solver asks
+    the same line many times)."""
     engine = engine or ENGINE
     if engine == "compiled":
         if _bbr is None:
             raise RuntimeError("the compiled search core is not installed")
-        order = priority_order(inst)
+        order = order if order is not None else priority_order(inst)
         code, plan, _nodes = _bbr.feasible(inst.times, inst.preds, order, c, m, time_limit, stop=stop,
                                            node_limit=node_limit or 0, strategy=STRATEGIES.index(strategy))
         if code == 1:
             return FEASIBLE, plan
         return (INFEASIBLE, None) if code == 0 else (UNKNOWN, None)
-    return _feasible_python(inst, c, m, time_limit, node_limit, stop)
+    return _feasible_python(inst, c, m, time_limit, node_limit, stop, order)
 
 
 def priority_order(inst: Instance) -> list[int]:
@@ -79,7 +81,7 @@ def priority_order(inst: Instance) -> list[int]:
 
 
 def _feasible_python(inst: Instance, c: int, m: int, time_limit: float, node_limit: Optional[int],
-                     stop: Optional[bytearray]) -> tuple[str, Optional[list[list[int]]]]:
+                     stop: Optional[bytearray], order: Optional[list[int]] = None) -> tuple[str, Optional[list[list[int]]]]:
     n = inst.n
     t = inst.times
     total = inst.total
@@ -88,7 +90,7 @@ def _feasible_python(inst: Instance, c: int, m: int, time_limit: float, node_lim
     w = bounds.windows(inst, c, m)
     if any(w.earliest[i] > w.latest[i] for i in range(n)):
         return INFEASIBLE, None
-    order = priority_order(inst)
+    order = order if order is not None else priority_order(inst)
     rank = {x: k for k, x in enumerate(order)}
     pred_mask = [0] * n
     for j in range(n):
