@@ -1,11 +1,11 @@
 /* Tabu search for a SALBP plan on m stations with every load <= c: the compiled core of
  * `assemplanner.balance.tabu` (which documents the method and holds the pure-Python
- * fallback, the same search move for move).
+ * fallback: the same moves and ranking, with its own random numbers).
  *
  * A state gives every task a station, always respecting precedence; its cost is the
  * overload, the sum over stations of max(0, load - c).  Each iteration takes the best move
- * of a task on an overloaded station: a shift to another station its neighbours allow, or a
- * swap with a shorter task there.  Moves are ranked by the change in overload, then in the
+ * of a task on an overloaded station (when none can move: on a station next to one): a
+ * shift to another station its neighbours allow, or a swap with a shorter task there.  Moves are ranked by the change in overload, then in the
  * sum of squared loads (evening out makes room), then at random.  A task that left a station
  * may not return there for a random tenure unless that reaches a new best overload.
  *

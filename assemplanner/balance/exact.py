@@ -326,7 +326,7 @@ def _search_both_ways(ctx: H.Context, c: int, m: int, time_limit: float, stop: b
             budget = min(slice_ * share, left)
             if strategy == "tabu":
                 status = search.UNKNOWN
-                plan = tabu.search(ctx.inst, c, m, hint, budget, stop=stop, seed=rounds)
+                plan = tabu.search(inst, c, m, hint, budget, stop=stop, seed=rounds)
                 if plan is not None:
                     status = search.FEASIBLE
             else:
@@ -477,20 +477,21 @@ def solve(problem: Problem, objective: str, time_limit: float = 10.0, workers: i
         #    below the last is common, and each check costs a set-up), back to 1 after an
         #    undecided or infeasible one; an undecided check at incumbent - 1 ends the search.
         step, low_tried = 1, bound_check == UNKNOWN  # an undecided bound check was that check
-        # The largest value whose check was undecided: values up to it are checked again only
-        # as incumbent - 1 (a second try at a hard value rarely decides it, while the values
-        # between it and the incumbent are often easy; ARC83 m = 8 has its optimum there).
-        hard = proven if bound_check == UNKNOWN else None
+        # The largest value whose check was undecided (proven - 1 while there is none): values
+        # up to it are checked again only as incumbent - 1 (a second try at a hard value rarely
+        # decides it, while the values between it and the incumbent are often easy; ARC83
+        # m = 8 has its optimum there).
+        hard = proven if bound_check == UNKNOWN else proven - 1
         while best is not None and proven < best and deadline - _time.monotonic() > 0.05:
             left = deadline - _time.monotonic()
             if not low_tried and best - 1 > proven:
                 low_tried = True
-                if hard is None or proven > hard:
+                if proven > hard:
                     if check(proven, left * 0.3) == UNKNOWN:
                         hard = proven
                     continue
             cv = max(proven, best - step)
-            if hard is not None and cv <= hard < best - 1:
+            if cv <= hard < best - 1:
                 cv = hard + 1
             status = check(cv, left if cv in (proven, best - 1) else left * SPECULATIVE_SHARE)
             if status == FEASIBLE:
@@ -500,7 +501,7 @@ def solve(problem: Problem, objective: str, time_limit: float = 10.0, workers: i
             elif cv == best - 1:
                 break
             else:
-                step, hard = 1, max(cv, hard if hard is not None else cv)
+                step, hard = 1, max(hard, cv)
         while best is None and proven <= hi and _time.monotonic() < deadline:
             # No plan yet (side constraints): look upwards from the bound.
             if check(proven, deadline - _time.monotonic()) == UNKNOWN:
