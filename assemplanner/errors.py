@@ -2,7 +2,10 @@
 
 A user mistake (bad file, bad option, unknown product) is an `InputError`: the CLI prints
 one sentence with its location and exits 2. A check that ran and failed (an invalid plan,
-an infeasible balance, a knowledge base with conflicts) is a `CheckFailed`: exit 1.
+an infeasible balance, a knowledge base with conflicts) is a `CheckFailed`: exit 1. A
+resource that is there but not available now (a store another process holds, a SPARQL
+server that cannot be reached) is `Unavailable`: exit 3, so scripts can retry it and tell it
+from their own mistakes.
 """
 
 from __future__ import annotations
@@ -34,11 +37,17 @@ class CheckFailed(AssemPlannerError):
     exit_code = 1
 
 
-class StoreBusy(InputError):
-    """Another process is writing the same knowledge base."""
-
-
 class ExternalError(AssemPlannerError):
     """A service outside the process failed: a SPARQL endpoint, an LLM provider."""
 
     exit_code = 2
+
+
+class Unavailable(ExternalError):
+    """A resource that is not available now: try again later (exit 3)."""
+
+    exit_code = 3
+
+
+class StoreBusy(Unavailable):
+    """Another process holds the same knowledge base (writing, or reading while a write waits)."""

@@ -35,7 +35,7 @@ def test_every_command_through_the_endpoint(endpoint, paper_dir, tmp_path):
 
 def test_unreachable_endpoint_is_one_clear_error():
     res = cli("kb", "list", "--endpoint", f"http://127.0.0.1:{free_port()}")
-    assert res.returncode == 2
+    assert res.returncode == 3  # unavailable, not bad input
     assert "cannot reach the SPARQL server" in res.stderr and "Traceback" not in res.stderr
     res = cli("kb", "list", "--endpoint", "ftp://nowhere")
     assert res.returncode == 2 and "--endpoint" in res.stderr

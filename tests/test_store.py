@@ -13,7 +13,8 @@ import pytest
 
 from assemplanner.errors import InputError, StoreBusy
 from assemplanner.knowledge.ingest import ingest_paths
-from assemplanner.knowledge.store import LocalKnowledgeBase, open_knowledge_base
+from assemplanner.knowledge.opening import open_knowledge_base
+from assemplanner.knowledge.store import LocalKnowledgeBase
 from kbtools import dump_nquads, write
 
 PUMP = """Assembly Process for pump pm1

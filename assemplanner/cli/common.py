@@ -79,7 +79,7 @@ def model_from(option: Optional[str]) -> Optional[str]:
 
 
 def open_kb(kb: Optional[Path], endpoint: Optional[str], write: bool = False):
-    """Open the knowledge base the options name (see assemplanner.knowledge.store.open_knowledge_base)."""
-    from assemplanner.knowledge.store import open_knowledge_base
+    """Open the knowledge base the options name (see assemplanner.knowledge.opening.open_knowledge_base)."""
+    from assemplanner.knowledge.opening import open_knowledge_base
 
     return open_knowledge_base(kb_dir=kb, endpoint=endpoint, write=write)

@@ -168,13 +168,17 @@ def show(
 def query(
     sparql: str = typer.Argument(..., help="A SPARQL query, or @file.rq to read it from a file.", show_default=False),
     out_format: str = typer.Option("table", "--format", "-f", help="table, json (W3C SPARQL results JSON) or csv."),
+    allow_service: bool = typer.Option(
+        False, "--allow-service", help="Let SERVICE clauses reach other servers (the embedded store refuses them otherwise)."
+    ),
     kb: Optional[Path] = KbOpt,
     endpoint: Optional[str] = EndpointOpt,
     as_json: bool = JsonOpt,
 ) -> None:
-    """Run a SPARQL query. The default graph is the union of all documents' graphs (embedded store)."""
+    """Run a SPARQL query (no updates). The default graph is the union of all documents' graphs (embedded store)."""
     from assemplanner.errors import InputError
     from assemplanner.knowledge import vocab
+    from assemplanner.knowledge.userquery import refuse_update, undeclared_prefix
 
     if sparql.startswith("@"):
         path = Path(sparql[1:])
@@ -186,10 +190,17 @@ def query(
         raise InputError(f"unknown format {out_format!r} (expected table, json or csv)", "--format")
     if as_json:
         out_format = "json"
-    # Prefixes go on the query's first line so that syntax errors keep the user's line numbers.
-    text = sparql if "prefix ap:" in sparql.lower() else vocab.SPARQL_PREFIXES.replace("\n", " ") + sparql
+    refuse_update(sparql)
+    # The vocabulary's prefixes are declared for the query, not written into it, so positions
+    # in a syntax error are the user's own.
     with open_kb(kb, endpoint) as store:
-        result = store.query(text)
+        try:
+            result = store.query(sparql, prefixes=vocab.PREFIXES, allow_service=allow_service)
+        except InputError as exc:
+            missing = undeclared_prefix(sparql, vocab.PREFIXES)
+            if missing:
+                raise InputError(missing, "kb query") from None
+            raise exc from None
     if out_format == "json":
         print_json(result.to_sparql_json())
         return

@@ -1,13 +1,21 @@
 """The knowledge-base store: an on-disk pyoxigraph database, or a remote SPARQL 1.1 server.
 
 One named graph per document, holding the document's triples and its provenance. Every
-write of a document is ONE SPARQL update (drop its graph, insert the new content), which
-both Oxigraph and remote servers execute as a single transaction: a crash or a kill midway
-leaves the previous content intact, and nothing half-written is ever visible.
+write of a document is atomic: a small one is ONE SPARQL update (drop its graph, insert the
+new content), which both Oxigraph and remote servers execute as a single transaction; a large
+one on the embedded store is bulk-loaded into a hard-linked copy of the database, which then
+takes the store's place in one atomic folder exchange (pyoxigraph's transactions hold the
+whole write in memory; its bulk loader is three times faster and bounded). Either way a crash
+or a kill midway leaves the previous content intact, and nothing half-written is ever visible.
 
 Writers of a local store serialise on an fcntl lock file beside the database and wait for it
 a bounded time (ASSEMPLANNER_LOCK_TIMEOUT seconds, default 10), then fail with a clear
-"in use" error. Readers open the database read-only and never wait.
+"in use" error (exit 3). Readers open the database read-only under a shared lock that writers
+take exclusively only while the files change (a commit and its flush, the exchange), so a
+reader waits for a commit, never for a whole ingest, and never opens a half-written state.
+A store is created under the writer lock in a staging folder and moved into place whole. A
+killed writer's write-ahead log is recovered once, by the next open, instead of being replayed
+by every reader.
 
 Results come back as `Term`s, the same for both back ends, so `kb query --format json`
 writes the W3C SPARQL 1.1 Query Results JSON format from either.
@@ -29,12 +37,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Iterable, Optional
 
-from assemplanner.errors import ExternalError, InputError, StoreBusy
+from assemplanner.errors import ExternalError, InputError, StoreBusy, Unavailable
 from assemplanner.knowledge import vocab as v
 from assemplanner.knowledge.model import PartUsage, Product, Step
 
 STORE_DIRNAME = "store"
-LOCK_NAME = "store.lock"
 
 
 # ---------------------------------------------------------------------------- terms and results
@@ -153,7 +160,11 @@ class KnowledgeBase:
     location: str
 
     # -- back-end primitives
-    def query(self, sparql: str, *, union: bool = True) -> QueryResult:
+    def query(self, sparql: str, *, union: bool = True, prefixes: Optional[dict[str, str]] = None,
+              allow_service: bool = False) -> QueryResult:
+        """Run a query. `prefixes` are declared for it without changing its text (so a syntax
+        error's position is the caller's own); the embedded store refuses SERVICE unless
+        `allow_service`, so it never reaches the network unasked."""
         raise NotImplementedError
 
     def update(self, sparql: str) -> None:
@@ -384,62 +395,251 @@ def _natural(text: str) -> tuple:
 
 # ---------------------------------------------------------------------------- embedded store
 
+# Writers hold WRITER_LOCK for their whole session; COMMIT_LOCK is held exclusively only while
+# a writer changes the database files (a commit and its flush, a store swap, a recovery) and
+# shared by every reader for as long as it has the database open. pyoxigraph documents a
+# read-only open during a write as undefined behaviour; this makes it never happen, and a
+# reader waits only for a commit, never for a whole ingest.
+LOCK_NAME = "store.lock"
+COMMIT_LOCK_NAME = "store.commit.lock"
+STAGING_PREFIX = ".store.staging-"
+# A document with at least this many statements is written by the swap (bulk load into a
+# copy of the store, then one atomic directory exchange) instead of one big transaction:
+# pyoxigraph's transactions hold the whole write in memory (2.4 GB for a million quads).
+SWAP_THRESHOLD = 20_000
+# A write-ahead log larger than this, found by a reader, is a killed writer's leftover: it is
+# recovered once under the lock instead of being replayed by every read-only open.
+WAL_RECOVER_BYTES = 8 << 20
 
-class LocalKnowledgeBase(KnowledgeBase):
-    """A folder: process documents, and the pyoxigraph database in its `store/` subfolder."""
 
-    def __init__(self, folder: Path, *, write: bool = False, store_dir: Optional[Path] = None):
-        self.folder = Path(folder)
-        self.store_dir = store_dir or self.folder / STORE_DIRNAME
-        self.location = str(self.store_dir)
-        self._write = write
-        self._lock_fd: Optional[int] = None
-        self._store = None
-        if write:
-            self._acquire_lock()
-            self._store = self._open(read_only=False)
-        elif (self.store_dir / "CURRENT").exists():
-            self._store = self._open(read_only=True)
+class _Flock:
+    """An fcntl lock on a file beside the store, waited for up to a timeout."""
 
-    def _open(self, read_only: bool):
-        import pyoxigraph as ox
+    def __init__(self, path: Path, location: str):
+        self.path = path
+        self.location = location
+        self.fd: Optional[int] = None
 
-        try:
-            if read_only:
-                return ox.Store.read_only(str(self.store_dir))
-            self.store_dir.mkdir(parents=True, exist_ok=True)
-            return ox.Store(str(self.store_dir))
-        except OSError as exc:
-            if "lock" in str(exc).lower():
-                raise StoreBusy(f"the knowledge base is in use by another process ({exc})", self.location) from None
-            raise InputError(f"cannot open the knowledge-base store: {exc}", self.location) from None
-
-    def _acquire_lock(self) -> None:
-        self.store_dir.parent.mkdir(parents=True, exist_ok=True)
-        path = self.store_dir.parent / LOCK_NAME
-        timeout = float(os.environ.get("ASSEMPLANNER_LOCK_TIMEOUT", "10"))
-        fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+    def acquire(self, exclusive: bool, timeout: float, what: str) -> None:
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
         deadline = time.monotonic() + timeout
+        mode = (fcntl.LOCK_EX if exclusive else fcntl.LOCK_SH) | fcntl.LOCK_NB
         while True:
             try:
-                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                fcntl.flock(fd, mode)
                 break
             except OSError as exc:
                 if exc.errno not in (errno.EAGAIN, errno.EACCES):
                     os.close(fd)
                     raise
                 if time.monotonic() >= deadline:
-                    holder = os.pread(fd, 64, 0).decode(errors="replace").strip() or "unknown"
+                    holder = os.pread(fd, 64, 0).decode(errors="replace").strip() if exclusive else ""
                     os.close(fd)
+                    pid = f" (pid {holder})" if holder else ""
                     raise StoreBusy(
-                        f"the knowledge base is in use by another process (pid {holder}); waited {timeout:g} s "
+                        f"the knowledge base is in use by another process{pid}, {what}; waited {timeout:g} s "
                         "(set ASSEMPLANNER_LOCK_TIMEOUT to wait longer)",
                         self.location,
                     ) from None
-                time.sleep(0.05)
-        os.ftruncate(fd, 0)
-        os.pwrite(fd, str(os.getpid()).encode(), 0)
-        self._lock_fd = fd
+                time.sleep(0.02)
+        self.fd = fd
+
+    def try_acquire(self) -> bool:
+        try:
+            self.acquire(True, 0.0, "")
+            return True
+        except StoreBusy:
+            return False
+
+    def mark(self) -> None:
+        assert self.fd is not None
+        os.ftruncate(self.fd, 0)
+        os.pwrite(self.fd, str(os.getpid()).encode(), 0)
+
+    def release(self) -> None:
+        if self.fd is not None:
+            fd, self.fd = self.fd, None
+            os.close(fd)  # closing the descriptor drops the flock
+
+
+def _lock_timeout() -> float:
+    try:
+        return float(os.environ.get("ASSEMPLANNER_LOCK_TIMEOUT", "10"))
+    except ValueError:
+        raise InputError("ASSEMPLANNER_LOCK_TIMEOUT must be a number of seconds", "ASSEMPLANNER_LOCK_TIMEOUT") from None
+
+
+def wal_bytes(store_dir: Path) -> int:
+    """The size of the store's write-ahead log (RocksDB's *.log files)."""
+    try:
+        return sum(p.stat().st_size for p in Path(store_dir).glob("*.log"))
+    except OSError:
+        return 0
+
+
+def _exchange(a: Path, b: Path) -> bool:
+    """Swap two directories atomically (Linux renameat2 RENAME_EXCHANGE); False where unsupported."""
+    import ctypes
+
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        fn = libc.renameat2
+    except (OSError, AttributeError):
+        return False
+    AT_FDCWD, RENAME_EXCHANGE = -100, 2
+    if fn(AT_FDCWD, os.fsencode(str(a)), AT_FDCWD, os.fsencode(str(b)), RENAME_EXCHANGE) != 0:
+        err = ctypes.get_errno()
+        if err in (errno.ENOSYS, errno.EINVAL, errno.ENOTSUP):
+            return False
+        raise OSError(err, os.strerror(err), str(a))
+    return True
+
+
+def _exchange_supported(folder: Path) -> bool:
+    probe_a, probe_b = folder / f"{STAGING_PREFIX}probe-a-{os.getpid()}", folder / f"{STAGING_PREFIX}probe-b-{os.getpid()}"
+    try:
+        probe_a.mkdir(exist_ok=True)
+        probe_b.mkdir(exist_ok=True)
+        return _exchange(probe_a, probe_b)
+    except OSError:
+        return False
+    finally:
+        for p in (probe_a, probe_b):
+            with contextlib.suppress(OSError):
+                p.rmdir()
+
+
+class LocalKnowledgeBase(KnowledgeBase):
+    """A folder: process documents, and the pyoxigraph database in its `store/` subfolder.
+
+    `write=True` takes the writer lock for the whole session. A store that does not exist yet
+    is created under that lock in a staging folder and moved into place whole, after
+    `on_create(kb)` (if given) has filled it: a concurrent reader sees no store or a finished
+    one, never one half made.
+    """
+
+    def __init__(
+        self,
+        folder: Path,
+        *,
+        write: bool = False,
+        store_dir: Optional[Path] = None,
+        on_create: Optional[Callable[["LocalKnowledgeBase"], None]] = None,
+    ):
+        self.folder = Path(folder)
+        self.store_dir = Path(store_dir or self.folder / STORE_DIRNAME)
+        self.location = str(self.store_dir)
+        self._write = write
+        self._store = None
+        self._creating = False
+        self.created = False  # True when this session created the store
+        lockdir = self.store_dir.parent
+        self._writer = _Flock(lockdir / LOCK_NAME, self.location)
+        self._commit = _Flock(lockdir / COMMIT_LOCK_NAME, self.location)
+        try:
+            if write:
+                self._open_writer(on_create)
+            else:
+                self._open_reader()
+        except BaseException:
+            self.close()
+            raise
+
+    @property
+    def exists(self) -> bool:
+        return (self.store_dir / "CURRENT").exists()
+
+    # -- opening
+    def _open_reader(self) -> None:
+        if not self.exists:
+            return  # nothing ingested yet: an empty knowledge base
+        timeout = _lock_timeout()
+        self._commit.acquire(False, timeout, "committing a write")
+        if wal_bytes(self.store_dir) > WAL_RECOVER_BYTES:
+            # A writer was killed before its log was flushed: recover it once, as a writer,
+            # rather than replay it in every read-only open. A live writer already did so.
+            self._commit.release()
+            if self._writer.try_acquire():
+                try:
+                    self._commit.acquire(True, timeout, "reading")
+                    try:
+                        self._recover()
+                    finally:
+                        self._commit.release()
+                finally:
+                    self._writer.release()
+            self._commit.acquire(False, timeout, "committing a write")
+        self._store = self._open(read_only=True)
+
+    def _open_writer(self, on_create) -> None:
+        timeout = _lock_timeout()
+        self._writer.acquire(True, timeout, "writing")
+        self._writer.mark()
+        self._clean_staging()
+        if not self.exists:
+            self._create(on_create)
+            return
+        self._commit.acquire(True, timeout, "reading")
+        try:
+            self._store = self._open(read_only=False)  # replays a killed writer's log, if any
+            if wal_bytes(self.store_dir) > WAL_RECOVER_BYTES:
+                self._store.flush()
+        finally:
+            self._commit.release()
+
+    def _recover(self) -> None:
+        store = self._open(read_only=False)
+        with contextlib.suppress(OSError):
+            store.flush()
+        del store
+
+    def _clean_staging(self) -> None:
+        """Remove what killed writers left: staging copies and half-created stores (under the writer lock)."""
+        import shutil
+
+        parent = self.store_dir.parent
+        if not parent.is_dir():
+            return
+        for p in parent.glob(STAGING_PREFIX + "*"):
+            shutil.rmtree(p, ignore_errors=True)
+        if self.store_dir.is_dir() and not self.exists:
+            shutil.rmtree(self.store_dir, ignore_errors=True)
+
+    def _create(self, on_create) -> None:
+        import shutil
+
+        staging = self.store_dir.parent / f"{STAGING_PREFIX}new-{os.getpid()}"
+        self._store = self._open(read_only=False, path=staging)
+        self._creating = True
+        try:
+            if on_create is not None:
+                on_create(self)
+            self._store.flush()
+        except BaseException:
+            self._store = None
+            shutil.rmtree(staging, ignore_errors=True)
+            raise
+        finally:
+            self._creating = False
+        self._store = None  # closes the database before it moves
+        os.rename(staging, self.store_dir)  # atomic: readers see no store, or this one whole
+        self.created = True
+        self._store = self._open(read_only=False)
+
+    def _open(self, read_only: bool, path: Optional[Path] = None):
+        import pyoxigraph as ox
+
+        where = str(path or self.store_dir)
+        try:
+            if read_only:
+                return ox.Store.read_only(where)
+            Path(where).mkdir(parents=True, exist_ok=True)
+            return ox.Store(where)
+        except OSError as exc:
+            if "lock" in str(exc).lower():
+                raise StoreBusy(f"the knowledge base is in use by another process ({exc})", self.location) from None
+            raise InputError(f"cannot open the knowledge-base store: {exc}", self.location) from None
 
     def close(self) -> None:
         if self._store is not None:
@@ -447,22 +647,30 @@ class LocalKnowledgeBase(KnowledgeBase):
                 with contextlib.suppress(OSError):
                     self._store.flush()
             self._store = None
-        if self._lock_fd is not None:
+        self._commit.release()
+        if self._writer.fd is not None:
             with contextlib.suppress(OSError):
-                os.ftruncate(self._lock_fd, 0)
-            os.close(self._lock_fd)
-            self._lock_fd = None
+                os.ftruncate(self._writer.fd, 0)
+        self._writer.release()
 
-    def query(self, sparql: str, *, union: bool = True) -> QueryResult:
+    # -- reading
+    def query(self, sparql: str, *, union: bool = True, prefixes: Optional[dict[str, str]] = None,
+              allow_service: bool = False) -> QueryResult:
         import pyoxigraph as ox
 
+        if not allow_service and "service" in sparql.lower():
+            from assemplanner.knowledge.userquery import refuse_service
+
+            refuse_service(sparql)
         if self._store is None:  # no store yet: an empty knowledge base
             self._store = ox.Store()
         try:
-            result = self._store.query(sparql, use_default_graph_as_union=union)
+            result = self._store.query(sparql, use_default_graph_as_union=union, prefixes=prefixes)
         except SyntaxError as exc:
             raise InputError(f"SPARQL syntax error: {exc}") from None
         except OSError as exc:
+            if allow_service:
+                raise Unavailable(f"the query failed: {exc}", self.location) from None
             raise InputError(f"query failed: {exc}", self.location) from None
         if isinstance(result, ox.QueryBoolean):
             return QueryResult("ask", boolean=bool(result))
@@ -480,15 +688,87 @@ class LocalKnowledgeBase(KnowledgeBase):
         triples = [(_from_ox(t.subject), _from_ox(t.predicate), _from_ox(t.object)) for t in result]
         return QueryResult("graph", triples=triples)
 
-    def update(self, sparql: str) -> None:
+    # -- writing
+    def _check_writable(self) -> None:
         if not self._write or self._store is None:
             raise RuntimeError("knowledge base opened read-only")
+
+    @contextlib.contextmanager
+    def _committing(self):
+        """Readers out while the files change; the log flushed before they come back."""
+        if self._creating:  # a store nobody can see yet
+            yield
+            return
+        self._commit.acquire(True, _lock_timeout(), "reading")
         try:
-            self._store.update(sparql)
-        except SyntaxError as exc:
-            raise InputError(f"SPARQL update syntax error: {exc}") from None
-        except OSError as exc:
-            raise InputError(f"update failed: {exc}", self.location) from None
+            yield
+            with contextlib.suppress(OSError):
+                self._store.flush()  # what a commit leaves behind is small: no log for readers to replay
+        finally:
+            self._commit.release()
+
+    def update(self, sparql: str) -> None:
+        self._check_writable()
+        with self._committing():
+            try:
+                self._store.update(sparql)
+            except SyntaxError as exc:
+                raise InputError(f"SPARQL update syntax error: {exc}") from None
+            except OSError as exc:
+                raise InputError(f"update failed: {exc}", self.location) from None
+
+    def write_graphs(self, graphs: dict[str, list[str]]) -> None:
+        """Replace each named graph's content, atomically: one transaction, or one swap when large."""
+        self._check_writable()
+        size = sum(len(s) for s in graphs.values())
+        if self._creating:
+            self._bulk_write(self._store, graphs)
+        elif size >= SWAP_THRESHOLD and _exchange_supported(self.store_dir.parent):
+            self._swap_write(graphs)
+        else:
+            super().write_graphs(graphs)
+
+    def _bulk_write(self, store, graphs: dict[str, list[str]]) -> None:
+        """Write with the bulk loader, which is not transactional: only into a store no one sees."""
+        import pyoxigraph as ox
+
+        for graph, statements in graphs.items():
+            node = ox.NamedNode(graph)
+            # Remove the old content in bounded batches (one huge DELETE would hold it all in memory).
+            while store.contains_named_graph(node) and next(iter(store.quads_for_pattern(None, None, None, node)), None):
+                store.update(f"DELETE {{ GRAPH <{graph}> {{ ?s ?p ?o }} }} WHERE {{ SELECT ?s ?p ?o WHERE {{ GRAPH <{graph}> {{ ?s ?p ?o }} }} LIMIT 200000 }}")
+            if statements:
+                store.bulk_load(_ntriples_bytes(statements), format=ox.RdfFormat.N_TRIPLES, to_graph=node)
+        store.flush()
+
+    def _swap_write(self, graphs: dict[str, list[str]]) -> None:
+        """Bulk-load into a hard-linked copy of the store, then exchange the two folders in one step.
+
+        A kill before the exchange leaves the store as it was (the copy is removed by the next
+        writer); after it, the new content is whole. Readers are kept out only for the exchange.
+        """
+        import shutil
+
+        staging = self.store_dir.parent / f"{STAGING_PREFIX}{os.getpid()}"
+        shutil.rmtree(staging, ignore_errors=True)
+        try:
+            self._store.flush()
+            self._store.backup(str(staging))  # hard links: cheap
+            copy = self._open(read_only=False, path=staging)
+            self._bulk_write(copy, graphs)
+            del copy  # closed before it moves
+            self._commit.acquire(True, _lock_timeout(), "reading")
+            try:
+                self._store = None
+                try:
+                    if not _exchange(staging, self.store_dir):
+                        raise OSError(errno.ENOTSUP, "atomic folder exchange is not supported here")
+                finally:
+                    self._store = self._open(read_only=False)
+            finally:
+                self._commit.release()
+        finally:
+            shutil.rmtree(staging, ignore_errors=True)  # the old store after the exchange, or the unused copy
 
     def dump(self, fmt: str) -> bytes:
         if self._store is None:
@@ -496,6 +776,10 @@ class LocalKnowledgeBase(KnowledgeBase):
         if fmt in QUAD_FORMATS:
             return self._store.dump(format=_OX_FORMATS[fmt]())
         return _serialize_union(self._store, fmt)
+
+
+def _ntriples_bytes(statements: list[str]) -> bytes:
+    return "\n".join(statements).encode("utf-8")
 
 
 def _ox_format(name: str):
@@ -534,46 +818,86 @@ class RemoteKnowledgeBase(KnowledgeBase):
 
     ASSEMPLANNER_ENDPOINT_QUERY / ASSEMPLANNER_ENDPOINT_UPDATE override the two URLs for
     servers laid out otherwise (Fuseki: /ds/sparql and /ds/update; GraphDB: /repositories/X
-    and /repositories/X/statements). Named graphs are always addressed explicitly, so the
-    server need not offer a union default graph.
+    and /repositories/X/statements; Virtuoso: /sparql for both). Named graphs are always
+    addressed explicitly, so the server need not offer a union default graph.
+
+    Requests are URL-encoded form POSTs (`query=` / `update=`), the one binding of the SPARQL
+    1.1 protocol every server reads. Servers that want a login get HTTP basic or digest
+    authentication, with credentials from ASSEMPLANNER_ENDPOINT_USER and
+    ASSEMPLANNER_ENDPOINT_PASSWORD or from a netrc entry for the host ($NETRC, else ~/.netrc):
+    never from the command line, and never written into a message.
     """
 
-    def __init__(self, url: str, timeout: float = 30.0):
-        parsed = urllib.parse.urlparse(url)
-        if parsed.scheme not in ("http", "https") or not parsed.netloc:
-            raise InputError(f"not an http(s) URL: {url!r}", "--endpoint")
-        base = url.rstrip("/")
+    def __init__(self, url: str, timeout: Optional[float] = None):
+        parsed = urllib.parse.urlsplit(url)
+        if parsed.scheme not in ("http", "https") or not parsed.hostname:
+            shown = url if "@" not in url else "(a URL with credentials)"
+            raise InputError(f"not an http(s) URL: {shown!r}", "--endpoint")
+        if parsed.username is not None or parsed.password is not None:
+            raise InputError(
+                "credentials do not belong in the endpoint URL (they would show in process lists and logs); "
+                "set ASSEMPLANNER_ENDPOINT_USER and ASSEMPLANNER_ENDPOINT_PASSWORD or add a netrc entry",
+                "--endpoint",
+            )
+        path = parsed.path.rstrip("/")
         for suffix in ("/query", "/sparql", "/update"):
-            if base.endswith(suffix):
-                base = base[: -len(suffix)]
-        self.query_url = os.environ.get("ASSEMPLANNER_ENDPOINT_QUERY") or base + "/query"
-        self.update_url = os.environ.get("ASSEMPLANNER_ENDPOINT_UPDATE") or base + "/update"
+            if path.endswith(suffix):
+                path = path[: -len(suffix)]
+        base = urllib.parse.urlunsplit((parsed.scheme, parsed.netloc, path, parsed.query, ""))
+        self.query_url = os.environ.get("ASSEMPLANNER_ENDPOINT_QUERY") or endpoint_url(base, "query")
+        self.update_url = os.environ.get("ASSEMPLANNER_ENDPOINT_UPDATE") or endpoint_url(base, "update")
+        for name, value in (("ASSEMPLANNER_ENDPOINT_QUERY", self.query_url), ("ASSEMPLANNER_ENDPOINT_UPDATE", self.update_url)):
+            p = urllib.parse.urlsplit(value)
+            if p.scheme not in ("http", "https") or not p.hostname or p.username is not None:
+                raise InputError("not an http(s) URL without credentials", name)
         self.location = base
+        if timeout is None:
+            try:
+                timeout = float(os.environ.get("ASSEMPLANNER_ENDPOINT_TIMEOUT", "30"))
+            except ValueError:
+                raise InputError("must be a number of seconds", "ASSEMPLANNER_ENDPOINT_TIMEOUT") from None
         self.timeout = timeout
+        self._opener = _opener([self.query_url, self.update_url])
 
-    def _post(self, url: str, body: str, content_type: str, accept: str) -> bytes:
+    def _post(self, url: str, field: str, text: str, accept: str) -> tuple[bytes, str]:
+        body = urllib.parse.urlencode({field: text}).encode("ascii")
         req = urllib.request.Request(
-            url, data=body.encode("utf-8"), method="POST", headers={"Content-Type": content_type, "Accept": accept}
+            url, data=body, method="POST",
+            headers={"Content-Type": "application/x-www-form-urlencoded; charset=UTF-8", "Accept": accept},
         )
+        where = _redact(url)
         try:
-            with urllib.request.urlopen(req, timeout=self.timeout) as resp:
-                return resp.read()
+            with self._opener.open(req, timeout=self.timeout) as resp:
+                return resp.read(), resp.headers.get("Content-Type", "")
         except urllib.error.HTTPError as exc:
             detail = exc.read().decode("utf-8", "replace").strip().splitlines()
             msg = detail[0][:300] if detail else exc.reason
             if exc.code == 400:
-                raise InputError(f"the SPARQL server rejected the request: {msg}", url) from None
-            raise ExternalError(f"the SPARQL server answered HTTP {exc.code}: {msg}", url) from None
+                raise InputError(f"the SPARQL server rejected the request: {msg}", where) from None
+            if exc.code in (401, 403):
+                raise ExternalError(
+                    f"the SPARQL server refused access (HTTP {exc.code}); set ASSEMPLANNER_ENDPOINT_USER and "
+                    "ASSEMPLANNER_ENDPOINT_PASSWORD or a netrc entry for its host, with the rights it needs",
+                    where,
+                ) from None
+            if exc.code in (502, 503, 504):
+                raise Unavailable(f"the SPARQL server is unavailable (HTTP {exc.code}): {msg}", where) from None
+            raise ExternalError(f"the SPARQL server answered HTTP {exc.code}: {msg}", where) from None
         except (urllib.error.URLError, OSError) as exc:
             reason = getattr(exc, "reason", exc)
-            raise ExternalError(f"cannot reach the SPARQL server: {reason}", url) from None
+            raise Unavailable(f"cannot reach the SPARQL server: {reason}", where) from None
 
-    def query(self, sparql: str, *, union: bool = True) -> QueryResult:
-        accept = "application/sparql-results+json, application/n-triples;q=0.9"
-        data = self._post(self.query_url, sparql, "application/sparql-query", accept)
+    def query(self, sparql: str, *, union: bool = True, prefixes: Optional[dict[str, str]] = None,
+              allow_service: bool = True) -> QueryResult:
+        if prefixes:
+            declared = sparql.lower()
+            head = "".join(f"PREFIX {p}: <{ns}> " for p, ns in prefixes.items() if f"prefix {p}:" not in declared)
+            sparql = head + sparql  # on the first line, so the server's line numbers stay the user's
+        accept = "application/sparql-results+json, application/n-triples;q=0.9, text/turtle;q=0.8"
+        data, ctype = self._post(self.query_url, "query", sparql, accept)
         text = data.decode("utf-8")
         stripped = text.lstrip()
-        if stripped.startswith("{"):
+        if stripped.startswith("{") and "json" in (ctype or "json"):
             doc = json.loads(text)
             if "boolean" in doc:
                 return QueryResult("ask", boolean=bool(doc["boolean"]))
@@ -582,14 +906,12 @@ class RemoteKnowledgeBase(KnowledgeBase):
             return QueryResult("select", variables=variables, rows=rows)
         import pyoxigraph as ox
 
-        triples = [
-            (_from_ox(t.subject), _from_ox(t.predicate), _from_ox(t.object))
-            for t in ox.parse(data, format=ox.RdfFormat.N_TRIPLES)
-        ]
+        fmt = ox.RdfFormat.TURTLE if "turtle" in ctype else ox.RdfFormat.RDF_XML if "xml" in ctype else ox.RdfFormat.N_TRIPLES
+        triples = [(_from_ox(t.subject), _from_ox(t.predicate), _from_ox(t.object)) for t in ox.parse(data, format=fmt)]
         return QueryResult("graph", triples=triples)
 
     def update(self, sparql: str) -> None:
-        self._post(self.update_url, sparql, "application/sparql-update", "*/*")
+        self._post(self.update_url, "update", sparql, "*/*")
 
     def dump(self, fmt: str) -> bytes:
         import pyoxigraph as ox
@@ -602,6 +924,47 @@ class RemoteKnowledgeBase(KnowledgeBase):
         if fmt in QUAD_FORMATS:
             return ox.serialize(quads, format=_OX_FORMATS[fmt]())
         return _serialize_union(quads, fmt)
+
+
+def endpoint_url(base: str, leaf: str) -> str:
+    """`leaf` appended to the path of `base` as a URL (its query string kept), not as a string."""
+    p = urllib.parse.urlsplit(base)
+    return urllib.parse.urlunsplit((p.scheme, p.netloc, p.path.rstrip("/") + "/" + leaf, p.query, ""))
+
+
+def _redact(url: str) -> str:
+    p = urllib.parse.urlsplit(url)
+    return urllib.parse.urlunsplit((p.scheme, p.hostname + (f":{p.port}" if p.port else ""), p.path, "", ""))
+
+
+def _credentials(url: str) -> Optional[tuple[str, str]]:
+    user = os.environ.get("ASSEMPLANNER_ENDPOINT_USER")
+    if user:
+        return user, os.environ.get("ASSEMPLANNER_ENDPOINT_PASSWORD", "")
+    import netrc
+
+    host = urllib.parse.urlsplit(url).hostname or ""
+    path = os.environ.get("NETRC") or os.path.expanduser("~/.netrc")
+    if not os.path.isfile(path):
+        return None
+    try:
+        entry = netrc.netrc(path).authenticators(host)
+    except (netrc.NetrcParseError, OSError) as exc:
+        raise InputError(f"cannot read the netrc file: {getattr(exc, 'msg', exc)}", path) from None
+    if entry is None:
+        return None
+    login, _account, password = entry
+    return login or "", password or ""
+
+
+def _opener(urls: list[str]):
+    handlers: list[Any] = []
+    creds = _credentials(urls[0])
+    if creds:
+        manager = urllib.request.HTTPPasswordMgrWithDefaultRealm()
+        manager.add_password(None, urls, creds[0], creds[1])
+        handlers = [urllib.request.HTTPDigestAuthHandler(manager), urllib.request.HTTPBasicAuthHandler(manager)]
+    return urllib.request.build_opener(*handlers)
 
 
 def _quad(s: Term, p: Term, o: Term, graph: str):
@@ -642,59 +1005,7 @@ def packaged_kb_documents() -> list[Path]:
     return [p for p in sorted(packaged_kb_dir().iterdir()) if _is_document(p)]
 
 
-def open_knowledge_base(
-    kb_dir: Optional[Path] = None,
-    endpoint: Optional[str] = None,
-    write: bool = False,
-    progress: Optional[Callable[[str], None]] = None,
-) -> KnowledgeBase:
-    """The knowledge base the options name.
-
-    - `endpoint` (or $ASSEMPLANNER_ENDPOINT): a remote SPARQL 1.1 server.
-    - `kb_dir` (or $ASSEMPLANNER_KB): a folder; its store is `kb_dir/store`. Opened for reading
-      before anything was ingested, the folder's documents are ingested first.
-    - neither: the packaged default knowledge base, whose store lives under
-      $ASSEMPLANNER_HOME (default ~/.local/share/assemplanner/default-kb) and is kept in step
-      with the packaged documents.
-    """
-    endpoint = endpoint or os.environ.get("ASSEMPLANNER_ENDPOINT") or None
-    if endpoint:
-        return RemoteKnowledgeBase(endpoint)
-    if kb_dir is None and os.environ.get("ASSEMPLANNER_KB"):
-        kb_dir = Path(os.environ["ASSEMPLANNER_KB"])
-    if kb_dir is not None:
-        kb_dir = Path(kb_dir)
-        if kb_dir.exists() and not kb_dir.is_dir():
-            raise InputError("the knowledge base must be a folder", str(kb_dir))
-        if not write and not (kb_dir / STORE_DIRNAME / "CURRENT").exists() and kb_dir.is_dir():
-            seed = [p for p in sorted(kb_dir.iterdir()) if _is_document(p)]
-            if seed:
-                _seed(LocalKnowledgeBase(kb_dir, write=True), seed, progress)
-        return LocalKnowledgeBase(kb_dir, write=write)
-    folder = default_home() / "default-kb"
-    docs = packaged_kb_documents()
-    kb = LocalKnowledgeBase(folder, write=write)
-    if not write:
-        known = {name: sha for name, (sha, _reader) in kb.fingerprints().items()}
-        stale = [p for p in docs if known.get(p.name) != hashlib.sha256(p.read_bytes()).hexdigest()]
-        if stale:
-            kb.close()
-            _seed(LocalKnowledgeBase(folder, write=True), stale, progress)
-            kb = LocalKnowledgeBase(folder, write=False)
-    return kb
-
-
 def _is_document(path: Path) -> bool:
     from assemplanner.knowledge.readers import SUFFIXES
 
     return path.is_file() and not path.name.startswith(".") and path.suffix.lower() in SUFFIXES and path.name.lower() != "readme.md"
-
-
-def _seed(kb: LocalKnowledgeBase, paths: Iterable[Path], progress: Optional[Callable[[str], None]]) -> None:
-    from assemplanner.knowledge.ingest import ingest_paths
-
-    with kb:
-        results = ingest_paths(kb, list(paths))
-    failed = [r for r in results if r.status == "failed"]
-    if failed:
-        raise InputError(f"the knowledge base's own document does not load: {failed[0].error}", failed[0].path)
