@@ -150,13 +150,16 @@ def _ingest(kb, paths, fmt, extractor, client, progress) -> list[IngestResult]:
             result.triples = sum(len(s) for s in graphs.values())
             before = known.get(doc.name)
             restored = [g for g in graphs if g != v.graph_iri(doc.name)]
-            if before == (doc.sha256, doc.reader) and not restored:
+            fingerprint = (doc.sha256, doc.reader)
+            del doc  # the model is no longer needed: free it before the store's write needs the memory
+            if before == fingerprint and not restored:
                 result.status = "unchanged"
             else:
                 kb.write_graphs(graphs)
                 result.status = "replaced" if before else "added"
                 # A restored export may bring other documents' graphs: then ask the store again.
-                known = kb.fingerprints() if restored else {**known, doc.name: (doc.sha256, doc.reader)}
+                known = kb.fingerprints() if restored else {**known, result.name: fingerprint}
+            del graphs
         except AssemPlannerError as exc:
             result.error = str(exc)
         results.append(result)

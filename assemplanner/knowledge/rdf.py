@@ -30,10 +30,17 @@ def iri(value: str) -> str:
 
 def literal(value: object) -> str:
     """An N-Triples literal: str -> xsd:string, bool, int -> xsd:integer, float -> xsd:decimal."""
+    kind = type(value)
+    if kind is str:
+        if _NEEDS_ESCAPE.search(value) is None:  # the common case, kept fast for large documents
+            return f'"{value}"'
+        return '"' + _NEEDS_ESCAPE.sub(_escape, value) + '"'
+    if kind is int:
+        return f'"{value}"^^<{_XSD_INTEGER}>'
     if isinstance(value, bool):
         return f'"{str(value).lower()}"^^<{v.XSD}boolean>'
     if isinstance(value, int):
-        return f'"{value}"^^<{v.XSD}integer>'
+        return f'"{int(value)}"^^<{_XSD_INTEGER}>'
     if isinstance(value, float):
         text = f"{value:.6f}".rstrip("0")
         text = text + "0" if text.endswith(".") else text
@@ -44,93 +51,148 @@ def literal(value: object) -> str:
     return f'"{text}"'
 
 
+_XSD_INTEGER = v.XSD + "integer"
+
+
 def _t(s: str, p: str, o: str) -> str:
     return f"{s} {p} {o} ."
 
 
 def document_triples(doc: Document) -> list[str]:
-    """N-Triples statements for one document (its named graph's content), deterministic."""
+    """N-Triples statements for one document (its named graph's content), deterministic.
+
+    Written for speed on large documents (a million statements in a few seconds): IRIs are
+    minted once per product, step, tool and part, and minted IRIs, being percent-encoded, skip
+    the validity check of `iri`.
+    """
     out: list[str] = []
-    A = lambda name: f"<{v.NS}{name}>"  # noqa: E731 - vocabulary term
+    add = out.append
+    NS = v.NS
     a = f"<{v.RDF}type>"
     label = f"<{v.RDFS}label>"
     derived = f"<{v.PROV}wasDerivedFrom>"
+    description = f"<{v.DCTERMS}description>"
+    (T_DOC, T_PRODUCT, T_STEP, T_TOOL, T_PARTUSAGE, T_PART, P_NAME, P_PID, P_KIND, P_COUNT, P_PREC, P_LINE, P_PRED,
+     P_NEXT, P_HAS, P_OF, P_INDEX, P_OPNAME, P_OPTYPE, P_OPCODE, P_DUR, P_TEXT, P_TOOL, P_HASUSE, P_UIDX, P_PNAME,
+     P_PART, P_PNUM, P_QTY, P_ROLE, P_PREV) = (f"<{NS}{n}>" for n in (
+        "Document", "Product", "Step", "Tool", "PartUsage", "Part", "documentName", "productId", "productKind",
+        "stepCount", "precedenceSource", "sourceLine", "predecessor", "nextStep", "hasStep", "stepOf", "stepIndex",
+        "operationName", "operationType", "operationCode", "duration", "sourceText", "usesTool", "hasPartUsage",
+        "usageIndex", "partName", "part", "partNumber", "quantity", "role", "previousAssembly"))
+    roles = {k: f"<{val}>" for k, val in v.ROLE_IRIS.items()}
+    tools: dict[str, str] = {}
+    parts: dict[str, str] = {}
+    # Statements about shared nodes (tools, parts) recur across steps: each is written once,
+    # which keeps the output free of duplicates without a pass over a million statements.
+    shared: set[str] = set()
+    once: set[str] = set()
+
+    def add_once(statement: str) -> None:
+        if statement not in once:
+            once.add(statement)
+            add(statement)
+
+    seen_products: set[str] = set()
+    repeated = False  # a product twice in one document: then its statements can repeat
     d = iri(v.document_iri(doc.name))
     out += [
-        _t(d, a, A("Document")),
+        _t(d, a, T_DOC),
         _t(d, a, f"<{v.PROV}Entity>"),
-        _t(d, A("documentName"), literal(doc.name)),
+        _t(d, P_NAME, literal(doc.name)),
         _t(d, f"<{v.DCTERMS}source>", literal(doc.source)),
-        _t(d, A("sha256"), literal(doc.sha256)),
-        _t(d, A("reader"), literal(doc.reader)),
+        _t(d, A_SHA256, literal(doc.sha256)),
+        _t(d, A_READER, literal(doc.reader)),
     ]
+    true = literal(True)
     for product in doc.products:
-        p = iri(v.product_iri(product.id))
+        base = v.product_iri(product.id)
+        repeated = repeated or base in seen_products
+        seen_products.add(base)
+        p = f"<{base}>"
         out += [
-            _t(p, a, A("Product")),
-            _t(p, A("productId"), literal(product.id)),
-            _t(p, A("productKind"), literal(product.kind)),
-            _t(p, A("stepCount"), literal(len(product.steps))),
-            _t(p, A("precedenceSource"), literal("explicit" if product.explicit_precedence else "document order")),
+            _t(p, a, T_PRODUCT),
+            _t(p, P_PID, literal(product.id)),
+            _t(p, P_KIND, literal(product.kind)),
+            _t(p, P_COUNT, literal(len(product.steps))),
+            _t(p, P_PREC, literal("explicit" if product.explicit_precedence else "document order")),
             _t(p, derived, d),
         ]
         if product.title:
-            out.append(_t(p, f"<{v.DCTERMS}title>", literal(product.title)))
+            add(_t(p, f"<{v.DCTERMS}title>", literal(product.title)))
         if product.line:
-            out.append(_t(p, A("sourceLine"), literal(product.line)))
+            add(_t(p, P_LINE, literal(product.line)))
+        step_base = base + "/step/"
         by_index = {s.index: s for s in product.steps}
         for before, after in product.precedence():
-            out.append(_t(iri(v.step_iri(product.id, after)), A("predecessor"), iri(v.step_iri(product.id, before))))
+            add(f"<{step_base}{after}> {P_PRED} <{step_base}{before}> .")
         for cur, nxt in zip(product.steps, product.steps[1:]):
-            out.append(_t(iri(v.step_iri(product.id, cur.index)), A("nextStep"), iri(v.step_iri(product.id, nxt.index))))
+            add(f"<{step_base}{cur.index}> {P_NEXT} <{step_base}{nxt.index}> .")
         for step in by_index.values():
-            s = iri(v.step_iri(product.id, step.index))
+            s = f"<{step_base}{step.index}>"
             out += [
-                _t(p, A("hasStep"), s),
-                _t(s, a, A("Step")),
-                _t(s, A("stepOf"), p),
-                _t(s, A("stepIndex"), literal(step.index)),
-                _t(s, A("operationName"), literal(step.operation)),
-                _t(s, A("operationType"), literal(step.op_type)),
+                _t(p, P_HAS, s),
+                _t(s, a, T_STEP),
+                _t(s, P_OF, p),
+                _t(s, P_INDEX, literal(step.index)),
+                _t(s, P_OPNAME, literal(step.operation)),
+                _t(s, P_OPTYPE, literal(step.op_type)),
                 _t(s, derived, d),
             ]
             if step.description:
-                out.append(_t(s, f"<{v.DCTERMS}description>", literal(step.description)))
+                add(_t(s, description, literal(step.description)))
             if step.op_code:
-                out.append(_t(s, A("operationCode"), literal(step.op_code)))
+                add(_t(s, P_OPCODE, literal(step.op_code)))
             if step.duration is not None:
-                out.append(_t(s, A("duration"), literal(float(step.duration))))
+                add(_t(s, P_DUR, literal(float(step.duration))))
             if step.line:
-                out.append(_t(s, A("sourceLine"), literal(step.line)))
+                add(_t(s, P_LINE, literal(step.line)))
             if step.text:
-                out.append(_t(s, A("sourceText"), literal(step.text)))
+                add(_t(s, P_TEXT, literal(step.text)))
+            used: set[str] = set()
             for tool in step.tools:
-                t = iri(v.tool_iri(tool))
-                out += [_t(s, A("usesTool"), t), _t(t, a, A("Tool")), _t(t, label, literal(tool))]
+                t = tools.get(tool)
+                if t is None:
+                    t = tools[tool] = f"<{v.tool_iri(tool)}>"
+                if t not in used:  # two spellings of one tool mint one IRI
+                    used.add(t)
+                    add(_t(s, P_TOOL, t))
+                if t not in shared:
+                    shared.add(t)
+                    add(_t(t, a, T_TOOL))
+                add_once(_t(t, label, literal(tool)))
             for k, usage in enumerate(step.parts, start=1):
-                u = iri(v.usage_iri(product.id, step.index, k))
+                u = f"<{step_base}{step.index}/usage/{k}>"
                 out += [
-                    _t(s, A("hasPartUsage"), u),
-                    _t(u, a, A("PartUsage")),
-                    _t(u, A("usageIndex"), literal(k)),
-                    _t(u, A("partName"), literal(usage.name)),
+                    _t(s, P_HASUSE, u),
+                    _t(u, a, T_PARTUSAGE),
+                    _t(u, P_UIDX, literal(k)),
+                    _t(u, P_PNAME, literal(usage.name)),
                 ]
                 if usage.part_number:
-                    part = iri(v.part_iri(usage.part_number))
-                    out += [
-                        _t(u, A("part"), part),
-                        _t(part, a, A("Part")),
-                        _t(part, A("partNumber"), literal(usage.part_number)),
-                        _t(part, label, literal(usage.name)),
-                    ]
+                    part = parts.get(usage.part_number)
+                    if part is None:
+                        part = f"<{v.part_iri(usage.part_number)}>"
+                        parts[usage.part_number] = part
+                        add(_t(u, P_PART, part))
+                        if part not in shared:
+                            shared.add(part)
+                            add(_t(part, a, T_PART))
+                        add_once(_t(part, P_PNUM, literal(usage.part_number)))
+                    else:
+                        add(_t(u, P_PART, part))
+                    add_once(_t(part, label, literal(usage.name)))
                 if usage.quantity is not None:
                     q = usage.quantity
-                    out.append(_t(u, A("quantity"), literal(int(q) if float(q).is_integer() else float(q))))
+                    add(_t(u, P_QTY, literal(int(q) if float(q).is_integer() else float(q))))
                 if usage.role:
-                    out.append(_t(u, A("role"), iri(v.ROLE_IRIS[usage.role])))
+                    add(_t(u, P_ROLE, roles[usage.role]))
                 if usage.previous_assembly:
-                    out.append(_t(u, A("previousAssembly"), literal(True)))
-    return list(dict.fromkeys(out))  # a tool or part named twice in a document is one statement
+                    add(_t(u, P_PREV, true))
+    return list(dict.fromkeys(out)) if repeated else out
+
+
+A_SHA256 = f"<{v.NS}sha256>"
+A_READER = f"<{v.NS}reader>"
 
 
 PRODUCT_QUERY = v.SPARQL_PREFIXES + """

@@ -410,6 +410,15 @@ SWAP_THRESHOLD = 20_000
 # A write-ahead log larger than this, found by a reader, is a killed writer's leftover: it is
 # recovered once under the lock instead of being replayed by every read-only open.
 WAL_RECOVER_BYTES = 8 << 20
+BULK_SLICE = 250_000
+
+
+def _kill_point(name: str) -> None:
+    """Fault tests: ASSEMPLANNER_KILL_AT=name makes the process SIGKILL itself here (a real kill)."""
+    if os.environ.get("ASSEMPLANNER_KILL_AT") == name:
+        import signal
+
+        os.kill(os.getpid(), signal.SIGKILL)
 
 
 class _Flock:
@@ -580,11 +589,13 @@ class LocalKnowledgeBase(KnowledgeBase):
         if not self.exists:
             self._create(on_create)
             return
+        if wal_bytes(self.store_dir) <= WAL_RECOVER_BYTES:
+            self._store = self._open(read_only=False)  # beside open readers: opening writes no data
+            return
         self._commit.acquire(True, timeout, "reading")
         try:
-            self._store = self._open(read_only=False)  # replays a killed writer's log, if any
-            if wal_bytes(self.store_dir) > WAL_RECOVER_BYTES:
-                self._store.flush()
+            self._store = self._open(read_only=False)  # replays a killed writer's log, then flushes it
+            self._store.flush()
         finally:
             self._commit.release()
 
@@ -616,6 +627,7 @@ class LocalKnowledgeBase(KnowledgeBase):
             if on_create is not None:
                 on_create(self)
             self._store.flush()
+            _kill_point("creating")
         except BaseException:
             self._store = None
             shutil.rmtree(staging, ignore_errors=True)
@@ -702,6 +714,7 @@ class LocalKnowledgeBase(KnowledgeBase):
         self._commit.acquire(True, _lock_timeout(), "reading")
         try:
             yield
+            _kill_point("committed")
             with contextlib.suppress(OSError):
                 self._store.flush()  # what a commit leaves behind is small: no log for readers to replay
         finally:
@@ -736,9 +749,16 @@ class LocalKnowledgeBase(KnowledgeBase):
             node = ox.NamedNode(graph)
             # Remove the old content in bounded batches (one huge DELETE would hold it all in memory).
             while store.contains_named_graph(node) and next(iter(store.quads_for_pattern(None, None, None, node)), None):
-                store.update(f"DELETE {{ GRAPH <{graph}> {{ ?s ?p ?o }} }} WHERE {{ SELECT ?s ?p ?o WHERE {{ GRAPH <{graph}> {{ ?s ?p ?o }} }} LIMIT 200000 }}")
-            if statements:
-                store.bulk_load(_ntriples_bytes(statements), format=ox.RdfFormat.N_TRIPLES, to_graph=node)
+                store.update(f"DELETE {{ GRAPH <{graph}> {{ ?s ?p ?o }} }} WHERE {{ SELECT ?s ?p ?o WHERE {{ GRAPH <{graph}> {{ ?s ?p ?o }} }} LIMIT 100000 }}")
+            # In slices: the bulk loader holds a whole call in memory (a million statements
+            # in one call peak near 1 GB; slices of 250,000 near 250 MB, at the same speed).
+            # Blank-node labels are scoped to one call, so statements with blank nodes go in one.
+            step = BULK_SLICE if not any("_:" in st for st in statements) else max(len(statements), 1)
+            for k in range(0, len(statements), step):
+                chunk = "\n".join(statements[k:k + step]).encode("utf-8")
+                store.bulk_load(chunk, format=ox.RdfFormat.N_TRIPLES, to_graph=node)
+                del chunk
+                _kill_point("bulk-slice")
         store.flush()
 
     def _swap_write(self, graphs: dict[str, list[str]]) -> None:
@@ -757,12 +777,14 @@ class LocalKnowledgeBase(KnowledgeBase):
             copy = self._open(read_only=False, path=staging)
             self._bulk_write(copy, graphs)
             del copy  # closed before it moves
+            _kill_point("staged")
             self._commit.acquire(True, _lock_timeout(), "reading")
             try:
                 self._store = None
                 try:
                     if not _exchange(staging, self.store_dir):
                         raise OSError(errno.ENOTSUP, "atomic folder exchange is not supported here")
+                    _kill_point("exchanged")
                 finally:
                     self._store = self._open(read_only=False)
             finally:
@@ -776,10 +798,6 @@ class LocalKnowledgeBase(KnowledgeBase):
         if fmt in QUAD_FORMATS:
             return self._store.dump(format=_OX_FORMATS[fmt]())
         return _serialize_union(self._store, fmt)
-
-
-def _ntriples_bytes(statements: list[str]) -> bytes:
-    return "\n".join(statements).encode("utf-8")
 
 
 def _ox_format(name: str):
