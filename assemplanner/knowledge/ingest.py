@@ -119,6 +119,24 @@ def _rdf_graphs(doc: Document, data: bytes, suffix: str) -> dict[str, list[str]]
     return graphs
 
 
+def _unchanged(path: Path, before: Optional[tuple[str, str]], fmt: str, extractor: str) -> bool:
+    """Same bytes, same reader as the stored document: known without reading the document."""
+    if before is None or extractor != "rules" or path.suffix.lower() in RDF_SUFFIXES or fmt == "rdf":
+        return False  # an RDF file may restore other documents' graphs: it is read to know
+    try:
+        data = path.read_bytes()
+    except OSError:
+        return False
+    if hashlib.sha256(data).hexdigest() != before[0]:
+        return False
+    if fmt != "auto":
+        return fmt == before[1]
+    try:
+        return detect_format(decode(data, str(path)), str(path)) == before[1]
+    except AssemPlannerError:
+        return False
+
+
 def ingest_paths(
     kb: KnowledgeBase,
     paths: list[Path],
@@ -143,6 +161,10 @@ def _ingest(kb, paths, fmt, extractor, client, progress) -> list[IngestResult]:
             progress(path)
         result = IngestResult(path=str(path), name=path.name, status="failed")
         try:
+            if _unchanged(path, known.get(path.name), fmt, extractor):
+                result.status = "unchanged"
+                results.append(result)
+                continue
             doc, graphs = read_document(path, fmt, extractor, client)
             result.reader = doc.reader
             result.products = [p.id for p in doc.products]
