@@ -224,6 +224,9 @@ class KnowledgeBase:
         """Replace each named graph's content with the given N-Triples statements, in one transaction."""
         ops = []
         for graph, statements in graphs.items():
+            # CLEAR empties it everywhere (Virtuoso's DROP leaves a graph it did not see created); DROP
+            # then forgets the empty graph where the store keeps empty graphs (Oxigraph).
+            ops.append(f"CLEAR SILENT GRAPH <{graph}>")
             ops.append(f"DROP SILENT GRAPH <{graph}>")
             if statements:
                 body = "\n".join(statements)
@@ -235,7 +238,7 @@ class KnowledgeBase:
         if info is None:
             known = ", ".join(d.name for d in self.documents()) or "none"
             raise InputError(f"no document named {name!r} in the knowledge base (documents: {known})")
-        self.update(f"DROP GRAPH <{info.graph}>")
+        self.update(f"CLEAR SILENT GRAPH <{info.graph}> ;\nDROP SILENT GRAPH <{info.graph}>")
         return info
 
     def products(self) -> list[dict[str, Any]]:
