@@ -39,6 +39,8 @@ def qa(
         raise InputError("give either a QUESTION or --questions FILE", "qa")
     if out is not None and questions is None:
         raise InputError("--out goes with --questions", "--out")
+    if question is not None and not question.strip():
+        raise InputError("the question is empty", "QUESTION")
     items = _read_questions(questions) if questions is not None else None
     with open_kb(kb, endpoint) as store:
         engine = QAEngine(store, model=model_from(model), embedding_model=embedding_model, index_dir=_index_dir(store))
@@ -48,6 +50,8 @@ def qa(
                 print_json(answer.to_dict())
             else:
                 _render(answer, explain)
+            if not answer.answerable:  # refused or not answered: not a success for a script
+                raise typer.Exit(1)
             return
         lines = []
         for text in items:

@@ -680,28 +680,14 @@ class LocalKnowledgeBase(KnowledgeBase):
         if self._store is None:  # no store yet: an empty knowledge base
             self._store = ox.Store()
         try:
-            result = self._store.query(sparql, use_default_graph_as_union=union, prefixes=prefixes)
+            # Results are read inside the try: SERVICE calls and store errors surface while iterating.
+            return _result(self._store.query(sparql, use_default_graph_as_union=union, prefixes=prefixes))
         except SyntaxError as exc:
             raise InputError(f"SPARQL syntax error: {exc}") from None
         except OSError as exc:
             if allow_service:
                 raise Unavailable(f"the query failed: {exc}", self.location) from None
             raise InputError(f"query failed: {exc}", self.location) from None
-        if isinstance(result, ox.QueryBoolean):
-            return QueryResult("ask", boolean=bool(result))
-        if isinstance(result, ox.QuerySolutions):
-            variables = [var.value for var in result.variables]
-            rows = []
-            for solution in result:
-                row = {}
-                for name in variables:
-                    t = _from_ox(solution[name])
-                    if t is not None:
-                        row[name] = t
-                rows.append(row)
-            return QueryResult("select", variables=variables, rows=rows)
-        triples = [(_from_ox(t.subject), _from_ox(t.predicate), _from_ox(t.object)) for t in result]
-        return QueryResult("graph", triples=triples)
 
     # -- writing
     def _check_writable(self) -> None:
@@ -801,6 +787,26 @@ class LocalKnowledgeBase(KnowledgeBase):
         if fmt in QUAD_FORMATS:
             return self._store.dump(format=_OX_FORMATS[fmt]())
         return _serialize_union(self._store, fmt)
+
+
+def _result(result: Any) -> QueryResult:
+    import pyoxigraph as ox
+
+    if isinstance(result, ox.QueryBoolean):
+        return QueryResult("ask", boolean=bool(result))
+    if isinstance(result, ox.QuerySolutions):
+        variables = [var.value for var in result.variables]
+        rows = []
+        for solution in result:
+            row = {}
+            for name in variables:
+                t = _from_ox(solution[name])
+                if t is not None:
+                    row[name] = t
+            rows.append(row)
+        return QueryResult("select", variables=variables, rows=rows)
+    triples = [(_from_ox(t.subject), _from_ox(t.predicate), _from_ox(t.object)) for t in result]
+    return QueryResult("graph", triples=triples)
 
 
 def _ox_format(name: str):
