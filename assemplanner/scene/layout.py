@@ -29,6 +29,9 @@ SHELF = (1.0, 0.4, 1.8)
 BOARDS = (0.35, 0.85, 1.35)  # board-top heights
 SLOT_X = (-0.36, -0.12, 0.12, 0.36)
 SHELVES_PER_ROOM = 2
+SHELF_PITCH = 1.2  # centre-to-centre distance of shelves side by side in a room
+ROOM_GAP = 0.2  # between neighbouring rooms
+SLOT_SPAN = 0.96  # the part of a shelf board's width that slots use
 ROBOT_MODEL = "franka_panda/panda.urdf"
 MAX_STATIONS = 100
 
@@ -54,6 +57,42 @@ def workstation(index: int) -> Workstation:
     )
 
 
+def room_box(room_id: str, name: str, left: float, n_shelves: int = SHELVES_PER_ROOM) -> Room:
+    """A storage room whose -x wall stands at x = `left`; wide enough for `n_shelves` side by side."""
+    width = max(ROOM[0], round(SHELF_PITCH * n_shelves + 0.4, 4))
+    return Room(room_id, name, (round(left + width / 2, 4), ROOM_Y, ROOM[2] / 2), (width, ROOM[1], ROOM[2]))
+
+
+def next_room_left(room: Room) -> float:
+    """Where the next room's -x wall stands."""
+    return round(room.position[0] + room.size[0] / 2 + ROOM_GAP, 4)
+
+
+def shelf_box(room: Room, j: int, n_shelves: int, shelf_id: str, name: str) -> Shelf:
+    """Shelf `j` (0-based) of `n_shelves` standing side by side against the room's back (+y) wall."""
+    rx, ry = room.position[0], room.position[1]
+    sx = round(rx + SHELF_PITCH * (j - (n_shelves - 1) / 2), 4)
+    sy = round(ry + room.size[1] / 2 - SHELF[1] / 2 - 0.05, 4)
+    return Shelf(shelf_id, name, (sx, sy, SHELF[2] / 2), SHELF, room=room.id)
+
+
+def slot_positions(shelf: Shelf, count: int) -> list[tuple[int, tuple[float, float, float]]]:
+    """(level, resting point) of `count` slots filled board by board, left to right.
+
+    Four slots per board (`SLOT_X`) while three boards hold the items; a fuller shelf gets
+    more, narrower slots per board.
+    """
+    cols = max(len(SLOT_X), -(-count // len(BOARDS)))
+    step = SLOT_SPAN / cols
+    offsets = [round(-SLOT_SPAN / 2 + step * (c + 0.5), 4) for c in range(cols)]
+    sx, sy = shelf.position[0], shelf.position[1]
+    out = []
+    for n in range(count):
+        level, col = divmod(n, cols)
+        out.append((level + 1, (round(sx + offsets[col], 4), sy, BOARDS[level])))
+    return out
+
+
 def lay_out(name: str, title: str, stations: int, items: Sequence[Item], *,
             tool_rooms: int = 1, part_rooms: int = 1, shelves: Optional[Sequence[int]] = None) -> Scene:
     """A scene with `stations` workstations and storage that holds `items`.
@@ -73,6 +112,7 @@ def lay_out(name: str, title: str, stations: int, items: Sequence[Item], *,
         plan.append((kind, mine))
     shelf_counts = list(shelves or [])
     room_no = {"tool": 0, "part": 0}
+    left = round(1.5 - ROOM[0] / 2, 4)
     for kind, mine in plan:
         minimum = tool_rooms if kind == "tool" else part_rooms
         need_shelves = max(1, -(-len(mine) // per_shelf))
@@ -87,23 +127,17 @@ def lay_out(name: str, title: str, stations: int, items: Sequence[Item], *,
         k_shelf = 0
         for n_shelves in rooms_here:
             room_no[kind] += 1
-            index = len(scene.rooms)
-            rx = round(1.5 + 3.0 * index, 4)
             label = "Tool Storage" if kind == "tool" else "Parts Storage"
-            room = Room(f"{kind}-room-{room_no[kind]}", f"{label} {room_no[kind]}", (rx, ROOM_Y, ROOM[2] / 2), ROOM)
+            room = room_box(f"{kind}-room-{room_no[kind]}", f"{label} {room_no[kind]}", left)
+            left = next_room_left(room)
             scene.rooms.append(room)
             for j in range(n_shelves):
-                sx = round(rx + (0.6 * (2 * j - 1) if n_shelves == 2 else 0.0), 4)
-                sy = round(ROOM_Y + ROOM[1] / 2 - SHELF[1] / 2 - 0.05, 4)
-                shelf = Shelf(f"shelf-{len(scene.shelves) + 1}", f"Shelf {len(scene.shelves) + 1}", (sx, sy, SHELF[2] / 2),
-                              SHELF, room=room.id)
+                shelf = shelf_box(room, j, n_shelves, f"shelf-{len(scene.shelves) + 1}", f"Shelf {len(scene.shelves) + 1}")
                 scene.shelves.append(shelf)
                 chunk = chunks[k_shelf] if k_shelf < len(chunks) else []
                 k_shelf += 1
-                for n, item in enumerate(chunk):
-                    level, col = divmod(n, len(SLOT_X))
-                    slot = Slot(f"{shelf.id}-slot-{n + 1}", shelf.id, level + 1,
-                                (round(sx + SLOT_X[col], 4), sy, BOARDS[level]))
+                for n, (item, (level, position)) in enumerate(zip(chunk, slot_positions(shelf, len(chunk)))):
+                    slot = Slot(f"{shelf.id}-slot-{n + 1}", shelf.id, level, position)
                     scene.slots.append(slot)
                     scene.stock.append(Stock(item=item.item, kind=item.kind, slot=slot.id, quantity=item.quantity,
                                              name=item.name))

@@ -234,7 +234,8 @@ def _build(subjects: dict[str, dict[str, list[Any]]], where: str) -> Scene:
     sc = scenes[0]
     name = text(sc, "sceneName", False) or _local(sc)
     scene = Scene(name=name, title=text(sc, LABEL, False) or name, source=where)
-    scene.rooms = [box(s, Room) for s in of("Room")]
+    # Rooms in their order along the line (as layouts create them), not by IRI.
+    scene.rooms = sorted((box(s, Room) for s in of("Room")), key=lambda r: (r.position[0], r.position[1], _natural(r.id)))
     scene.shelves = [box(s, Shelf, room=ref(s, "inRoom", "Room")) for s in of("Shelf")]
     scene.slots = [Slot(id=_local(s), shelf=ref(s, "onShelf", "Shelf"), level=int(num(s, "level", False) or 1), position=pos(s))
                    for s in of("ShelfSlot")]
