@@ -156,7 +156,30 @@ def from_turtle(data: bytes | str, where: str) -> Scene:
         p = t.predicate.value
         o = t.object
         subjects.setdefault(s, {}).setdefault(p, []).append(o)
-    return _build(subjects, where)
+    return _build(subjects, where, _locator(data, where))
+
+
+def _locator(data: bytes, where: str):
+    """subject IRI -> 'file:line' of the line that starts its description (or first names it)."""
+    text = data.decode("utf-8", "replace")
+    lines = text.splitlines()
+    prefixes = re.findall(r"(?im)^\s*@?prefix\s+([A-Za-z][\w.-]*|):\s*<([^>]*)>", text)
+
+    def at(iri: str) -> str:
+        names = [f"<{iri}>"] + [f"{p}:{iri[len(ns):]}" for p, ns in prefixes if ns and iri.startswith(ns)]
+        hit = None
+        for k, line in enumerate(lines, start=1):
+            stripped = line.lstrip()
+            if stripped.startswith("#"):
+                continue
+            for name in names:
+                if stripped.startswith(name) and stripped[len(name):len(name) + 1] in ("", " ", "\t", ";"):
+                    return f"{where}:{k}"
+                if hit is None and name in line:
+                    hit = k
+        return f"{where}:{hit}" if hit else where
+
+    return at
 
 
 def read(path: Path) -> Scene:
@@ -179,7 +202,9 @@ def _syntax_where(exc: SyntaxError, where: str) -> str:
     return f"{where}:{line}" if line else where
 
 
-def _build(subjects: dict[str, dict[str, list[Any]]], where: str) -> Scene:
+def _build(subjects: dict[str, dict[str, list[Any]]], where: str, at=None) -> Scene:
+    at = at or (lambda _iri: where)
+
     def types(s: str) -> set[str]:
         return {o.value.removeprefix(NS) for o in subjects[s].get(RDF_TYPE, [])}
 
@@ -190,10 +215,10 @@ def _build(subjects: dict[str, dict[str, list[Any]]], where: str) -> Scene:
         values = subjects[s].get(prop if prop.startswith("http") else NS + prop, [])
         if not values:
             if required:
-                raise InputError(f"{_short(s)} has no {_short(prop)}", where)
+                raise InputError(f"{_short(s)} has no {_short(prop)}", at(s))
             return None
         if len(values) > 1:
-            raise InputError(f"{_short(s)} has {len(values)} values for {_short(prop)}, expected one", where)
+            raise InputError(f"{_short(s)} has {len(values)} values for {_short(prop)}, expected one", at(s))
         return values[0]
 
     def num(s: str, prop: str, required: bool = True) -> Optional[float]:
@@ -203,9 +228,9 @@ def _build(subjects: dict[str, dict[str, list[Any]]], where: str) -> Scene:
         try:
             value = float(o.value)
         except (ValueError, AttributeError):
-            raise InputError(f"{_short(s)}: {_short(prop)} must be a number, got {o.value!r}", where) from None
+            raise InputError(f"{_short(s)}: {_short(prop)} must be a number, got {o.value!r}", at(s)) from None
         if value != value or value in (float("inf"), float("-inf")):
-            raise InputError(f"{_short(s)}: {_short(prop)} must be a finite number", where)
+            raise InputError(f"{_short(s)}: {_short(prop)} must be a finite number", at(s))
         return value
 
     def text(s: str, prop: str, required: bool = True) -> Optional[str]:
@@ -222,7 +247,7 @@ def _build(subjects: dict[str, dict[str, list[Any]]], where: str) -> Scene:
         o = one(s, prop)
         target = o.value
         if target not in subjects or cls not in types(target):
-            raise InputError(f"{_short(s)}: {_short(prop)} names {_short(target)}, which is not an ap:{cls} of this scene", where)
+            raise InputError(f"{_short(s)}: {_short(prop)} names {_short(target)}, which is not an ap:{cls} of this scene", at(s))
         return _local(target)
 
     def box(s: str, cls: type = Box, **extra: Any) -> Any:
@@ -242,20 +267,20 @@ def _build(subjects: dict[str, dict[str, list[Any]]], where: str) -> Scene:
     for s in of("Workstation"):
         index = num(s, "stationIndex")
         if not float(index).is_integer():
-            raise InputError(f"{_short(s)}: ap:stationIndex must be a whole number", where)
+            raise InputError(f"{_short(s)}: ap:stationIndex must be a whole number", at(s))
         parts: dict[str, Any] = {}
         for prop, cls in (("fixture", "Fixture"), ("tray", "Tray"), ("toolRack", "ToolRack")):
             target = one(s, prop, False)
             if target is not None:
                 if target.value not in subjects or cls not in types(target.value):
-                    raise InputError(f"{_short(s)}: ap:{prop} names {_short(target.value)}, which is not an ap:{cls}", where)
+                    raise InputError(f"{_short(s)}: ap:{prop} names {_short(target.value)}, which is not an ap:{cls}", at(s))
                 parts[prop] = box(target.value)
         robot = None
         target = one(s, "robot", False)
         if target is not None:
             r = target.value
             if r not in subjects or "Robot" not in types(r):
-                raise InputError(f"{_short(s)}: ap:robot names {_short(r)}, which is not an ap:Robot", where)
+                raise InputError(f"{_short(s)}: ap:robot names {_short(r)}, which is not an ap:Robot", at(s))
             robot = Robot(id=_local(r), name=text(r, LABEL, False) or _local(r), model=text(r, "robotModel"),
                           position=pos(r), yaw=num(r, "yaw", False) or 0.0)
         scene.workstations.append(Workstation(
@@ -265,8 +290,15 @@ def _build(subjects: dict[str, dict[str, list[Any]]], where: str) -> Scene:
     for s in of("Stock"):
         qty = num(s, "quantity", False)
         if qty is not None and not float(qty).is_integer():
-            raise InputError(f"{_short(s)}: ap:quantity must be a whole number", where)
-        scene.stock.append(Stock(item=text(s, "itemLabel"), kind=text(s, "itemKind"), slot=ref(s, "inSlot", "ShelfSlot"),
+            raise InputError(f"{_short(s)}: ap:quantity must be a whole number", at(s))
+        kind = text(s, "itemKind")
+        if not (text(s, "itemLabel") or "").strip():
+            raise InputError(f"{_short(s)}: ap:itemLabel is empty", at(s))
+        if kind not in ("part", "tool"):
+            raise InputError(f"{_short(s)}: ap:itemKind must be \"part\" or \"tool\", got {kind!r}", at(s))
+        if qty is not None and qty < 0:
+            raise InputError(f"{_short(s)}: ap:quantity must not be negative", at(s))
+        scene.stock.append(Stock(item=text(s, "itemLabel"), kind=kind, slot=ref(s, "inSlot", "ShelfSlot"),
                                  quantity=None if qty is None else int(qty), name=text(s, "itemName", False) or ""))
     order = {s.id: k for k, s in enumerate(scene.slots)}
     scene.stock.sort(key=lambda st: (order[st.slot], st.kind, _natural(st.item)))
@@ -286,6 +318,8 @@ def _local(iri: str) -> str:
 
 
 def _short(iri: str) -> str:
+    if ":" not in iri:  # a vocabulary term given by its local name
+        return "ap:" + iri
     if iri.startswith(NS):
         return "ap:" + iri[len(NS):]
     if iri == LABEL:
