@@ -176,14 +176,27 @@ class LLMClient:
             f"{self.endpoint} did not return valid JSON after {max_reasks + 1} tries: {problem}", WHERE
         )
 
-    def complete_tools(self, messages: list[dict], tools: list[dict], *, max_reasks: int = 2) -> LLMReply:
+    def complete_tools(self, messages: list[dict], tools: list[dict], *, max_reasks: int = 2,
+                       validate: bool = True) -> LLMReply:
         """A completion that may call `tools` (OpenAI format); every call is checked.
 
         A call to an unknown tool, or arguments that are not a JSON object valid against the
         tool's `parameters` schema, is answered with a tool message stating the error and the
         model is asked again, at most `max_reasks` times; then ExternalError. A reply with no
         tool call is returned as it is (the model chose to answer in text).
+
+        `validate=False` returns the calls as the model made them (arguments None when they
+        are not JSON), for an agent that answers bad calls with error observations itself.
         """
+        if not validate:
+            key = self._key("tools-raw", messages, tools=tools)
+            hit = self._cache_get(key)
+            if hit is not None:
+                return self._hit("tools", messages, hit)
+            raw = self._request(list(messages), kind="tools", tools=tools)
+            reply = LLMReply(raw["text"], None, raw["tool_calls"], raw["usage"], False, self.model)
+            self._cache_put(key, reply)
+            return reply
         max_reasks = max(0, int(max_reasks))
         schemas = {}
         for tool in tools:
