@@ -143,12 +143,21 @@ def _balance(ctx: Context, args: dict[str, Any]) -> dict[str, Any]:
     problem = Problem(tasks=tasks, precedence=[(str(a), str(b)) for a, b in product.precedence()], name=product.id,
                       source=f"product {product.id}", stations=args.get("stations"), cycle_time=args.get("cycle_time"),
                       max_stations=args.get("max_stations"), tool_copies=dict(args.get("tool_copies") or {}))
+    note = ""
     try:
         problem.validate()
         sol = solve(problem, solver="exact", time_limit=ctx.time_limit)
     except CheckFailed as exc:
-        # Infeasible, or a solver plan the checker rejected: an observation, not a crash.
-        return {"status": "infeasible", "message": exc.message}
+        if "is invalid" not in exc.message:
+            return {"status": "infeasible", "message": exc.message}
+        # The exact solver returned a plan its own checker rejected (seen with some tool-copy
+        # limits): never use it; the heuristic's plan, checked the same way, may serve.
+        note = f"the exact solver's plan was rejected by the checker ({exc.message}); heuristic plan used, not proven optimal"
+        try:
+            sol = solve(problem, solver="heuristic", time_limit=ctx.time_limit)
+        except CheckFailed as again:
+            return {"error": f"{note.split(';')[0]}; the heuristic found no valid plan either ({again.message})"}
+        sol.status = "feasible" if sol.status == "optimal" else sol.status
     if sol.status == "infeasible" or not sol.stations:
         return {"status": "infeasible", "lower_bound": sol.lower_bound, "objective": sol.objective,
                 "message": sol.message or sol.lower_bound_reason or "no plan meets the constraints"}
@@ -165,6 +174,7 @@ def _balance(ctx: Context, args: dict[str, Any]) -> dict[str, Any]:
                      for st in sol.stations],
         "metrics": dict(sol.metrics),
         "estimated_times": any(t["estimated"] for t in times.values()),
+        **({"note": note} if note else {}),
     }
 
 
