@@ -100,9 +100,9 @@ def export_cmd(
 
         extra = rules
         if extra is None and source is not None:
-            data = read_json(source, "plan or program")
-            kb = data.get("kb")
-            extra = Path(kb) if kb and Path(str(kb)).is_dir() else None
+            from assemplanner.skills.program import kb_folder
+
+            extra = kb_folder(read_json(source, "plan or program"))
         script = rules_cypher(load_rules(extra), dialect)
     else:
         raise InputError(f"unknown format {fmt!r} (choose cypher or rules)", "--format")

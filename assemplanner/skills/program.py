@@ -69,9 +69,22 @@ def scene_for(plan: dict[str, Any], scene: Optional[Path] = None) -> Scene:
 
 def rules_for(plan: dict[str, Any], rules: Optional[Path] = None) -> RuleSet:
     """`rules` if given, else the plan's knowledge-base folder's skill_rules.json (if any), on top of the packaged ones."""
-    if rules is None and plan.get("kb") and Path(str(plan["kb"])).is_dir():
-        return load_rules(Path(str(plan["kb"])))
+    if rules is None:
+        folder = kb_folder(plan)
+        if folder is not None:
+            return load_rules(folder)
     return load_rules(rules)
+
+
+def kb_folder(plan: dict[str, Any]) -> Optional[Path]:
+    """The plan's knowledge-base folder (its "kb" names the folder or the store inside it), if it is here."""
+    kb = plan.get("kb")
+    if not kb:
+        return None
+    path = Path(str(kb))
+    if path.name == "store" and (path.parent / "skill_rules.json").is_file():
+        return path.parent
+    return path if path.is_dir() else None
 
 
 def map_plan(plan: dict[str, Any], scene: Scene, rules: Optional[RuleSet] = None, where: Optional[str] = None) -> dict[str, Any]:
