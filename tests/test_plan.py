@@ -306,3 +306,37 @@ def test_plan_cli_writes_json_and_markdown(home, tmp_path):
     assert r.returncode == 0, r.stderr
     assert json.loads(out.read_text())["cycle_time"] == 240
     assert "## Station 1" in r.stdout and "| S001 | pick |" in r.stdout
+
+
+def test_no_balance_fits_the_tool_copies_so_the_tool_is_handed_over(kb):
+    scene = load_scene()
+    for s in scene.stock:
+        if s.item == "general tool":
+            s.quantity = 1
+    out = make_plan(Request("prv1", cycle_time=300), kb, scene)
+    plan = out.plan
+    limited = [e for e in out.trace if e.tool == "balance" and e.arguments.get("tool_copies")]
+    assert limited and limited[-1].observation["status"] == "infeasible"
+    assert plan["status"] == "complete" and plan["check"]["valid"]
+    handed = [s for s in plan["subtasks"] if s["action"] == "transfer" and s["item"] == "general tool"]
+    picked = [s for s in plan["subtasks"] if s["action"] == "pick" and s["item"] == "general tool"]
+    assert len(picked) == 1 and handed and all(s["from"]["station"] < s["station"] for s in handed)
+    assert any("handed over" in c for c in plan["conflicts"])
+
+
+def test_quantity_carries_into_the_plan_times(kb):
+    plan = make_plan(Request("assemble 20 units of prv1"), kb, load_scene()).plan
+    assert plan["quantity"] == 20 and plan["flow_time"] == 5 * 240
+    assert plan["total_time"] == 5 * 240 + 19 * 240
+
+
+def test_bench_plan_scores_every_product(home, tmp_path):
+    from assemplanner.bench.plan import run
+
+    data = Path(__file__).resolve().parents[1] / "benchmarks" / "data" / "assemplanner-paper"
+    result = run(data, ablations=False, work=tmp_path / "kb")
+    row = result.rows[0]
+    assert row["products"] == 39 and row["task"] == 1.0 and row["refusals_right"] == row["refusals"] == 3
+    assert row["optimal"] == 1.0
+    prv1 = next(c for c in result.cases["full"] if c.name == "prv1")
+    assert prv1.plan["cycle_time"] == 240

@@ -10,5 +10,5 @@ bench_app = typer.Typer(help="Benchmarks: the paper's tables and the SALBP sets,
 
 
 def register(app: typer.Typer) -> None:
-    register_modules(bench_app, ("bench_qa", "bench_balance"))
+    register_modules(bench_app, ("bench_qa", "bench_balance", "bench_plan"))
     app.add_typer(bench_app, name="bench")

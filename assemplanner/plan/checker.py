@@ -14,8 +14,7 @@ from typing import Any, Optional
 
 from assemplanner.errors import InputError
 from assemplanner.knowledge.model import Product
-from assemplanner.plan.resources import Need, fetched
-from assemplanner.plan.tasklist import station_items
+from assemplanner.plan.resources import Need, fetched, needs
 from assemplanner.plan.times import step_times
 from assemplanner.scene.model import Scene, item_key
 
@@ -47,6 +46,33 @@ def read_plan(data: bytes | str, where: str) -> dict[str, Any]:
         if not isinstance(plan.get(key), kind):
             raise InputError(f"the plan has no {key!r} {'string' if kind is str else 'list'} (see docs/plan-format.md)", where)
     return plan
+
+
+def _expected_fetches(product: Product, allocation: list[list[int]]) -> dict[tuple[int, str, str], Need]:
+    """(station, kind, item key) -> the need fetched there, from the rules of docs/plan-format.md.
+
+    Written from the rules, not by calling the task-list builder, so that a fault in the
+    builder is caught here instead of repeated.
+    """
+    by_item = {(n.kind, item_key(n.item)): n for n in needs(product)}
+    steps = {s.index: s for s in product.steps}
+    out: dict[tuple[int, str, str], Need] = {}
+    first: dict[str, tuple[int, int]] = {}  # consumed part key -> (station, position) of first use
+    for k, st in enumerate(allocation, start=1):
+        for pos, i in enumerate(st):
+            for tool in steps[i].tools:
+                out[(k, "tool", item_key(tool))] = by_item[("tool", item_key(tool))]
+            for u in steps[i].parts:
+                if not fetched(u):
+                    continue
+                need = by_item[("part", item_key(u.part_number))]
+                if not need.consumed:
+                    out[(k, "part", item_key(u.part_number))] = need
+                else:
+                    first.setdefault(item_key(u.part_number), (k, pos))
+    for key, (k, _pos) in first.items():
+        out[(k, "part", key)] = by_item[("part", key)]
+    return out
 
 
 class _Report:
@@ -132,12 +158,8 @@ def check_plan(plan: dict[str, Any], product: Product, scene: Optional[Scene]) -
     picked: dict[tuple[int, str, str], int] = {}
     processed: dict[int, int] = {}
     last_station = 0
-    expected_items = station_items(product, allocation) if len(where) == len(steps) else None
-    expected: dict[tuple[int, str, str], Need] = {}
-    if expected_items is not None:
-        for k, items in enumerate(expected_items, start=1):
-            for need in items:
-                expected[(k, need.kind, item_key(need.item))] = need
+    expected = _expected_fetches(product, allocation) if len(where) == len(steps) else {}
+    complete_allocation = len(where) == len(steps)
     n_ws = len(scene.workstations) if scene is not None else None
     for pos, s in enumerate(subtasks):
         if not isinstance(s, dict):
@@ -198,7 +220,7 @@ def check_plan(plan: dict[str, Any], product: Product, scene: Optional[Scene]) -
             continue
         key = (station, kind, item_key(item))
         need = expected.get(key)
-        if expected_items is not None and need is None:
+        if complete_allocation and need is None:
             r.add("object", f"{kind} {item} is fetched to station {station}, where no step needs it (extraneous)", sid)
         to = s.get("to")
         if not isinstance(to, dict) or to.get("station") != station:
@@ -275,6 +297,7 @@ def check_plan(plan: dict[str, Any], product: Product, scene: Optional[Scene]) -
         "subtask": round(ok / total, 6) if total else (1.0 if valid else 0.0),
         "location": round(loc_ok / loc_total, 6) if loc_total else (1.0 if valid else 0.0),
         "object": round(obj_ok / obj_total, 6) if obj_total else (1.0 if valid else 0.0),
-        "counts": {"subtasks": len(subtasks), "expected_missing": total - len(subtasks), "violations": len(r.violations)},
+        "counts": {"subtasks": len(subtasks), "expected_missing": total - len(subtasks), "violations": len(r.violations),
+                   "subtask": [ok, total], "location": [loc_ok, loc_total], "object": [obj_ok, obj_total]},
         "violations": r.violations,
     }
