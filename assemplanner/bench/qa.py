@@ -249,3 +249,105 @@ def run(
         documents=[str(d) for d in documents],
         model=model,
     )
+
+
+# ---------------------------------------------------------------------------- held-out sets
+
+HELDOUT_RULES = """A held-out set is a folder with docs/ (process documents in any layout the readers take)
+and questions.jsonl, one {"category", "question", "expect"} object a line. `expect` holds any of:
+all (strings that must appear, case-insensitive), none (strings that must not), ids (the exact
+set of part IDs the answer names), pattern (a regular expression the answer must match), yes
+(the answer starts with yes / no), refuse (the engine must say it cannot answer: answerable
+false and no part ID). An answer is correct when it is answerable (unless refuse) and meets
+every rule; wrong when it is answerable and misses one (an answer to another question), or
+answers a question it should refuse; missed when the engine says it cannot answer a question
+the documents answer."""
+
+
+def default_heldout_dir() -> Path:
+    return default_data_dir().parent / "qa-heldout"
+
+
+def score_expect(expect: dict[str, Any], answer: str, answerable: bool) -> str:
+    """'correct', 'wrong' or 'missed' by the held-out rules (HELDOUT_RULES)."""
+    a = answer.lower()
+    if expect.get("refuse"):
+        return "correct" if not answerable and not _ids(answer) else "wrong"
+    if not answerable:
+        return "missed"
+    ok = all(s.lower() in a for s in expect.get("all", []))
+    ok = ok and not any(s.lower() in a for s in expect.get("none", []))
+    if "ids" in expect:
+        ok = ok and _ids(answer) == {i.lower() for i in expect["ids"]}
+    if "pattern" in expect:
+        ok = ok and re.search(expect["pattern"], answer, re.IGNORECASE) is not None
+    if "yes" in expect:
+        head = a.lstrip(" \"'*")
+        ok = ok and head.startswith("yes" if expect["yes"] else "no")
+    return "correct" if ok else "wrong"
+
+
+@dataclass
+class SetResult:
+    name: str
+    rows: list[dict[str, Any]]
+    total_s: float
+
+    def to_dict(self) -> dict[str, Any]:
+        by_cat: dict[str, dict[str, int]] = {}
+        for r in self.rows:
+            c = by_cat.setdefault(r["category"], {"questions": 0, "correct": 0, "wrong": 0, "missed": 0})
+            c["questions"] += 1
+            c[r["verdict"]] += 1
+        n = len(self.rows)
+        correct = sum(1 for r in self.rows if r["verdict"] == "correct")
+        wrong = sum(1 for r in self.rows if r["verdict"] == "wrong")
+        return {
+            "benchmark": "qa-heldout",
+            "set": self.name,
+            "questions": n,
+            "correct": correct,
+            "wrong": wrong,
+            "missed": n - correct - wrong,
+            "accuracy": correct / n if n else None,
+            "categories": by_cat,
+            "failures": [r for r in self.rows if r["verdict"] != "correct"],
+            "total_s": round(self.total_s, 3),
+        }
+
+
+def run_set(set_dir: Path) -> SetResult:
+    """Ingest a held-out set's documents into a fresh store and score its questions (HELDOUT_RULES)."""
+    from assemplanner.errors import InputError
+    from assemplanner.knowledge.ingest import ingest_paths
+    from assemplanner.knowledge.qa import QAEngine
+    from assemplanner.knowledge.store import LocalKnowledgeBase
+
+    t0 = time.perf_counter()
+    set_dir = Path(set_dir)
+    qpath = set_dir / "questions.jsonl"
+    if not (set_dir / "docs").is_dir() or not qpath.is_file():
+        raise InputError("a held-out set is a folder with docs/ and questions.jsonl", str(set_dir))
+    questions = load_gold(qpath)
+    rows: list[dict[str, Any]] = []
+    with tempfile.TemporaryDirectory(prefix="assemplanner-bench-qa-set-") as tmp:
+        folder = Path(tmp) / "kb"
+        with LocalKnowledgeBase(folder, write=True) as kb:
+            results = ingest_paths(kb, [set_dir / "docs"])
+        failed = [r for r in results if r.status == "failed"]
+        if failed:
+            raise InputError(f"a held-out document does not load: {failed[0].error}", failed[0].path)
+        kb = LocalKnowledgeBase(folder)
+        try:
+            engine = QAEngine(kb, index_dir=Path(tmp) / "index")
+            for n, q in enumerate(questions, start=1):
+                if not isinstance(q, dict) or not isinstance(q.get("question"), str) or not isinstance(q.get("expect"), dict):
+                    raise InputError('each line needs "question" and "expect"', f"{qpath}:{n}")
+                answer = engine.ask(q["question"])
+                verdict = score_expect(q["expect"], answer.text, answer.answerable)
+                rows.append({"category": q.get("category", "other"), "question": q["question"], "verdict": verdict,
+                             "answer": answer.text, "answerable": answer.answerable, "intent": answer.intent,
+                             "expect": q["expect"]})
+        finally:
+            kb.close()
+    return SetResult(set_dir.name, rows, time.perf_counter() - t0)

@@ -27,10 +27,17 @@ def bench_qa(
         None, "--model", help="Score the LLM path with this litellm model (only when given: $ASSEMPLANNER_MODEL is ignored here, "
         "so the default figures are always the embedded engine's).", show_default=False
     ),
+    sets: Optional[List[Path]] = typer.Option(
+        None, "--set", help="Score a held-out set instead (a folder with docs/ and questions.jsonl; "
+        "e.g. benchmarks/data/qa-heldout/dev). Repeatable.", show_default=False
+    ),
     as_json: bool = JsonOpt,
 ) -> None:
     """Score the embedded KnowledgeAgent by the gold rules: accuracy per question type, SHA, MHA, PTWA, latency."""
     from assemplanner.bench.qa import run
+
+    if sets:
+        return _bench_sets(sets, failures, as_json)
 
     started = time.perf_counter()
     result = run(gold_path=gold, documents=documents or None, model=model, started=started)
@@ -61,3 +68,28 @@ def bench_qa(
     )
     for f in data["failures"][:failures]:
         con.print(f"[red]wrong[/] (type {f['qtype']}) {f['question']}\n   -> {f['answer']}", highlight=False)
+
+
+def _bench_sets(sets: List[Path], failures: int, as_json: bool) -> None:
+    from rich.table import Table
+
+    from assemplanner.bench.qa import run_set
+
+    results = [run_set(path).to_dict() for path in sets]
+    if as_json:
+        print_json(results[0] if len(results) == 1 else results)
+        return
+    con = console()
+    for data in results:
+        table = Table(title=f"held-out set {data['set']}: embedded engine, no model", title_justify="left")
+        for col in ("category", "questions", "correct", "wrong", "missed"):
+            table.add_column(col, justify="left" if col == "category" else "right")
+        for cat, c in data["categories"].items():
+            table.add_row(cat, str(c["questions"]), str(c["correct"]), str(c["wrong"]), str(c["missed"]))
+        con.print(table)
+        con.print(
+            f"{data['correct']}/{data['questions']} correct ({100 * data['accuracy']:.1f}%), "
+            f"{data['wrong']} wrong (answered, but not what was asked), {data['missed']} missed (said it cannot answer)"
+        )
+        for f in data["failures"][:failures]:
+            con.print(f"[red]{f['verdict']}[/] ({f['category']}) {f['question']}\n   -> {f['answer']}", highlight=False)
