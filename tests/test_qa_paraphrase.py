@@ -14,7 +14,7 @@ import pytest
 from assemplanner.bench.qa import score
 from assemplanner.knowledge.ingest import ingest_paths
 from assemplanner.knowledge.qa import QAEngine
-from assemplanner.knowledge.qa_parse import ORDINALS
+from assemplanner.knowledge.qa.parse import ORDINALS
 from assemplanner.knowledge.store import LocalKnowledgeBase
 
 ORD = {n: w for w, n in ORDINALS.items()}

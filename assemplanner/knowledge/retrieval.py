@@ -124,19 +124,19 @@ def format_context(result: RetrievalResult, limit: int = 80) -> list[str]:
     """Numbered context lines: the hits' texts, then the subgraph triples, each with its source."""
     lines = []
     for h in result.hits:
-        lines.append(f"{h.item.kind} {_short(h.item.iri)}: {h.item.text}{_src(h.item.document, h.item.line)}")
+        lines.append(f"{h.item.kind} {short_iri(h.item.iri)}: {h.item.text}{source_note(h.item.document, h.item.line)}")
     for t in result.triples:
-        lines.append(f"{_short(t.subject)} {t.predicate} {_short(t.object)}{_src(t.document, t.line)}")
+        lines.append(f"{short_iri(t.subject)} {t.predicate} {short_iri(t.object)}{source_note(t.document, t.line)}")
     return [f"[{i}] {line}" for i, line in enumerate(lines[:limit], start=1)]
 
 
-def _src(document: Optional[str], line: Optional[int]) -> str:
+def source_note(document: Optional[str], line: Optional[int]) -> str:
     if not document:
         return ""
     return f" ({document}:{line})" if line else f" ({document})"
 
 
-def _short(iri: str) -> str:
+def short_iri(iri: str) -> str:
     return iri[len(v.ID):] if iri.startswith(v.ID) else iri
 
 

@@ -14,10 +14,11 @@ from __future__ import annotations
 import re
 from typing import TYPE_CHECKING, Any, Optional
 
-from assemplanner.knowledge.retrieval import _short, _src
+from assemplanner.knowledge.qa.answer import Answer, Evidence, QueryRun
+from assemplanner.knowledge.retrieval import short_iri, source_note
 
 if TYPE_CHECKING:
-    from assemplanner.knowledge.qa import Answer, QAEngine
+    from assemplanner.knowledge.qa.engine import QAEngine
 
 PART_ID = re.compile(r"\bp\d+\b", re.IGNORECASE)
 
@@ -42,33 +43,29 @@ assembly processes using ONLY the numbered context lines, which come from the pl
 - Keep the answer to a few sentences; give part numbers (like p44) exactly as the context writes them."""
 
 
-def build_context(engine: "QAEngine", question: str, embedded: "Answer") -> tuple[list[str], list[Any], Any]:
+def build_context(engine: "QAEngine", question: str, embedded: Answer) -> tuple[list[str], list[Any], Any]:
     """Numbered context lines, the evidence object behind each line, and the retrieval result."""
-    from assemplanner.knowledge.qa import Evidence
-
     lines: list[str] = []
     sources: list[Any] = []
     if embedded.intent not in ("unknown", "rejected") and embedded.text:
         lines.append(f"knowledge-graph query result: {embedded.text}")
         sources.append(None)
     for ev in embedded.evidence[:40]:
-        lines.append(f"{_short(ev.subject)} {ev.predicate} {ev.object}{_src(ev.document, ev.line)}")
+        lines.append(f"{short_iri(ev.subject)} {ev.predicate} {ev.object}{source_note(ev.document, ev.line)}")
         sources.append(ev)
     seeds = [t["iri"] for t in embedded.entities.get("target_steps", [])]
     seeds += [e["iri"] for key in ("step", "product") if isinstance(e := embedded.entities.get(key), dict) and e.get("iri")]
     result = engine.retriever().retrieve(question, seeds=seeds)
     for h in result.hits:
-        lines.append(f"{h.item.kind} {_short(h.item.iri)}: {h.item.text}{_src(h.item.document, h.item.line)}")
+        lines.append(f"{h.item.kind} {short_iri(h.item.iri)}: {h.item.text}{source_note(h.item.document, h.item.line)}")
         sources.append(Evidence(h.item.iri, "retrieval:hit", h.item.text, h.item.document, h.item.line))
     for t in result.triples[:60]:
-        lines.append(f"{_short(t.subject)} {t.predicate} {_short(t.object)}{_src(t.document, t.line)}")
+        lines.append(f"{short_iri(t.subject)} {t.predicate} {short_iri(t.object)}{source_note(t.document, t.line)}")
         sources.append(Evidence(t.subject, t.predicate, t.object, t.document, t.line))
     return [f"[{i}] {line}" for i, line in enumerate(lines, start=1)], sources, result
 
 
-def answer_with_model(engine: "QAEngine", question: str, embedded: "Answer") -> "Answer":
-    from assemplanner.knowledge.qa import Answer, QueryRun
-
+def answer_with_model(engine: "QAEngine", question: str, embedded: Answer) -> Answer:
     if embedded.intent == "rejected":
         return embedded  # a query posing as a question goes nowhere, not even to a model
     client = engine.llm_client()

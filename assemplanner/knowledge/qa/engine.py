@@ -1,0 +1,330 @@
+"""The embedded KnowledgeAgent (paper §3.3): a question, understood by the grammar, answered from the store.
+
+`QAEngine` owns what every question family needs: the product catalog and outlines (one query
+each, cached for the engine's life), the product and step a question names, a step's one-hop
+subgraph, and the dispatch of a parsed intent to its family (steps.py, parts.py, times.py,
+features.py). With a model, the LLM path (llm.py) answers from the retrieved context.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any, Optional
+
+from assemplanner.knowledge import vocab as v
+from assemplanner.knowledge.qa import features, parts, steps, times
+from assemplanner.knowledge.qa.answer import Answer, Evidence, QueryRun
+from assemplanner.knowledge.qa.facts import NoSuchNeighbour, OutlineStep, ProductRef, StepData, Unanswerable, Usage
+from assemplanner.knowledge.qa.names import match_operation
+from assemplanner.knowledge.qa.parse import Catalog, parse, Parsed
+from assemplanner.knowledge.qa.queries import CATALOG_QUERY, NEXT_QUERY, node, OUTLINE_QUERY, PRED_QUERY, STEP_QUERY
+from assemplanner.knowledge.qa.render import step_evidence
+from assemplanner.knowledge.qa.text import cap, code_number, natural
+from assemplanner.knowledge.store import KnowledgeBase, Term
+
+HANDLERS: dict[str, Any] = {**steps.HANDLERS, **parts.HANDLERS, **times.HANDLERS, **features.HANDLERS}
+
+
+class QAEngine:
+    """Answers questions from one open knowledge base. Caches the catalog and product outlines.
+
+    `model` (a litellm model string) or `client` (an assemplanner.llm.LLMClient) switches on
+    the LLM path; `embedding_model` gives the retrieval layer dense vectors.
+    """
+
+    def __init__(
+        self,
+        kb: KnowledgeBase,
+        *,
+        model: Optional[str] = None,
+        client: Any = None,
+        embedding_model: Optional[str] = None,
+        embedding_client: Any = None,
+        index_dir: Any = None,
+    ):
+        self.kb = kb
+        self.model = model
+        self._client = client
+        self.embedding_model = embedding_model
+        self._embedding_client = embedding_client
+        self._index_dir = index_dir
+        self._catalog: Optional[dict[str, ProductRef]] = None
+        self._outlines: dict[str, list[OutlineStep]] = {}
+        self._retriever = None
+
+    # -- public
+
+    @property
+    def has_model(self) -> bool:
+        return bool(self.model or self._client)
+
+    def ask(self, question: str, *, explain: bool = False, use_model: bool = True) -> Answer:
+        started = time.perf_counter()
+        answer = self._embedded(question)
+        if explain or (answer.intent == "unknown" and not (self.model or self._client)):
+            self._attach_retrieval(answer)
+        if use_model and (self.model or self._client):
+            from assemplanner.knowledge.qa.llm import answer_with_model
+
+            answer = answer_with_model(self, question, answer)
+        answer.elapsed_ms = (time.perf_counter() - started) * 1000
+        return answer
+
+    def refresh(self) -> None:
+        """Forget the cached catalog, outlines and index (after documents were ingested or removed)."""
+        self._catalog = None
+        self._outlines.clear()
+        self._retriever = None
+
+    def catalog(self) -> dict[str, ProductRef]:
+        if self._catalog is None:
+            products: dict[str, ProductRef] = {}
+            for row in self.kb.select(CATALOG_QUERY):
+                pid = row["pid"].value
+                if pid in products:
+                    continue  # the same product in two documents: the first graph answers
+                kind = row["kind"].value if row.get("kind") else "product"
+                products[pid] = ProductRef(pid, kind, row["p"].value, row["g"].value)
+            self._catalog = products
+        return self._catalog
+
+    def retriever(self):
+        if self._retriever is None:
+            from assemplanner.knowledge.retrieval import Retriever
+
+            self._retriever = Retriever(
+                self.kb,
+                index_dir=self._index_dir,
+                embedding_model=self.embedding_model,
+                embedding_client=self._embedding_client,
+            )
+        return self._retriever
+
+    def llm_client(self):
+        if self._client is None and self.model:
+            from assemplanner.llm import client_from_env
+
+            self._client = client_from_env(self.model)
+        return self._client
+
+    # -- the embedded path
+
+    def _embedded(self, question: str) -> Answer:
+        catalog = self.catalog()
+        parsed = parse(question, Catalog({pid: p.kind for pid, p in catalog.items()}))
+        answer = Answer(question=question, text="", answerable=False, intent=parsed.intent, entities=parsed.to_dict())
+        answer.notes.extend(parsed.notes)
+        try:
+            HANDLERS[parsed.intent](self, parsed, answer)
+        except Unanswerable as exc:
+            answer.text = exc.text
+            answer.answerable = exc.answerable
+        return answer
+
+    def select(self, answer: Answer, sparql: str, **bindings: Any) -> list[dict[str, Term]]:
+        rows = self.kb.select(sparql, **bindings)
+        answer.queries.append(QueryRun(sparql, bindings, len(rows)))
+        return rows
+
+    def product(self, parsed: Parsed, answer: Answer) -> ProductRef:
+        catalog = self.catalog()
+        if parsed.product:
+            product = catalog[parsed.product]
+        elif parsed.unknown_product:
+            raise Unanswerable(f"{parsed.unknown_product} is not in the knowledge base.")
+        elif len(catalog) == 1:
+            product = next(iter(catalog.values()))
+        elif not catalog:
+            raise Unanswerable("The knowledge base is empty: ingest process documents first (assemplanner kb ingest).")
+        else:
+            ids = sorted(catalog, key=natural)
+            some = ", ".join(ids[:6]) + (", ..." if len(ids) > 6 else "")
+            raise Unanswerable(
+                f"The question names no product the knowledge base knows (it has {len(catalog)} products: {some})."
+            )
+        answer.entities["product"] = {"id": product.id, "kind": product.kind, "iri": product.iri}
+        return product
+
+    def outline(self, product: ProductRef, answer: Answer) -> list[OutlineStep]:
+        if product.id not in self._outlines:
+            steps: dict[str, OutlineStep] = {}
+            rows = self.select(answer, OUTLINE_QUERY, p=node(product.iri))
+            for row in rows:
+                if row["g"].value != product.graph:
+                    continue
+                s = steps.setdefault(row["s"].value, OutlineStep(row["s"].value, 0))
+                pred, obj = row["p2"].value[len(v.NS):], row["o"]
+                if pred == "stepIndex":
+                    s.index = int(obj.value)
+                elif pred == "operationName":
+                    s.operation = obj.value
+                elif pred == "operationCode":
+                    s.code = obj.value
+                elif pred == "operationType":
+                    s.op_type = obj.value
+                elif pred == "sourceLine":
+                    s.line = int(obj.value)
+            self._outlines[product.id] = sorted(steps.values(), key=lambda s: s.index)
+        return self._outlines[product.id]
+
+    def resolve_step(self, parsed: Parsed, product: ProductRef, answer: Answer) -> OutlineStep:
+        ref = parsed.step
+        outline = self.outline(product, answer)
+        n = len(outline)
+        if ref is None:
+            raise Unanswerable(f"The question does not say which step of {product.label} it means.")
+        found: Optional[OutlineStep] = None
+        if ref.kind == "index":
+            if ref.value < 1:
+                raise Unanswerable(f"Steps are numbered from 1; {product.label} has {n} steps.")
+            found = next((s for s in outline if s.index == ref.value), None)
+            if found is None:
+                raise Unanswerable(f"{cap(product.label)} has only {n} step{'s' if n != 1 else ''}; there is no step {ref.value}.")
+        elif ref.kind == "last":
+            found = outline[-1]
+        elif ref.kind == "penultimate":
+            if n < 2:
+                raise Unanswerable(f"{cap(product.label)} has only {n} step.")
+            found = outline[-2]
+        elif ref.kind == "code":
+            want = code_number(ref.value)
+            found = next((s for s in outline if s.code and code_number(s.code) == want), None)
+            if found is None and not any(s.code for s in outline):
+                # No operation codes in this document: "operation 3" can only mean the third.
+                found = next((s for s in outline if s.index == want), None)
+                if found is None:
+                    raise Unanswerable(
+                        f"{cap(product.label)} has only {n} step{'s' if n != 1 else ''} and its document gives no "
+                        f"operation codes; there is no operation {want}."
+                    )
+                answer.notes.append(f"the document gives no operation codes; operation {want} is read as step {want}")
+            elif found is None:
+                raise Unanswerable(f"{cap(product.label)} has no operation {ref.value}.")
+        elif ref.kind == "name":
+            matches = match_operation(ref.value, outline)
+            if not matches:
+                raise Unanswerable(f"No step of {product.label} is called or described as \"{ref.value}\".")
+            found = matches[0]
+            if len(matches) > 1:
+                others = ", ".join(str(s.index) for s in matches[1:])
+                answer.notes.append(f'"{ref.value}" matches steps {found.index}, {others}; the first is used')
+        assert found is not None
+        answer.entities["step"] = {"index": found.index, "iri": found.iri, "operation": found.operation}
+        return found
+
+    def targets(self, parsed: Parsed, product: ProductRef, answer: Answer) -> list[StepData]:
+        """The step(s) the question is about, after its relation (next / previous), with their subgraph."""
+        base = self.resolve_step(parsed, product, answer)
+        relation = parsed.step.relation if parsed.step else None
+        if relation == "next":
+            steps = self.subgraphs(answer, NEXT_QUERY, cur=node(base.iri))
+            if not steps:
+                raise NoSuchNeighbour(
+                    f"There is no next step: step {base.index} ({base.operation}) is the last step of {product.label}."
+                )
+        elif relation == "previous":
+            steps = self.subgraphs(answer, PRED_QUERY, cur=node(base.iri))
+            if not steps:
+                first = base.index == self.outline(product, answer)[0].index
+                raise NoSuchNeighbour(
+                    f"No step comes before step {base.index} ({base.operation}) of {product.label}: "
+                    + ("it is the first step." if first else "the document gives it no predecessor.")
+                )
+        else:
+            steps = self.subgraphs(answer, STEP_QUERY, s=node(base.iri))
+        if relation:
+            answer.entities["target_steps"] = [{"index": s.index, "iri": s.iri, "operation": s.operation} for s in steps]
+        for s in steps:
+            answer.evidence.extend(step_evidence(s))
+        return steps
+
+    def subgraphs(self, answer: Answer, sparql: str, **bindings: Any) -> list[StepData]:
+        rows = self.select(answer, sparql, **bindings)
+        steps: dict[str, StepData] = {}
+        usages: dict[str, dict[str, Usage]] = {}
+        part_numbers: dict[str, dict[str, str]] = {}
+        usage_part: dict[str, dict[str, str]] = {}
+        graph: dict[str, str] = {}
+        for row in rows:
+            s_iri = row["s"].value
+            if s_iri in graph and graph[s_iri] != row["g"].value:
+                continue
+            graph[s_iri] = row["g"].value
+            st = steps.setdefault(s_iri, StepData(s_iri, document=v.document_name_from_graph(row["g"].value)))
+            x, pred, obj = row["x"].value, row["p"].value, row["o"]
+            local = pred[len(v.NS):] if pred.startswith(v.NS) else None
+            if x == s_iri:
+                if local == "stepIndex":
+                    st.index = int(obj.value)
+                elif local == "operationName":
+                    st.operation = obj.value
+                elif pred == v.DCTERMS + "description":
+                    st.description = obj.value
+                elif local == "operationCode":
+                    st.code = obj.value
+                elif local == "operationType":
+                    st.op_type = obj.value
+                elif local == "duration":
+                    st.duration = float(obj.value)
+                elif local == "sourceLine":
+                    st.line = int(obj.value)
+                elif local == "sourceText":
+                    st.text = obj.value
+                if local in ("stepIndex", "operationName", "operationCode", "duration", "sourceLine") or pred == v.DCTERMS + "description":
+                    st.triples.append((x, pred, obj.value))
+                continue
+            if local == "partNumber":
+                part_numbers.setdefault(s_iri, {})[x] = obj.value
+                continue
+            if pred == v.RDFS + "label":
+                if obj.value not in st.tools:
+                    st.tools.append(obj.value)
+                    st.triples.append((s_iri, v.NS + "usesTool", obj.value))
+                continue
+            u = usages.setdefault(s_iri, {}).setdefault(x, Usage(0, ""))
+            if local == "usageIndex":
+                u.index = int(obj.value)
+            elif local == "partName":
+                u.name = obj.value
+            elif local == "quantity":
+                u.quantity = float(obj.value)
+            elif local == "role":
+                u.role = v.ROLE_FROM_IRI.get(obj.value)
+            elif local == "previousAssembly":
+                u.previous = obj.value in ("true", "1")
+            elif local == "part":
+                usage_part.setdefault(s_iri, {})[x] = obj.value
+            if local in ("partName", "quantity", "role", "previousAssembly"):
+                st.triples.append((x, pred, obj.value))
+        for s_iri, st in steps.items():
+            for u_iri, u in usages.get(s_iri, {}).items():
+                part = usage_part.get(s_iri, {}).get(u_iri)
+                if part:
+                    u.number = part_numbers.get(s_iri, {}).get(part)
+                    if u.number:
+                        st.triples.append((part, v.NS + "partNumber", u.number))
+            st.usages = sorted(usages.get(s_iri, {}).values(), key=lambda u: u.index)
+        return sorted(steps.values(), key=lambda s: s.index)
+
+    # -- intents
+
+    def _attach_retrieval(self, answer: Answer) -> None:
+        seeds = [e["iri"] for key in ("step", "product") if isinstance(e := answer.entities.get(key), dict) and e.get("iri")]
+        seeds = [t["iri"] for t in answer.entities.get("target_steps", [])] + seeds
+        try:
+            retriever = self.retriever()
+            result = retriever.retrieve(answer.question, seeds=seeds)
+        except Exception as exc:  # retrieval is an aid here; the answer stands without it
+            from assemplanner.errors import AssemPlannerError
+
+            if not isinstance(exc, AssemPlannerError):
+                raise
+            answer.notes.append(f"retrieval failed: {exc}")
+            return
+        answer.retrieval = result.to_dict()
+        if answer.intent == "unknown":
+            answer.evidence.extend(Evidence(t.subject, t.predicate, t.object, t.document, t.line) for t in result.triples[:12])
+            answer.queries.extend(QueryRun(q, b, n) for q, b, n in result.queries)
+
+
+# ---------------------------------------------------------------------------- helpers

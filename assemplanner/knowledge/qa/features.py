@@ -1,0 +1,188 @@
+"""Questions about an operation, tool or part anywhere: does a product need it, which step uses it, which products use it.
+
+Features match operation names, tools, part names and part numbers by all their words,
+descriptions as a phrase; the operation type (operation_types.json) stands in only where the
+words appear in no document ("engraving" finds laser-marking steps; "continuity test" does not
+match every inspection)."""
+
+from __future__ import annotations
+
+import re
+from typing import TYPE_CHECKING, Any, Optional
+
+from assemplanner.knowledge import vocab as v
+from assemplanner.knowledge.qa.answer import Answer, Evidence
+from assemplanner.knowledge.qa.facts import ProductRef, Unanswerable
+from assemplanner.knowledge.qa.parse import Parsed
+from assemplanner.knowledge.qa.queries import feature_query, node
+from assemplanner.knowledge.qa.text import cap, feature_words, join, natural, phrase_pattern, word_pattern
+
+if TYPE_CHECKING:
+    from assemplanner.knowledge.qa.engine import QAEngine
+
+
+TOOLISH = {
+    "tool", "tooling", "screwdriver", "press", "gauge", "fixture", "tester", "wrench", "hammer", "iron", "plate",
+    "punch", "device", "equipment", "gun", "jig", "post", "base", "head", "driver", "machine", "wire", "meter",
+}
+
+
+def feature_type(feature: str) -> Optional[str]:
+    """The operation type a feature names, unless it names a tool ('electric screwdriver' is not screwing)."""
+    from assemplanner.knowledge.optypes import classify
+
+    words = feature.lower().split()
+    if not words or words[-1] in TOOLISH:
+        return None
+    t = classify(feature)
+    return None if t in ("other", "insertion") else t
+
+
+def requires(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
+    product = eng.product(parsed, answer)
+    feature = parsed.feature or ""
+    answer.entities["feature"] = feature
+    scope = None
+    if parsed.step is not None:
+        scope = eng.resolve_step(parsed, product, answer)
+    hits = feature_matches(eng, answer, feature, product)
+    if scope is not None:
+        hits = [h for h in hits if h["s"] == scope.iri]
+    where = f"step {scope.index} of {product.label}" if scope else product.label
+    if hits and scope is not None:
+        answer.text = f"Yes, {where} ({scope.operation}) requires {feature}."
+        answer.answerable = True
+        return
+    if hits:
+        steps = sorted({(h["index"], h["op"]) for h in hits})
+        listed = join([f"step {i} ({op})" for i, op in steps])
+        answer.text = f"Yes, {where} requires {feature}: {listed}."
+        answer.answerable = True
+        return
+    if not feature_known(eng, answer, feature):
+        raise Unanswerable(
+            f"The knowledge base does not mention \"{feature}\" in any process, so it cannot say whether {where} requires it."
+        )
+    answer.text = f"No, {where} does not require {feature}: " + (
+        "the step does not mention it." if scope is not None else "none of its steps mentions it."
+    )
+    answer.answerable = True
+
+
+def products_requiring(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
+    feature = parsed.feature or ""
+    if not feature:
+        raise Unanswerable("The question does not say which operation or tool the products should require.")
+    answer.entities["feature"] = feature
+    hits = feature_matches(eng, answer, feature, None)
+    by_product: dict[str, list[int]] = {}
+    kinds: dict[str, str] = {}
+    for h in hits:
+        kind = h["kind"].lower()
+        if parsed.kind_filter and not (kind == parsed.kind_filter or kind.endswith(" " + parsed.kind_filter)):
+            continue
+        by_product.setdefault(h["pid"], [])
+        if h["index"] not in by_product[h["pid"]]:
+            by_product[h["pid"]].append(h["index"])
+        kinds[h["pid"]] = h["kind"]
+    family = (parsed.kind_filter + "s") if parsed.kind_filter else "products"
+    if not by_product:
+        if not feature_known(eng, answer, feature):
+            raise Unanswerable(f"The knowledge base does not mention \"{feature}\" in any process.")
+        answer.text = f"No {family} in the knowledge base require {feature}."
+        answer.answerable = True
+        return
+    items = []
+    for pid in sorted(by_product, key=natural):
+        idx = sorted(by_product[pid])
+        label = f"{kinds[pid]} {pid}" if kinds[pid] and kinds[pid] != "product" else pid
+        items.append(f"{label} (step{'s' if len(idx) > 1 else ''} {', '.join(str(i) for i in idx)})")
+    n = len(items)
+    answer.text = f"{n} {family if n != 1 else family.rstrip('s')} require{'s' if n == 1 else ''} {feature}: {join(items)}."
+    answer.entities["products"] = sorted(by_product, key=natural)
+    answer.answerable = True
+
+
+def feature_hits(eng: "QAEngine", answer: Answer, feature: str, product: Optional[ProductRef]) -> list[dict[str, Any]]:
+    stems = feature_words(feature)
+    op_type = feature_type(feature)
+    bindings: dict[str, Any] = {f"w{i}": w for i, w in enumerate(stems, start=1)}
+    if op_type:
+        bindings["wtype"] = op_type
+    if product is not None:
+        bindings["prod"] = node(product.iri)
+    rows = eng.select(answer, feature_query(len(stems), bool(op_type)), **bindings)
+    phrase = phrase_pattern(stems)
+    catalog = eng.catalog()
+    hits = []
+    seen = set()
+    for row in rows:
+        pid = row["pid"].value
+        known = catalog.get(pid)
+        if known is None or row["g"].value != known.graph:
+            continue
+        how = row["how"].value
+        if how == "description":  # long text: the words as a phrase
+            if not (phrase and phrase.search(row["text"].value)):
+                continue
+        elif how != "operation type":  # a name: every word, in any order ("continuity ... test")
+            if not all(re.search(word_pattern(w), row["text"].value, re.IGNORECASE) for w in stems):
+                continue
+        key = (pid, row["s"].value, how == "operation type")  # a type hit must not hide a word hit
+        if key in seen:
+            continue
+        seen.add(key)
+        hits.append(
+            {"pid": pid, "kind": known.kind, "s": row["s"].value, "index": int(row["index"].value),
+             "op": row["op"].value, "how": how}
+        )
+        answer.evidence.append(
+            Evidence(row["s"].value, "ap:operationName", row["op"].value, v.document_name_from_graph(row["g"].value))
+        )
+    return hits
+
+
+def feature_matches(eng: "QAEngine", answer: Answer, feature: str, product: Optional[ProductRef]) -> list[dict[str, Any]]:
+    """Steps that mention the feature; its operation type stands in only where its words appear nowhere.
+
+    "continuity test" must not match every inspection step, but "engraving" may find the
+    laser-marking steps when no document uses the word.
+    """
+    hits = feature_hits(eng, answer, feature, product)
+    lexical = [h for h in hits if h["how"] != "operation type"]
+    if lexical:
+        return lexical
+    typed = [h for h in hits if h["how"] == "operation type"]
+    if not typed or product is None:
+        return typed
+    anywhere = [h for h in feature_hits(eng, answer, feature, None) if h["how"] != "operation type"]
+    return [] if anywhere else typed
+
+
+def feature_known(eng: "QAEngine", answer: Answer, feature: str) -> bool:
+    if feature_type(feature):
+        return True
+    return bool(feature_hits(eng, answer, feature, None))
+
+# -- retrieval for explain and for questions the engine cannot interpret
+
+
+def which_step(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
+    product = eng.product(parsed, answer)
+    feature = parsed.feature or ""
+    if not feature:
+        raise Unanswerable(f"The question does not say which operation, part or tool of {product.label} to look for.")
+    answer.entities["feature"] = feature
+    hits = feature_matches(eng, answer, feature, product)
+    if not hits:
+        if not feature_known(eng, answer, feature):
+            raise Unanswerable(f"The knowledge base does not mention \"{feature}\" in any process.")
+        raise Unanswerable(f"No step of {product.label} mentions {feature}.")
+    steps = sorted({(h["index"], h["op"]) for h in hits})
+    listed = join([f"step {i} ({op})" for i, op in steps])
+    answer.entities["steps"] = [i for i, _ in steps]
+    answer.text = f"{cap(product.label)} mentions {feature} in {listed}."
+    answer.answerable = True
+
+
+HANDLERS = {"requires": requires, "products_requiring": products_requiring, "which_step": which_step}

@@ -1,0 +1,163 @@
+"""Questions about what a step or a whole product needs: parts, tools, roles, quantities."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from assemplanner.knowledge.qa.answer import Answer
+from assemplanner.knowledge.qa.facts import ProductRef, Unanswerable
+from assemplanner.knowledge.qa.parse import Parsed, ROLE_NAMES
+from assemplanner.knowledge.qa.queries import node, PROCESS_QUERY
+from assemplanner.knowledge.qa.render import step_head, with_role
+from assemplanner.knowledge.qa.text import canon, cap, join, natural, num, stem
+
+if TYPE_CHECKING:
+    from assemplanner.knowledge.qa.engine import QAEngine
+
+
+def parts(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
+    product = eng.product(parsed, answer)
+    if parsed.step is None:
+        return product_parts(eng, product, answer)
+    sentences = []
+    for st in eng.targets(parsed, product, answer):
+        head = cap(step_head(st, product))
+        parts = [with_role(u) for u in st.usages if not (u.previous and not u.role)]
+        if not parts and not st.tools:
+            sentences.append(f"{head} names no parts or tools.")
+            continue
+        text = f"{head} uses the parts: {join(parts)}." if parts else f"{head} names no parts."
+        text += f" Tools: {join(st.tools)}." if st.tools else " No other tool is named."
+        sentences.append(text)
+    answer.text = " ".join(sentences)
+    answer.answerable = True
+
+
+def product_parts(eng: "QAEngine", product: ProductRef, answer: Answer) -> None:
+    rows = eng.select(answer, PROCESS_QUERY, prod=node(product.iri))
+    numbers: dict[str, list[int]] = {}
+    for row in rows:
+        if row.get("pn"):
+            numbers.setdefault(row["pn"].value, []).append(int(row["index"].value))
+    if not numbers:
+        raise Unanswerable(f"The document of {product.label} gives no part numbers.")
+    listed = [
+        f"{pn} (step{'s' if len(set(idx)) > 1 else ''} {', '.join(str(i) for i in sorted(set(idx)))})"
+        for pn, idx in sorted(numbers.items(), key=lambda kv: natural(kv[0]))
+    ]
+    answer.text = f"{cap(product.label)} uses {len(numbers)} numbered parts: {join(listed)}."
+    answer.answerable = True
+
+
+def tools(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
+    product = eng.product(parsed, answer)
+    if parsed.step is None:
+        raise Unanswerable(f"The question does not say which step of {product.label} it means.")
+    sentences = []
+    any_tool = False
+    for st in eng.targets(parsed, product, answer):
+        tooling = [u.label() for u in st.usages if u.role == "tooling"]
+        named = st.tools + tooling
+        head = step_head(st, product)
+        if named:
+            any_tool = True
+            sentences.append(f"{cap(head)} uses {join(named)}.")
+        else:
+            sentences.append(f"The document names no tool for {head}.")
+    answer.text = " ".join(sentences)
+    answer.answerable = any_tool
+
+
+def role(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
+    product = eng.product(parsed, answer)
+    role = parsed.role or "base"
+    answer.entities["role"] = role
+    if parsed.step is None:
+        raise Unanswerable(f"The question does not say which step of {product.label} it means.")
+    sentences = []
+    stated = False
+    for st in eng.targets(parsed, product, answer):
+        holders = [u for u in st.usages if u.role == role]
+        head = step_head(st, product)
+        name = ROLE_NAMES[role]
+        if holders:
+            stated = True
+            labels = []
+            for u in holders:
+                if u.previous:
+                    labels.append(f"the previous step assembly (the work piece from the steps before step {st.index})")
+                elif u.number:
+                    labels.append(f"the {u.label()}")
+                elif role == "product" or u.name.lower() in (product.kind.lower(), "product"):
+                    labels.append(f"the {u.name} ({product.label} itself)")
+                else:
+                    labels.append(f"the {u.name} (named without a part number in this step)")
+            plural = len(holders) > 1 or (
+                holders[0].name.endswith("s") and not holders[0].name.endswith("ss") and not holders[0].previous
+            )
+            verb = "are" if plural else "is"
+            noun = name + ("s" if plural and name.endswith("part") else "")
+            sentences.append(f"The {noun} of {head} {verb} {join(labels)}.")
+        elif role == "tooling" and st.tools:
+            stated = True
+            sentences.append(f"The document names no tooling part for {head}; the step uses {join(st.tools)}.")
+        else:
+            roles = sorted({ROLE_NAMES[u.role] for u in st.usages if u.role})
+            also = f" It states only the {join(roles)}." if roles else " It states no part roles for this step."
+            sentences.append(f"The document does not state the {name} of {head}.{also}")
+    answer.text = " ".join(sentences)
+    answer.answerable = stated
+
+
+def part_role(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
+    product = eng.product(parsed, answer)
+    name = parsed.feature or ""
+    answer.entities["part"] = name
+    sentences = []
+    stated = False
+    for st in eng.targets(parsed, product, answer):
+        head = step_head(st, product)
+        wanted = canon(name)
+        found = [
+            u for u in st.usages
+            if (u.number and u.number.lower() == wanted)
+            or (wanted and (canon(u.name) == wanted or canon(u.name).endswith(" " + wanted) or wanted.endswith(" " + canon(u.name))))
+            or (u.previous and "previous" in wanted)
+        ]
+        if not found:
+            sentences.append(f"{cap(head)} does not mention the {name}.")
+            continue
+        for u in found:
+            if u.role:
+                stated = True
+                sentences.append(f"In {head}, the {u.label().removeprefix('the ')} is the {ROLE_NAMES[u.role]}.")
+            else:
+                sentences.append(f"The document does not state the role of the {u.name} in {head}.")
+    answer.text = " ".join(sentences)
+    answer.answerable = stated
+
+
+def quantity(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
+    product = eng.product(parsed, answer)
+    name = parsed.feature or ""
+    answer.entities["part"] = name
+    sentences = []
+    known = False
+    wanted = " ".join(stem(w) for w in canon(name).split())
+    for st in eng.targets(parsed, product, answer):
+        head = step_head(st, product)
+        found = [u for u in st.usages if wanted and " ".join(stem(w) for w in canon(u.name).split()).endswith(wanted)]
+        if not found:
+            sentences.append(f"{cap(head)} does not mention {name}.")
+            continue
+        for u in found:
+            if u.quantity is not None:
+                known = True
+                sentences.append(f"{cap(head)} uses {num(u.quantity)} {u.name}" + (f" {u.number}." if u.number else "."))
+            else:
+                sentences.append(f"The document does not give the quantity of the {u.name} in {head}.")
+    answer.text = " ".join(sentences)
+    answer.answerable = known
+
+
+HANDLERS = {"parts": parts, "tools": tools, "role": role, "part_role": part_role, "quantity": quantity}

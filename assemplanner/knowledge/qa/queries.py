@@ -1,0 +1,94 @@
+"""The SPARQL the question families run, over the documented vocabulary (knowledge/vocab.ttl).
+
+Templates only: every value that comes from a question is bound by `KnowledgeBase.select`
+(an escaped VALUES block), never formatted into the text. Every query names its graphs
+(`GRAPH ?g { ... }`), so it runs unchanged on a remote server without a union default graph.
+"""
+
+from __future__ import annotations
+
+import re
+
+from assemplanner.knowledge import vocab as v
+from assemplanner.knowledge.store import Term
+
+PART_ID = re.compile(r"\bp\d+\b", re.IGNORECASE)
+P = v.SPARQL_PREFIXES
+
+# ---------------------------------------------------------------------------- SPARQL
+
+CATALOG_QUERY = P + """SELECT ?p ?pid ?kind ?g WHERE {
+  GRAPH ?g { ?p a ap:Product ; ap:productId ?pid . OPTIONAL { ?p ap:productKind ?kind } }
+} ORDER BY ?g"""
+
+OUTLINE_QUERY = P + """SELECT ?s ?p2 ?o ?g WHERE {
+  GRAPH ?g { ?p ap:hasStep ?s . ?s ?p2 ?o .
+    FILTER(?p2 IN (ap:stepIndex, ap:operationName, ap:operationCode, ap:operationType, ap:sourceLine)) }
+}"""
+
+# One step and its one-hop neighbourhood (usages, their part numbers, tools) as triples:
+# the rows are the evidence. OPTIONAL-free on purpose: Oxigraph evaluates this shape in
+# about a millisecond, an OPTIONAL-heavy SELECT of the same facts ten times slower.
+SUBGRAPH = """
+    { ?s ?p ?o . BIND(?s AS ?x) }
+    UNION { ?s ap:hasPartUsage ?x . ?x ?p ?o }
+    UNION { ?s ap:hasPartUsage ?u . ?u ap:part ?x . ?x ap:partNumber ?o . BIND(ap:partNumber AS ?p) }
+    UNION { ?s ap:usesTool ?x . ?x rdfs:label ?o . BIND(rdfs:label AS ?p) }"""
+STEP_QUERY = P + "SELECT ?g ?s ?x ?p ?o WHERE {\n  GRAPH ?g {" + SUBGRAPH + "\n  }\n}"
+NEXT_QUERY = P + "SELECT ?g ?s ?x ?p ?o WHERE {\n  GRAPH ?g {\n    ?cur ap:nextStep ?s ." + SUBGRAPH + "\n  }\n}"
+PRED_QUERY = P + "SELECT ?g ?s ?x ?p ?o WHERE {\n  GRAPH ?g {\n    ?cur ap:predecessor ?s ." + SUBGRAPH + "\n  }\n}"
+
+PROCESS_QUERY = P + """SELECT ?s ?index ?op ?line ?pn WHERE {
+  GRAPH ?g {
+    ?prod ap:hasStep ?s . ?s ap:stepIndex ?index ; ap:operationName ?op .
+    { ?s ap:sourceLine ?line } UNION { ?s ap:hasPartUsage ?u . ?u ap:part ?part . ?part ap:partNumber ?pn }
+  }
+} ORDER BY ?index"""
+
+COUNT_QUERY = P + """SELECT (COUNT(DISTINCT ?s) AS ?n) WHERE { GRAPH ?g { ?prod ap:hasStep ?s } }"""
+
+TIMES_QUERY = P + """SELECT ?s ?index ?op ?dur WHERE {
+  GRAPH ?g { ?prod ap:hasStep ?s . ?s ap:stepIndex ?index ; ap:operationName ?op ; ap:duration ?dur }
+} ORDER BY ?index"""
+
+FEATURE_HEAD = P + "SELECT ?pid ?s ?index ?op ?how ?text ?g WHERE {\n  GRAPH ?g {\n    ?prod ap:productId ?pid ; ap:hasStep ?s .\n    ?s ap:stepIndex ?index ; ap:operationName ?op .\n"
+
+
+
+def feature_query(n_words: int, with_type: bool) -> str:
+    """The SPARQL for 'does X require Y' / 'which products require Y'.
+
+    Structure depends only on how many words the feature has; the words themselves are
+    bound as ?w1..?wn. The store filters coarsely (each word's stem is a substring of the
+    text); the engine then keeps only texts where the words occur as a phrase
+    (`phrase_pattern`). The FILTER sits in the outer group because that is where the
+    VALUES block binds the words (a FILTER inside GRAPH {} would not see them); REGEX with
+    a bound pattern is avoided because it is recompiled for every row.
+    """
+    match = " && ".join(f"CONTAINS(LCASE(?text), ?w{i})" for i in range(1, n_words + 1)) or "false"
+    branches = []
+    if with_type:
+        branches.append('{ ?s ap:operationType ?wtype . BIND("operation type" AS ?how) }')
+    branches += [
+        '{ ?s ap:operationName ?text . BIND("operation" AS ?how) }',
+        '{ ?s dcterms:description ?text . BIND("description" AS ?how) }',
+        '{ ?s ap:usesTool ?t . ?t rdfs:label ?text . BIND("tool" AS ?how) }',
+        '{ ?s ap:hasPartUsage ?u . ?u ap:partName ?text . BIND("part" AS ?how) }',
+        '{ ?s ap:hasPartUsage ?u . ?u ap:part ?pt . ?pt ap:partNumber ?text . BIND("part number" AS ?how) }',
+    ]
+    return (
+        FEATURE_HEAD
+        + "    "
+        + "\n    UNION ".join(branches)
+        + "\n  }\n"
+        + f'  FILTER(?how = "operation type" || ({match}))\n}} ORDER BY ?g ?pid ?index'
+    )
+
+
+def node(value: str) -> Term:
+    """A store IRI as a binding; rdf.iri refuses anything that is not a plain IRI (a hostile server's reply)."""
+    from assemplanner.knowledge.rdf import iri
+
+    iri(value)
+    return Term("uri", value)
+

@@ -1,0 +1,64 @@
+"""Questions about numbers: how many steps, how long a step takes, the total assembly time."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from assemplanner.knowledge import vocab as v
+from assemplanner.knowledge.qa.answer import Answer, Evidence
+from assemplanner.knowledge.qa.facts import Unanswerable
+from assemplanner.knowledge.qa.parse import Parsed
+from assemplanner.knowledge.qa.queries import COUNT_QUERY, node, TIMES_QUERY
+from assemplanner.knowledge.qa.render import step_head
+from assemplanner.knowledge.qa.text import cap, num
+
+if TYPE_CHECKING:
+    from assemplanner.knowledge.qa.engine import QAEngine
+
+
+def count(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
+    product = eng.product(parsed, answer)
+    rows = eng.select(answer, COUNT_QUERY, prod=node(product.iri))
+    n = int(rows[0]["n"].value) if rows else 0
+    answer.evidence.append(Evidence(product.iri, "ap:hasStep", f"{n} steps", v.document_name_from_graph(product.graph)))
+    answer.text = f"{cap(product.label)} has {n} step{'s' if n != 1 else ''}."
+    answer.answerable = True
+
+
+def duration(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
+    product = eng.product(parsed, answer)
+    sentences = []
+    known = False
+    for st in eng.targets(parsed, product, answer):
+        if st.duration is None:
+            sentences.append(f"The document does not state the duration of {step_head(st, product)}.")
+        else:
+            known = True
+            sentences.append(f"{cap(step_head(st, product))} takes {num(st.duration)} s.")
+    answer.text = " ".join(sentences)
+    answer.answerable = known
+
+
+def total_time(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
+    product = eng.product(parsed, answer)
+    rows = eng.select(answer, TIMES_QUERY, prod=node(product.iri))
+    n = len(eng.outline(product, answer))
+    if not rows:
+        raise Unanswerable(f"The document does not state step times for {product.label}.")
+    doc = v.document_name_from_graph(product.graph)
+    total = 0.0
+    for row in rows:
+        total += float(row["dur"].value)
+        answer.evidence.append(Evidence(row["s"].value, "ap:duration", row["dur"].value, doc))
+    if len(rows) < n:
+        answer.text = (
+            f"The document states times for only {len(rows)} of the {n} steps of {product.label}; "
+            f"those add up to {num(total)} s."
+        )
+        answer.answerable = False
+        return
+    answer.text = f"The total assembly time of {product.label} is {num(total)} s over its {n} steps."
+    answer.answerable = True
+
+
+HANDLERS = {"count": count, "duration": duration, "total_time": total_time}
