@@ -12,17 +12,21 @@ import time
 from typing import Any, Optional
 
 from assemplanner.knowledge import vocab as v
-from assemplanner.knowledge.qa import features, parts, steps, times
+from assemplanner.knowledge.qa import features, parts, refusals, steps, times
 from assemplanner.knowledge.qa.answer import Answer, Evidence, QueryRun
 from assemplanner.knowledge.qa.facts import NoSuchNeighbour, OutlineStep, ProductRef, StepData, Unanswerable, Usage
-from assemplanner.knowledge.qa.names import match_operation
-from assemplanner.knowledge.qa.parse import Catalog, parse, Parsed
-from assemplanner.knowledge.qa.queries import CATALOG_QUERY, NEXT_QUERY, node, OUTLINE_QUERY, PRED_QUERY, STEP_QUERY
+from assemplanner.knowledge.qa.names import content_words, find_step, match_operation
+from assemplanner.knowledge.qa.parse import Catalog, parse, Parsed, StepRef
+from assemplanner.knowledge.qa.queries import AFTER_ALL_QUERY, BEFORE_ALL_QUERY, CATALOG_QUERY, node, OUTLINE_QUERY, PRED_QUERY, STEP_QUERY, SUCC_QUERY
 from assemplanner.knowledge.qa.render import step_evidence
-from assemplanner.knowledge.qa.text import cap, code_number, natural
+from assemplanner.knowledge.qa.text import canon, cap, code_number, join, natural
 from assemplanner.knowledge.store import KnowledgeBase, Term
 
-HANDLERS: dict[str, Any] = {**steps.HANDLERS, **parts.HANDLERS, **times.HANDLERS, **features.HANDLERS}
+# Intents about one step: when the question gives no step number, the engine looks for the
+# step in the operation's own words.
+_STEP_INTENTS = {"parts", "tools", "duration", "step", "role"}
+
+HANDLERS: dict[str, Any] = {**refusals.HANDLERS, **steps.HANDLERS, **parts.HANDLERS, **times.HANDLERS, **features.HANDLERS}
 
 
 class QAEngine:
@@ -115,11 +119,49 @@ class QAEngine:
         answer = Answer(question=question, text="", answerable=False, intent=parsed.intent, entities=parsed.to_dict())
         answer.notes.extend(parsed.notes)
         try:
+            self._named_step(parsed, answer)
+            answer.intent = parsed.intent
             HANDLERS[parsed.intent](self, parsed, answer)
         except Unanswerable as exc:
             answer.text = exc.text
             answer.answerable = exc.answerable
         return answer
+
+    def _named_step(self, parsed: Parsed, answer: Answer) -> None:
+        """A step the question names only by its operation's words ("the piston mounting"), found in the product's own steps.
+
+        Only for questions about one step; a question that could mean two different
+        operations is refused rather than answered for one of them.
+        """
+        if parsed.step is not None or parsed.intent not in _STEP_INTENTS:
+            return
+        try:
+            product = self.product(parsed, answer)
+        except Unanswerable:
+            return  # the handler says what is missing
+        exclude = set(canon(product.kind).split()) | {product.id.lower()}
+        outline = self.outline(product, answer)
+        found, words = find_step(parsed.text, outline, exclude)
+        if not found:
+            left = content_words(parsed.text, exclude)
+            if parsed.intent == "duration":
+                if left:
+                    raise Unanswerable(f"No step of {product.label} is called or described as \"{' '.join(left)}\".")
+                parsed.intent = "total_time"
+            elif parsed.intent == "step":
+                raise Unanswerable(
+                    f"No step of {product.label} is called or described as \"{' '.join(left)}\"." if left
+                    else f"The question does not say which step of {product.label} it means."
+                )
+            return
+        if len({canon(s.operation) for s in found}) > 1:
+            listed = join([f"step {s.index} ({s.operation})" for s in found])
+            raise Unanswerable(f"\"{' '.join(words)}\" could mean {listed} of {product.label}; say which step.")
+        if len(found) > 1:
+            others = ", ".join(str(s.index) for s in found[1:])
+            answer.notes.append(f'"{" ".join(words)}" matches steps {found[0].index}, {others}; the first is used')
+        parsed.step = StepRef("index", found[0].index, " ".join(words))
+        answer.entities["step_words"] = words
 
     def select(self, answer: Answer, sparql: str, **bindings: Any) -> list[dict[str, Term]]:
         rows = self.kb.select(sparql, **bindings)
@@ -216,16 +258,20 @@ class QAEngine:
         """The step(s) the question is about, after its relation (next / previous), with their subgraph."""
         base = self.resolve_step(parsed, product, answer)
         relation = parsed.step.relation if parsed.step else None
-        if relation == "next":
-            steps = self.subgraphs(answer, NEXT_QUERY, cur=node(base.iri))
+        outline = self.outline(product, answer)
+        last = base.index == outline[-1].index
+        first = base.index == outline[0].index
+        if relation in ("next", "after_all"):
+            steps = self.subgraphs(answer, SUCC_QUERY if relation == "next" else AFTER_ALL_QUERY, cur=node(base.iri))
             if not steps:
                 raise NoSuchNeighbour(
                     f"There is no next step: step {base.index} ({base.operation}) is the last step of {product.label}."
+                    if last else
+                    f"No step of {product.label} comes after step {base.index} ({base.operation}): the document makes no step wait for it."
                 )
-        elif relation == "previous":
-            steps = self.subgraphs(answer, PRED_QUERY, cur=node(base.iri))
+        elif relation in ("previous", "before_all"):
+            steps = self.subgraphs(answer, PRED_QUERY if relation == "previous" else BEFORE_ALL_QUERY, cur=node(base.iri))
             if not steps:
-                first = base.index == self.outline(product, answer)[0].index
                 raise NoSuchNeighbour(
                     f"No step comes before step {base.index} ({base.operation}) of {product.label}: "
                     + ("it is the first step." if first else "the document gives it no predecessor.")

@@ -5,7 +5,7 @@ from __future__ import annotations
 import re
 
 from assemplanner.knowledge.qa.facts import OutlineStep
-from assemplanner.knowledge.qa.text import canon, STOP, word_match
+from assemplanner.knowledge.qa.text import STOP, canon, word_match
 
 
 def match_operation(phrase: str, outline: list[OutlineStep]) -> list[OutlineStep]:
@@ -32,3 +32,43 @@ def match_operation(phrase: str, outline: list[OutlineStep]) -> list[OutlineStep
         return [s for s in outline if s.op_type == op_type]
     return []
 
+
+
+def content_words(text: str, exclude: set[str] = frozenset()) -> list[str]:
+    """The words that could name an operation: not grammar words, IDs, numbers or the product's."""
+    from assemplanner.knowledge.qa.grammar import generic
+
+    skip = generic() | exclude
+    out = []
+    for w in canon(text).split():
+        if w in skip or any(ch.isdigit() for ch in w) or len(w) < 3:
+            continue
+        if w not in out:
+            out.append(w)
+    return out
+
+
+def find_step(text: str, outline: list[OutlineStep], exclude: set[str] = frozenset()) -> tuple[list[OutlineStep], list[str]]:
+    """The steps a question names by its operation's own words ("the piston mounting", "fit the fan").
+
+    Each step scores the words of its operation name that the question contains (stems:
+    "mounting" names "Mount"); a step is named when at least half of its words are there. The
+    best score wins, more words first, then the larger share ("fit the fan" is "Fit fan", not
+    "Fit fan cover"). Returns the best steps (several when they tie: the caller refuses unless
+    they share one operation name) and the question's words that named them.
+    """
+    asked = content_words(text, exclude)
+    if not asked:
+        return [], []
+    scored = []
+    for s in outline:
+        op_words = [w for w in canon(s.operation).split() if w not in STOP and len(w) > 1]
+        if not op_words:
+            continue
+        hit = [w for w in op_words if any(word_match(a, w) for a in asked)]
+        if hit and len(hit) / len(op_words) >= 0.5:
+            scored.append(((len(hit), len(hit) / len(op_words)), s, hit))
+    if not scored:
+        return [], asked
+    best = max(k for k, _, _ in scored)
+    return [s for k, s, _ in scored if k == best], next(h for k, _, h in scored if k == best)

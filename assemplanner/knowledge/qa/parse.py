@@ -14,6 +14,8 @@ import re
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
+from assemplanner.knowledge.qa import grammar
+
 ORDINALS = {
     "first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7, "eighth": 8,
     "ninth": 9, "tenth": 10, "eleventh": 11, "twelfth": 12, "thirteenth": 13, "fourteenth": 14,
@@ -47,7 +49,7 @@ class StepRef:
     kind: str  # index | last | code | name | penultimate
     value: Any = None
     text: str = ""
-    relation: Optional[str] = None  # None | next | previous
+    relation: Optional[str] = None  # None | next | previous | after_all | before_all (transitive)
 
     def to_dict(self) -> dict[str, Any]:
         d = {"kind": self.kind, "value": self.value, "text": self.text}
@@ -59,13 +61,16 @@ class StepRef:
 @dataclass
 class Parsed:
     question: str
-    intent: str  # step parts tools role process count duration total_time requires products_requiring rejected unknown
+    intent: str  # step parts tools role process count duration total_time requires products_requiring which_step
+    #              quantity part_role | refusals: rejected unsupported ambiguous unknown
     product: Optional[str] = None  # a catalog product ID
     unknown_product: Optional[str] = None  # as the question writes it ("connector cm99")
     step: Optional[StepRef] = None
     role: Optional[str] = None
     feature: Optional[str] = None
     kind_filter: Optional[str] = None  # "which valves need ...": the family asked about
+    counted: Optional[str] = None  # what a count question counts: steps | tools | parts
+    text: str = ""  # the normalised question, lower case, for resolving operation words against a product's steps
     notes: list[str] = field(default_factory=list)
 
     def to_dict(self) -> dict[str, Any]:
@@ -117,16 +122,29 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     if _INJECTION.search(q):
         return Parsed(question, "rejected", notes=["the text looks like a SPARQL query or update, not a question"])
 
-    parsed = Parsed(question, "unknown")
+    parsed = Parsed(question, "unknown", text=low)
     _find_product(low, catalog, parsed)
-    parsed.step = _step_ref(low)
+    asked = grammar.unsupported(low)
+    if asked:
+        parsed.intent = "unsupported"
+        parsed.feature = asked
+        return parsed
+    clash = _clash(low)
+    if clash:
+        parsed.intent = "ambiguous"
+        parsed.notes.append(clash)
+        return parsed
+    parsed.step = _step_ref(_without_product(low, parsed, catalog))
     # An operation named in words ("after the pin part installation") must not steer the
     # intent: its words ("part") say nothing about what is asked.
     if parsed.step is not None and parsed.step.kind == "name":
         low = low.replace(parsed.step.text, " ")
     parsed.role = _role(low)
 
-    if _PRODUCTS_LIST.search(low) or _kind_list(low, catalog, parsed):
+    counted = _counted(low)
+    if _PRODUCTS_LIST.search(low) or _kind_list(low, catalog, parsed) or (
+        not parsed.product and not parsed.unknown_product and _WHERE.search(low)
+    ):
         parsed.intent = "products_requiring"
         parsed.feature = _feature_after_verb(low, parsed, catalog)
     elif _YESNO.match(low) and (feat := _yesno_feature(low, parsed, catalog)):
@@ -135,13 +153,27 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     elif (m := _QUANTITY.search(low)) and parsed.step is not None:
         parsed.intent = "quantity"
         parsed.feature = _clean_feature(m.group(1))
+    elif counted and parsed.step is None:
+        parsed.intent = "count"
+        parsed.counted = counted
+    elif _COUNT.search(low) and parsed.step is not None and parsed.step.relation:
+        parsed.intent = "count"
+        parsed.counted = "steps"
     elif _COUNT.search(low):
         parsed.intent = "count"
-    elif parsed.step is None and parsed.product and _WHICH_STEP.search(low):
+        parsed.counted = "steps"
+    elif parsed.step is None and parsed.product and (_WHICH_STEP.search(low) or _WHERE.search(low)):
         parsed.intent = "which_step"
         parsed.feature = _which_step_feature(low, parsed, catalog)
+    elif parsed.step is None and (_TOTAL.search(low) or (grammar.has("intents", "total", low) and _DURATION.search(low))):
+        parsed.intent = "total_time"
     elif _TOTAL.search(low) or (_DURATION.search(low) and parsed.step is None):
+        # No step named yet: the engine looks for one in the operation's own words
+        # ("how long does the pressure test take") before it falls back to the total.
         parsed.intent = "total_time" if parsed.step is None else "duration"
+        if parsed.step is None and not _TOTAL.search(low):
+            parsed.intent = "duration"
+            parsed.notes.append("step to be found by its operation's words")
     elif _DURATION.search(low) and parsed.step is not None:
         parsed.intent = "duration"
     elif (m := _PART_ROLE.search(low)) and parsed.step is not None:
@@ -149,7 +181,7 @@ def parse(question: str, catalog: Catalog) -> Parsed:
         parsed.feature = _clean_feature(m.group(1)) or m.group(1).strip()
     elif parsed.role and (parsed.step is not None or parsed.product):
         parsed.intent = "role"
-    elif _PARTS.search(low):
+    elif _PARTS.search(low) and not (_TOOL_WORD.search(low) and not _PART_WORD.search(low)):
         parsed.intent = "parts"
     elif _TOOLS.search(low):
         parsed.intent = "tools"
@@ -160,7 +192,29 @@ def parse(question: str, catalog: Catalog) -> Parsed:
         parsed.notes.append("a step to start from is missing")
     elif _PROCESS.search(low) or (parsed.product and _DESCRIBE.search(low)):
         parsed.intent = "process"
+    elif parsed.product and grammar.has("intents", "describe", low):
+        parsed.intent = "step"  # "what happens during the relief valve installation": the engine finds the step
     return parsed
+
+
+def _counted(low: str) -> Optional[str]:
+    """What "how many ..." counts, when it counts tools or part numbers of a whole product."""
+    m = re.search(r"(?:how\s+many|number\s+of|count\s+of)\s+(?:different\s+|distinct\s+|unique\s+|kinds\s+of\s+|types\s+of\s+)?"
+                  r"(tools?|tooling|equipment|instruments?|part\s+numbers?|parts|components|part\s+types)", low)
+    if not m:
+        return None
+    return "tools" if m.group(1).startswith(("tool", "equip", "instr")) else "parts"
+
+
+def _clash(low: str) -> Optional[str]:
+    """Two questions in one ("how many steps and how long"): answering one would not answer what was asked."""
+    if re.search(r"\bhow\s+many\b", low) and re.search(r"\bhow\s+long\b|\bhow\s+much\s+time\b|\bduration\b", low):
+        return "the question asks both how many and how long"
+    if re.search(r"\bfirst\b.*\b(?:and|or)\b.*\blast\b|\blast\b.*\b(?:and|or)\b.*\bfirst\b", low):
+        return "the question asks for both the first and the last step"
+    if re.search(r"\b(?:before\s+and\s+after|after\s+and\s+before)\b", low):
+        return "the question asks for the steps both before and after"
+    return None
 
 
 # ---------------------------------------------------------------------------- products
@@ -203,8 +257,27 @@ _REL_NEXT = re.compile(
 _REL_PREV = re.compile(
     r"\b(?:previous|preceding|prior|earlier)\s+(?:step|operation|one)\b"
     r"|\b(?:right|directly|immediately|just)?\s*(?:before|prior\s+to|preceding)\b"
-    r"|\b(?:precedes?|comes?\s+before|predecessors?|prerequisites?|depends?\s+on)\b"
+    r"|\b(?:precedes?|comes?\s+before|predecessors?|prerequisites?)\b"
 )
+# "which steps depend on step 2" asks for its successors; "what does step 5 depend on", its predecessors.
+_DEPENDS = re.compile(r"\b(?:depends?|depending|dependent|relies|rely|relying|waits?|waiting)\s+(?:on|upon|for)\b")
+
+
+def _without_product(low: str, parsed: "Parsed", catalog: "Catalog") -> str:
+    """The question without its product mention ("before labelling ts3" names the step "labelling")."""
+    if not parsed.product:
+        return low
+    kind = catalog.products.get(parsed.product, "")
+    kinds = "|".join(re.escape(k) for k in {kind, "product"} if k)
+    return re.sub(rf"(?:\b(?:the\s+)?(?:{kinds})\s+)?(?<![\w-]){re.escape(parsed.product.lower())}(?![\w-])(?:'s)?", " ", low)
+
+
+def _transitive(rel: Optional[str], low: str) -> Optional[str]:
+    """"What must be finished before step 12": everything before it, not only the direct predecessors."""
+    direct = grammar.has("slots", "direct", re.sub(r"\bdirectly\s+or\s+(?:indirectly|not)\b", " ", low))
+    if rel in ("next", "previous") and grammar.has("slots", "transitive", low) and not direct:
+        return "after_all" if rel == "next" else "before_all"
+    return rel
 
 
 def _step_ref(low: str) -> Optional[StepRef]:
@@ -214,20 +287,23 @@ def _step_ref(low: str) -> Optional[StepRef]:
     if ref is None:
         return None
     if ref.relation:
-        return StepRef(ref.kind, ref.value, ref.text, ref.relation)
+        return StepRef(ref.kind, ref.value, ref.text, _transitive(ref.relation, text))
     # A relation word outside the base mention turns "step 3" into "the step after step 3".
     before, after = text[: ref.span[0]], text[ref.span[1]:]
     rel = None
     nxt = [m.start() for m in _REL_NEXT.finditer(before)]
     prv = [m.start() for m in _REL_PREV.finditer(before)]
-    if nxt or prv:
+    if _DEPENDS.search(before):
+        rel = "next"
+    elif _DEPENDS.search(after):
+        rel = "previous"
+    elif nxt or prv:
         rel = "next" if (max(nxt) if nxt else -1) > (max(prv) if prv else -1) else "previous"
     elif re.search(r"^\s*(?:is|are)?\s*(?:next|after|followed)\b|^\s*(?:comes|come)\s+next\b", after):
         rel = "next"
     elif re.search(r"^\s*(?:is|are)?\s*(?:preceded|before)\b", after):
         rel = "previous"
-    step = StepRef(ref.kind, ref.value, ref.text, rel)
-    return step
+    return StepRef(ref.kind, ref.value, ref.text, _transitive(rel, text))
 
 
 @dataclass
@@ -272,6 +348,15 @@ def _base_ref(text: str) -> Optional[_Base]:
     m = re.search(r"\bop(?:eration)?\.?\s*(?:code\s*|no\.?\s*|number\s*|#\s*)?(\d+)\b(?!\s*(?:s\b|sec|seconds|mm|%))", text)
     if m:
         return _Base("code", f"op {int(m.group(1))}", m.group(0).strip(), m.span())
+    # The first or last operation in other words ("what do you do first", "how does it end",
+    # "which operation finishes the valve"), unless the question is about steps around another one.
+    if not re.search(r"\b(?:before|after|prior\s+to|following|preceding)\b", text):
+        last = grammar.pattern("slots", "last").search(text)
+        first = grammar.pattern("slots", "first").search(text)
+        if last and not first:
+            return _Base("last", None, last.group(0).strip(), last.span())
+        if first and not last:
+            return _Base("index", 1, first.group(0).strip(), first.span())
     # An operation named in words ("the laser marking", "after press-fit"): resolved
     # against the product's outline by the engine.
     m = re.search(
@@ -289,7 +374,7 @@ def _base_ref(text: str) -> Optional[_Base]:
         words = m.group(1).split()
         cut = max((i for i, w in enumerate(words) if w in ("the", "of", "in", "for", "during", "a", "an", "is", "which", "what")), default=-1)
         phrase = " ".join(words[cut + 1:])
-        if phrase and phrase not in ("next", "previous", "following", "preceding", "same", "this", "that", "each", "any", "every"):
+        if phrase and phrase not in ("next", "previous", "following", "preceding", "same", "this", "that", "each", "any", "every", "all"):
             start = m.start(1) + m.group(1).rfind(phrase)
             return _Base("name", phrase, phrase, (start, m.end()))
     return None
@@ -325,12 +410,17 @@ _WHICH_STEP = re.compile(
 )
 # "How many positioning springs are installed in step 2?"
 _QUANTITY = re.compile(r"\bhow\s+many\s+(?!steps\b|operations\b|stages\b|products\b|parts\b|tools\b)([a-z][a-z0-9 -]*?)\s+(?:are|is|get|do|does|will)\b")
+# "Where is part p617 used in hc2?", "Where does the packing tool go?"
+_WHERE = re.compile(r"^where\s+(?:is|are|does|do|will|would)\b")
 _YESNO = re.compile(r"^(?:does|do|did|is|are|will|would|must|should|can|has|have|shall)\b")
-_VERBS = r"(?:require|requires|required|need|needs|needed|use|uses|used|involve|involves|involved|include|includes|included|have|has|contain|contains|call\s+for|calls\s+for|undergo|undergoes|go\s+through|goes\s+through|employ|employs|necessitate)"
+_VERBS = "(?:" + grammar.words("verbs", "use") + ")"
 _COUNT = re.compile(r"\bhow\s+many\s+(?:process\s+|assembly\s+)?(?:steps|operations|stages)\b|\bnumber\s+of\s+(?:process\s+|assembly\s+)?(?:steps|operations)\b|\bstep\s+count\b|\bhow\s+long\s+is\s+the\s+(?:process|sequence)\b")
 _TOTAL = re.compile(r"\btotal\s+(?:assembly\s+|process\s+|work\s+)?(?:time|duration)\b|\bcycle\s+time\b|\bhow\s+long\s+does\s+(?:it\s+take\s+to\s+(?:assemble|build|make)|the\s+(?:whole\s+|complete\s+)?(?:assembly|process))\b|\bsum\s+of\s+(?:the\s+)?(?:step\s+)?times\b|\boverall\s+time\b")
-_DURATION = re.compile(r"\bhow\s+long\b|\bduration\b|\bhow\s+much\s+time\b|\b(?:assembly|operation|process|step)\s+time\b|\btime\s+(?:of|for|does)\b|\bseconds\b|\btakes?\b.*\btime\b")
+_DURATION = grammar.pattern("intents", "duration")
 _PARTS = re.compile(r"\bparts?\b|\bcomponents?\b|\bmaterials?\b|\bbill\s+of\s+materials?\b|\bwhat\s+(?:is|are)\s+(?:needed|required)\b|\bwhat\s+do\s+(?:i|you|we)\s+need\b|\bneeded\s+for\b|\brequired\s+for\b")
+# "What tools are required for ...": "required for" says parts only when no tool is asked for.
+_TOOL_WORD = re.compile(r"\b(?:" + grammar.words("slots", "tools") + r")\b")
+_PART_WORD = re.compile(r"\b(?:" + grammar.words("slots", "parts") + r")\b")
 _TOOLS = re.compile(r"\btools?\b|\bequipment\b|\binstruments?\b|\bdevices?\b|\bwhat\s+(?:is|are)\s+used\b|\bwith\s+what\b|\busing\s+what\b")
 _PROCESS = re.compile(
     r"\b(?:complete|whole|full|entire|overall|total)\s+(?:assembly\s+)?(?:process|procedure|sequence|routing|route|workflow|operations)\b"
@@ -374,6 +464,8 @@ def _strip_mentions(text: str, parsed: Parsed, catalog: Catalog) -> str:
 
 
 def _clean_feature(text: str) -> Optional[str]:
+    # "part p17", "part number p17": the part is its number.
+    text = re.sub(r"\b(?:the\s+)?(?:part|parts|component|item|article)\s+(?:number\s+|no\.?\s*|#\s*|id\s+)?(?=[a-z]{0,3}-?\d)", " ", text)
     text = re.sub(r"\b(?:the\s+)?(?:assembly|assembling|production|manufacturing)(?:\s+process)?\s+(?:of|for)\b", " ", text)
     text = re.sub(r"\b(?:during|in|for|as\s+part\s+of)\s+(?:its|the)\s+(?:assembly|process|production)\b", " ", text)
     text = re.sub(r"\b(?:any|some|a|an|the|its|their|at\s+all|ever)\b", " ", text)
@@ -404,7 +496,8 @@ def _feature_after_verb(low: str, parsed: Parsed, catalog: Catalog) -> Optional[
 def _which_step_feature(low: str, parsed: Parsed, catalog: Catalog) -> Optional[str]:
     text = _strip_mentions(low, parsed, catalog)
     text = re.sub(r"^(?:(?:in|at|during|on)\s+)?(?:which|what)\s+(?:steps?|operations?|stages?)\s*(?:of\s*)?|^when\s+|^where\s+in\s+", " ", text.strip())
-    text = re.sub(r"\b(?:uses?|used|using|is|are|does|do|done|performed|carried\s+out|happens?|needed|required|involves?|included?|includes|takes?\s+place|applied|installed|there)\b", " ", text)
+    text = re.sub(r"^where\s+", " ", text.strip())
+    text = re.sub(r"\b(?:uses?|used|using|is|are|does|do|done|performed|carried\s+out|happens?|needed|required|needs?|involves?|included?|includes|takes?\s+place|applied|installed|mounted|fitted|inserted|placed|added|go|goes|gets?|put|there|contains?)\b", " ", text)
     return _clean_feature(text)
 
 

@@ -4,10 +4,12 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from assemplanner.knowledge.qa.answer import Answer
+from assemplanner.knowledge import vocab as v
+
+from assemplanner.knowledge.qa.answer import Answer, Evidence
 from assemplanner.knowledge.qa.facts import ProductRef, Unanswerable
 from assemplanner.knowledge.qa.parse import Parsed, ROLE_NAMES
-from assemplanner.knowledge.qa.queries import node, PROCESS_QUERY
+from assemplanner.knowledge.qa.queries import node, PROCESS_QUERY, ROLES_QUERY, TOOLS_QUERY
 from assemplanner.knowledge.qa.render import step_head, with_role
 from assemplanner.knowledge.qa.text import canon, cap, join, natural, num, stem
 
@@ -52,7 +54,7 @@ def product_parts(eng: "QAEngine", product: ProductRef, answer: Answer) -> None:
 def tools(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     product = eng.product(parsed, answer)
     if parsed.step is None:
-        raise Unanswerable(f"The question does not say which step of {product.label} it means.")
+        return product_tools(eng, product, answer)
     sentences = []
     any_tool = False
     for st in eng.targets(parsed, product, answer):
@@ -158,6 +160,48 @@ def quantity(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
                 sentences.append(f"The document does not give the quantity of the {u.name} in {head}.")
     answer.text = " ".join(sentences)
     answer.answerable = known
+
+
+
+def tools_of(eng: "QAEngine", product: ProductRef, answer: Answer) -> tuple[dict[str, list[int]], dict[str, list[int]]]:
+    """Every tool of a product and every tooling part (by part number), each with the steps that use it."""
+    doc = v.document_name_from_graph(product.graph)
+    tools: dict[str, list[int]] = {}
+    for row in eng.select(answer, TOOLS_QUERY, prod=node(product.iri)):
+        if row["g"].value != product.graph:
+            continue
+        i = int(row["index"].value)
+        steps = tools.setdefault(row["tool"].value, [])
+        if i not in steps:
+            steps.append(i)
+            answer.evidence.append(Evidence(row["s"].value, "ap:usesTool", row["tool"].value, doc))
+    tooling: dict[str, list[int]] = {}
+    for row in eng.select(answer, ROLES_QUERY, prod=node(product.iri)):
+        if row["g"].value != product.graph or v.ROLE_FROM_IRI.get(row["role"].value) != "tooling":
+            continue
+        label = f"{row['name'].value} {row['pn'].value}"
+        steps = tooling.setdefault(label, [])
+        if int(row["index"].value) not in steps:
+            steps.append(int(row["index"].value))
+    return tools, tooling
+
+
+def _steps_note(idx: list[int]) -> str:
+    idx = sorted(set(idx))
+    return f"step{'s' if len(idx) > 1 else ''} {', '.join(str(i) for i in idx)}"
+
+
+def product_tools(eng: "QAEngine", product: ProductRef, answer: Answer) -> None:
+    tools, tooling = tools_of(eng, product, answer)
+    if not tools and not tooling:
+        raise Unanswerable(f"The document of {product.label} names no tools.")
+    text = f"{cap(product.label)} uses {len(tools)} tool{'s' if len(tools) != 1 else ''}: " + join(
+        [f"{t} ({_steps_note(idx)})" for t, idx in tools.items()]) + "." if tools else f"The document of {product.label} names no tools."
+    if tooling:
+        text += " Tooling parts (fixtures): " + join([f"{t} ({_steps_note(idx)})" for t, idx in tooling.items()]) + "."
+    answer.entities["tools"] = list(tools)
+    answer.text = text
+    answer.answerable = True
 
 
 HANDLERS = {"parts": parts, "tools": tools, "role": role, "part_role": part_role, "quantity": quantity}

@@ -37,12 +37,27 @@ SUBGRAPH = """
 STEP_QUERY = P + "SELECT ?g ?s ?x ?p ?o WHERE {\n  GRAPH ?g {" + SUBGRAPH + "\n  }\n}"
 NEXT_QUERY = P + "SELECT ?g ?s ?x ?p ?o WHERE {\n  GRAPH ?g {\n    ?cur ap:nextStep ?s ." + SUBGRAPH + "\n  }\n}"
 PRED_QUERY = P + "SELECT ?g ?s ?x ?p ?o WHERE {\n  GRAPH ?g {\n    ?cur ap:predecessor ?s ." + SUBGRAPH + "\n  }\n}"
+# The precedence graph (ap:predecessor: the document's own, or document order when it gives none):
+# the direct successors, and everything before or after a step (a property path).
+SUCC_QUERY = P + "SELECT ?g ?s ?x ?p ?o WHERE {\n  GRAPH ?g {\n    ?s ap:predecessor ?cur ." + SUBGRAPH + "\n  }\n}"
+BEFORE_ALL_QUERY = P + "SELECT ?g ?s ?x ?p ?o WHERE {\n  GRAPH ?g {\n    ?cur ap:predecessor+ ?s ." + SUBGRAPH + "\n  }\n}"
+AFTER_ALL_QUERY = P + "SELECT ?g ?s ?x ?p ?o WHERE {\n  GRAPH ?g {\n    ?s ap:predecessor+ ?cur ." + SUBGRAPH + "\n  }\n}"
 
 PROCESS_QUERY = P + """SELECT ?s ?index ?op ?line ?pn WHERE {
   GRAPH ?g {
     ?prod ap:hasStep ?s . ?s ap:stepIndex ?index ; ap:operationName ?op .
     { ?s ap:sourceLine ?line } UNION { ?s ap:hasPartUsage ?u . ?u ap:part ?part . ?part ap:partNumber ?pn }
   }
+} ORDER BY ?index"""
+
+# Every tool of a product, and every part usage with a role (tooling parts are fixtures, not parts to fit).
+TOOLS_QUERY = P + """SELECT ?s ?index ?op ?tool ?g WHERE {
+  GRAPH ?g { ?prod ap:hasStep ?s . ?s ap:stepIndex ?index ; ap:operationName ?op ; ap:usesTool ?t . ?t rdfs:label ?tool }
+} ORDER BY ?index"""
+
+ROLES_QUERY = P + """SELECT ?s ?index ?name ?pn ?role ?g WHERE {
+  GRAPH ?g { ?prod ap:hasStep ?s . ?s ap:stepIndex ?index ; ap:hasPartUsage ?u . ?u ap:role ?role ; ap:partName ?name ;
+             ap:part ?part . ?part ap:partNumber ?pn }
 } ORDER BY ?index"""
 
 COUNT_QUERY = P + """SELECT (COUNT(DISTINCT ?s) AS ?n) WHERE { GRAPH ?g { ?prod ap:hasStep ?s } }"""

@@ -6,7 +6,6 @@ from typing import TYPE_CHECKING, Any
 
 from assemplanner.knowledge import vocab as v
 from assemplanner.knowledge.qa.answer import Answer, Evidence
-from assemplanner.knowledge.qa.facts import Unanswerable
 from assemplanner.knowledge.qa.parse import Parsed
 from assemplanner.knowledge.qa.queries import node, PROCESS_QUERY
 from assemplanner.knowledge.qa.render import describe
@@ -16,31 +15,26 @@ if TYPE_CHECKING:
     from assemplanner.knowledge.qa.engine import QAEngine
 
 
-def rejected(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
-    raise Unanswerable(
-        "This looks like a query or an update rather than a question about an assembly process, "
-        "so it was not run; ask in words, e.g. \"What is step 1 of connector cm1?\"."
-    )
-
-
-def unknown(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
-    if parsed.unknown_product and not parsed.product:
-        raise Unanswerable(f"{parsed.unknown_product} is not in the knowledge base.")
-    note = "" if eng.has_model else " With --model, an LLM answers from the retrieved evidence."
-    raise Unanswerable(
-        "The embedded engine could not interpret this question as one about a product's steps, parts, tools, roles, "
-        f"times or operations; the closest facts in the knowledge base are listed as evidence.{note}"
-    )
-
-
 def step(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     product = eng.product(parsed, answer)
     steps = eng.targets(parsed, product, answer)
     relation = parsed.step.relation if parsed.step else None
     base = answer.entities["step"]["index"]
-    if relation == "next":
+    if relation == "next" and len(steps) == 1:
         st = steps[0]
         answer.text = describe(st, product, f"The next step after step {base} of {product.label} is step {st.index},")
+    elif relation == "next":
+        named = join([f'step {st.index} "{st.operation}"' + (f" ({st.code})" if st.code else "") for st in steps])
+        answer.text = f"{len(steps)} steps of {product.label} follow step {base} directly (they wait for it): {named}."
+    elif relation in ("after_all", "before_all"):
+        named = join([f'step {st.index} "{st.operation}"' + (f" ({st.code})" if st.code else "") for st in steps])
+        base_op = answer.entities["step"]["operation"]
+        if relation == "before_all":
+            answer.text = (f"Before step {base} ({base_op}) of {product.label}, {len(steps)} step{'s' if len(steps) != 1 else ''} "
+                           f"must be done (its predecessors, directly or through others): {named}.")
+        else:
+            answer.text = (f"After step {base} ({base_op}) of {product.label}, {len(steps)} step{'s' if len(steps) != 1 else ''} "
+                           f"depend on it, directly or through others: {named}.")
     elif relation == "previous" and len(steps) == 1:
         st = steps[0]
         if st.index == base - 1:
@@ -79,4 +73,4 @@ def process(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     answer.answerable = True
 
 
-HANDLERS = {"rejected": rejected, "unknown": unknown, "step": step, "process": process}
+HANDLERS = {"step": step, "process": process}

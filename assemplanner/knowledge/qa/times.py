@@ -6,11 +6,11 @@ from typing import TYPE_CHECKING
 
 from assemplanner.knowledge import vocab as v
 from assemplanner.knowledge.qa.answer import Answer, Evidence
-from assemplanner.knowledge.qa.facts import Unanswerable
+from assemplanner.knowledge.qa.facts import ProductRef, Unanswerable
 from assemplanner.knowledge.qa.parse import Parsed
-from assemplanner.knowledge.qa.queries import COUNT_QUERY, node, TIMES_QUERY
+from assemplanner.knowledge.qa.queries import COUNT_QUERY, node, PROCESS_QUERY, TIMES_QUERY
 from assemplanner.knowledge.qa.render import step_head
-from assemplanner.knowledge.qa.text import cap, num
+from assemplanner.knowledge.qa.text import cap, join, natural, num
 
 if TYPE_CHECKING:
     from assemplanner.knowledge.qa.engine import QAEngine
@@ -18,6 +18,12 @@ if TYPE_CHECKING:
 
 def count(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     product = eng.product(parsed, answer)
+    if parsed.counted == "tools":
+        return _count_tools(eng, product, answer)
+    if parsed.counted == "parts":
+        return _count_parts(eng, product, answer)
+    if parsed.step is not None and parsed.step.relation:
+        return _count_related(eng, parsed, product, answer)
     rows = eng.select(answer, COUNT_QUERY, prod=node(product.iri))
     n = int(rows[0]["n"].value) if rows else 0
     answer.evidence.append(Evidence(product.iri, "ap:hasStep", f"{n} steps", v.document_name_from_graph(product.graph)))
@@ -58,6 +64,37 @@ def total_time(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         answer.answerable = False
         return
     answer.text = f"The total assembly time of {product.label} is {num(total)} s over its {n} steps."
+    answer.answerable = True
+
+
+
+def _count_tools(eng: "QAEngine", product: ProductRef, answer: Answer) -> None:
+    from assemplanner.knowledge.qa.parts import tools_of
+
+    tools, _ = tools_of(eng, product, answer)
+    n = len(tools)
+    answer.text = f"{cap(product.label)} uses {n} different tool{'s' if n != 1 else ''}" + (f": {join(list(tools))}." if tools else ".")
+    answer.answerable = True
+
+
+def _count_parts(eng: "QAEngine", product: ProductRef, answer: Answer) -> None:
+    rows = eng.select(answer, PROCESS_QUERY, prod=node(product.iri))
+    numbers = sorted({row["pn"].value for row in rows if row.get("pn")}, key=natural)
+    if not numbers:
+        raise Unanswerable(f"The document of {product.label} gives no part numbers.")
+    n = len(numbers)
+    answer.text = f"{cap(product.label)} uses {n} different part number{'s' if n != 1 else ''}: {join(numbers)}."
+    answer.answerable = True
+
+
+def _count_related(eng: "QAEngine", parsed: Parsed, product: ProductRef, answer: Answer) -> None:
+    steps = eng.targets(parsed, product, answer)
+    base = answer.entities["step"]
+    where = "after" if parsed.step.relation in ("next", "after_all") else "before"
+    how = "directly" if parsed.step.relation in ("next", "previous") else "directly or through others"
+    named = join([f"step {st.index} ({st.operation})" for st in steps])
+    answer.text = (f"{len(steps)} step{'s' if len(steps) != 1 else ''} of {product.label} come {where} step {base['index']} "
+                   f"({base['operation']}) {how}: {named}.")
     answer.answerable = True
 
 

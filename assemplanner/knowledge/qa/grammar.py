@@ -1,0 +1,91 @@
+"""The question grammar's word tables, kept as data (grammar.json), and the matchers built from them.
+
+A question is read as an intent with slots (parse.py): the product, a step (by number,
+ordinal, first/last, operation code or the operation's own words), a direction (before /
+after, directly or transitively), what is asked about (steps, tools, parts, time) and the
+feature of a yes/no or list question. The phrases that fill the slots and signal the
+intents are the tables below; a new phrasing is a new table entry, not a new code path.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from functools import lru_cache
+from pathlib import Path
+from typing import Optional
+
+_FILE = Path(__file__).with_name("grammar.json")
+
+
+@lru_cache(maxsize=1)
+def tables() -> dict:
+    with open(_FILE, encoding="utf-8") as fh:
+        return json.load(fh)
+
+
+def _alternation(phrases: list[str]) -> str:
+    out = []
+    for p in sorted(phrases, key=len, reverse=True):
+        if p.startswith("re:"):
+            out.append(f"(?:{p[3:]})")
+        else:
+            out.append(r"\b" + r"\s+".join(re.escape(w) for w in p.split()) + r"\b")
+    return "|".join(out)
+
+
+@lru_cache(maxsize=None)
+def pattern(section: str, name: str) -> "re.Pattern[str]":
+    """The compiled alternation of one table, e.g. pattern('slots', 'first')."""
+    phrases = tables()[section][name]
+    if isinstance(phrases, dict):
+        phrases = phrases["words"]
+    return re.compile(_alternation(phrases), re.IGNORECASE)
+
+
+def has(section: str, name: str, text: str) -> bool:
+    return pattern(section, name).search(text) is not None
+
+
+def words(section: str, name: str) -> str:
+    """The table as a regex fragment (an alternation) to embed in a larger pattern."""
+    return _alternation(tables()[section][name])
+
+
+@lru_cache(maxsize=1)
+def generic() -> frozenset[str]:
+    return frozenset(tables()["generic"])
+
+
+@lru_cache(maxsize=1)
+def _unsupported() -> tuple["re.Pattern[str]", "re.Pattern[str]"]:
+    t = tables()["unsupported"]
+    return re.compile(_alternation(t["words"]), re.IGNORECASE), re.compile(_alternation(t["asks"]), re.IGNORECASE)
+
+
+_WH_OBJECT = re.compile(
+    r"^(?:(?:and|so|then|ok|okay)\s+)?(?:what|which)\s+(?:is|are|was|were|'s)?\s*(?:the\s+|a\s+|an\s+)?((?:[\w-]+\s+){0,2}[\w-]+)"
+)
+
+
+def unsupported(low: str) -> Optional[str]:
+    """What the question asks for that no process document states (a person, a price, a physical value), or None.
+
+    Only what the question asks for counts (its wh-object: "what torque ...", "what is the rated
+    power ..."), not words elsewhere ("Does prv1 require applying torque?" is a fine question).
+    """
+    words_re, asks_re = _unsupported()
+    m = asks_re.search(low)
+    if m:
+        return m.group(0).strip()
+    m = _WH_OBJECT.match(low)
+    if m:
+        w = words_re.search(m.group(1))
+        if w:
+            return w.group(0)
+    m = re.match(r"^(?:what|which)\s+(?:is|are)\s+(?:the\s+)?([\w-]+(?:\s+[\w-]+)?)\s+(?:of|for|in|on)\b", low)
+    if m:
+        w = words_re.search(m.group(1))
+        if w:
+            return w.group(0)
+    return None

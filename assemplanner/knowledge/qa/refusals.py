@@ -1,0 +1,50 @@
+"""Questions the engine does not answer, and why: precision first, so it never answers a different question.
+
+A query posing as a question (never run), a question about what no process document states
+(people, prices, physical values), two questions in one, and a question it cannot read.
+Each ends as an answer with `answerable: false` that names no part.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from assemplanner.knowledge.qa.answer import Answer
+from assemplanner.knowledge.qa.facts import Unanswerable
+from assemplanner.knowledge.qa.parse import Parsed
+
+if TYPE_CHECKING:
+    from assemplanner.knowledge.qa.engine import QAEngine
+
+
+def rejected(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
+    raise Unanswerable(
+        "This looks like a query or an update rather than a question about an assembly process, "
+        "so it was not run; ask in words, e.g. \"What is step 1 of connector cm1?\"."
+    )
+
+
+def unknown(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
+    if parsed.unknown_product and not parsed.product:
+        raise Unanswerable(f"{parsed.unknown_product} is not in the knowledge base.")
+    note = "" if eng.has_model else " With --model, an LLM answers from the retrieved evidence."
+    raise Unanswerable(
+        "The embedded engine could not interpret this question as one about a product's steps, parts, tools, roles, "
+        f"times or operations; the closest facts in the knowledge base are listed as evidence.{note}"
+    )
+
+
+def unsupported(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
+    answer.entities["asked"] = parsed.feature
+    raise Unanswerable(
+        f"The process documents do not state \"{parsed.feature}\": the knowledge base holds steps, their order, parts, "
+        "tools, part roles and times, so it cannot answer this question."
+    )
+
+
+def ambiguous(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
+    what = parsed.notes[0] if parsed.notes else "the question asks two things"
+    raise Unanswerable(f"This is two questions in one ({what}); ask them one at a time.")
+
+
+HANDLERS = {"rejected": rejected, "unknown": unknown, "unsupported": unsupported, "ambiguous": ambiguous}
