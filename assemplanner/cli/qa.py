@@ -31,12 +31,19 @@ def qa(
     explain: bool = typer.Option(False, "--explain", help="Also show the retrieval hits, the subgraph and the SPARQL."),
     as_json: bool = JsonOpt,
 ) -> None:
-    """Answer a question from the knowledge base, with the evidence it rests on."""
-    from assemplanner.errors import InputError
+    """Answer a question from the knowledge base, with the evidence it rests on.
+
+    Exit code 0 when the knowledge base answered, 1 when it could not (the answer says why:
+    an unknown product, a question about what no document states, two questions in one),
+    2 on bad input (an empty question, an unreadable --questions file).
+    """
+    from assemplanner.errors import CheckFailed, InputError
     from assemplanner.knowledge.qa import QAEngine
 
     if (question is None) == (questions is None):
         raise InputError("give either a QUESTION or --questions FILE", "qa")
+    if question is not None and not question.strip():
+        raise InputError("the question is empty", "QUESTION")
     if out is not None and questions is None:
         raise InputError("--out goes with --questions", "--out")
     items = _read_questions(questions) if questions is not None else None
@@ -48,10 +55,14 @@ def qa(
                 print_json(answer.to_dict())
             else:
                 _render(answer, explain)
+            if not answer.answerable:
+                raise CheckFailed("the knowledge base does not answer this question (the answer above says why)", "qa")
             return
         lines = []
+        unanswered = 0
         for text in items:
             answer = engine.ask(text, explain=explain)
+            unanswered += not answer.answerable
             record: dict[str, Any] = {"question": text, "answer": answer.text}
             if as_json or explain:
                 record = answer.to_dict()
@@ -65,6 +76,8 @@ def qa(
         except OSError as exc:
             raise InputError(f"cannot write the answers: {exc.strerror}", str(out)) from None
         console(stderr=True).print(f"wrote {len(lines)} answers to {out}")
+    if unanswered:
+        raise CheckFailed(f"{unanswered} of {len(lines)} questions were not answered (\"answerable\": false)", "qa")
 
 
 def _index_dir(store) -> Optional[Path]:
@@ -103,6 +116,8 @@ def _read_questions(path: Path) -> list[str]:
         where = f"{path}:{line}" if line else f"{path} (item {k})"
         if not isinstance(item, dict) or not isinstance(item.get("question"), str):
             raise InputError('each entry must be an object with a "question" string', where)
+        if not item["question"].strip():
+            raise InputError("the question is empty", where)
         out.append(item["question"])
     return out
 

@@ -53,9 +53,10 @@ def find_step(text: str, outline: list[OutlineStep], exclude: set[str] = frozens
 
     Each step scores the words of its operation name that the question contains (stems:
     "mounting" names "Mount"); a step is named when at least half of its words are there. The
-    best score wins, more words first, then the larger share ("fit the fan" is "Fit fan", not
-    "Fit fan cover"). Returns the best steps (several when they tie: the caller refuses unless
-    they share one operation name) and the question's words that named them.
+    steps with the most named words win; among them one whose name is named completely wins
+    ("fit the fan" is "Fit fan", not "Fit fan cover"). Returns the best steps (several when the
+    words fit several operations alike, "the fitting" of Fit cylinder and Fit check valve: the
+    caller refuses unless they share one operation name) and the question's words that named them.
     """
     asked = content_words(text, exclude)
     if not asked:
@@ -66,9 +67,15 @@ def find_step(text: str, outline: list[OutlineStep], exclude: set[str] = frozens
         if not op_words:
             continue
         hit = [w for w in op_words if any(word_match(a, w) for a in asked)]
-        if hit and len(hit) / len(op_words) >= 0.5:
+        if hit:
             scored.append(((len(hit), len(hit) / len(op_words)), s, hit))
     if not scored:
         return [], asked
-    best = max(k for k, _, _ in scored)
-    return [s for k, s, _ in scored if k == best], next(h for k, _, h in scored if k == best)
+    most = max(k[0] for k, _, _ in scored)
+    top = [(k, s, h) for k, s, h in scored if k[0] == most]
+    whole = [(k, s, h) for k, s, h in top if k[1] == 1.0]
+    if whole and len({canon(s.operation) for _, s, _ in whole}) == 1:
+        top = whole  # the question names one operation completely ("fit the fan", not "Fit fan cover")
+    if len({canon(s.operation) for _, s, _ in top}) == 1 and top[0][0][1] < 0.5:
+        return [], asked  # one word of a long name ("cylinder" of "Clean cylinder tube") names no step
+    return [s for _, s, _ in top], top[0][2]

@@ -199,8 +199,8 @@ def parse(question: str, catalog: Catalog) -> Parsed:
 
 def _counted(low: str) -> Optional[str]:
     """What "how many ..." counts, when it counts tools or part numbers of a whole product."""
-    m = re.search(r"(?:how\s+many|number\s+of|count\s+of)\s+(?:different\s+|distinct\s+|unique\s+|kinds\s+of\s+|types\s+of\s+)?"
-                  r"(tools?|tooling|equipment|instruments?|part\s+numbers?|parts|components|part\s+types)", low)
+    m = re.search(r"\b(?:how\s+many|number\s+of|count\s+of)\s+(?:different\s+|distinct\s+|unique\s+|kinds\s+of\s+|types\s+of\s+)?"
+                  r"(tools?|tooling|equipment|instruments?|part\s+numbers?|parts|components|part\s+types)\b", low)
     if not m:
         return None
     return "tools" if m.group(1).startswith(("tool", "equip", "instr")) else "parts"
@@ -360,13 +360,13 @@ def _base_ref(text: str) -> Optional[_Base]:
     # An operation named in words ("the laser marking", "after press-fit"): resolved
     # against the product's outline by the engine.
     m = re.search(
-        r"\b(after|before|following|preceding|prior\s+to|follows|precedes)\s+(?:the\s+|a\s+|an\s+)?(.+?)"
+        r"\b(after|before|following|preceding|prior\s+to|follows?|precedes?|succeeds?)\s+(?:the\s+|a\s+|an\s+)?(.+?)"
         r"(?:\s+(?:step|operation|process))?(?:\s+(?:of|for|in|on)\s+.*)?$",
         text,
     )
     if m and m.group(2).strip() and not re.fullmatch(r"(?:it|that|this|them|assembly|which)", m.group(2).strip()):
         phrase = m.group(2).strip()
-        rel = "next" if m.group(1) in ("after", "following", "follows") else "previous"
+        rel = "next" if m.group(1) in ("after", "following", "follows", "follow", "succeed", "succeeds") else "previous"
         return _Base("name", phrase, phrase, (m.start(), m.end(2)), rel)
     m = re.search(r"\b(?:the|in|during|for|of)\s+((?:[a-z][a-z-]*\s+){0,5}?[a-z][a-z-]*)\s+(?:step|operation)\b", text)
     if m:
@@ -405,7 +405,7 @@ _PART_ROLE = re.compile(
 )
 # "Which step uses the electric screwdriver in cm13?", "When is laser marking done in cm5?"
 _WHICH_STEP = re.compile(
-    r"^(?:(?:in|at|during|on)\s+)?(?:which|what)\s+(?:steps?|operations?|stages?)\b(?!\s+(?:comes?|follows?|is\s+(?:next|after|before)))"
+    r"^(?:(?:in|at|during|on)\s+)?(?:which|what)\s+(?:steps?|operations?|stages?)\b(?!\s+(?:(?:directly|immediately|right|just)\s+)?(?:comes?|follows?|precedes?|succeeds?|depends?|is\s+(?:next|after|before)))"
     r"|^when\s+(?:is|are|does|do|will)\b|^where\s+in\b"
 )
 # "How many positioning springs are installed in step 2?"

@@ -34,7 +34,7 @@ def step(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
                            f"must be done (its predecessors, directly or through others): {named}.")
         else:
             answer.text = (f"After step {base} ({base_op}) of {product.label}, {len(steps)} step{'s' if len(steps) != 1 else ''} "
-                           f"depend on it, directly or through others: {named}.")
+                           f"depend{'s' if len(steps) == 1 else ''} on it, directly or through others: {named}.")
     elif relation == "previous" and len(steps) == 1:
         st = steps[0]
         if st.index == base - 1:

@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING
 from assemplanner.knowledge import vocab as v
 from assemplanner.knowledge.qa.answer import Answer, Evidence
 from assemplanner.knowledge.qa.facts import ProductRef, Unanswerable
-from assemplanner.knowledge.qa.parse import Parsed
+from assemplanner.knowledge.qa.parse import Parsed, StepRef
 from assemplanner.knowledge.qa.queries import COUNT_QUERY, node, PROCESS_QUERY, TIMES_QUERY
 from assemplanner.knowledge.qa.render import step_head
 from assemplanner.knowledge.qa.text import cap, join, natural, num
@@ -88,13 +88,16 @@ def _count_parts(eng: "QAEngine", product: ProductRef, answer: Answer) -> None:
 
 
 def _count_related(eng: "QAEngine", parsed: Parsed, product: ProductRef, answer: Answer) -> None:
+    """"How many steps come before step 12": everything before it (directly or through others), not one."""
+    ref = parsed.step
+    after = ref.relation in ("next", "after_all")
+    parsed.step = StepRef(ref.kind, ref.value, ref.text, "after_all" if after else "before_all")
     steps = eng.targets(parsed, product, answer)
     base = answer.entities["step"]
-    where = "after" if parsed.step.relation in ("next", "after_all") else "before"
-    how = "directly" if parsed.step.relation in ("next", "previous") else "directly or through others"
     named = join([f"step {st.index} ({st.operation})" for st in steps])
-    answer.text = (f"{len(steps)} step{'s' if len(steps) != 1 else ''} of {product.label} come {where} step {base['index']} "
-                   f"({base['operation']}) {how}: {named}.")
+    n = len(steps)
+    answer.text = (f"{n} step{'s' if n != 1 else ''} of {product.label} {'come' if n != 1 else 'comes'} "
+                   f"{'after' if after else 'before'} step {base['index']} ({base['operation']}), directly or through others: {named}.")
     answer.answerable = True
 
 
