@@ -16,10 +16,13 @@ import pytest
 
 TESTS = Path(__file__).resolve().parent
 REPO = TESTS.parent
-SHARED = (REPO.parent / "shared" / "datasets").resolve()
-PAPER = SHARED / "assemplanner-paper"
 
 sys.path.insert(0, str(TESTS))
+from shared_data import datasets_dir, require  # noqa: E402  (beside this file)
+
+# The shared datasets (see tests/shared_data.py): $ASSEMPLANNER_SHARED, else ../shared.
+SHARED = datasets_dir()
+PAPER = SHARED / "assemplanner-paper"
 # Never let a test touch the user's own knowledge base or model settings.
 for _name in (
     "ASSEMPLANNER_KB", "ASSEMPLANNER_MODEL", "ASSEMPLANNER_ENDPOINT", "ASSEMPLANNER_ENDPOINT_QUERY",
@@ -41,3 +44,13 @@ def _isolated_home(tmp_path_factory, monkeypatch):
 def paper_dir() -> Path:
     """The paper's data: vendored copies under benchmarks/data (shipped with the repository)."""
     return REPO / "benchmarks" / "data" / "assemplanner-paper"
+
+
+def pytest_configure(config):
+    config.addinivalue_line("markers", "shared_data(name): needs the shared dataset `name` "
+                            "(skipped when missing, a failure in CI; see tests/shared_data.py)")
+
+
+def pytest_runtest_setup(item):
+    for mark in item.iter_markers("shared_data"):
+        require(mark.args[0])

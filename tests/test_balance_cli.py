@@ -11,7 +11,7 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[1]
 VALVE = REPO / "benchmarks" / "data" / "valve" / "valve_table2.json"
-SALBP = Path(__file__).resolve().parents[2] / "shared" / "datasets" / "salbp"
+from shared_data import SALBP, needs_shared
 
 
 def run(*args: str) -> subprocess.CompletedProcess:
@@ -83,7 +83,7 @@ def test_bench_balance_json():
     assert {p["method"] for p in data["paper"]} == {"LineBalanceAgent (paper)", "DQN (paper)"}
 
 
-@pytest.mark.skipif(not SALBP.is_dir(), reason=f"shared SALBP data not found at {SALBP}")
+@needs_shared("salbp")
 def test_bench_salbp_scholl_and_otto():
     r = run("bench", "salbp", str(SALBP / "scholl" / "instances"), "--optima", str(SALBP / "scholl" / "salbp1_optima.csv"),
             "--every", "40", "--time-limit", "5", "--json")

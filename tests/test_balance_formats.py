@@ -11,7 +11,7 @@ from assemplanner.balance.formats import read_problem
 from assemplanner.errors import InputError
 
 REPO = Path(__file__).resolve().parents[1]
-SALBP = Path(__file__).resolve().parents[2] / "shared" / "datasets" / "salbp"
+from shared_data import SALBP, needs_shared
 
 IN2 = "5\r\n3\r\n4\r\n2\r\n5\r\n1\r\n1,2\r\n1,3\r\n2,4\r\n3,4\r\n4,5\r\n-1,-1\r\n\r\nRemark: source (1993)\r\n"
 
@@ -129,7 +129,7 @@ def test_json_schema_file(tmp_path):
     assert p.tasks[0].tools == ["press"] and p.scale() == 10
 
 
-@pytest.mark.skipif(not SALBP.is_dir(), reason=f"shared SALBP data not found at {SALBP}")
+@needs_shared("salbp")
 def test_real_files_parse():
     # Scholl's files carry remarks (in a DOS code page) after the terminator.
     for name in ("ARC111", "WARNECKE", "MERTENS"):

@@ -17,8 +17,8 @@ from assemplanner.balance.heuristic import Context
 from assemplanner.balance.problem import Problem, Task
 from assemplanner.balance.solvers import solve
 
-SALBP = Path(__file__).resolve().parents[2] / "shared" / "datasets" / "salbp"
-needs_data = pytest.mark.skipif(not SALBP.is_dir(), reason=f"shared SALBP data not found at {SALBP}")
+from shared_data import SALBP, needs_shared
+needs_data = needs_shared("salbp")
 
 SMALL = ("MERTENS", "BOWMAN8", "JAESCHKE", "JACKSON")
 

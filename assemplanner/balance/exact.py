@@ -24,18 +24,62 @@ from __future__ import annotations
 
 import time as _time
 from dataclasses import dataclass
-from typing import Any, Optional
+from typing import Any, Callable, Optional
 
 from assemplanner.balance import bounds
 from assemplanner.balance import heuristic as H
 from assemplanner.balance.graph import Instance
 from assemplanner.balance.problem import Problem
-from assemplanner.balance.solution import Solution
+from assemplanner.balance.solution import Progress, Solution
 from assemplanner.balance.spec import Spec, prepare
 from assemplanner.errors import CheckFailed
 
 FEASIBLE, INFEASIBLE, UNKNOWN = "feasible", "infeasible", "unknown"
 SPECULATIVE_SHARE = 0.5  # of the time left, for a SALBP-2 check below incumbent - 1
+# The tie-breakers' own budget (seconds), taken out of the time limit: they polish a plan
+# whose objective value is already fixed, so a proof of it must not wait on them.
+TIE_BREAK_TIME = 1.0
+
+
+class Aborted(Exception):
+    """A model build was cancelled (the check it was for has been decided, or time is up)."""
+
+
+_cp_import: dict[str, Any] = {}
+
+
+def cp_model_ready(deadline: Optional[float] = None, start: bool = True) -> bool:
+    """Import OR-Tools' CP-SAT in a background thread (once per process; `start=False`: only
+    if it is under way already) and wait for it until `deadline` (None: do not wait). The
+    import takes 0.5-1.5 s cold (it pulls in pandas), more than a short time limit has; a
+    check or tie-break that cannot wait for it goes without."""
+    import sys
+    import threading
+
+    th = _cp_import.get("thread")
+    if th is None:
+        if "ortools.sat.python.cp_model" in sys.modules:
+            return True  # imported by someone else, and so complete
+        if not start:
+            return False
+
+        def load() -> None:
+            try:
+                from ortools.sat.python import cp_model  # noqa: F401
+            except BaseException:  # re-raised by the import in Model, in the caller's thread
+                pass
+
+        th = _cp_import["thread"] = threading.Thread(target=load, name="import-cp-sat", daemon=True)
+        th.start()
+    if deadline is not None:
+        th.join(max(0.0, deadline - _time.monotonic()))
+    return not th.is_alive()
+
+
+def finish_reserve(n: int) -> float:
+    """Seconds kept back from the search for what follows it: sequencing each station, the
+    checker and the metrics (about 0.1 ms a task on this machine, measured on 1000 tasks)."""
+    return 0.02 + 2e-4 * n
 
 
 @dataclass
@@ -59,8 +103,15 @@ def _symmetric_pairs(ctx: H.Context) -> list[tuple[int, int]]:
 class Model:
     """One CP-SAT model of 'tasks on m stations, every load <= c' with all side constraints."""
 
-    def __init__(self, ctx: H.Context, c: int, m: int, nonempty: bool, tie_tools: bool = False):
+    def __init__(self, ctx: H.Context, c: int, m: int, nonempty: bool, tie_tools: bool = False,
+                 abort: Optional[Any] = None):
+        """`abort()` is asked while the model is built (in Python, seconds on a 1000-task line):
+        when it says True the build stops with `Aborted`, so no check outlives its time."""
         from ortools.sat.python import cp_model
+
+        def poll(k: int) -> None:
+            if abort is not None and k % 32 == 0 and abort():
+                raise Aborted
 
         self.cp_model = cp_model
         self.solver = None
@@ -83,9 +134,14 @@ class Model:
                 return
             dom.append(ks)
         self.dom = dom
-        self.x = x = {(i, k): model.NewBoolVar(f"x{i}_{k}") for i in range(n) for k in dom[i]}
+        self.x = x = {}
+        for i in range(n):
+            poll(i)
+            for k in dom[i]:
+                x[i, k] = model.NewBoolVar(f"x{i}_{k}")
         self.s = s = []
         for i in range(n):
+            poll(i)
             model.AddExactlyOne(x[i, k] for k in dom[i])
             v = model.NewIntVar(dom[i][0], dom[i][-1], f"s{i}")
             model.Add(v == sum(k * x[i, k] for k in dom[i]))
@@ -99,6 +155,7 @@ class Model:
         self.loads = []
         floor = max(0, inst.total - (m - 1) * c)
         for k in range(1, m + 1):
+            poll(k)
             expr = sum(inst.times[i] * x[i, k] for i in by_station[k])
             load = model.NewIntVar(floor, c, f"load{k}")
             model.Add(load == expr)
@@ -122,7 +179,8 @@ class Model:
         self.y = {}
         if need_y:
             tools = sorted(set().union(*side.tools)) if side.tools else []
-            for tool in tools:
+            for t_no, tool in enumerate(tools):
+                poll(t_no)
                 users = [i for i in range(n) if tool in side.tools[i]]
                 for k in range(1, m + 1):
                     here = [i for i in users if (i, k) in x]
@@ -185,9 +243,15 @@ def feasible(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float, 
     search races CP-SAT (`_portfolio`); with side constraints CP-SAT decides alone."""
     if ctx.side.trivial and portfolio:
         return _portfolio(ctx, c, m, nonempty, time_limit, hint, rotation)
-    model = Model(ctx, c, m, nonempty)
+    deadline = _time.monotonic() + time_limit
+    if not cp_model_ready(deadline):
+        return Check(UNKNOWN)
+    try:
+        model = Model(ctx, c, m, nonempty, abort=lambda: _time.monotonic() > deadline)
+    except Aborted:
+        return Check(UNKNOWN)
     model.hint(hint)
-    status, solver = model.run(time_limit, workers)
+    status, solver = model.run(deadline - _time.monotonic(), workers)
     if status in (FEASIBLE, "optimal"):
         return Check(FEASIBLE, model.plan_from(solver))
     return Check(status)
@@ -216,7 +280,12 @@ def _portfolio(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float
 
     def cp() -> None:
         try:
-            model = Model(ctx, c, m, False)
+            if not cp_model_ready(deadline):
+                return
+            try:
+                model = Model(ctx, c, m, False, abort=lambda: cancelled or _time.monotonic() > deadline)
+            except Aborted:
+                return
             with lock:
                 if cancelled:
                     return
@@ -228,13 +297,15 @@ def _portfolio(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float
         finally:
             done[0] = 1
 
-    def stop_cp() -> None:
+    def stop_cp(wait: Optional[float] = None) -> None:
         nonlocal cancelled
         with lock:
             cancelled = True
             if "model" in result:
                 result["model"].stop()
-        th.join()
+        # The thread may be importing OR-Tools (half a second, once per process), which cannot
+        # be interrupted: past the deadline wait only briefly; it returns on its own after.
+        th.join(wait)
 
     th = threading.Thread(target=cp, daemon=True)
     th.start()
@@ -245,8 +316,14 @@ def _portfolio(ctx: H.Context, c: int, m: int, nonempty: bool, time_limit: float
         raise
     if status in (search.FEASIBLE, search.INFEASIBLE):
         stop_cp()
-    else:
+    elif done[0]:
         th.join()
+        status, plan = result.get("status", UNKNOWN), result.get("plan")
+        status = FEASIBLE if status == "optimal" else status
+    else:
+        # Time is up and CP-SAT has not answered (on a long line it may still be building
+        # its model): stop it rather than wait for it.
+        stop_cp(wait=0.05)
         status, plan = result.get("status", UNKNOWN), result.get("plan")
         status = FEASIBLE if status == "optimal" else status
     if status == FEASIBLE and nonempty and any(not st for st in plan):
@@ -341,12 +418,24 @@ def _search_both_ways(ctx: H.Context, c: int, m: int, time_limit: float, stop: b
 
 
 def run_tie_break(ctx: H.Context, plan: list[list[int]], c: int, nonempty: bool, deadline: float, workers: int) -> tuple[list[list[int]], str]:
-    """Fewest tool-station pairs, then the smallest sum of squared loads, at fixed (c, m)."""
+    """Fewest tool-station pairs, then the smallest sum of squared loads, at fixed (c, m).
+    "optimal" when both stages were proven, "feasible" when a stage ran out of time (the plan
+    is then the best found), "skipped" when there was no time to build the models."""
+    try:
+        return _tie_break(ctx, plan, c, nonempty, deadline, workers)
+    except Aborted:
+        return plan, "skipped"
+
+
+def _tie_break(ctx: H.Context, plan: list[list[int]], c: int, nonempty: bool, deadline: float, workers: int) -> tuple[list[list[int]], str]:
     m = len(plan)
     stages_ok = True
     has_tools = any(ctx.side.tools)
+    late = lambda: _time.monotonic() > deadline  # noqa: E731
+    if not cp_model_ready(deadline, start=deadline - _time.monotonic() >= 0.5):
+        return plan, "skipped"  # OR-Tools is not loaded, and importing it takes longer than is left
     if has_tools:
-        model = Model(ctx, c, m, nonempty, tie_tools=True)
+        model = Model(ctx, c, m, nonempty, tie_tools=True, abort=late)
         model.hint(plan)
         model.model.Minimize(sum(model.y.values()))
         status, solver = model.run(deadline - _time.monotonic(), workers)
@@ -360,7 +449,10 @@ def run_tie_break(ctx: H.Context, plan: list[list[int]], c: int, nonempty: bool,
         best_pairs = None
     if _time.monotonic() >= deadline:
         return plan, "feasible"
-    model = Model(ctx, c, m, nonempty, tie_tools=has_tools)
+    try:
+        model = Model(ctx, c, m, nonempty, tie_tools=has_tools, abort=late)
+    except Aborted:
+        return plan, "feasible" if has_tools else "skipped"
     model.hint(plan)
     if best_pairs is not None:
         model.model.Add(sum(model.y.values()) <= best_pairs)
@@ -380,19 +472,39 @@ def run_tie_break(ctx: H.Context, plan: list[list[int]], c: int, nonempty: bool,
 
 
 def solve(problem: Problem, objective: str, time_limit: float = 10.0, workers: int = 2,
-          tie_break_stages: bool = True, tie_break: Optional[bool] = None, **_: Any) -> Solution:
+          tie_break_stages: bool = True, tie_break: Optional[bool] = None,
+          tie_break_time: Optional[float] = None, progress: Optional[Callable[[Progress], None]] = None,
+          **_: Any) -> Solution:
+    """`time_limit` covers the whole call: set-up, search, tie-breakers, sequencing (the
+    checker and metrics that `solvers.solve` runs after are in `finish_reserve`). The
+    tie-breakers get their own budget, `tie_break_time` (default `TIE_BREAK_TIME`, at most a
+    quarter of the limit), kept back from the search; a search that ends early does not
+    hand them the rest. `progress` is called after the warm start and after every check."""
     from assemplanner.balance.heuristic_solver import pad, unit_plan, _fill_empty
     from assemplanner.balance.solvers import make_solution
 
     if tie_break is not None:
         tie_break_stages = tie_break
     start = _time.monotonic()
-    deadline = start + time_limit
+    end = start + time_limit - min(finish_reserve(problem.n), 0.2 * time_limit)
+    tb_budget = 0.0
+    if tie_break_stages:
+        tb_budget = min(TIE_BREAK_TIME if tie_break_time is None else max(0.0, tie_break_time), 0.25 * time_limit)
+    deadline = end - tb_budget  # the search's
+    if tb_budget >= 0.5:
+        cp_model_ready()  # start the import now (it takes 0.5 s or more): the tie-breakers need it
     spec = prepare(problem, objective)
     ctx = H.Context.build(spec.problem)
     inst = ctx.inst
+    unit = "stations" if spec.objective == "salbp1" else "s"
+
+    def report(stage: str, best: Optional[float], bound: float) -> None:
+        if progress is not None:
+            progress(Progress(stage=stage, objective=spec.objective, best=best, bound=bound, unit=unit,
+                              elapsed=_time.monotonic() - start, iterations=iterations))
+
     # Heuristic incumbent: a small share of the budget, it is only a warm start.
-    uplan = unit_plan(spec, ctx, min(0.3, 0.05 * time_limit))
+    uplan = unit_plan(spec, ctx, min(0.3, 0.05 * time_limit), hard_deadline=deadline)
     plan: Optional[list[list[int]]] = None
     if uplan is not None:
         uplan = pad(uplan, spec)
@@ -412,6 +524,7 @@ def solve(problem: Problem, objective: str, time_limit: float = 10.0, workers: i
     if spec.objective == "salbp1":
         c = spec.c
         ub = len([s for s in plan if s]) if plan is not None else None
+        report("search", ub, lb)
         top = (ub - 1) if ub is not None else (spec.m if spec.m is not None else inst.n + len(spec.problem.station_tools))
         # Downwards from the incumbent: each feasible answer is a better plan at once, and the
         # first infeasible m proves m + 1 optimal (feasibility is monotone in m).
@@ -423,6 +536,7 @@ def solve(problem: Problem, objective: str, time_limit: float = 10.0, workers: i
             if res.status == FEASIBLE:
                 plan = [s for s in res.plan if s]
                 m = len(plan) - 1
+                report("search", len(plan), lb)
                 continue
             if res.status == INFEASIBLE:
                 lb = m + 1
@@ -433,6 +547,7 @@ def solve(problem: Problem, objective: str, time_limit: float = 10.0, workers: i
                 res = feasible(ctx, c, lb, False, deadline - _time.monotonic(), workers, hint=plan, rotation=rotation)
                 if res.status == INFEASIBLE:
                     lb += 1
+                    report("search", len(plan), lb)
                 elif res.status == FEASIBLE:
                     plan = [s for s in res.plan if s]
                     break
@@ -464,7 +579,10 @@ def solve(problem: Problem, objective: str, time_limit: float = 10.0, workers: i
                 best = max(sum(inst.times[i] for i in st) for st in plan)
             elif res.status == INFEASIBLE:
                 proven = max(proven, cv + 1)  # feasibility is monotone in c
+            report("search", spec.seconds(best) if best is not None else None, spec.seconds(proven))
             return res.status
+
+        report("search", spec.seconds(best) if best is not None else None, spec.seconds(proven))
 
         # 1. The bound itself: often optimal, and then a plan there ends the search.
         bound_check = UNKNOWN
@@ -516,18 +634,25 @@ def solve(problem: Problem, objective: str, time_limit: float = 10.0, workers: i
         lb = min(proven, value)
         cap = value
     tb = ""
-    if tie_break_stages and status in ("optimal", "feasible") and _time.monotonic() < deadline:
-        plan, tb = run_tie_break(ctx, plan, cap, spec.fixed, deadline, workers)
+    tb_start = _time.monotonic()
+    tb_deadline = min(tb_start + tb_budget, end)
+    if tie_break_stages and tb_deadline - tb_start > 0.01:
+        report("tie-break", value if spec.objective == "salbp1" else spec.seconds(value),
+               lb if spec.objective == "salbp1" else spec.seconds(lb))
+        plan, tb = run_tie_break(ctx, plan, cap, spec.fixed, tb_deadline, workers)
     elif tie_break_stages:
         tb = "skipped"
+    tb_seconds = _time.monotonic() - tb_start if tie_break_stages else None
     tasks = [H.sequence_station(ctx, st) for st in plan]
     ids = ctx.ids
     lb_out = lb if spec.objective == "salbp1" else spec.seconds(lb)
-    return make_solution(
+    sol = make_solution(
         spec.problem, spec.objective, "exact", [[ids[i] for i in st] for st in tasks], status=status,
         lower_bound=lb_out, lower_bound_reason=spec.lb_reason if lb == spec.lb else _proof(spec, lb),
         iterations=max(1, iterations), time_seconds=_time.monotonic() - start, tie_break=tb,
     )
+    sol.tie_break_seconds = tb_seconds
+    return sol
 
 
 def _station_tools_ok(ctx: H.Context, plan: list[list[int]]) -> bool:

@@ -62,6 +62,11 @@ class Instance:
         return order
 
     @cached_property
+    def topo_index(self) -> dict[int, int]:
+        """Each task's position in `topo` (computed once: sequencing asks it per station)."""
+        return {x: p for p, x in enumerate(self.topo)}
+
+    @cached_property
     def all_preds(self) -> list[int]:
         """Bitmask of transitive predecessors of each task."""
         masks = [0] * self.n

@@ -116,14 +116,18 @@ def construct(ctx: Context, c: int, max_stations: Optional[int], prio: list[floa
     return stations
 
 
-def best_construction(ctx: Context, c: int, max_stations: Optional[int], rng: Optional[random.Random] = None, tries: int = 0) -> Optional[Plan]:
-    """Fewest stations over all rules, both directions, and `tries` randomised runs."""
+def best_construction(ctx: Context, c: int, max_stations: Optional[int], rng: Optional[random.Random] = None, tries: int = 0,
+                      hard_deadline: Optional[float] = None) -> Optional[Plan]:
+    """Fewest stations over all rules, both directions, and `tries` randomised runs. Past
+    `hard_deadline` (the caller's whole time limit) it returns the first plan it has."""
     u = ctx.units.inst
     rules = _rules(u)
     directions = (False,) if ctx.side.station_tools or ctx.side.copies else (False, True)
     best: Optional[Plan] = None
     for prio in rules.values():
         for rev in directions:
+            if best is not None and hard_deadline is not None and _time.monotonic() > hard_deadline:
+                return best
             plan = construct(ctx, c, max_stations, prio, rev)
             if plan is not None and (best is None or len(plan) < len(best)):
                 best = plan
@@ -325,8 +329,7 @@ def sequence_station(ctx: Context, tasks: list[int]) -> list[int]:
     inst = ctx.inst
     order = side.tool_order
     if not any(order[i] for i in tasks):
-        topo = {x: p for p, x in enumerate(inst.topo)}
-        return sorted(tasks, key=topo.__getitem__)
+        return sorted(tasks, key=inst.topo_index.__getitem__)
     pos = {t: k for k, t in enumerate(tasks)}
     need = [0] * len(tasks)
     for k, t in enumerate(tasks):
@@ -377,11 +380,11 @@ def sequence_station(ctx: Context, tasks: list[int]) -> list[int]:
 # ---------------------------------------------------------------------------- drivers
 
 def salbp1(ctx: Context, c: int, max_stations: Optional[int], budget: float, seed: int = 0,
-           lower: Optional[int] = None, patience: int = 10) -> Optional[Plan]:
+           lower: Optional[int] = None, patience: int = 10, hard_deadline: Optional[float] = None) -> Optional[Plan]:
     """A plan of units with few stations for cycle time c (stops early at `lower`)."""
     rng = random.Random(seed)
     deadline = _time.monotonic() + budget
-    best = best_construction(ctx, c, max_stations)
+    best = best_construction(ctx, c, max_stations, hard_deadline=hard_deadline)
     stale = 0
     while (_time.monotonic() < deadline and stale < patience
            and not (best is not None and lower is not None and len(best) <= lower)):
@@ -394,7 +397,7 @@ def salbp1(ctx: Context, c: int, max_stations: Optional[int], budget: float, see
 
 
 def salbp2(ctx: Context, m: int, lo: int, hi: Optional[int], budget: float, seed: int = 0,
-           lower: Optional[int] = None, patience: int = 10) -> Optional[Plan]:
+           lower: Optional[int] = None, patience: int = 10, hard_deadline: Optional[float] = None) -> Optional[Plan]:
     """A plan of units on at most m stations with a small cycle time, searching c in [lo, hi]."""
     deadline = _time.monotonic() + budget
     u = ctx.units.inst
@@ -404,7 +407,7 @@ def salbp2(ctx: Context, m: int, lo: int, hi: Optional[int], budget: float, seed
     # Find a feasible cycle time, then bisect downwards over constructions.
     c = max(lo, -(-u.total // m))
     while True:
-        plan = best_construction(ctx, c, m)
+        plan = best_construction(ctx, c, m, hard_deadline=hard_deadline)
         if plan is not None:
             best, best_c = plan, max(loads_of_units(ctx, plan))
             break

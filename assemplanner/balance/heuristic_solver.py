@@ -16,11 +16,11 @@ from assemplanner.balance.spec import Spec, prepare
 from assemplanner.errors import CheckFailed
 
 
-def unit_plan(spec: Spec, ctx: H.Context, budget: float) -> Optional[H.Plan]:
+def unit_plan(spec: Spec, ctx: H.Context, budget: float, hard_deadline: Optional[float] = None) -> Optional[H.Plan]:
     """The heuristic's best plan of units, or None when it finds none."""
     if spec.objective == "salbp1":
-        return H.salbp1(ctx, spec.c, spec.m, budget, lower=spec.lb)
-    plan = H.salbp2(ctx, spec.m, spec.lb, spec.c, budget, lower=spec.lb)
+        return H.salbp1(ctx, spec.c, spec.m, budget, lower=spec.lb, hard_deadline=hard_deadline)
+    plan = H.salbp2(ctx, spec.m, spec.lb, spec.c, budget, lower=spec.lb, hard_deadline=hard_deadline)
     if plan is not None and spec.c is not None and max(H.loads_of_units(ctx, plan)) > spec.c:
         return None  # above the cycle-time limit
     return plan

@@ -42,6 +42,7 @@ class Solution:
     message: str = ""
     tie_break: str = ""  # optimal | feasible | skipped: status of the tool-change / evenness stages
     metrics: dict[str, Any] = field(default_factory=dict)
+    tie_break_seconds: Optional[float] = None  # the part of time_seconds the tie-breakers took
 
     @property
     def value(self) -> Optional[float]:
@@ -79,6 +80,8 @@ class Solution:
         }
         if self.tie_break:
             d["tie_break"] = self.tie_break
+        if self.tie_break_seconds is not None:
+            d["tie_break_seconds"] = round(self.tie_break_seconds, 4)
         if self.message:
             d["message"] = self.message
         return d
@@ -99,7 +102,24 @@ class Solution:
             message=d.get("message", ""),
             tie_break=d.get("tie_break", ""),
             metrics=dict(d.get("metrics", {})),
+            tie_break_seconds=d.get("tie_break_seconds"),
         )
+
+
+@dataclass
+class Progress:
+    """What a solver reports while it runs (through a `progress` callback; the CLI renders it):
+    the stage ("search" or "tie-break"), the best value found so far and the proven bound
+    (stations for SALBP-1, seconds for SALBP-2; best is None before the first plan), the
+    seconds since the solver started, and the checks made."""
+
+    stage: str
+    objective: str
+    best: Optional[float]
+    bound: Optional[float]
+    unit: str
+    elapsed: float
+    iterations: int = 0
 
 
 def _num(v: Any) -> Any:

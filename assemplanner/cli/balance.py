@@ -39,8 +39,9 @@ def balance(
     max_stations: Optional[int] = typer.Option(None, "--max-stations", min=1, help="At most this many stations."),
     objective: Optional[str] = typer.Option(None, "--objective", help="salbp1 (fewest stations) or salbp2 (shortest cycle time). Default: salbp2 if stations are given, else salbp1."),
     solver: str = typer.Option("exact", "--solver", help="exact | heuristic | reflexion"),
-    time_limit: float = typer.Option(10.0, "--time-limit", min=0.01, help="Seconds the solver may spend."),
+    time_limit: float = typer.Option(10.0, "--time-limit", min=0.01, help="Seconds the whole command may take (reading, solving, tie-breakers, checks)."),
     tie_break: bool = typer.Option(True, "--tie-break/--no-tie-break", help="Break ties by fewest tool changes, then most even loads."),
+    tie_break_time: float = typer.Option(1.0, "--tie-break-time", min=0.0, help="exact: seconds of the time limit kept for the tie-breakers (at most a quarter of it)."),
     json_out: bool = JsonOpt,
     kb: Optional[Path] = KbOpt,
     endpoint: Optional[str] = EndpointOpt,
@@ -51,10 +52,18 @@ def balance(
     evaluator: str = typer.Option("metrics", "--evaluator", help="reflexion: metrics or llm (an LLM judges the feedback)."),
 ) -> None:
     """Balance an assembly line: stations, tasks in order, loads, tools, and the metrics."""
+    import math
+    import time
+
     from assemplanner.balance.solvers import solve
+    from assemplanner.cli import STARTED
     from assemplanner.cli.common import model_from
     from assemplanner.errors import InputError
 
+    for option, value in (("--cycle-time", cycle_time), ("--time-limit", time_limit), ("--tie-break-time", tie_break_time),
+                          ("--target", target_value)):
+        if value is not None and not math.isfinite(value):
+            raise InputError(f"expected a finite number of seconds, got {value}", option)
     problem = load_problem(target, kb, endpoint)
     changes: dict[str, Any] = {}
     if stations is not None:
@@ -67,11 +76,15 @@ def balance(
         changes["max_stations"] = max_stations
     if changes:
         problem = problem.copy_with(**changes)
-    options: dict[str, Any] = {"tie_break": tie_break}
+    options: dict[str, Any] = {"tie_break": tie_break, "tie_break_time": tie_break_time}
     if solver == "reflexion":
         options.update(model=model_from(model), max_iterations=iterations, memory_path=memory,
                        target=target_value, evaluator=evaluator)
-    sol = solve(problem, objective=objective, solver=solver, time_limit=time_limit, **options)
+    # The limit is the whole command's: what start-up and reading took is gone, and printing
+    # the plan needs a moment after the solver (about 0.2 ms a station as a table).
+    left = time_limit - (time.monotonic() - STARTED) - (0.01 + (0.0 if json_out else 2e-4 * problem.n))
+    with progress_display(json_out) as progress:
+        sol = solve(problem, objective=objective, solver=solver, time_limit=max(0.01, left), progress=progress, **options)
     if json_out:
         data = sol.to_dict()
         data["problem"] = problem.name or target
@@ -122,7 +135,66 @@ def render(problem, sol, target: str) -> None:
     if limit:
         out.print(f"│ marks the cycle-time limit, {limit:g} s. Lower bound: {sol.lower_bound_reason or '-'}.")
     if sol.tie_break:
-        out.print(f"Tie-breakers (fewest tool changes, then most even loads): {sol.tie_break}.")
+        spent = f", {sol.tie_break_seconds:.2f} s of the {sol.time_seconds:.2f} s" if sol.tie_break_seconds is not None else ""
+        out.print(f"Tie-breakers (fewest tool changes, then most even loads): {sol.tie_break}{spent}.")
+
+
+class _ProgressLine:
+    """The line a long solve shows on a terminal: stage, best value, bound, elapsed time.
+    Elapsed is computed when rich redraws (4 times a second), so it moves during a long
+    check too; nothing shows for the first second."""
+
+    def __init__(self) -> None:
+        from assemplanner.cli import STARTED
+
+        self.started = STARTED
+        self.last = None
+
+    def update(self, p) -> None:
+        self.last = p
+
+    def __rich__(self):
+        import time
+
+        from rich.text import Text
+
+        elapsed = time.monotonic() - self.started
+        if elapsed < 1.0:
+            return Text("")
+        p = self.last
+        if p is None:
+            return Text(f"balancing ... {elapsed:.1f} s", style="dim")
+        unit = f" {p.unit}" if p.unit != "s" else " s"
+        best = f"{p.best:g}{unit}" if p.best is not None else "none yet"
+        bound = f"{p.bound:g}{unit}" if p.bound is not None else "-"
+        return Text(f"{p.stage}: best {best}, bound {bound}, {p.iterations} checks, {elapsed:.1f} s", style="dim")
+
+
+class progress_display:
+    """A context manager giving the solver's `progress` callback: a live line on stderr when
+    stderr is a terminal (and the plan does not go to it as JSON for a program), else None."""
+
+    def __init__(self, json_out: bool) -> None:
+        import sys
+
+        self.enabled = sys.stderr.isatty()
+        self.live = None
+
+    def __enter__(self):
+        if not self.enabled:
+            return None
+        from rich.live import Live
+
+        from assemplanner.cli.common import console
+
+        line = _ProgressLine()
+        self.live = Live(line, console=console(stderr=True), transient=True, refresh_per_second=4)
+        self.live.__enter__()
+        return line.update
+
+    def __exit__(self, *exc) -> None:
+        if self.live is not None:
+            self.live.__exit__(*exc)
 
 
 def register(app: typer.Typer) -> None:

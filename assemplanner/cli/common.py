@@ -56,8 +56,14 @@ def register_modules(app: typer.Typer, names: tuple[str, ...]) -> None:
 def console(stderr: bool = False):
     from rich.console import Console
 
-    # Errors and notes on stderr are single lines that must not be wrapped mid-path.
-    return Console(stderr=stderr, highlight=False, soft_wrap=stderr)
+    # Errors and notes on stderr are single lines that must not be wrapped mid-path. Output
+    # that goes to a file or a pipe is printed at full width: a program reading it has no
+    # 80 columns to fit (rich's default when it sees no terminal), and cut cells lose data.
+    stream = sys.stderr if stderr else sys.stdout
+    width = None
+    if not (hasattr(stream, "isatty") and stream.isatty()) and not os.environ.get("COLUMNS"):
+        width = 100_000
+    return Console(stderr=stderr, highlight=False, soft_wrap=stderr, width=width)
 
 
 def print_json(data: Any) -> None:
