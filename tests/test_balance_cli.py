@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -11,12 +12,18 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[1]
 VALVE = REPO / "benchmarks" / "data" / "valve" / "valve_table2.json"
+from kbtools import EXE
 from shared_data import SALBP, needs_shared
 
 
-def run(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "assemplanner", *args], capture_output=True, text=True, timeout=300,
-                          env={**__import__("os").environ, "COLUMNS": "160"})
+def run(*args: str, cwd: Path | None = None, env: dict | None = None) -> subprocess.CompletedProcess:
+    """The installed console script (the venv's `assemplanner`), as a user runs it: never
+    `python -m` from the source tree, which would import the tree instead of the install.
+    No COLUMNS: piped output must come out at full width by itself."""
+    assert EXE, "the assemplanner console script is not installed next to this Python"
+    full_env = {k: v for k, v in os.environ.items() if k != "COLUMNS"}
+    full_env.update(env or {})
+    return subprocess.run([EXE, *args], capture_output=True, text=True, timeout=300, cwd=cwd, env=full_env)
 
 
 def test_balance_file_json():
@@ -63,9 +70,7 @@ def test_balance_bad_input_exit_2(tmp_path):
 
 def test_balance_product_from_knowledge_base():
     r = run("balance", "prv1", "--stations", "5", "--cycle-time", "250", "--json")
-    if r.returncode == 2 and "knowledge" in r.stderr.lower() and "prv1" not in r.stderr:
-        pytest.skip(f"knowledge base not available: {r.stderr.strip()}")
-    assert r.returncode == 0, r.stderr
+    assert r.returncode == 0, r.stderr  # the packaged knowledge base ships prv1: no reason to skip
     data = json.loads(r.stdout)
     assert data["status"] == "optimal"
     assert data["metrics"]["NWU"] == 5
@@ -125,3 +130,72 @@ def test_bench_salbp_exits_1_when_instances_fail(tmp_path):
     data = json.loads(r.stdout)  # the report is still printed in full
     assert data["summary"]["errors"] == 1 and data["summary"]["optimal"] == 1
     assert "1 instances could not be read or solved" in r.stderr
+
+
+def test_piped_table_is_not_cut_at_80_columns(tmp_path):
+    long_name = "a-problem-file-with-a-name-long-enough-to-pass-eighty-columns-on-its-own-" + "x" * 20
+    path = tmp_path / f"{long_name}.json"
+    path.write_text(VALVE.read_text(encoding="utf-8"), encoding="utf-8")
+    r = run("balance", str(path), "--solver", "heuristic")
+    assert r.returncode == 0, r.stderr
+    assert "smoothness" in r.stdout and "smoothn…" not in r.stdout
+    assert "valve_table2: SALBP2 by heuristic" in r.stdout  # the file's own name, one line
+    assert any(len(line) > 80 for line in r.stdout.splitlines())
+
+
+def test_non_finite_options_and_times_are_input_errors(tmp_path):
+    for value in ("nan", "inf", "-inf"):
+        r = run("balance", str(VALVE), "--cycle-time", value)
+        assert r.returncode == 2, (value, r.stderr)
+        assert "--cycle-time" in r.stderr and "Traceback" not in r.stderr
+    r = run("balance", str(VALVE), "--time-limit", "inf")
+    assert r.returncode == 2 and "--time-limit" in r.stderr and "Traceback" not in r.stderr
+    big = tmp_path / "big.IN2"
+    big.write_text("3\n1e308\n5\n6\n1,2\n-1,-1\n", encoding="utf-8")
+    r = run("balance", str(big), "--stations", "2")
+    assert r.returncode == 2 and str(big) in r.stderr and "more than the solvers handle" in r.stderr
+    assert "Traceback" not in r.stderr
+    huge = tmp_path / "huge.IN2"
+    huge.write_text("3\n1e400\n5\n6\n1,2\n-1,-1\n", encoding="utf-8")
+    r = run("balance", str(huge), "--stations", "2")
+    assert r.returncode == 2 and f"{huge}:2" in r.stderr and "finite" in r.stderr, r.stderr
+    nan = tmp_path / "nan.json"
+    nan.write_text('{"tasks": [{"id": "1", "time": NaN}], "cycle_time": 5}', encoding="utf-8")
+    r = run("balance", str(nan))
+    assert r.returncode == 2 and "finite" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_tie_break_time_is_its_own_and_reported():
+    r = run("balance", str(VALVE), "--json", "--tie-break-time", "0.5")
+    assert r.returncode == 0, r.stderr
+    data = json.loads(r.stdout)
+    assert data["tie_break"] in ("optimal", "feasible", "skipped")
+    assert 0 <= data["tie_break_seconds"] <= data["time_seconds"]
+    r = run("balance", str(VALVE), "--json", "--no-tie-break")
+    assert "tie_break_seconds" not in json.loads(r.stdout)
+    r = run("balance", str(VALVE))
+    assert "Tie-breakers (fewest tool changes, then most even loads):" in r.stdout and " s of the " in r.stdout
+
+
+def test_bench_works_from_a_regular_install_in_another_folder(tmp_path):
+    """`pip install .` (not editable), then `bench balance` and `bench qa` from an unrelated
+    folder: their data must come with the package, not from the source tree or the cwd."""
+    target = tmp_path / "site"
+    pip = subprocess.run([sys.executable, "-m", "pip", "install", "-q", "--no-deps",
+                          "--target", str(target), str(REPO)], capture_output=True, text=True, timeout=600)
+    assert pip.returncode == 0, pip.stderr
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    env = {"PYTHONPATH": str(target), "ASSEMPLANNER_HOME": str(tmp_path / "home")}
+    code = "import assemplanner, sys; print(assemplanner.__file__)"
+    where = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=elsewhere,
+                           env={**os.environ, **env}).stdout.strip()
+    assert where.startswith(str(target)), where  # the install, not the source tree
+    exe = [str(target / "bin" / "assemplanner")] if (target / "bin" / "assemplanner").exists() else None
+    assert exe, "the regular install has no console script"
+    for args in (("bench", "balance", "--json", "--solver", "heuristic"), ("bench", "qa", "--json")):
+        r = subprocess.run([*exe, *args], capture_output=True, text=True, cwd=elsewhere, timeout=300,
+                           env={**{k: v for k, v in os.environ.items() if k != "ASSEMPLANNER_BENCH_DATA"}, **env})
+        assert r.returncode == 0, (args, r.stderr)
+        data = json.loads(r.stdout)
+        assert data.get("rows") or data.get("questions"), args

@@ -20,7 +20,7 @@ def test_package_list_matches_the_tree():
         for p in (REPO / "assemplanner").rglob("__init__.py")
         if "__pycache__" not in p.parts
     }
-    assert on_disk | {"assemplanner.default_kb", "assemplanner.default_scenes"} == listed
+    assert on_disk | {"assemplanner.default_kb", "assemplanner.default_scenes", "assemplanner.bench_data"} == listed
 
 
 def test_installed_package_carries_the_default_kb():

@@ -15,6 +15,7 @@ A malformed file raises InputError with "file:line".
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 from assemplanner.balance.problem import Problem, Task
@@ -65,6 +66,8 @@ def _number(token: str, where: str, what: str) -> float:
         v = float(token.strip().replace(",", "."))
     except ValueError:
         raise InputError(f"expected {what}, got {token.strip()!r}", where) from None
+    if not math.isfinite(v):
+        raise InputError(f"expected {what} as a finite number, got {token.strip()!r}", where)
     return int(v) if v.is_integer() else v
 
 

@@ -29,6 +29,7 @@ scaled by a common power of ten (`Problem.scale`) and scaled back in the solutio
 from __future__ import annotations
 
 import json
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Optional
@@ -116,8 +117,9 @@ class Problem:
             if t.id in seen:
                 raise InputError(f"task ID {t.id} appears twice", where)
             seen.add(t.id)
-            if t.time is None or not isinstance(t.time, (int, float)) or t.time < 0:
-                raise InputError(f"task {t.id} has no valid time (need a number >= 0, got {t.time!r})", where)
+            if (t.time is None or isinstance(t.time, bool) or not isinstance(t.time, (int, float))
+                    or not math.isfinite(t.time) or t.time < 0):
+                raise InputError(f"task {t.id} has no valid time (need a finite number >= 0, got {t.time!r})", where)
         for a, b in self.precedence:
             for x in (a, b):
                 if x not in seen:
@@ -136,8 +138,9 @@ class Problem:
                 for x in group:
                     if x not in seen:
                         raise InputError(f"{group_name} names task {x}, which does not exist", where)
-        if self.cycle_time is not None and self.cycle_time <= 0:
-            raise InputError(f"cycle time must be positive, got {self.cycle_time}", where or "--cycle-time")
+        if self.cycle_time is not None and (isinstance(self.cycle_time, bool) or not isinstance(self.cycle_time, (int, float))
+                                            or not math.isfinite(self.cycle_time) or self.cycle_time <= 0):
+            raise InputError(f"cycle time must be a finite positive number, got {self.cycle_time!r}", where or "--cycle-time")
         for key in ("stations", "max_stations", "max_tools_per_station"):
             v = getattr(self, key)
             if v is not None and (not isinstance(v, int) or v < 1):

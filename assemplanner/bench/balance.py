@@ -13,7 +13,6 @@ import time as _time
 from pathlib import Path
 from typing import Any, Optional
 
-DATA = Path(__file__).resolve().parents[2] / "benchmarks" / "data" / "valve"
 
 VARIANTS = {
     "table2": ("valve_table2.json", "precedence of the paper's Table 2"),
@@ -36,7 +35,9 @@ def run(solvers: tuple[str, ...] = ("exact", "heuristic"), stations: int = 5, cy
         import ortools.sat.python.cp_model  # noqa: F401
     except ImportError:
         pass
-    base = Path(data_dir) if data_dir else DATA
+    from assemplanner.bench.data import data_dir as bench_data
+
+    base = Path(data_dir) if data_dir else bench_data() / "valve"
     rows = []
     for key, (fname, desc) in VARIANTS.items():
         problem = read_problem(base / fname).copy_with(stations=stations, cycle_time=cycle_time)

@@ -41,13 +41,10 @@ MULTI_HOP = (1, 2, 3, 5)
 
 
 def default_data_dir() -> Path:
-    """The vendored paper data: benchmarks/data/assemplanner-paper in the repository."""
-    here = Path(__file__).resolve()
-    for parent in here.parents:
-        candidate = parent / "benchmarks" / "data" / "assemplanner-paper"
-        if candidate.is_dir():
-            return candidate
-    return Path.cwd() / "benchmarks" / "data" / "assemplanner-paper"
+    """The vendored paper data: benchmarks/data/assemplanner-paper (package data when installed)."""
+    from assemplanner.bench.data import data_dir
+
+    return data_dir() / "assemplanner-paper"
 
 
 def load_gold(path: Path) -> list[dict[str, Any]]:
