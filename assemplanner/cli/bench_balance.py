@@ -14,9 +14,9 @@ from assemplanner.errors import CheckFailed
 
 def bench_balance(
     solver: Optional[list[str]] = typer.Option(None, "--solver", help="Solvers to run (repeatable). Default: exact and heuristic."),
-    stations: int = typer.Option(5, "--stations", min=1),
-    cycle_time: float = typer.Option(250, "--cycle-time"),
-    time_limit: float = typer.Option(10.0, "--time-limit", min=0.01),
+    stations: int = typer.Option(5, "--stations", min=1, help="Number of stations (the paper's valve case: 5)."),
+    cycle_time: float = typer.Option(250, "--cycle-time", help="Cycle-time limit in seconds (the paper's valve case: 250)."),
+    time_limit: float = typer.Option(10.0, "--time-limit", min=0.01, help="Seconds per solve."),
     data: Optional[Path] = typer.Option(None, "--data", help="Folder with valve_table2.json and valve_dataset_json.json."),
     json_out: bool = JsonOpt,
     model: Optional[str] = ModelOpt,
@@ -60,7 +60,7 @@ def bench_salbp(
     every: int = typer.Option(1, "--every", min=1, help="Run every k-th instance only."),
     offset: int = typer.Option(0, "--offset", min=0, help="Start at this instance (with --every)."),
     limit: Optional[int] = typer.Option(None, "--limit", min=1, help="Run at most this many instances."),
-    solver: str = typer.Option("exact", "--solver"),
+    solver: str = typer.Option("exact", "--solver", help="exact | heuristic | reflexion (the tie-breakers are off: pure SALBP)."),
     out: Optional[Path] = typer.Option(None, "--out", help="Also write the JSON report here (written after every instance)."),
     json_out: bool = JsonOpt,
 ) -> None:

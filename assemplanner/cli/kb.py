@@ -167,7 +167,9 @@ def show(
 @kb_app.command("query")
 def query(
     sparql: str = typer.Argument(..., help="A SPARQL query, or @file.rq to read it from a file.", show_default=False),
-    out_format: str = typer.Option("table", "--format", "-f", help="table, json (W3C SPARQL results JSON) or csv."),
+    out_format: Optional[str] = typer.Option(
+        None, "--format", "-f", help="table (the default), json (W3C SPARQL results JSON; --json is the same) or csv.",
+        show_default=False),
     kb: Optional[Path] = KbOpt,
     endpoint: Optional[str] = EndpointOpt,
     as_json: bool = JsonOpt,
@@ -182,10 +184,11 @@ def query(
             sparql = path.read_text(encoding="utf-8")
         except (OSError, UnicodeDecodeError) as exc:
             raise InputError(f"cannot read the query file: {exc}", str(path)) from None
-    if out_format not in ("table", "json", "csv"):
+    if out_format is not None and out_format not in ("table", "json", "csv"):
         raise InputError(f"unknown format {out_format!r} (expected table, json or csv)", "--format")
-    if as_json:
-        out_format = "json"
+    if as_json and out_format not in (None, "json"):
+        raise InputError(f"--json is --format json: it cannot go with --format {out_format} (give one of them)", "--json")
+    out_format = out_format or ("json" if as_json else "table")
     # Prefixes go on the query's first line so that syntax errors keep the user's line numbers.
     text = sparql if "prefix ap:" in sparql.lower() else vocab.SPARQL_PREFIXES.replace("\n", " ") + sparql
     with open_kb(kb, endpoint) as store:

@@ -13,6 +13,7 @@ those documents' graphs as they were, so export followed by ingest is a backup a
 from __future__ import annotations
 
 import hashlib
+import json
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Optional
@@ -52,13 +53,27 @@ def expand_paths(paths: list[Path]) -> list[Path]:
                 rel = p.relative_to(path).parts
                 if any(part.startswith(".") or part == STORE_DIRNAME or part.endswith(".index") for part in rel):
                     continue
-                if p.is_file() and p.suffix.lower() in SUFFIXES and p.name.lower() not in NOT_DOCUMENTS:
+                if (p.is_file() and p.suffix.lower() in SUFFIXES and p.name.lower() not in NOT_DOCUMENTS
+                        and not _json_data_not_document(p)):
                     out.append(p)
         elif path.exists():
             out.append(path)
         else:
             raise InputError("no such file or folder", str(path))
     return list(dict.fromkeys(out))
+
+
+def _json_data_not_document(path: Path) -> bool:
+    """A .json file found in a folder that is valid JSON but not a document model (an object
+    with "products"), such as the paper's question lists beside its documents: a folder walk
+    skips it. A file named on its own is always read (and its errors reported)."""
+    if path.suffix.lower() != ".json":
+        return False
+    try:
+        data = json.loads(path.read_bytes())
+    except (OSError, ValueError):
+        return False  # not readable JSON: let the reader report where
+    return not (isinstance(data, dict) and "products" in data)
 
 
 def read_document(path: Path, fmt: str = "auto", extractor: str = "rules", client: Any = None) -> tuple[Document, dict[str, list[str]]]:
