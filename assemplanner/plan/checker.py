@@ -75,6 +75,15 @@ def _expected_fetches(product: Product, allocation: list[list[int]]) -> dict[tup
     return out
 
 
+def _labels(s: Any) -> list[str]:
+    labels = s.get("labels") if isinstance(s, dict) else None
+    return [x for x in labels if isinstance(x, str)] if isinstance(labels, list) else []
+
+
+def _sid(s: Any, k: int) -> str:
+    return str(s.get("id", f"#{k + 1}")) if isinstance(s, dict) else f"#{k + 1}"
+
+
 class _Report:
     def __init__(self) -> None:
         self.violations: list[dict[str, Any]] = []
@@ -165,7 +174,7 @@ def check_plan(plan: dict[str, Any], product: Product, scene: Optional[Scene]) -
         if not isinstance(s, dict):
             r.add("structure", f"subtask #{pos + 1} is not an object")
             continue
-        sid = str(s.get("id", f"#{pos + 1}"))
+        sid = _sid(s, pos)
         if sid in ids:
             r.add("structure", f"subtask id {sid} is used twice", sid)
         ids.add(sid)
@@ -181,11 +190,11 @@ def check_plan(plan: dict[str, Any], product: Product, scene: Optional[Scene]) -
         last_station = max(last_station, station)
         labels = s.get("labels")
         want_labels = {"pick": ["location", "object"], "place": ["location"], "process": [], "transfer": None}[action]
-        if want_labels is not None and (not isinstance(labels, list) or sorted(labels) != sorted(want_labels)):
+        if want_labels is not None and sorted(_labels(s)) != sorted(want_labels) or not isinstance(labels, list):
             r.add("structure", f"a {action} has labels {labels!r}; expected {want_labels}", sid)
         if action == "process":
             step = s.get("step")
-            if step not in steps:
+            if not isinstance(step, int) or isinstance(step, bool) or step not in steps:
                 r.add("allocation", f"process of step {step!r}, which {product.id} does not have", sid)
                 continue
             if step in processed:
@@ -283,13 +292,12 @@ def check_plan(plan: dict[str, Any], product: Product, scene: Optional[Scene]) -
               ("never placed" in v["message"] or "no process subtask" in v["message"])]
     absent_fetch = sum(1 for v in absent if "never placed" in v["message"])
     total = len(subtasks) + absent_fetch * 2 + (len(absent) - absent_fetch)
-    ok = sum(1 for k, s in enumerate(subtasks) if str(s.get("id", f"#{k + 1}")) not in named) if subtasks else 0
-    loc_total = sum(1 for s in subtasks if isinstance(s, dict) and "location" in (s.get("labels") or [])) + absent_fetch * 2
-    loc_ok = sum(1 for k, s in enumerate(subtasks) if isinstance(s, dict) and "location" in (s.get("labels") or [])
-                 and "location" not in named.get(str(s.get("id", f"#{k + 1}")), set()))
-    obj_total = sum(1 for s in subtasks if isinstance(s, dict) and "object" in (s.get("labels") or [])) + absent_fetch
-    obj_ok = sum(1 for k, s in enumerate(subtasks) if isinstance(s, dict) and "object" in (s.get("labels") or [])
-                 and "object" not in named.get(str(s.get("id", f"#{k + 1}")), set()))
+    listed = [(_sid(s, k), _labels(s)) for k, s in enumerate(subtasks)]
+    ok = sum(1 for sid, _ in listed if sid not in named)
+    loc_total = sum(1 for _, labels in listed if "location" in labels) + absent_fetch * 2
+    loc_ok = sum(1 for sid, labels in listed if "location" in labels and "location" not in named.get(sid, set()))
+    obj_total = sum(1 for _, labels in listed if "object" in labels) + absent_fetch
+    obj_ok = sum(1 for sid, labels in listed if "object" in labels and "object" not in named.get(sid, set()))
     valid = not r.violations
     return {
         "valid": valid,
