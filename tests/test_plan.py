@@ -340,3 +340,26 @@ def test_bench_plan_scores_every_product(home, tmp_path):
     assert row["optimal"] == 1.0
     prv1 = next(c for c in result.cases["full"] if c.name == "prv1")
     assert prv1.plan["cycle_time"] == 240
+
+
+def test_tools_validate_every_call_and_answer_errors_as_observations(kb):
+    from assemplanner.plan.tools import Context, call, openai_tools
+
+    ctx = Context(kb=kb, scene=load_scene())
+    names = {t["function"]["name"] for t in openai_tools(ctx)}
+    assert {"find_product", "get_process", "standard_times", "get_resources", "ask_knowledge", "balance", "locate",
+            "scene_contents", "workstations", "finish"} == names
+    obs, failed = call(ctx, "teleport", {})
+    assert failed and "unknown tool" in obs["error"]
+    obs, failed = call(ctx, "balance", {"product": "prv1", "stations": "five"})
+    assert failed and "stations" in obs["error"]
+    obs, failed = call(ctx, "get_process", {"product": "prv9"})
+    assert failed and "prv9" in obs["error"]
+    obs, failed = call(ctx, "ask_knowledge", {"question": "Which tools does prv1 need?"})
+    assert not failed and "pressing tool" in obs["answer"]
+    obs, failed = call(ctx, "locate", {"item": "P201", "kind": "part"})
+    assert not failed and obs["locations"][0]["shelf"] and obs["quantity"] == 40
+    obs, failed = call(ctx, "locate", {"item": "p999"})
+    assert not failed and obs["locations"] == [] and obs["quantity"] == 0
+    ablated = Context(kb=kb, scene=load_scene(), use_scene=False)
+    assert "locate" not in {t["function"]["name"] for t in openai_tools(ablated)}

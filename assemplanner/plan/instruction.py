@@ -160,7 +160,10 @@ def parse(text: str, catalogue: Sequence[dict[str, Any]], *, stations: Optional[
         unit = (m.group(2) or m.group(4) or "s").lower()
         words_ct = value * 60 if unit.startswith("min") else value
         rest = rest[:m.start()] + " " + rest[m.end():]
-    product, matched = resolve_product(rest, catalogue)
+    try:
+        product, matched = resolve_product(rest, catalogue)
+    except InputError as exc:
+        raise InputError(exc.message, exc.where or "INSTRUCTION") from None
     # Quantities: the first number left once the product ID, stations and cycle time are gone.
     rest_q = re.sub(rf"\b{re.escape(product)}\b", " ", rest, flags=re.I)
     rest_q = re.sub(r"\ban?\s+(dozen|hundred)\b", r"\1", rest_q, flags=re.I)
