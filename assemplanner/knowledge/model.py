@@ -60,10 +60,16 @@ class Step:
     parts: list[PartUsage] = field(default_factory=list)
     line: Optional[int] = None  # 1-based source line
     text: str = ""  # the step as written in the document
+    # Where in a document without lines: "HC2!A5" (sheet and cell), "page 2 line 7", "paragraph 12".
+    location: Optional[str] = None
+
+    @property
+    def where(self) -> Optional[str]:
+        return self.location or (str(self.line) if self.line else None)
 
     def to_dict(self) -> dict[str, Any]:
         d: dict[str, Any] = {"index": self.index, "operation": self.operation}
-        for key in ("description", "op_code", "op_type", "duration", "predecessors", "line", "text"):
+        for key in ("description", "op_code", "op_type", "duration", "predecessors", "line", "location", "text"):
             value = getattr(self, key)
             if value not in (None, "", []):
                 d[key] = value
@@ -81,6 +87,13 @@ class Product:
     title: Optional[str] = None  # the heading, e.g. "Assembly process for connector cm1"
     steps: list[Step] = field(default_factory=list)
     line: Optional[int] = None
+    location: Optional[str] = None  # as Step.location
+    # Where the reader had to choose between two readings of the product's name (kb validate warns).
+    notes: list[str] = field(default_factory=list)
+
+    @property
+    def where(self) -> Optional[str]:
+        return self.location or (str(self.line) if self.line else None)
 
     @property
     def explicit_precedence(self) -> bool:
@@ -98,6 +111,10 @@ class Product:
             d["title"] = self.title
         if self.line is not None:
             d["line"] = self.line
+        if self.location:
+            d["location"] = self.location
+        if self.notes:
+            d["notes"] = list(self.notes)
         d["steps"] = [s.to_dict() for s in self.steps]
         return d
 
@@ -172,12 +189,15 @@ DOCUMENT_SCHEMA: dict[str, Any] = {
                                     },
                                 },
                                 "line": {"type": ["integer", "null"]},
+                                "location": {"type": ["string", "null"]},
                                 "text": {"type": "string"},
                             },
                             "additionalProperties": False,
                         },
                     },
                     "line": {"type": ["integer", "null"]},
+                    "location": {"type": ["string", "null"]},
+                    "notes": {"type": "array", "items": {"type": "string"}},
                 },
                 "additionalProperties": False,
             },
@@ -221,9 +241,15 @@ def products_from_dict(data: dict[str, Any], where: str) -> list[Product]:
                     parts=parts,
                     line=s.get("line"),
                     text=s.get("text", ""),
+                    location=s.get("location"),
                 )
             )
-        products.append(Product(id=p["id"].strip(), kind=p.get("kind", "product"), title=p.get("title"), steps=steps, line=p.get("line")))
+        products.append(
+            Product(
+                id=p["id"].strip(), kind=p.get("kind", "product"), title=p.get("title"), steps=steps, line=p.get("line"),
+                location=p.get("location"), notes=list(p.get("notes", [])),
+            )
+        )
     return products
 
 
@@ -236,7 +262,7 @@ def check_document(doc: Document) -> None:
         raise InputError("no product found (expected a heading such as 'Assembly process for connector cm1')", doc.source)
     seen: dict[str, Product] = {}
     for product in doc.products:
-        where = _where(doc, product.line)
+        where = _where(doc, product.where)
         if not product.id:
             raise InputError("a product has no ID", where)
         if product.id.lower() in seen:
@@ -248,10 +274,22 @@ def check_document(doc: Document) -> None:
         if len(set(indices)) != len(indices):
             dup = next(i for i in indices if indices.count(i) > 1)
             step = [s for s in product.steps if s.index == dup][1]
-            raise InputError(f"product {product.id} numbers two steps {dup}", _where(doc, step.line))
+            raise InputError(f"product {product.id} numbers two steps {dup}", _where(doc, step.where))
+        codes: dict[str, Step] = {}
+        for step in product.steps:
+            if step.op_code:
+                key = step.op_code.strip().casefold()
+                if key in codes:
+                    first = codes[key]
+                    raise InputError(
+                        f"operation code {step.op_code} of {product.id} is given twice (steps {first.index} and "
+                        f"{step.index}{', ' + _at(first) if first.where else ''}); each operation needs its own code",
+                        _where(doc, step.where),
+                    )
+                codes[key] = step
         known = set(indices)
         for step in product.steps:
-            swhere = _where(doc, step.line)
+            swhere = _where(doc, step.where)
             if not step.operation.strip():
                 raise InputError(f"step {step.index} of {product.id} has no operation", swhere)
             for p in step.predecessors or []:
@@ -270,7 +308,7 @@ def check_document(doc: Document) -> None:
         if cycle:
             step = min((s for s in product.steps if s.index in cycle), key=lambda s: (s.line or 0, s.index))
             path = " -> ".join(str(i) for i in cycle)
-            raise InputError(f"precedence cycle in {product.id}: steps {path}", _where(doc, step.line))
+            raise InputError(f"precedence cycle in {product.id}: steps {path}", _where(doc, step.where))
 
 
 def find_cycle(edges: Iterable[tuple[int, int]]) -> Optional[list[int]]:
@@ -302,5 +340,9 @@ def find_cycle(edges: Iterable[tuple[int, int]]) -> Optional[list[int]]:
     return None
 
 
-def _where(doc: Document, line: Optional[int]) -> str:
-    return f"{doc.source}:{line}" if line else doc.source
+def _where(doc: Document, where: Optional[object]) -> str:
+    return f"{doc.source}:{where}" if where else doc.source
+
+
+def _at(step: Step) -> str:
+    return f"line {step.where}" if step.location is None else f"at {step.where}"

@@ -78,6 +78,10 @@ def document_triples(doc: Document) -> list[str]:
             out.append(_t(p, f"<{v.DCTERMS}title>", literal(product.title)))
         if product.line:
             out.append(_t(p, A("sourceLine"), literal(product.line)))
+        if product.location:
+            out.append(_t(p, A("sourceLocation"), literal(product.location)))
+        for note in product.notes:
+            out.append(_t(p, A("readingNote"), literal(note)))
         by_index = {s.index: s for s in product.steps}
         for before, after in product.precedence():
             out.append(_t(iri(v.step_iri(product.id, after)), A("predecessor"), iri(v.step_iri(product.id, before))))
@@ -102,6 +106,8 @@ def document_triples(doc: Document) -> list[str]:
                 out.append(_t(s, A("duration"), literal(float(step.duration))))
             if step.line:
                 out.append(_t(s, A("sourceLine"), literal(step.line)))
+            if step.location:
+                out.append(_t(s, A("sourceLocation"), literal(step.location)))
             if step.text:
                 out.append(_t(s, A("sourceText"), literal(step.text)))
             for tool in step.tools:

@@ -1,4 +1,4 @@
-"""Pieces shared by the readers: decoding, product headings, cells, quantities, times, part lists."""
+"""Pieces shared by the readers: decoding, cells, quantities, times, part lists (product names: naming.py)."""
 
 from __future__ import annotations
 
@@ -7,13 +7,6 @@ from typing import Optional
 
 from assemplanner.errors import InputError
 from assemplanner.knowledge.model import ROLES, PartUsage
-
-# "Assembly process for connector cm1", "## Assembly Process of the pressure reducing valve PRV1:"
-HEADING = re.compile(
-    r"^\s*(?:#+\s*)?assembly\s+process\s+(?:for|of)\s+(?:(?:the|a|an)\s+)?"
-    r"(?:(?P<kind>.*?)\s+)?(?P<id>[A-Za-z][\w.-]*\d[\w.-]*|\d[\w.-]*)\s*[:.]?\s*$",
-    re.IGNORECASE,
-)
 
 # A part number: a token with a digit that is not just a quantity ("p44", "A-1234", "DP4SC0504").
 PART_NUMBER = re.compile(r"^(?=[^\s]*\d)(?=[^\s]*[A-Za-z])[A-Za-z0-9][\w./-]*$")
@@ -43,15 +36,6 @@ def decode(data: bytes, source: str) -> str:
         line = data[: exc.start].count(b"\n") + 1
         raise InputError(f"not UTF-8 text (byte 0x{data[exc.start]:02x} at offset {exc.start})", f"{source}:{line}") from None
     return text
-
-
-def heading(line: str) -> Optional[tuple[str, str]]:
-    """(kind, id) if the line is a product heading."""
-    m = HEADING.match(line)
-    if not m:
-        return None
-    kind = (m.group("kind") or "product").strip().rstrip(":").strip() or "product"
-    return kind.lower(), m.group("id")
 
 
 def parse_time(text: str, where: str) -> Optional[float]:

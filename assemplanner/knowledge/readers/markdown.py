@@ -1,15 +1,18 @@
 """Reader for Markdown work instructions whose steps are in a table.
 
-    # Assembly process for pressure reducing valve prv1
+    # Ball valve bv40 (rev. C)
 
     | Op | Operation      | Description               | Tools        | Parts                        | Time (s) | After |
     |----|----------------|---------------------------|--------------|------------------------------|----------|-------|
     | 10 | Install O-ring | Fit O-ring onto the seat. | O-ring tool  | 1 O-ring p201; 1 seat p202   | 124      |       |
 
-Each product is a heading followed by a table (header names vary: see tabular.py); a table
-with a product column may hold several products under one heading. Text between tables is
-ignored; a heading with no table before the next heading is an error, and so is one
-product in two tables.
+Each product is named above its table and recognised by what the line holds, an ID token with
+or without a kind (naming.py): a heading ("# Work instruction: hydraulic cylinder HC2",
+"## HC2 — double-acting hydraulic cylinder", "# Assembly process for valve prv1"), a line
+"Product: HC2", or a plain title line right above the table, with an optional "Product family:"
+line; else the file name. A table with a product column may hold several products. Header names
+vary (tabular.py). Other text is ignored; a product heading with no table before the next
+heading is an error, and so is one product in two tables.
 """
 
 from __future__ import annotations
@@ -18,12 +21,12 @@ import re
 
 from assemplanner.errors import InputError
 from assemplanner.knowledge.model import Product
-from assemplanner.knowledge.readers.common import heading
-from assemplanner.knowledge.readers.tabular import Row, group_products, map_header
+from assemplanner.knowledge.readers.tabular import Namer, Row, group_products, map_header
 
 NAME = "markdown"
 
 _SEPARATOR = re.compile(r"^\s*\|?\s*:?-{2,}:?\s*(\|\s*:?-{2,}:?\s*)*\|?\s*$")
+_SETEXT = re.compile(r"^\s*(?:=+|-+)\s*$")
 
 
 def detect(text: str) -> float:
@@ -47,20 +50,10 @@ def _cells(line: str) -> list[str]:
 def read(text: str, source: str) -> list[Product]:
     lines = text.splitlines()
     products: list[Product] = []
-    head: tuple[str, str] | None = None
-    head_line = None
-    head_title = None
-    head_used = False
+    namer = Namer(source)
     i = 0
     while i < len(lines):
         line = lines[i]
-        h = heading(line) if line.lstrip().startswith("#") or not line.lstrip().startswith("|") else None
-        if h:
-            if head and not head_used:
-                raise InputError(f"product {head[1]} has no step table", f"{source}:{head_line}")
-            head, head_line, head_title, head_used = h, i + 1, line.lstrip("#").strip(), False
-            i += 1
-            continue
         if line.strip().startswith("|") and i + 1 < len(lines) and _SEPARATOR.match(lines[i + 1]):
             headers = _cells(line)
             mapping = map_header(headers, f"{source}:{i + 1}")
@@ -73,16 +66,16 @@ def read(text: str, source: str) -> list[Product]:
                 j += 1
             if not rows:
                 raise InputError("the step table is empty", f"{source}:{i + 1}")
-            default_id = head[1] if head else None
-            products += group_products(
-                rows, source, default_id, head[0] if head else "product", head_title, head_line
-            )
-            head_used = True
+            products += group_products(rows, source, namer.table(), f"{source}:{i + 1}")
             i = j
             continue
+        if _SETEXT.match(line) and i > 0 and lines[i - 1].strip() and not lines[i - 1].strip().startswith("|"):
+            i += 1  # the underline of a heading already read below
+            continue
+        setext = i + 1 < len(lines) and bool(lines[i + 1].strip()) and bool(_SETEXT.match(lines[i + 1]))
+        namer.line(line, line=i + 1, heading=setext and not line.lstrip().startswith("#"))
         i += 1
-    if head and not head_used:
-        raise InputError(f"product {head[1]} has no step table", f"{source}:{head_line}")
+    namer.finish()
     if not products:
         raise InputError("no step table found (expected a Markdown table under a product heading)", f"{source}:1")
     return products

@@ -6,7 +6,11 @@
     2. Install valve core: ... Tool: general tool. Part: 1 valve core p113. Time: 31 s. After: 1.
 
 Fields after the description: Tool(s), Part(s), Time/Duration, After/Predecessors (any order).
-A line that starts neither a step nor a product continues the step above it.
+A line that starts neither a step nor a product continues the step above it. A product is
+named by a line that holds its ID (naming.py): "Assembly Process for check valve cn1",
+"# Ball valve bv40 (rev. C)", "Product: HC2", "HC2 — hydraulic cylinder", or a plain title line
+("Hydraulic cylinder HC2") after a blank line and right above a step; a "Product family:" line
+gives the product its kind; steps before any name belong to the product the file name names.
 """
 
 from __future__ import annotations
@@ -16,7 +20,10 @@ import re
 from assemplanner.errors import InputError
 from assemplanner.knowledge.model import Product, Step
 from assemplanner.knowledge.optypes import classify
-from assemplanner.knowledge.readers.common import heading, parse_part, parse_refs, parse_time, split_list
+from assemplanner.knowledge.readers.common import parse_part, parse_refs, parse_time, split_list
+from assemplanner.knowledge.readers.naming import name_from_file, name_line
+
+NAME_HINT = "name the product on a line above its steps, e.g. 'Assembly Process for check valve cn1', '# Ball valve bv40' or 'Product: bv40'"
 
 NAME = "numbered"
 
@@ -28,11 +35,16 @@ def detect(text: str) -> float:
     lines = [ln for ln in text.splitlines() if ln.strip()]
     if not lines:
         return 0.0
-    headings = sum(1 for ln in lines if heading(ln))
     steps = sum(1 for ln in lines if STEP.match(ln))
+    headings = sum(1 for ln in lines if not STEP.match(ln) and _strong(ln))
     if not headings:
         return 0.1 if steps else 0.0
     return min(1.0, steps / max(1, len(lines) - headings))
+
+
+def _strong(line: str):
+    name = name_line(line)
+    return name if name is not None and name.strong else None
 
 
 def read(text: str, source: str) -> list[Product]:
@@ -45,22 +57,36 @@ def read(text: str, source: str) -> list[Product]:
             current.steps = [_step(n, body, ln, source) for ln, n, body in pending]
             _resolve_order(current, source)
 
-    for lineno, raw in enumerate(text.splitlines(), start=1):
+    lines = text.splitlines()
+    blank_before = True
+    for lineno, raw in enumerate(lines, start=1):
         line = raw.strip()
         if not line:
+            blank_before = True
             continue
-        head = heading(line)
-        if head:
+        after_blank, blank_before = blank_before, False
+        m = STEP.match(line)
+        name = None if m else name_line(line)
+        if name is not None and not name.strong and not (after_blank and _next_is_step(lines, lineno)):
+            name = None  # a plain line with an ID mid-text: part of a step, not a title
+        if name is not None and name.family:
+            if current is not None and not pending:
+                current.kind = name.kind or current.kind
+            continue
+        if name is not None:
             flush()
             pending = []
-            current = Product(id=head[1], kind=head[0], title=line.lstrip("#").strip(), line=lineno)
+            current = Product(id=name.id, kind=name.kind or "product", title=name.title, line=lineno, notes=name.notes)
             products.append(current)
             continue
-        m = STEP.match(line)
+        if current is None and m:
+            named = name_from_file(source)
+            if named is None:
+                raise InputError(f"a numbered step before any product: {NAME_HINT}", f"{source}:{lineno}")
+            current = Product(id=named[1], kind=named[0] or "product")
+            products.append(current)
         if current is None:
-            raise InputError(
-                "text before the first product heading (expected 'Assembly Process for <type> <id>')", f"{source}:{lineno}"
-            )
+            continue  # a title or preamble before the first product
         if m:
             pending.append((lineno, int(m.group(1)), m.group(2)))
         elif pending:
@@ -70,8 +96,16 @@ def read(text: str, source: str) -> list[Product]:
             raise InputError("expected a numbered step such as '1. Install O-ring: ...'", f"{source}:{lineno}")
     flush()
     if not products:
-        raise InputError("no product heading found (expected 'Assembly Process for <type> <id>')", f"{source}:1")
+        first = next((i for i, ln in enumerate(lines, start=1) if ln.strip()), 1)
+        raise InputError(f"no product named: {NAME_HINT}", f"{source}:{first}")
     return products
+
+
+def _next_is_step(lines: list[str], lineno: int) -> bool:
+    for raw in lines[lineno:]:
+        if raw.strip():
+            return bool(STEP.match(raw.strip()))
+    return False
 
 
 def _step(number: int, body: str, line: int, source: str) -> Step:

@@ -9,8 +9,12 @@ Layout (issue 2, reader 2; paper §3.2, knowledge extraction from process docume
     socket part is the assembly part.
     High-pressure air blow.
 
-A heading "Assembly process for <kind> <id>" opens a product; every non-empty line after it
-is one step, numbered from 1. The operation is the text before the first colon (a line with
+A line that names a product opens it (naming.py): "Assembly process for <kind> <id>", a
+Markdown heading ("# Work instruction: hydraulic cylinder HC2", "## HC2 — double-acting
+hydraulic cylinder"), "Product: HC2", or, before the first product, a plain title line
+("Ball valve bv40 (rev. C)"); a "Product family:" line gives it its kind. Every other non-empty
+line after it is one step, numbered from 1; a line with nothing of a step in it (no word, as in
+a block of base64) is refused with its line number, and separator lines ("-----") are skipped. The operation is the text before the first colon (a line with
 no colon is an operation with no description). Every part ID `pNN` becomes a part usage
 named by the noun phrase the step gives it; role sentences ("X is the base part, and Y is
 the assembly part", "The inspection plate is the tooling", "The connector is the product")
@@ -27,13 +31,10 @@ from typing import Optional
 from assemplanner.errors import InputError
 from assemplanner.knowledge.model import PartUsage, Product, Step
 from assemplanner.knowledge.optypes import classify
+from assemplanner.knowledge.readers.naming import name_line
 
 NAME = "prose"
 
-HEADING = re.compile(
-    r"^\s*(?:#+\s*)?assembly\s+process\s+(?:for|of)\s+(?:(?:a|an|the)\s+)?(?P<rest>[^\n]*?)\s*:?\s*$",
-    re.IGNORECASE,
-)
 PART_ID = re.compile(r"\bp\d+\b", re.IGNORECASE)
 NUMBERED = re.compile(r"^\s*(?:step\s+)?\d+\s*[.)]\s+\S", re.IGNORECASE)
 # Sentence ends: a period, ! or ? followed by space or end; never the point of "0.5 mm".
@@ -87,13 +88,24 @@ _ITEM_END = re.compile(
 _PAREN = re.compile(r"\s*\([^)]*\)")
 
 
+def _heading(line: str, preamble: bool):
+    """The product a line names: any strong name; a plain title line only before the first product."""
+    if NUMBERED.match(line):
+        return None
+    name = name_line(line)
+    if name is None or not (name.strong or preamble):
+        return None
+    return name
+
+
 def detect(text: str) -> float:
     """Confidence (0..1) that `text` is in this layout: headings, then unnumbered step lines."""
     lines = [ln for ln in text.splitlines() if ln.strip()]
-    headings = [ln for ln in lines if HEADING.match(ln) and _split_heading(HEADING.match(ln).group("rest"))]
+    heads = [_heading(ln, False) for ln in lines]
+    headings = [ln for ln, h in zip(lines, heads) if h is not None and not h.family]
     if not headings:
         return 0.0
-    steps = [ln for ln in lines if not HEADING.match(ln)]
+    steps = [ln for ln, h in zip(lines, heads) if h is None]
     if not steps:
         return 0.2
     numbered = sum(1 for ln in steps if NUMBERED.match(ln))
@@ -118,42 +130,54 @@ def read(text: str, source: str) -> list[Product]:
         line = raw.strip()
         if not line:
             continue
-        m = HEADING.match(line)
-        split = _split_heading(m.group("rest")) if m else None
-        if split:
-            kind, pid = split
-            current = Product(id=pid, kind=kind, title=line.lstrip("#").strip(), line=lineno)
+        name = _heading(line, preamble=current is None or not current.steps)
+        if name is not None and name.family:
+            if current is not None and not current.steps:
+                current.kind = name.kind or current.kind
+            continue
+        if name is not None and (name.strong or current is None):
+            current = Product(id=name.id, kind=name.kind or "product", title=name.title, line=lineno, notes=name.notes)
             products.append(current)
             continue
         if current is None:
             continue  # a title or preamble before the first product heading
+        if _SEPARATOR_LINE.match(line):
+            continue
         # A bulleted list ("- Install ...", "• Install ...") is the same list of steps.
         body = re.sub(r"^(?:[-*\u2022\u2013]\s+)", "", line)
+        if not _has_words(body):
+            shown = line if len(line) <= 40 else line[:37] + "..."
+            raise InputError(
+                f"this line has nothing of a step in it (no operation, part, tool or sentence): {shown!r}",
+                f"{source}:{lineno}",
+            )
         current.steps.append(_step(len(current.steps) + 1, body, lineno, line))
     if not products:
         first = next((i for i, ln in enumerate(text.splitlines(), start=1) if ln.strip()), 1)
         raise InputError(
-            "no product heading found (expected a line such as 'Assembly process for connector cm1')",
+            "no product named: put a line naming it above its steps, e.g. 'Assembly process for connector cm1', "
+            "'# Ball valve bv40' or 'Product: bv40'",
             f"{source}:{first}",
         )
     return products
 
 
+_SEPARATOR_LINE = re.compile(r"^[\W_]{3,}$")
+# A word of a sentence: letters (lower-case after the first, or a short acronym), a part ID or a number.
+_WORD = re.compile(r"^(?:[^\W\d_][^\W\d_A-Z]+(?:[-'][^\W\d_]+)*|[A-Z]{2,5}|[A-Za-z]{1,3}\d+|\d+(?:[.,]\d+)?%?)$")
+
+
+def _has_words(line: str) -> bool:
+    """Whether a line has something of a step: real words, not a blob of base64 or symbols."""
+    tokens = [t.strip(".,;:!?()[]\"'«»") for t in line.split()]
+    words = [t for t in tokens if t and _WORD.match(t) and not t[0].isdigit()]
+    if not words:
+        return False
+    letters = sum(len(t) for t in tokens if t)
+    return sum(len(w) for w in words) * 4 >= letters  # words are at least a quarter of the line
+
+
 # ---------------------------------------------------------------------------- headings and steps
-
-
-def _split_heading(rest: str) -> Optional[tuple[str, str]]:
-    words = rest.split()
-    if not words or len(words) > 8:
-        return None
-    if rest.endswith("."):
-        # "Assembly process for connector cm1." is a heading; "... for the connector is below." is not.
-        if not re.search(r"\d", words[-1]):
-            return None
-        words[-1] = words[-1].rstrip(".")
-    pid = words[-1].strip(" :")
-    kind = " ".join(words[:-1]).strip() or "product"
-    return kind.lower(), pid
 
 
 def _step(index: int, line: str, lineno: int, raw: Optional[str] = None) -> Step:

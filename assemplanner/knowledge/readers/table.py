@@ -1,61 +1,68 @@
 """Reader for CSV/TSV routing sheets: one row per step, flexible headers (see tabular.py).
 
-The product comes from a product column, else from a heading line before the header
-('# Assembly process for pump pm2', or a line holding only the product ID), else from the
-file name ('prv1.csv' -> prv1). List cells separate items with ';'. The delimiter (',', ';',
-tab) is detected from the header line.
+The product comes from a product column (its cells split into kind and ID: 'ball valve bv40'),
+else from the lines above the header row, read like headings (naming.py: '# Assembly process
+for pump pm2', 'Hydraulic cylinder HC2' over 'Product family: hydraulic cylinders',
+'Product:,HC2'), else from the file name ('prv1.csv', 'ball_valve_bv40.csv'). List cells
+separate items with ';'. The delimiter (',', ';', tab) is detected from the header line.
 """
 
 from __future__ import annotations
 
 import csv
 import io
-import re
-from pathlib import PurePath
 
 from assemplanner.errors import InputError
 from assemplanner.knowledge.model import Product
-from assemplanner.knowledge.readers.common import heading
-from assemplanner.knowledge.readers.tabular import Row, column_key, group_products, map_header
+from assemplanner.knowledge.readers.tabular import Namer, Row, column_key, group_products, is_header, map_header
 
 NAME = "table"
+_DELIMITERS = ("\t", ";", ",")
 
 
 def detect(text: str) -> float:
-    first = next((ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")), "")
-    for delim in ("\t", ";", ","):
-        cells = first.split(delim)
-        if len(cells) >= 2 and any(column_key(c) in ("operation", "description") for c in cells):
-            return 0.8
+    for line in text.splitlines()[:50]:
+        if line.strip() and not line.lstrip().startswith("#"):
+            for delim in _DELIMITERS:
+                cells = line.split(delim)
+                if len(cells) >= 2 and any(column_key(c) in ("operation", "description") for c in cells):
+                    return 0.8
     return 0.0
+
+
+def _header_delimiter(line: str):
+    for delim in sorted(_DELIMITERS, key=line.count, reverse=True):
+        if line.count(delim) and is_header(next(csv.reader([line], delimiter=delim), [])):
+            return delim
+    return None
 
 
 def read(text: str, source: str) -> list[Product]:
     lines = text.splitlines()
-    title = None
-    kind = "product"
-    default_id = None
-    head_line = None
-    start = 0
-    # Lines before the header row: a heading or a bare product ID.
+    namer = Namer(source)
+    start = None
+    delim = None
     for i, line in enumerate(lines):
-        stripped = line.strip().strip(",;\t").strip()
-        if not stripped:
+        if not line.strip():
             continue
-        h = heading(stripped)
-        if h:
-            kind, default_id, title, head_line = h[0], h[1], stripped.lstrip("#").strip(), i + 1
-            continue
-        if stripped.startswith("#"):
-            continue
-        start = i
-        break
-    else:
-        raise InputError("the routing sheet is empty (no header row)", f"{source}:1")
-    header_line = lines[start]
-    delim = max(("\t", ";", ","), key=header_line.count)
-    if header_line.count(delim) == 0:
-        raise InputError("cannot find the column delimiter (expected ',', ';' or tab)", f"{source}:{start + 1}")
+        delim = _header_delimiter(line)
+        if delim:
+            start = i
+            break
+    if start is None:
+        first = next((i for i, ln in enumerate(lines) if ln.strip()), None)
+        if first is None:
+            raise InputError("the routing sheet is empty (no header row)", f"{source}:1")
+        candidate = lines[first]
+        if not any(d in candidate for d in _DELIMITERS):
+            raise InputError("cannot find the column delimiter (expected ',', ';' or tab)", f"{source}:{first + 1}")
+        d = max(_DELIMITERS, key=candidate.count)
+        map_header(next(csv.reader([candidate], delimiter=d), []), f"{source}:{first + 1}")
+        raise InputError("no header row with an Operation column and another known column", f"{source}:{first + 1}")
+    # Lines above the header: a heading, a title, 'Product:,HC2', 'Product family;hydraulic cylinders'.
+    for i in range(start):
+        cells = [c.strip() for c in next(csv.reader([lines[i]], delimiter=delim), [])] if lines[i].strip() else []
+        namer.line(" ".join(c for c in cells if c) if len(cells) > 1 else lines[i], line=i + 1)
     body = "\n".join(lines[start:])
     reader = csv.reader(io.StringIO(body), delimiter=delim)
     try:
@@ -79,8 +86,6 @@ def read(text: str, source: str) -> list[Product]:
         raise InputError(f"malformed row: {exc}", f"{source}:{start + reader.line_num}") from None
     if not rows:
         raise InputError("the routing sheet has a header but no rows", f"{source}:{start + 1}")
-    if default_id is None and "product" not in mapping.values():
-        stem = PurePath(source).stem
-        if re.fullmatch(r"[A-Za-z][\w.-]*\d[\w.-]*|\d[\w.-]*", stem):
-            default_id = stem
-    return group_products(rows, source, default_id, kind, title, head_line)
+    context = namer.table()
+    namer.finish()
+    return group_products(rows, source, context, f"{source}:{start + 1}")

@@ -17,7 +17,8 @@ Header names vary between factories; each column is recognised by the first alia
 | kind         | type, product type, family, kind                                                  |
 
 A step's operation may be written as "Operation: description" in one cell. Predecessors refer
-to op codes when the table has an op column, else to step numbers.
+to op codes when the table has an op column (a code given twice, or an After value that is no
+code, is an error: never a row position), else to step numbers.
 """
 
 from __future__ import annotations
@@ -30,6 +31,7 @@ from assemplanner.errors import InputError
 from assemplanner.knowledge.model import Product, Step
 from assemplanner.knowledge.optypes import classify
 from assemplanner.knowledge.readers.common import normalize_op_code, parse_part, parse_refs, parse_time, split_list
+from assemplanner.knowledge.readers.naming import clean_kind, product_key, split_name
 
 ALIASES = {
     "step": ("step", "step no", "no", "nr", "num", "number", "#", "seq", "sequence", "index", "step number"),
@@ -57,16 +59,39 @@ def column_key(header: str) -> Optional[str]:
 
 @dataclass
 class Row:
-    line: int
+    """One step row: its cells by column key, and where it is (a line, or a sheet cell / page for office files)."""
+
+    line: Optional[int]
     cells: dict[str, str] = field(default_factory=dict)
+    location: Optional[str] = None  # "HC2!A5", "page 2", "table 1 row 3"; None: the line says where
+    cell_locations: dict[str, str] = field(default_factory=dict)  # column key -> "HC2!F5"
+
+    def at(self, source: str, key: Optional[str] = None) -> str:
+        where = self.cell_locations.get(key or "") or self.location or self.line
+        return f"{source}:{where}" if where else source
+
+
+@dataclass
+class Context:
+    """What the document says about the product of a table, above it: a heading, a title, a family line."""
+
+    id: Optional[str] = None
+    kind: Optional[str] = None
+    title: Optional[str] = None
+    line: Optional[int] = None
+    location: Optional[str] = None
+    notes: list[str] = field(default_factory=list)
+    origin: str = "document"  # "file": only the file name names it
+
+
+NAME_HINT = (
+    "name the product above the table (a heading such as '# Ball valve bv40', or a line 'Product: bv40') "
+    "or in a Product column"
+)
 
 
 def map_header(headers: list[str], where: str) -> dict[int, str]:
-    mapping: dict[int, str] = {}
-    for i, h in enumerate(headers):
-        key = column_key(h)
-        if key and key not in mapping.values():
-            mapping[i] = key
+    mapping = header_keys(headers)
     if "operation" not in mapping.values() and "description" not in mapping.values():
         raise InputError(
             f"the table has no operation column (headers: {', '.join(h.strip() for h in headers)}); "
@@ -76,12 +101,29 @@ def map_header(headers: list[str], where: str) -> dict[int, str]:
     return mapping
 
 
+def header_keys(headers: list[str]) -> dict[int, str]:
+    mapping: dict[int, str] = {}
+    for i, h in enumerate(headers):
+        key = column_key(h)
+        if key and key not in mapping.values():
+            mapping[i] = key
+    return mapping
+
+
+def is_header(cells: list[str]) -> bool:
+    """A row that heads a step table: an operation (or description) column and at least one other known column."""
+    keys = set(header_keys(cells).values())
+    return bool(keys & {"operation", "description"}) and len(keys) >= 2
+
+
 def rows_to_steps(rows: list[Row], source: str, product_id: str) -> list[Step]:
     steps: list[Step] = []
-    has_op = any(r.cells.get("op") for r in rows)
-    refs: list[tuple[Step, list[str], str]] = []
+    has_op = any(r.cells.get("op", "").strip() for r in rows)
+    refs: list[tuple[Step, list[str], Row]] = []
+    by_code: dict[str, Step] = {}
+    code_row: dict[str, Row] = {}
     for position, row in enumerate(rows, start=1):
-        where = f"{source}:{row.line}"
+        where = row.at(source)
         c = row.cells
         operation = c.get("operation", "").strip()
         description = c.get("description", "").strip()
@@ -91,69 +133,210 @@ def rows_to_steps(rows: list[Row], source: str, product_id: str) -> list[Step]:
             operation, _, description = operation.partition(":")
         operation, description = operation.strip().rstrip("."), description.strip()
         if not operation:
-            raise InputError(f"step {position} of {product_id} has no operation", where)
+            raise InputError(f"step {position} of {product_id} has no operation", row.at(source, "operation"))
         index = position
         if c.get("step", "").strip():
             raw = c["step"].strip().rstrip(".")
             if not raw.isdigit():
-                raise InputError(f"step number {raw!r} is not a whole number", where)
+                raise InputError(f"step number {raw!r} is not a whole number", row.at(source, "step"))
             index = int(raw)
+        code = normalize_op_code(c.get("op", ""))
         step = Step(
             index=index,
             operation=operation,
             description=description,
-            op_code=normalize_op_code(c.get("op", "")),
+            op_code=code,
             op_type=classify(operation, description),
-            duration=parse_time(c.get("time", ""), where),
+            duration=parse_time(c.get("time", ""), row.at(source, "time")),
             tools=split_list(c.get("tools", "")),
             parts=[parse_part(item) for item in split_list(c.get("parts", ""))],
             line=row.line,
+            location=row.location,
             text=" | ".join(v for v in c.values() if v),
         )
+        if code:
+            key = _code_key(code)
+            if key in by_code:
+                first = code_row[key]
+                raise InputError(
+                    f"operation code {code} of {product_id} is given twice (first at {first.at(source).rsplit(':', 1)[-1]}); "
+                    "each operation needs its own code",
+                    row.at(source, "op"),
+                )
+            by_code[key], code_row[key] = step, row
         steps.append(step)
         if c.get("after", "").strip():
-            refs.append((step, parse_refs(c["after"], where), where))
-    by_code = {s.op_code.split()[-1] if s.op_code else "": s.index for s in steps if s.op_code}
+            refs.append((step, parse_refs(c["after"], row.at(source, "after")), row))
     by_index = {str(s.index): s.index for s in steps}
-    for step, items, where in refs:
+    for step, items, row in refs:
         preds = []
         for ref in items:
-            key = ref.lower().lstrip("0") or "0"
-            if has_op and key in by_code:
-                preds.append(by_code[key])
+            if has_op:
+                # In a table with operation codes, After names codes: never a row position.
+                target = by_code.get(_code_key(normalize_op_code(ref) or ref))
+                if target is None:
+                    raise InputError(
+                        f"step {step.index} of {product_id} comes after operation {ref}, which does not exist "
+                        f"(After names operation codes; codes here: {_codes(by_code)})",
+                        row.at(source, "after"),
+                    )
+                preds.append(target.index)
             elif ref in by_index:
                 preds.append(by_index[ref])
             else:
-                what = "operation" if has_op else "step"
-                raise InputError(f"step {step.index} of {product_id} comes after {what} {ref}, which does not exist", where)
+                raise InputError(f"step {step.index} of {product_id} comes after step {ref}, which does not exist",
+                                 row.at(source, "after"))
         step.predecessors = preds
     return steps
 
 
-def group_products(
-    rows: list[Row], source: str, default_id: Optional[str], default_kind: str, title: Optional[str], line: Optional[int]
-) -> list[Product]:
-    """Split rows by their product column (or use the default product) and build products in first-seen order."""
+def _code_key(code: str) -> str:
+    return code.strip().casefold()
+
+
+def _codes(by_code: dict[str, Step]) -> str:
+    codes = [s.op_code.split()[-1] if s.op_code.startswith("op ") else s.op_code for s in by_code.values() if s.op_code]
+    return ", ".join(codes[:12]) + (" ..." if len(codes) > 12 else "")
+
+
+def group_products(rows: list[Row], source: str, context: Optional[Context], where: str) -> list[Product]:
+    """Split rows by their product column (or give them the product named above the table), in first-seen order.
+
+    A product cell is split into kind and ID like a heading ('ball valve bv40' -> ball valve, bv40), and
+    IDs compare case-insensitively, so 'bv40', 'BV40' and 'ball valve bv40' rows are one product.
+    `where` is the table's header, for the error when nothing names a product.
+    """
+    context = context or Context()
+    default_key = product_key(context.id) if context.id else None
     groups: dict[str, list[Row]] = {}
+    ids: dict[str, str] = {}
     kinds: dict[str, str] = {}
-    first_line: dict[str, int] = {}
     for row in rows:
-        pid = row.cells.get("product", "").strip() or default_id
-        if not pid:
-            raise InputError("no product for this row (add a product column or a heading)", f"{source}:{row.line}")
-        groups.setdefault(pid, []).append(row)
-        first_line.setdefault(pid, row.line)
+        cell = row.cells.get("product", "").strip()
+        if cell:
+            kind, pid = split_name(cell)
+        elif context.id:
+            kind, pid = None, context.id
+        else:
+            raise InputError(f"no product for this step row: {NAME_HINT}", row.at(source))
+        key = product_key(pid)
+        groups.setdefault(key, []).append(row)
+        ids.setdefault(key, context.id if key == default_key else pid)
         if row.cells.get("kind", "").strip():
-            kinds.setdefault(pid, row.cells["kind"].strip().lower())
+            kinds.setdefault(key, clean_kind(row.cells["kind"]) or "product")
+        elif kind:
+            kinds.setdefault(key, kind)
     products = []
-    for pid, prow in groups.items():
+    unnamed_heading = context.id and default_key not in groups and context.origin != "file"
+    for key, prow in groups.items():
+        pid = ids[key]
+        is_default = key == default_key
+        notes = list(context.notes) if is_default else []
+        if unnamed_heading and len(groups) == 1:
+            notes.append(
+                f"the heading {context.title or context.id!r} names {context.id}, but the product column names {pid}; "
+                f"read as product {pid}"
+            )
+        kind = kinds.get(key) or (context.kind if is_default or len(groups) == 1 and unnamed_heading else None)
         products.append(
             Product(
                 id=pid,
-                kind=kinds.get(pid, default_kind),
-                title=title if pid == default_id else None,
+                kind=kind or "product",
+                title=context.title if is_default else None,
                 steps=rows_to_steps(prow, source, pid),
-                line=line if pid == default_id and line else first_line[pid],
+                line=context.line if is_default and context.line else prow[0].line,
+                location=context.location if is_default and context.location else prow[0].location,
+                notes=notes,
             )
         )
     return products
+
+
+class Namer:
+    """Follows the lines above step tables and says which product each table holds (issue 12 §1).
+
+    A strong name (a heading, 'Product: HC2', 'Assembly process for ...') holds until the next
+    one; a weak one (a plain title line such as 'Hydraulic cylinder HC2') counts only for the
+    next table and only while no other text comes between (except when it opens the document);
+    a 'Product family:' line gives the next table's product its kind. Without any of these the
+    file name can name the product ('bv40.md', 'ball_valve_bv40.xlsx').
+    """
+
+    def __init__(self, source: str, file_default: bool = True):
+        self.source = source
+        self.strong: Optional[Context] = None
+        self.strong_heading = False
+        self.used = True
+        self.weak: Optional[Context] = None
+        self.family: Optional[str] = None
+        self.seen_text = False
+        self.fallback: Optional[Context] = None
+        if file_default:
+            from assemplanner.knowledge.readers.naming import name_from_file
+
+            named = name_from_file(source)
+            if named:
+                self.fallback = Context(id=named[1], kind=named[0], origin="file")
+
+    def line(self, text: str, line: Optional[int] = None, location: Optional[str] = None, heading: bool = False) -> None:
+        from assemplanner.knowledge.readers.naming import name_line
+
+        if not text.strip():
+            return
+        name = name_line(text, heading=heading)
+        where = location or line
+        if name is None:
+            self.seen_text = True
+            if self.weak is not None and not self.weak_opens:
+                self.weak = None
+            return
+        if name.family:
+            self.family = name.kind
+            return
+        ctx = Context(id=name.id, kind=name.kind, title=name.title, line=line, location=location, notes=list(name.notes))
+        if not name.strong:
+            self.weak, self.weak_opens = ctx, not self.seen_text
+            self.seen_text = True
+            return
+        is_heading = heading or text.lstrip().startswith("#")
+        if self.strong is not None and not self.used:
+            if product_key(self.strong.id) == product_key(ctx.id):
+                self.strong.kind = self.strong.kind or ctx.kind
+                return
+            if is_heading == self.strong_heading:
+                raise InputError(f"product {self.strong.id} has no step table", self._at(self.strong))
+            ctx.notes.append(
+                f"{self.strong.title!r} ({self._at(self.strong).rsplit(':', 1)[-1]}) names {self.strong.id} and "
+                f"{ctx.title!r} names {ctx.id} for one table; read as product {ctx.id}"
+            )
+        self.strong, self.strong_heading, self.used = ctx, is_heading, False
+        self.weak = None
+        self.seen_text = True
+
+    weak_opens = False
+
+    def table(self) -> Optional[Context]:
+        """The product context of the table that starts here."""
+        if self.strong is not None and not self.used:
+            ctx = self.strong
+        elif self.weak is not None:
+            ctx = self.weak
+        elif self.strong is not None:
+            ctx = self.strong
+        else:
+            ctx = self.fallback
+        if ctx is not None and self.family:
+            ctx = Context(**{**ctx.__dict__, "kind": self.family, "notes": list(ctx.notes)})
+        self.used = True
+        self.weak = None
+        self.family = None
+        self.seen_text = True
+        return ctx
+
+    def finish(self) -> None:
+        if self.strong is not None and not self.used:
+            raise InputError(f"product {self.strong.id} has no step table", self._at(self.strong))
+
+    def _at(self, ctx: Context) -> str:
+        where = ctx.location or ctx.line
+        return f"{self.source}:{where}" if where else self.source

@@ -1,0 +1,293 @@
+"""Product naming: which product a heading, a title line, a product cell, a sheet or a file names.
+
+Issue 12 §1. Plants title work instructions in many ways ("# Work instruction: hydraulic
+cylinder HC2", "## HC2 — double-acting hydraulic cylinder", "# Ball valve bv40 (rev. C)",
+"Product: HC2", a title line over a "Product family: hydraulic cylinders" line), so a product
+is recognised by what a line contains, not by a fixed opening phrase: an ID token (letters and
+digits in one token: HC2, bv40, PRV-1, cm16; digits alone only after a label or "Assembly
+process for"), with or without a kind and decoration (revisions, dates, parentheses, markup).
+
+Every place that names a product (a heading, a product column, a sheet, a file name) splits
+kind and ID with the same `split_name`, and IDs compare case-insensitively (`product_key`), so
+"bv40", "BV40" and "ball valve bv40" are one product. Where a line allows two readings (two ID
+tokens in one heading), the first is taken and the reading is recorded as a note that
+`kb validate` reports.
+"""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+from dataclasses import dataclass, field
+from pathlib import PurePath
+from typing import Optional
+
+# A token of letters, digits and inner . / + - (never ending in punctuation).
+_TOKEN = re.compile(r"[^\W_](?:[\w./+-]*[^\W_])?")
+_HAS_LETTER = re.compile(r"[^\W\d_]")
+# Tokens with letters and digits that are measures, ordinals or counts, not product IDs.
+_MEASURE = re.compile(
+    r"^\d+(?:[.,]\d+)?(?:mm|cm|dm|m|km|um|µm|kg|g|mg|t|s|ms|min|h|hrs?|bar|mbar|pa|kpa|mpa|n|nm|kn|v|mv|kv|a|ma|w|kw|"
+    r"hz|khz|l|ml|psi|rpm|x|pcs|pc|st|nd|rd|th|d|k|°c|c|f)$",
+    re.IGNORECASE,
+)
+_REVISION_TOKEN = re.compile(r"^(?:rev|revision|ver)\.?\d[\w.]*$", re.IGNORECASE)
+# A word before a token that makes it something else than a product ID ("step 10", "ISO 9001", "page 2").
+_NOT_BEFORE = {
+    "step", "op", "operation", "page", "section", "chapter", "figure", "fig", "table", "appendix", "annex", "rev",
+    "revision", "version", "ver", "issue", "edition", "drawing", "dwg", "iso", "din", "en", "station", "line",
+    "cell", "workstation", "sheet", "doc", "document", "form", "no", "nr", "release",
+}
+# Decoration around a name: "(rev. C)", "[draft]", "rev. C", "version 2.1", "2026-03-01", "page 1 of 3".
+_DECORATION = [
+    re.compile(r"\([^()]*\)|\[[^\[\]]*\]|\{[^{}]*\}"),
+    re.compile(r"\b(?:rev(?:ision)?|ver(?:sion)?|issue|edition|release)\b\.?\s*[:#]?\s*[\w.]+", re.IGNORECASE),
+    re.compile(r"\bpage\s+\d+(?:\s+of\s+\d+)?", re.IGNORECASE),
+    re.compile(r"\b\d{4}-\d{1,2}-\d{1,2}\b|\b\d{1,2}[./]\d{1,2}[./]\d{2,4}\b"),
+    re.compile(r"\b(?:draft|final|approved|released|obsolete|copy)\b", re.IGNORECASE),
+]
+_SEGMENTS = re.compile(r"\s+[-–—]+\s+|\s*[–—]+\s*|\s*\|\s*|:\s+|\s+/\s+")
+
+PRODUCT_LABELS = {
+    "product", "product id", "product no", "product number", "product name", "product code", "model", "model no",
+    "model number", "article", "article no", "article number", "item no", "product assembly",
+}
+FAMILY_LABELS = {
+    "product family", "family", "product type", "product group", "product line", "product kind", "kind", "type",
+    "series", "category", "product category",
+}
+_DOC_WORDS = (
+    r"assembly\s+process|assembly\s+sequence|assembly\s+instructions?|assembly\s+routing|work\s+instructions?|"
+    r"process\s+sheet|routing\s+sheet|routing|operation\s+sheet|process\s+plan|bill\s+of\s+process|"
+    r"manufacturing\s+instructions?|standard\s+work|instructions?|procedure|sop|title|document|subject|job"
+)
+_DOC_LABEL = re.compile(rf"^(?:{_DOC_WORDS})\b", re.IGNORECASE)
+# "Assembly process for", "Work instruction for the", "Assembly of", "How to assemble the".
+_DOC_PREFIX = re.compile(
+    rf"^(?:(?:the\s+)?(?:{_DOC_WORDS})\s+(?:for|of)\s+|assembly\s+of\s+|assembling\s+|how\s+to\s+assemble\s+)"
+    r"(?:(?:the|a|an)\s+)?",
+    re.IGNORECASE,
+)
+_LABEL = re.compile(r"^(?P<label>[^\W\d_][\w .#/&-]{0,40}?)\s*[:：]\s*(?P<value>\S.*)$")
+# Words a kind does not end or start with: "hydraulic cylinder HC2 assembly", "the valve".
+_KIND_EDGE = re.compile(
+    rf"^(?:(?:the|a|an|for|of)\s+)+|(?:\s+(?:{_DOC_WORDS}|assembly|for|of|the|and|with|to))+$", re.IGNORECASE
+)
+_DEFAULT_NAMES = re.compile(
+    r"^(?:sheet|tabelle|feuil|hoja|foglio|blad|arkusz|book|mappe|document|doc|untitled|table|tab|page)\s*\d*$",
+    re.IGNORECASE,
+)
+MAX_TITLE_WORDS = 8
+
+
+@dataclass
+class Name:
+    """What a line says about a product: `id` None for a family line (kind only)."""
+
+    id: Optional[str]
+    kind: Optional[str]  # None when the line names no kind
+    title: str  # the line without markup
+    strong: bool  # a heading, a labelled line or "Assembly process for ...": a plain title line is weak
+    notes: list[str] = field(default_factory=list)
+
+    @property
+    def family(self) -> bool:
+        return self.id is None
+
+
+def product_key(product_id: str) -> str:
+    """The key two spellings of one product ID share ('BV40' and 'bv40')."""
+    return unicodedata.normalize("NFKC", product_id).strip().casefold()
+
+
+def is_id_token(token: str) -> bool:
+    return (
+        any(c.isdigit() for c in token)
+        and bool(_HAS_LETTER.search(token))
+        and not _MEASURE.match(token)
+        and not _REVISION_TOKEN.match(token)
+    )
+
+
+def name_line(line: str, heading: bool = False) -> Optional[Name]:
+    """The product (or product family) a document line names, or None.
+
+    `heading` says the layout marks the line as a heading (a Word heading style); Markdown
+    '#' headings and bold lines are recognised here. A plain line counts only when it is short
+    (at most MAX_TITLE_WORDS words), is no sentence and holds an ID token: a weak reading the
+    readers use only where nothing stronger names the product.
+    """
+    s = line.strip()
+    if not s or len(s) > 300:
+        return None
+    m = re.match(r"^(#{1,6})\s*(.*?)\s*#*\s*$", s)
+    if m:
+        heading, s = True, m.group(2)
+    m = re.match(r"^(\*\*|__)(.+)\1$", s)
+    if m:
+        heading, s = True, m.group(2)
+    if heading:
+        s = re.sub(r"^\d+(?:\.\d+)*\.?\s+", "", s)  # "## 2. Hydraulic cylinder HC2"
+    s = re.sub(r"[*`]+", "", s).strip()
+    if not s:
+        return None
+    title = s
+    strong = heading
+    allow_numeric = False
+    m = _LABEL.match(s)
+    if m:
+        label = re.sub(r"[.#]", " ", m.group("label").lower())
+        label = " ".join(label.split())
+        value = m.group("value").strip()
+        if len(_strip_decoration(value).split()) > MAX_TITLE_WORDS or re.search(r"[.!?]\s+\S", value):
+            return None  # a sentence after a colon: a step's description, not a name
+        if value.endswith(".") and not re.search(r"\d", value.split()[-1]):
+            return None
+        if label in FAMILY_LABELS:
+            parsed = _parse(value, allow_numeric=True)
+            if parsed and not parsed[0] and _only_id(value):  # "Type: HC2" names the product itself
+                return Name(parsed[1], None, title, True, parsed[2])
+            kind = clean_kind(value)
+            return Name(None, kind, title, True) if kind else None
+        if label in PRODUCT_LABELS:
+            parsed = _parse(value, allow_numeric=True)
+            return Name(parsed[1], parsed[0], title, True, parsed[2]) if parsed else None
+        if _DOC_LABEL.match(label):
+            parsed = _parse(value, allow_numeric=False) or _parse(
+                _DOC_LABEL.sub("", m.group("label")).strip() + " " + value, allow_numeric=False
+            )
+            return Name(parsed[1], parsed[0], title, True, parsed[2]) if parsed else None
+        if not heading:
+            return None  # "Install socket part: ...", "Tool: ...": a step or a field, not a name
+    m = _DOC_PREFIX.match(s)
+    if m and len(s) > m.end():
+        s, strong, allow_numeric = s[m.end():], True, True
+    if not strong:
+        words = s.split()
+        if (len(words) > MAX_TITLE_WORDS or re.search(r"[.,;!?]$", s) or re.search(r"[|\t:]", s)
+                or re.match(r"^\d+\s*[.)]\s", s)):
+            return None
+    elif re.search(r"\.$", s) and not heading:
+        # "Assembly process for connector k5." is a heading; "... for the connector is below." is not.
+        if not re.search(r"\d", s.split()[-1]):
+            return None
+    if len(s.split()) > 3 * MAX_TITLE_WORDS:
+        return None
+    parsed = _parse(s, allow_numeric)
+    if not parsed:
+        return None
+    kind, pid, notes = parsed
+    if not strong and re.match(rf"^{re.escape(pid)}\s*[–—]|^{re.escape(pid)}\s+-+\s", s):
+        strong = True  # "HC2 — double-acting hydraulic cylinder": the ID opens the line
+    if not strong and kind and len(kind.split()) > 5:
+        return None
+    return Name(pid, kind, title, strong, notes)
+
+
+def split_name(text: str) -> tuple[Optional[str], str]:
+    """(kind or None, ID) of a product named in a cell, a sheet or a heading: 'ball valve bv40' -> ('ball valve', 'bv40').
+
+    A value with no ID token is the ID as written ('Widget').
+    """
+    t = " ".join(text.split())
+    parsed = _parse(t, allow_numeric=True)
+    if parsed:
+        return parsed[0], parsed[1]
+    return None, t
+
+
+def name_from_file(source: str) -> Optional[tuple[Optional[str], str]]:
+    """(kind, ID) from a file name such as 'prv1.csv', 'ball_valve_bv40.xlsx' or 'HC2-routing.csv'; None if it names none."""
+    stem = PurePath(source).stem
+    return name_from_label(stem)
+
+
+def name_from_label(text: str) -> Optional[tuple[Optional[str], str]]:
+    """A file stem or a sheet name: (kind, ID) or None ('Sheet1', 'routing', 'Tabelle2' name no product)."""
+    text = text.strip()
+    if not text or _DEFAULT_NAMES.match(text):
+        return None
+    if "_" not in text and _TOKEN.fullmatch(text) and (is_id_token(text) or text.isdigit()):
+        pieces = text.split("-")
+        ids = [p for p in pieces if is_id_token(p)]
+        if len(ids) == 1 and all(p == ids[0] or p.isalpha() for p in pieces):
+            return None, ids[0]  # 'HC2-routing'; 'PRV-1' stays whole
+        return None, text
+    spaced = re.sub(r"[_\s]+", " ", text)
+    parsed = _parse(spaced, allow_numeric=False)
+    if parsed is None and "-" in spaced:
+        parsed = _parse(re.sub(r"-", " ", spaced), allow_numeric=False)
+    if parsed is None:
+        return None
+    return parsed[0], parsed[1]
+
+
+def clean_kind(text: str) -> Optional[str]:
+    """'Hydraulic Cylinders' -> 'hydraulic cylinders'; articles, markup and document words dropped."""
+    t = _strip_decoration(text)
+    t = re.sub(r"[^\w\s/&'-]+", " ", t)
+    t = " ".join(t.split())
+    prev = None
+    while prev != t:
+        prev, t = t, _KIND_EDGE.sub("", t).strip(" -/&")
+    t = t.lower()
+    if re.fullmatch(rf"(?:(?:{_DOC_WORDS}|assembly)\s*)+", t, re.IGNORECASE):
+        return None
+    return t or None
+
+
+# ---------------------------------------------------------------------------- parsing
+
+
+def _strip_decoration(text: str) -> str:
+    t = text
+    for pattern in _DECORATION:
+        t = pattern.sub(" ", t)
+    return " ".join(t.split()).strip(" .,;:")
+
+
+def _only_id(text: str) -> bool:
+    return bool(_TOKEN.fullmatch(_strip_decoration(text)))
+
+
+def _parse(text: str, allow_numeric: bool) -> Optional[tuple[Optional[str], str, list[str]]]:
+    """(kind, id, notes) of a name; None if it has no ID token."""
+    s = _strip_decoration(text)
+    if not s:
+        return None
+    segments = [seg.strip() for seg in _SEGMENTS.split(s) if seg and seg.strip()]
+    found: list[tuple[int, re.Match]] = []
+    for k, seg in enumerate(segments):
+        prev_word = ""
+        for m in _TOKEN.finditer(seg):
+            token = m.group(0)
+            if is_id_token(token) and prev_word.lower().rstrip(".") not in _NOT_BEFORE:
+                found.append((k, m))
+            prev_word = token
+    if not found and allow_numeric:
+        last = segments[-1]
+        tokens = list(_TOKEN.finditer(last))
+        if tokens and tokens[-1].group(0)[0].isdigit() and tokens[-1].end() == len(last.rstrip(" .:")):
+            prev = tokens[-2].group(0).lower() if len(tokens) > 1 else ""
+            if prev not in _NOT_BEFORE:
+                found.append((len(segments) - 1, tokens[-1]))
+    if not found:
+        return None
+    k, m = found[0]
+    pid = m.group(0)
+    seg = segments[k]
+    kind = clean_kind(seg[: m.start()])
+    if not kind:
+        after = seg[m.end():]
+        kind = clean_kind(after) if not any(is_id_token(t) for t in after.split()) else None
+    if not kind:
+        for j in (k + 1, k - 1):
+            if 0 <= j < len(segments) and not any(is_id_token(t.group(0)) for t in _TOKEN.finditer(segments[j])):
+                kind = clean_kind(segments[j])
+                if kind:
+                    break
+    notes = []
+    others = list(dict.fromkeys(f.group(0) for _, f in found[1:] if product_key(f.group(0)) != product_key(pid)))
+    if others:
+        notes.append(f"{text.strip()!r} names {pid} and {', '.join(others)}; read as product {pid}")
+    return kind, pid, notes
