@@ -20,7 +20,7 @@ from typing import Any, Callable, Optional
 from assemplanner.errors import AssemPlannerError, InputError
 from assemplanner.knowledge import vocab as v
 from assemplanner.knowledge.model import Document, check_document
-from assemplanner.knowledge.readers import RDF_SUFFIXES, SUFFIXES, detect_format, read_products
+from assemplanner.knowledge.readers import RDF_SUFFIXES, SUFFIXES, binary_format, detect_format, read_binary, read_products
 from assemplanner.knowledge.readers.common import decode
 from assemplanner.knowledge.store import KnowledgeBase, STORE_DIRNAME
 
@@ -75,6 +75,12 @@ def read_document(path: Path, fmt: str = "auto", extractor: str = "rules", clien
     if fmt == "rdf" or (fmt == "auto" and path.suffix.lower() in RDF_SUFFIXES):
         doc = Document(name=name, source=source, reader="rdf", sha256=sha)
         return doc, _rdf_graphs(doc, data, path.suffix.lower())
+    binary = binary_format(source, fmt)
+    if binary:  # .xlsx, .docx, .pdf: read from their bytes
+        reader, products = read_binary(data, source, binary, extractor, client)
+        doc = Document(name=name, source=source, reader=reader, sha256=sha, products=products)
+        check_document(doc)
+        return doc, {v.graph_iri(name): document_triples(doc)}
     text = decode(data, source)
     if not text.strip():
         raise InputError("the document is empty", f"{source}:1")

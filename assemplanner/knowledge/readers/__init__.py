@@ -6,12 +6,16 @@
 | prose      | unnumbered 'Operation: description.' lines, roles in prose | prose.py       |
 | markdown   | Markdown work instructions, steps in a table               | markdown.py    |
 | table      | CSV/TSV routing sheets, one row per step                   | table.py       |
+| xlsx       | Excel workbooks: every sheet with a step table             | workbook.py    |
+| docx       | Word documents: headings and tables, or paragraphs          | word.py        |
+| pdf        | text PDFs: their tables, or their text                     | pdf.py         |
 | json, yaml | the document model itself (model.DOCUMENT_SCHEMA)          | structured.py  |
 | rdf        | Turtle, N-Triples, N-Quads, TriG, JSON-LD, RDF/XML as is   | ingest.py      |
 | llm        | free-form text, extracted by a model (`--extractor llm`)   | llm_extractor  |
 
 `detect_format` picks one from the file suffix and the content; `--format` overrides it.
-All readers are offline and deterministic.
+Office and PDF files are read from their bytes (`read_binary`), the others as text. All
+readers are offline and deterministic; the office libraries are imported only when needed.
 """
 
 from __future__ import annotations
@@ -34,10 +38,20 @@ RDF_SUFFIXES = {
     ".owl": "RDF_XML",
 }
 TEXT_SUFFIXES = {".txt", ".text", ".md", ".markdown", ".csv", ".tsv", ".json", ".yaml", ".yml", ""}
-SUFFIXES = set(RDF_SUFFIXES) | TEXT_SUFFIXES - {""}
+BINARY_SUFFIXES = {".xlsx": "xlsx", ".xlsm": "xlsx", ".docx": "docx", ".pdf": "pdf"}
+# Given by name, these get a clear answer; a folder walk leaves them alone.
+LEGACY_SUFFIXES = {
+    ".xls": "an old binary Excel workbook (.xls): save it as .xlsx",
+    ".doc": "an old binary Word document (.doc): save it as .docx",
+    ".ods": "an OpenDocument spreadsheet: save it as .xlsx",
+    ".odt": "an OpenDocument text: save it as .docx",
+}
+SUFFIXES = set(RDF_SUFFIXES) | TEXT_SUFFIXES - {""} | set(BINARY_SUFFIXES)
 
 TEXT_FORMATS = ("numbered", "prose", "markdown", "table")
-FORMATS = ("auto", *TEXT_FORMATS, "json", "yaml", "rdf")
+BINARY_FORMATS = ("xlsx", "docx", "pdf")
+_BINARY_MODULES = {"xlsx": "workbook", "docx": "word", "pdf": "pdf"}
+FORMATS = ("auto", *TEXT_FORMATS, *BINARY_FORMATS, "json", "yaml", "rdf")
 
 
 def _module(name: str):
@@ -85,3 +99,31 @@ def read_products(text: str, source: str, fmt: str) -> list[Product]:
     if not text.strip():
         raise InputError("the document is empty", f"{source}:1")
     return _module(fmt).read(text, source)
+
+
+def binary_format(source: str, fmt: str = "auto") -> Optional[str]:
+    """'xlsx', 'docx' or 'pdf' when the document is read from its bytes; None for text and RDF documents."""
+    if fmt in BINARY_FORMATS:
+        return fmt
+    if fmt != "auto":
+        return None
+    suffix = PurePath(source).suffix.lower()
+    if suffix in LEGACY_SUFFIXES:
+        raise InputError(f"cannot read {LEGACY_SUFFIXES[suffix]}", source)
+    return BINARY_SUFFIXES.get(suffix)
+
+
+def read_binary(data: bytes, source: str, fmt: str, extractor: str = "rules", client=None) -> tuple[str, list[Product]]:
+    """(reader, products) of an office or PDF document; with extractor 'llm' its text goes to the model."""
+    module = _module(_BINARY_MODULES[fmt])
+    if not data.strip():
+        raise InputError("the document is empty", source)
+    if extractor == "llm":
+        from assemplanner.knowledge.readers.llm_extractor import extract
+
+        if client is None:
+            raise InputError("--extractor llm needs a model (--model or $ASSEMPLANNER_MODEL)", "--extractor")
+        return "llm", extract(module.text(data, source), source, client)
+    if extractor != "rules":
+        raise InputError(f"unknown extractor {extractor!r} (expected rules or llm)", "--extractor")
+    return fmt, module.read(data, source)

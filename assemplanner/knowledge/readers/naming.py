@@ -148,7 +148,7 @@ def name_line(line: str, heading: bool = False) -> Optional[Name]:
             if parsed and not parsed[0] and _only_id(value):  # "Type: HC2" names the product itself
                 return Name(parsed[1], None, title, True, parsed[2])
             kind = clean_kind(value)
-            return Name(None, kind, title, True) if kind else None
+            return Name(None, _singular_kind(kind), title, True) if kind else None
         if label in PRODUCT_LABELS:
             parsed = _parse(value, allow_numeric=True)
             return Name(parsed[1], parsed[0], title, True, parsed[2]) if parsed else None
@@ -237,6 +237,19 @@ def clean_kind(text: str) -> Optional[str]:
 
 
 # ---------------------------------------------------------------------------- parsing
+
+
+def _singular_kind(kind: str) -> str:
+    """A family is often plural ('hydraulic cylinders'); a product's kind is singular."""
+    words = kind.split()
+    last = words[-1]
+    if len(last) > 4 and last.endswith("ies"):
+        last = last[:-3] + "y"
+    elif len(last) > 4 and last.endswith(("ches", "shes", "sses", "xes")):
+        last = last[:-2]
+    elif len(last) > 3 and last.endswith("s") and not last.endswith(("ss", "us", "is")):
+        last = last[:-1]
+    return " ".join(words[:-1] + [last])
 
 
 def _strip_decoration(text: str) -> str:

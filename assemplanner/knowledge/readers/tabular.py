@@ -123,7 +123,6 @@ def rows_to_steps(rows: list[Row], source: str, product_id: str) -> list[Step]:
     by_code: dict[str, Step] = {}
     code_row: dict[str, Row] = {}
     for position, row in enumerate(rows, start=1):
-        where = row.at(source)
         c = row.cells
         operation = c.get("operation", "").strip()
         description = c.get("description", "").strip()
@@ -284,7 +283,6 @@ class Namer:
         if not text.strip():
             return
         name = name_line(text, heading=heading)
-        where = location or line
         if name is None:
             self.seen_text = True
             if self.weak is not None and not self.weak_opens:
@@ -340,3 +338,98 @@ class Namer:
     def _at(self, ctx: Context) -> str:
         where = ctx.location or ctx.line
         return f"{self.source}:{where}" if where else self.source
+
+
+# ---------------------------------------------------------------------------- grids (office tables)
+
+# Cells that list items: a line break inside such a cell separates items like ';' does.
+_LIST_KEYS = {"tools", "parts", "after"}
+# Columns a merged cell (or a cell left empty under a filled one in a PDF) spans down.
+_SPAN_KEYS = {"product", "kind"}
+
+
+@dataclass
+class Grid:
+    """A table as an office document holds it: rows of cell texts and where each cell is."""
+
+    cells: list[list[str]]
+    locate: "object"  # (row index, column index) -> location string, e.g. "HC2!B5", "page 2 table 1 row 3"
+    row_location: "object" = None  # row index -> location of the row (defaults to its first cell)
+
+
+def grid_products(blocks: list, source: str, namer: Namer) -> list[Product]:
+    """Products of a sequence of blocks: ('line', text, location, heading) and ('grid', Grid).
+
+    A grid may hold several step tables, each under its own header row; rows above a header
+    (a title, 'Product: HC2', 'Product family: ...') name that table's product.
+    """
+    from assemplanner.knowledge.readers.naming import name_line
+
+    products: list[Product] = []
+    for block in blocks:
+        if block[0] == "line":
+            _, text, location, heading = block
+            namer.line(text, location=location, heading=heading)
+            continue
+        grid: Grid = block[1]
+        rows = grid.cells
+        headers = [r for r, cells in enumerate(rows) if is_header(cells)]
+        if not headers:
+            for r, cells in enumerate(rows):
+                namer.line(_joined(cells), location=grid.locate(r, 0))
+            continue
+        for r in range(headers[0]):
+            namer.line(_joined(rows[r]), location=grid.locate(r, 0))
+        for n, h in enumerate(headers):
+            end = headers[n + 1] if n + 1 < len(headers) else len(rows)
+            body = list(range(h + 1, end))
+            # Rows after the last gap that only name something belong to the next table.
+            preamble: list[int] = []
+            if n + 1 < len(headers):
+                gaps = [r for r in body if not any(c.strip() for c in rows[r])]
+                if gaps:
+                    tail = [r for r in body if r > gaps[-1]]
+                    if tail and all(len({c for c in rows[r] if c.strip()}) <= 2 for r in tail) and any(
+                        name_line(_joined(rows[r])) for r in tail
+                    ):
+                        preamble = tail
+                        body = [r for r in body if r < gaps[-1]]
+            mapping = map_header(rows[h], f"{source}:{grid.locate(h, 0)}")
+            step_rows: list[Row] = []
+            spans: dict[str, str] = {}
+            for r in body:
+                cells = rows[r]
+                if not any(c.strip() for c in cells):
+                    continue
+                values: dict[str, str] = {}
+                for k, key in mapping.items():
+                    value = cells[k].strip() if k < len(cells) else ""
+                    if key in _LIST_KEYS and "\n" in value and ";" not in value:
+                        value = ";".join(value.splitlines())
+                    value = " ".join(value.split())
+                    if key in _SPAN_KEYS:
+                        value = value or spans.get(key, "")
+                        spans[key] = value
+                    values[key] = value
+                first = next((k for k, c in enumerate(cells) if c.strip()), 0)
+                where = grid.row_location(r) if grid.row_location else grid.locate(r, first)
+                step_rows.append(
+                    Row(None, values, location=where, cell_locations={key: grid.locate(r, k) for k, key in mapping.items()})
+                )
+            if not step_rows:
+                raise InputError("the step table has a header but no rows", f"{source}:{grid.locate(h, 0)}")
+            products += group_products(step_rows, source, namer.table(), f"{source}:{grid.locate(h, 0)}")
+            for r in preamble:
+                namer.line(_joined(rows[r]), location=grid.locate(r, 0))
+    namer.finish()
+    return products
+
+
+def _joined(cells: list[str]) -> str:
+    """A row above a table as one line: 'Product:' | 'HC2' -> 'Product: HC2'; a merged title once."""
+    out: list[str] = []
+    for c in cells:
+        c = " ".join(c.split())
+        if c and (not out or out[-1] != c):
+            out.append(c)
+    return " ".join(out)
