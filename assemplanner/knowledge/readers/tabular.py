@@ -355,6 +355,7 @@ class Grid:
     cells: list[list[str]]
     locate: "object"  # (row index, column index) -> location string, e.g. "HC2!B5", "page 2 table 1 row 3"
     row_location: "object" = None  # row index -> location of the row (defaults to its first cell)
+    wrapped: bool = False  # line breaks in cells are wrapping (PDF), not breaks the writer typed
 
 
 def grid_products(blocks: list, source: str, namer: Namer) -> list[Product]:
@@ -404,7 +405,7 @@ def grid_products(blocks: list, source: str, namer: Namer) -> list[Product]:
                 values: dict[str, str] = {}
                 for k, key in mapping.items():
                     value = cells[k].strip() if k < len(cells) else ""
-                    if key in _LIST_KEYS and "\n" in value and ";" not in value:
+                    if key in _LIST_KEYS and "\n" in value and ";" not in value and not grid.wrapped:
                         value = ";".join(value.splitlines())
                     value = " ".join(value.split())
                     if key in _SPAN_KEYS:
