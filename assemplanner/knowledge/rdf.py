@@ -140,7 +140,7 @@ def document_triples(doc: Document) -> list[str]:
 
 
 PRODUCT_QUERY = v.SPARQL_PREFIXES + """
-SELECT ?kind ?title ?line ?src ?doc ?step ?index ?op ?desc ?code ?type ?dur ?sline ?text ?g WHERE {
+SELECT ?pid ?kind ?title ?line ?src ?doc ?step ?index ?op ?desc ?code ?type ?dur ?sline ?text ?g WHERE {
   GRAPH ?g {
     ?p a ap:Product ; ap:productId ?pid .
     OPTIONAL { ?p ap:productKind ?kind }

@@ -251,6 +251,11 @@ class KnowledgeBase:
         from assemplanner.knowledge.rdf import PRODUCT_QUERY
 
         rows = self.select(PRODUCT_QUERY, wanted=product_id)
+        if not rows:  # 'ball valve bv40' names product bv40, as the readers split it
+            from assemplanner.knowledge.readers.naming import split_name
+
+            kind, short = split_name(product_id)
+            rows = self.select(PRODUCT_QUERY, wanted=short) if kind else []
         if not rows:
             raise InputError(f"product {product_id!r} is not in the knowledge base ({self.location})")
         graphs = sorted({r["g"].value for r in rows})
@@ -260,7 +265,7 @@ class KnowledgeBase:
         graph = graphs[0]
         first = rows[0]
         product = Product(
-            id=product_id,
+            id=first["pid"].value if first.get("pid") else product_id,  # as the document writes it ('BV40' finds bv40)
             kind=first["kind"].value if first.get("kind") else "product",
             title=first["title"].value if first.get("title") else None,
             line=first["line"].python() if first.get("line") else None,

@@ -5,8 +5,10 @@ reports it instead of silently merging it away. Every check is a SPARQL query ov
 named graphs, so it runs the same on the embedded store and on a remote server.
 
 Levels: `error` (the process cannot be trusted: a step with no operation, a predecessor
-cycle, a product defined twice), `conflict` (documents disagree: one part number with two
-names), `warning` (a gap planning will hit: a step with no time).
+cycle, a product defined twice, also as 'BV40' and 'bv40'), `conflict` (documents disagree: one
+part number with two names), `warning` (a gap planning will hit: a step with no time; a product
+name a reader could read two ways, issue 12 §1: its ap:readingNote, or an ID that holds a kind
+such as 'ball valve bv40' beside a product bv40).
 """
 
 from __future__ import annotations
@@ -58,12 +60,15 @@ def validate(kb: KnowledgeBase) -> list[Finding]:
             findings.append(Finding("conflict", "part-names", f"part number {num} has {len(by_name)} names: {listed}",
                                     next(iter(by_name.values()))[0]))
 
-    # One product defined by several documents.
-    rows = kb.select(P + "SELECT ?pid (GROUP_CONCAT(DISTINCT STR(?g); separator=' ') AS ?gs) (COUNT(DISTINCT ?g) AS ?n) "
-                     "WHERE { GRAPH ?g { ?p a ap:Product ; ap:productId ?pid } } GROUP BY ?pid HAVING (COUNT(DISTINCT ?g) > 1)")
+    # One product defined by several documents (IRIs are case-folded: 'BV40' and 'bv40' are one product).
+    rows = kb.select(P + "SELECT ?p (SAMPLE(?pid) AS ?id) (GROUP_CONCAT(DISTINCT STR(?g); separator=' ') AS ?gs) "
+                     "(COUNT(DISTINCT ?g) AS ?n) WHERE { GRAPH ?g { ?p a ap:Product ; ap:productId ?pid } } "
+                     "GROUP BY ?p HAVING (COUNT(DISTINCT ?g) > 1)")
     for r in rows:
         docs = ", ".join(sorted(_doc(g) for g in r["gs"].value.split()))
-        findings.append(Finding("error", "product-twice", f"product {r['pid'].value} is defined by {r['n'].value} documents: {docs}"))
+        findings.append(Finding("error", "product-twice", f"product {r['id'].value} is defined by {r['n'].value} documents: {docs}"))
+
+    findings += _product_readings(kb)
 
     # Steps with no operation name (possible in RDF documents loaded as they are).
     rows = kb.select(P + """SELECT ?g ?pid ?i WHERE { GRAPH ?g { ?p ap:productId ?pid ; ap:hasStep ?s .
@@ -95,6 +100,34 @@ def validate(kb: KnowledgeBase) -> list[Finding]:
         shown = ", ".join(pids[:8]) + (f" and {len(pids) - 8} more" if len(pids) > 8 else "")
         findings.append(Finding("warning", "no-time", f"steps without a time (cannot be balanced): {shown}", _doc(g)))
     return findings
+
+
+def _product_readings(kb: KnowledgeBase) -> list[Finding]:
+    """Product names with two possible readings: what the readers noted, and IDs that hold a kind."""
+    from assemplanner.knowledge.readers.naming import product_key, split_name
+
+    out = []
+    rows = kb.select(P + """SELECT ?g ?pid ?note ?line ?loc WHERE { GRAPH ?g { ?p ap:productId ?pid ; ap:readingNote ?note .
+                              OPTIONAL { ?p ap:sourceLine ?line } OPTIONAL { ?p ap:sourceLocation ?loc } } } ORDER BY ?g ?pid ?note""")
+    for r in rows:
+        at = r["loc"].value if r.get("loc") else r["line"].value if r.get("line") else ""
+        where = f"{_doc(r['g'].value)}:{at}" if at else _doc(r["g"].value)
+        out.append(Finding("warning", "product-reading", f"product {r['pid'].value}: {r['note'].value}", where))
+    products = kb.select(P + "SELECT DISTINCT ?g ?pid WHERE { GRAPH ?g { ?p a ap:Product ; ap:productId ?pid } } ORDER BY ?g ?pid")
+    ids = {product_key(r["pid"].value): (r["pid"].value, _doc(r["g"].value)) for r in products}
+    for r in products:
+        pid = r["pid"].value
+        kind, short = split_name(pid)
+        if kind is None or product_key(short) == product_key(pid):
+            continue
+        other = ids.get(product_key(short))
+        also = f"; {other[1]} names product {other[0]}, which may be the same" if other else ""
+        out.append(Finding(
+            "warning", "product-reading",
+            f"product ID {pid!r} reads as kind {kind!r} and ID {short!r}{also}; give the ID alone ({short}) and the kind apart",
+            _doc(r["g"].value),
+        ))
+    return out
 
 
 def _singular(name: str) -> str:
