@@ -104,7 +104,11 @@ def read(text: str, source: str) -> list[Product]:
 def _next_is_step(lines: list[str], lineno: int) -> bool:
     for raw in lines[lineno:]:
         if raw.strip():
-            return bool(STEP.match(raw.strip()))
+            if STEP.match(raw.strip()):
+                return True
+            name = name_line(raw)
+            if name is None or not name.family:  # a 'Product family:' line may come between
+                return False
     return False
 
 

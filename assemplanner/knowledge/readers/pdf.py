@@ -85,7 +85,7 @@ def read(data: bytes, source: str) -> list[Product]:
         if not any(page.chars for page in pages):
             images = sum(len(page.images) for page in pages)
             raise InputError(
-                "the PDF has no text layer" + (f" ({images} images: a scanned document)" if images else "")
+                "the PDF has no text layer" + (f" (only {images} image{'s' if images > 1 else ''}: a scanned document?)" if images else "")
                 + "; run OCR on it first (e.g. ocrmypdf) or give the document as text", f"{source}:page 1",
             )
         content = [(number, _page_content(page, number)) for number, page in enumerate(pages, start=1)]
