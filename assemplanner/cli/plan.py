@@ -31,6 +31,8 @@ def plan(
     trace: Optional[Path] = typer.Option(None, "--trace", help="Write the agent's trace (JSON lines) to this file."),
     replay_trace: Optional[Path] = typer.Option(None, "--replay-trace", help="Reproduce a plan from a recorded trace, offline."),
     markdown: bool = typer.Option(False, "--markdown", help="Print a work instruction in Markdown."),
+    program: Optional[Path] = typer.Option(None, "--program", help="Also map the plan to robot programs and write them "
+                                           "here (the JSON of `skills map`)."),
     json_out: bool = JsonOpt,
 ) -> None:
     """Plan an instruction: a balanced, resource-complete task list, checked before it is shown.
@@ -60,6 +62,10 @@ def plan(
     result = outcome.plan
     if output is not None:
         _write_json(output, result)
+    if program is not None and result["status"] == "complete" and result["check"]["valid"]:
+        from assemplanner.skills import load_rules, map_plan
+
+        _write_json(program, map_plan(result, the_scene, load_rules(kb), where=str(output) if output else None))
     if json_out:
         print_json(result)
     elif markdown:
