@@ -121,6 +121,10 @@ def document_triples(doc: Document) -> list[str]:
             add(_t(p, f"<{v.DCTERMS}title>", literal(product.title)))
         if product.line:
             add(_t(p, P_LINE, literal(product.line)))
+        if product.location:
+            add(_t(p, P_LOCATION, literal(product.location)))
+        for note in product.notes:
+            add(_t(p, P_NOTE, literal(note)))
         step_base = base + "/step/"
         by_index = {s.index: s for s in product.steps}
         for before, after in product.precedence():
@@ -146,6 +150,8 @@ def document_triples(doc: Document) -> list[str]:
                 add(_t(s, P_DUR, literal(float(step.duration))))
             if step.line:
                 add(_t(s, P_LINE, literal(step.line)))
+            if step.location:
+                add(_t(s, P_LOCATION, literal(step.location)))
             if step.text:
                 add(_t(s, P_TEXT, literal(step.text)))
             used: set[str] = set()
@@ -191,12 +197,14 @@ def document_triples(doc: Document) -> list[str]:
     return list(dict.fromkeys(out)) if repeated else out
 
 
+P_LOCATION = f"<{v.NS}sourceLocation>"
+P_NOTE = f"<{v.NS}readingNote>"
 A_SHA256 = f"<{v.NS}sha256>"
 A_READER = f"<{v.NS}reader>"
 
 
 PRODUCT_QUERY = v.SPARQL_PREFIXES + """
-SELECT ?kind ?title ?line ?src ?doc ?step ?index ?op ?desc ?code ?type ?dur ?sline ?text ?g WHERE {
+SELECT ?pid ?kind ?title ?line ?src ?doc ?step ?index ?op ?desc ?code ?type ?dur ?sline ?text ?g WHERE {
   GRAPH ?g {
     ?p a ap:Product ; ap:productId ?pid .
     OPTIONAL { ?p ap:productKind ?kind }

@@ -1,0 +1,81 @@
+"""Operation names in the question's own words, resolved against the product's own steps."""
+
+from __future__ import annotations
+
+import re
+
+from assemplanner.knowledge.qa.facts import OutlineStep
+from assemplanner.knowledge.qa.text import STOP, canon, word_match
+
+
+def match_operation(phrase: str, outline: list[OutlineStep]) -> list[OutlineStep]:
+    """Steps whose operation the phrase names: exact name, name inside the phrase, all words, then type."""
+    from assemplanner.knowledge.optypes import classify
+
+    p = canon(phrase)
+    if not p:
+        return []
+    exact = [s for s in outline if canon(s.operation) == p]
+    if exact:
+        return exact
+    inside = [s for s in outline if canon(s.operation) and re.search(rf"(?:^| ){re.escape(canon(s.operation))}(?: |$)", p)]
+    if inside:
+        longest = max(len(canon(s.operation)) for s in inside)
+        return [s for s in inside if len(canon(s.operation)) == longest]
+    words = [w for w in p.split() if w not in STOP]
+    if words:
+        allw = [s for s in outline if all(any(word_match(w, o) for o in canon(s.operation).split()) for w in words)]
+        if allw:
+            return allw
+    op_type = classify(phrase)
+    if op_type not in ("other", "insertion"):
+        return [s for s in outline if s.op_type == op_type]
+    return []
+
+
+
+def content_words(text: str, exclude: set[str] = frozenset()) -> list[str]:
+    """The words that could name an operation: not grammar words, IDs, numbers or the product's."""
+    from assemplanner.knowledge.qa.grammar import generic
+
+    skip = generic() | exclude
+    out = []
+    for w in canon(text).split():
+        if w in skip or any(ch.isdigit() for ch in w) or len(w) < 3:
+            continue
+        if w not in out:
+            out.append(w)
+    return out
+
+
+def find_step(text: str, outline: list[OutlineStep], exclude: set[str] = frozenset()) -> tuple[list[OutlineStep], list[str]]:
+    """The steps a question names by its operation's own words ("the piston mounting", "fit the fan").
+
+    Each step scores the words of its operation name that the question contains (stems:
+    "mounting" names "Mount"); a step is named when at least half of its words are there. The
+    steps with the most named words win; among them one whose name is named completely wins
+    ("fit the fan" is "Fit fan", not "Fit fan cover"). Returns the best steps (several when the
+    words fit several operations alike, "the fitting" of Fit cylinder and Fit check valve: the
+    caller refuses unless they share one operation name) and the question's words that named them.
+    """
+    asked = content_words(text, exclude)
+    if not asked:
+        return [], []
+    scored = []
+    for s in outline:
+        op_words = [w for w in canon(s.operation).split() if w not in STOP and len(w) > 1]
+        if not op_words:
+            continue
+        hit = [w for w in op_words if any(word_match(a, w) for a in asked)]
+        if hit:
+            scored.append(((len(hit), len(hit) / len(op_words)), s, hit))
+    if not scored:
+        return [], asked
+    most = max(k[0] for k, _, _ in scored)
+    top = [(k, s, h) for k, s, h in scored if k[0] == most]
+    whole = [(k, s, h) for k, s, h in top if k[1] == 1.0]
+    if whole and len({canon(s.operation) for _, s, _ in whole}) == 1:
+        top = whole  # the question names one operation completely ("fit the fan", not "Fit fan cover")
+    if len({canon(s.operation) for _, s, _ in top}) == 1 and top[0][0][1] < 0.5:
+        return [], asked  # one word of a long name ("cylinder" of "Clean cylinder tube") names no step
+    return [s for _, s, _ in top], top[0][2]

@@ -1,0 +1,76 @@
+"""Questions about the order of work: a step, the step after or before it (directly or transitively), first and last, the whole process."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+from assemplanner.knowledge import vocab as v
+from assemplanner.knowledge.qa.answer import Answer, Evidence
+from assemplanner.knowledge.qa.parse import Parsed
+from assemplanner.knowledge.qa.queries import node, PROCESS_QUERY
+from assemplanner.knowledge.qa.render import describe
+from assemplanner.knowledge.qa.text import cap, join
+
+if TYPE_CHECKING:
+    from assemplanner.knowledge.qa.engine import QAEngine
+
+
+def step(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
+    product = eng.product(parsed, answer)
+    steps = eng.targets(parsed, product, answer)
+    relation = parsed.step.relation if parsed.step else None
+    base = answer.entities["step"]["index"]
+    if relation == "next" and len(steps) == 1:
+        st = steps[0]
+        answer.text = describe(st, product, f"The next step after step {base} of {product.label} is step {st.index},")
+    elif relation == "next":
+        named = join([f'step {st.index} "{st.operation}"' + (f" ({st.code})" if st.code else "") for st in steps])
+        answer.text = f"{len(steps)} steps of {product.label} follow step {base} directly (they wait for it): {named}."
+    elif relation in ("after_all", "before_all"):
+        named = join([f'step {st.index} "{st.operation}"' + (f" ({st.code})" if st.code else "") for st in steps])
+        base_op = answer.entities["step"]["operation"]
+        if relation == "before_all":
+            answer.text = (f"Before step {base} ({base_op}) of {product.label}, {len(steps)} step{'s' if len(steps) != 1 else ''} "
+                           f"must be done (its predecessors, directly or through others): {named}.")
+        else:
+            answer.text = (f"After step {base} ({base_op}) of {product.label}, {len(steps)} step{'s' if len(steps) != 1 else ''} "
+                           f"depend{'s' if len(steps) == 1 else ''} on it, directly or through others: {named}.")
+    elif relation == "previous" and len(steps) == 1:
+        st = steps[0]
+        if st.index == base - 1:
+            lead = f"The step before step {base} of {product.label} is step {st.index},"
+        else:  # an explicit precedence graph: the predecessor is not the line above
+            lead = f"Step {base} of {product.label} comes after step {st.index},"
+        answer.text = describe(st, product, lead)
+    elif relation == "previous":
+        named = join([f'step {st.index} "{st.operation}"' + (f" ({st.code})" if st.code else "") for st in steps])
+        answer.text = f"Step {base} of {product.label} comes after {len(steps)} steps (its predecessors): {named}."
+    else:
+        answer.text = describe(steps[0], product)
+    answer.answerable = True
+
+
+def process(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
+    product = eng.product(parsed, answer)
+    rows = eng.select(answer, PROCESS_QUERY, prod=node(product.iri))
+    steps: dict[int, dict[str, Any]] = {}
+    for row in rows:
+        i = int(row["index"].value)
+        st = steps.setdefault(i, {"op": row["op"].value, "parts": [], "iri": row["s"].value, "line": None})
+        if row.get("pn") and row["pn"].value not in st["parts"]:
+            st["parts"].append(row["pn"].value)
+        if row.get("line"):
+            st["line"] = int(row["line"].value)
+    doc = v.document_name_from_graph(product.graph)
+    items = []
+    for i in sorted(steps):
+        st = steps[i]
+        parts = f" ({', '.join(st['parts'])})" if st["parts"] else ""
+        items.append(f"{i}. {st['op']}{parts}")
+        answer.evidence.append(Evidence(st["iri"], "ap:operationName", st["op"], doc, st["line"]))
+    n = len(items)
+    answer.text = f"{cap(product.label)} is assembled in {n} step{'s' if n != 1 else ''}: " + "; ".join(items) + "."
+    answer.answerable = True
+
+
+HANDLERS = {"step": step, "process": process}
