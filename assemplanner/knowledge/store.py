@@ -1041,3 +1041,13 @@ def _is_document(path: Path) -> bool:
     from assemplanner.knowledge.readers import SUFFIXES
 
     return path.is_file() and not path.name.startswith(".") and path.suffix.lower() in SUFFIXES and path.name.lower() != "readme.md"
+
+
+def __getattr__(name: str) -> Any:
+    # `open_knowledge_base` lives in knowledge/opening.py, above this module and ingest; the old
+    # import path keeps working (resolved on first use, so this module still imports no ingest).
+    if name == "open_knowledge_base":
+        from assemplanner.knowledge.opening import open_knowledge_base
+
+        return open_knowledge_base
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
