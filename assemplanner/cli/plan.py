@@ -169,14 +169,12 @@ def render(result: dict[str, Any]) -> None:
         table.add_row(str(st["index"]), ", ".join(map(str, st["steps"])), f"{st['load']:g}", ", ".join(st["tools"]) or "-", bar)
     out.print(table)
     sub = Table(title="Subtasks (one cycle)", title_justify="left")
-    for col in ("id", "st.", "action", "item", "from", "to", "step", "what"):
-        sub.add_column(col)
+    for col in ("id", "st.", "action", "item", "where", "step"):
+        sub.add_column(col, justify="right" if col in ("st.", "step") else "left")
+    operations = {st["index"]: st["operation"] for st in result["steps"]}
     for s in result["subtasks"]:
-        src = s.get("from") or {}
-        origin = f"{src.get('shelf')}, {src.get('room')}" if "shelf" in src else (f"station {src['station']}" if "station" in src else "")
-        to = s.get("to") or {}
-        sub.add_row(s["id"], str(s["station"]), s["action"], str(s.get("item") or ""), origin,
-                    f"ws {to.get('station')} {to.get('target', '')}".strip(), str(s.get("step") or ""), s["text"])
+        item = s.get("item") or (operations.get(s.get("step"), "-") if s["action"] == "process" else "-")
+        sub.add_row(s["id"], str(s["station"]), s["action"], str(item), _where(s), str(s.get("step") or ""))
     out.print(sub)
     for m in result["missing"]:
         out.print(f"[red]missing[/red] {m['kind']} {m['item']} (steps {', '.join(map(str, m['steps']))}): {m['reason']}")
@@ -190,6 +188,17 @@ def render(result: dict[str, Any]) -> None:
     chk = result["check"]
     out.print(f"check: {'valid' if chk['valid'] else 'INVALID'} (Task {int(chk['task'])}, Subtask {chk['subtask']:.0%}, "
               f"Location {chk['location']:.0%}, Object {chk['object']:.0%})")
+
+
+def _where(s: dict[str, Any]) -> str:
+    """Where a subtask happens, in a few words: the shelf of a pick, the target of a place."""
+    src, to = s.get("from") or {}, s.get("to") or {}
+    target = str(to.get("target", "")).replace("_", " ")
+    if s["action"] == "pick":
+        return f"{src.get('shelf')}, {src.get('room')}"
+    if s["action"] == "transfer":
+        return f"ws {src.get('station')} -> ws {to.get('station')} {target}".rstrip()
+    return f"ws {to.get('station')} {target}".rstrip()
 
 
 def register(app: typer.Typer) -> None:
