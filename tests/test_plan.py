@@ -340,6 +340,10 @@ def test_bench_plan_scores_every_product(home, tmp_path):
     assert row["optimal"] == 1.0
     prv1 = next(c for c in result.cases["full"] if c.name == "prv1")
     assert prv1.plan["cycle_time"] == 240
+    # the valves on the paper's own (imported) scene: every plan blocked names what it lacks
+    paper = result.paper_scene
+    assert len(paper["plans"]) == 20
+    assert all(p["missing"] for p in paper["plans"] if p["status"] == "blocked")
 
 
 def test_tools_validate_every_call_and_answer_errors_as_observations(kb):

@@ -78,10 +78,12 @@ class Case:
 class Result:
     rows: list[dict[str, Any]] = field(default_factory=list)  # Table 4/5 rows
     cases: dict[str, list[Case]] = field(default_factory=dict)
+    paper_scene: dict[str, Any] = field(default_factory=dict)  # the valves on the paper's own scene
     seconds: float = 0.0
 
     def to_dict(self) -> dict[str, Any]:
         return {"table": self.rows, "paper": PAPER_TABLE4, "seconds": round(self.seconds, 3),
+                "paper_scene": self.paper_scene,
                 "cases": {k: [c.to_dict() for c in v] for k, v in self.cases.items()}}
 
 
@@ -164,8 +166,40 @@ def run(data: Optional[Path] = None, *, policy: str = "rules", model: Optional[s
             result.cases[variant] = rows
             reference = {c.name: c.plan["cycle_time"] for c in result.cases["full"] if c.plan and c.plan["optimal"]}
             result.rows.append(_row(f"{policy}" + ("" if variant == "full" else f" --{variant}"), rows, reference))
+        result.paper_scene = _on_paper_scene(source, paper_kb, default_kb, policy, model, shots, time_limit, folder)
     result.seconds = time.perf_counter() - started
     return result
+
+
+def _on_paper_scene(source: Path, paper_kb: Any, default_kb: Any, policy: str, model: Optional[str], shots: int,
+                    time_limit: float, folder: Path) -> dict[str, Any]:
+    """Plan every valve on the paper's released scene graph (imported): what does it lack?"""
+    from collections import Counter
+
+    from assemplanner.plan.agent import Request
+    from assemplanner.plan.planner import make_plan
+    from assemplanner.plan.scenes import catalogue
+    from assemplanner.scene.importer import import_file
+
+    path = source / "React" / "scene_graph.json"
+    if not path.is_file():
+        return {"error": f"{path} not found"}
+    valves = [(paper_kb, p["id"]) for p in paper_kb.products() if "valve" in (p.get("kind") or "")]
+    valves.append((default_kb, "prv1"))
+    products = [kb.load_product(pid) for kb, pid in valves]
+    scene, report = import_file(path, catalogue(products), name="paper-scene", stations=STATIONS)
+    rows = []
+    lacking: Counter = Counter()
+    for (kb, pid), product in zip(valves, products):
+        plan = make_plan(Request(f"assemble {pid}"), kb, scene, policy=policy, model=model, shots=shots,
+                         kb_dir=folder if kb is paper_kb else None, time_limit=time_limit).plan
+        for m in plan["missing"]:
+            lacking[f"{m['kind']} {m['item']}"] += 1
+        rows.append({"product": pid, "status": plan["status"], "valid": plan["check"]["valid"],
+                     "missing": [f"{m['kind']} {m['item']}" for m in plan["missing"]]})
+    return {"scene": str(path), "import": report.to_dict()["counts"], "unmapped": [u.get("name") for u in report.unmapped],
+            "plans": rows, "complete": sum(1 for r in rows if r["status"] == "complete"),
+            "most_lacking": lacking.most_common(8)}
 
 
 def _row(name: str, rows: list[Case], optimum: dict[str, float]) -> dict[str, Any]:

@@ -56,4 +56,10 @@ def bench_plan(
     wrong = [c for c in result.cases.get("full", []) if not c.right]
     for c in wrong:
         out.print(f"[red]wrong[/red] {c.name}: expected {c.expect}, got {c.outcome}: {c.detail}", markup=True)
+    ps = data_out["paper_scene"]
+    if ps.get("plans"):
+        lacking = ", ".join(f"{item} ({n})" for item, n in ps["most_lacking"]) or "nothing"
+        out.print(f"The paper's own scene graph, imported ({ps['import']['mapped']} names mapped, {ps['import']['ambiguous']} "
+                  f"ambiguous, {ps['import']['unmapped']} unmapped): {ps['complete']} of {len(ps['plans'])} valve plans "
+                  f"complete; it lacks most often: {lacking}")
     out.print(f"{sum(len(v) for v in result.cases.values())} runs in {result.seconds:.1f} s")
