@@ -194,7 +194,19 @@ def parse(question: str, catalog: Catalog) -> Parsed:
         parsed.intent = "process"
     elif parsed.product and grammar.has("intents", "describe", low):
         parsed.intent = "step"  # "what happens during the relief valve installation": the engine finds the step
+    if parsed.intent == "step" and (asked := _asks_other_noun(low)):
+        parsed.intent = "unsupported"  # "which station does step 2 run on": not a question about the step itself
+        parsed.feature = asked
     return parsed
+
+
+def _asks_other_noun(low: str) -> Optional[str]:
+    m = re.match(r"^(?:(?:in|at|on|for|during)\s+)?(?:what|which)\s+([a-z'-]+)", low)
+    if not m:
+        return None
+    word = m.group(1)
+    ok = set(grammar.tables()["step_question_words"]["words"])
+    return None if word in ok else word
 
 
 def _counted(low: str) -> Optional[str]:
@@ -253,11 +265,12 @@ _REL_NEXT = re.compile(
     r"\b(?:next|following|subsequent|succeeding)\s+(?:step|operation|one)\b"
     r"|\b(?:right|directly|immediately|just)?\s*(?:after|following)\b"
     r"|\b(?:follows?|comes?\s+after|come\s+next|comes\s+next|is\s+next|succeeds?)\b"
+    r"|\bdownstream\s+(?:of|from)\b"
 )
 _REL_PREV = re.compile(
     r"\b(?:previous|preceding|prior|earlier)\s+(?:step|operation|one)\b"
     r"|\b(?:right|directly|immediately|just)?\s*(?:before|prior\s+to|preceding)\b"
-    r"|\b(?:precedes?|comes?\s+before|predecessors?|prerequisites?)\b"
+    r"|\b(?:precedes?|comes?\s+before|predecessors?|prerequisites?)\b|\bupstream\s+(?:of|from)\b"
 )
 # "which steps depend on step 2" asks for its successors; "what does step 5 depend on", its predecessors.
 _DEPENDS = re.compile(r"\b(?:depends?|depending|dependent|relies|rely|relying|waits?|waiting)\s+(?:on|upon|for)\b")
@@ -293,7 +306,11 @@ def _step_ref(low: str) -> Optional[StepRef]:
     rel = None
     nxt = [m.start() for m in _REL_NEXT.finditer(before)]
     prv = [m.start() for m in _REL_PREV.finditer(before)]
-    if _DEPENDS.search(before):
+    if re.search(r"\b(?:once|when|as\s+soon\s+as)\s*$", before) and re.search(
+        r"^\s*(?:(?:of|in|on|for)\s+(?:the\s+)?)?(?:is|are|has\s+been|have\s+been)\s+(?:done|finished|complete|completed|over)\b", after
+    ):
+        rel = "next"  # "what can start once step 1 is done"
+    elif _DEPENDS.search(before):
         rel = "next"
     elif _DEPENDS.search(after):
         rel = "previous"
@@ -395,7 +412,7 @@ _ROLE_PATTERNS = [
 
 _PRODUCTS_LIST = re.compile(
     r"\b(?:which|what|list|name|show|find|any)\b(?:\s+(?:all|the|of\s+the))*\s+products\b"
-    r"|\b(?:which|what|list|name|show|find|any)\b(?:\s+(?:all|the|of\s+the))*\s+product\s+(?:requires?|needs?|uses?|has|have|involves?)\b"
+    r"|\b(?:which|what|list|name|show|find|any)\b(?:\s+(?:all|the|of\s+the))*\s+product\s+(?:" + grammar.words("verbs", "use") + r"|is|are|gets?)\b"
     r"|\bproducts?\s+(?:that|which|requiring|needing|using|with|involving)\b"
     r"|\bhow\s+many\s+products\b"
 )
@@ -414,7 +431,7 @@ _QUANTITY = re.compile(r"\bhow\s+many\s+(?!steps\b|operations\b|stages\b|product
 _WHERE = re.compile(r"^where\s+(?:is|are|does|do|will|would)\b")
 _YESNO = re.compile(r"^(?:does|do|did|is|are|will|would|must|should|can|has|have|shall)\b")
 _VERBS = "(?:" + grammar.words("verbs", "use") + ")"
-_COUNT = re.compile(r"\bhow\s+many\s+(?:process\s+|assembly\s+)?(?:steps|operations|stages)\b|\bnumber\s+of\s+(?:process\s+|assembly\s+)?(?:steps|operations)\b|\bstep\s+count\b|\bhow\s+long\s+is\s+the\s+(?:process|sequence)\b")
+_COUNT = re.compile(r"\bhow\s+many\s+(?:process\s+|assembly\s+|work\s+)?(?:steps|operations|stages|tasks)\b|\bnumber\s+of\s+(?:process\s+|assembly\s+|work\s+)?(?:steps|operations|tasks|stages)\b|\bcount\s+(?:the\s+|all\s+)?(?:steps|operations|tasks)\b|\bstep\s+count\b|\bhow\s+long\s+is\s+the\s+(?:process|sequence)\b")
 _TOTAL = re.compile(r"\btotal\s+(?:assembly\s+|process\s+|work\s+)?(?:time|duration)\b|\bcycle\s+time\b|\bhow\s+long\s+does\s+(?:it\s+take\s+to\s+(?:assemble|build|make)|the\s+(?:whole\s+|complete\s+)?(?:assembly|process))\b|\bsum\s+of\s+(?:the\s+)?(?:step\s+)?times\b|\boverall\s+time\b")
 _DURATION = grammar.pattern("intents", "duration")
 _PARTS = re.compile(r"\bparts?\b|\bcomponents?\b|\bmaterials?\b|\bbill\s+of\s+materials?\b|\bwhat\s+(?:is|are)\s+(?:needed|required)\b|\bwhat\s+do\s+(?:i|you|we)\s+need\b|\bneeded\s+for\b|\brequired\s+for\b")
@@ -464,7 +481,8 @@ def _strip_mentions(text: str, parsed: Parsed, catalog: Catalog) -> str:
 
 
 def _clean_feature(text: str) -> Optional[str]:
-    # "part p17", "part number p17": the part is its number.
+    # "part p17", "part number p17": the part is its number ("is part p1403 part of dm2").
+    text = re.sub(r"^((?:part\s+)?[a-z]{0,3}-?\d+[a-z0-9-]*)\s+(?:a\s+)?parts?$", r"\1", text.strip())
     text = re.sub(r"\b(?:the\s+)?(?:part|parts|component|item|article)\s+(?:number\s+|no\.?\s*|#\s*|id\s+)?(?=[a-z]{0,3}-?\d)", " ", text)
     text = re.sub(r"\b(?:the\s+)?(?:assembly|assembling|production|manufacturing)(?:\s+process)?\s+(?:of|for)\b", " ", text)
     text = re.sub(r"\b(?:during|in|for|as\s+part\s+of)\s+(?:its|the)\s+(?:assembly|process|production)\b", " ", text)
