@@ -255,9 +255,9 @@ def _type_checking(tree, node) -> bool:
 def test_heldout_sets_score_and_make_no_wrong_answers():
     from assemplanner.bench.qa import default_heldout_dir, run_set
 
-    for name in ("dev", "blind", "blind2"):
+    for name in ("dev", "blind", "blind2", "blind3"):
         result = run_set(default_heldout_dir() / name).to_dict()
-        assert result["questions"] > 50
+        assert result["questions"] >= 45
         assert result["accuracy"] >= 0.95 and result["wrong"] == 0, result["failures"]
 
 

@@ -133,6 +133,8 @@ class QAEngine:
         Only for questions about one step; a question that could mean two different
         operations is refused rather than answered for one of them.
         """
+        if parsed.intent == "attribute":
+            return self._attribute(parsed, answer)
         if parsed.step is not None or parsed.intent not in _STEP_INTENTS:
             return
         try:
@@ -162,6 +164,19 @@ class QAEngine:
             answer.notes.append(f'"{" ".join(words)}" matches steps {found[0].index}, {others}; the first is used')
         parsed.step = StepRef("index", found[0].index, " ".join(words))
         answer.entities["step_words"] = words
+
+    def _attribute(self, parsed: Parsed, answer: Answer) -> None:
+        """"What is the X of P": X names one of P's steps (then it is that step), or something no document states."""
+        parsed.intent = "unsupported"
+        try:
+            product = self.product(parsed, answer)
+        except Unanswerable:
+            return
+        exclude = set(canon(product.kind).split()) | {product.id.lower()}
+        found, words = find_step(parsed.feature or "", self.outline(product, answer), exclude)
+        if found and len({canon(s.operation) for s in found}) == 1:
+            parsed.intent = "step"
+            parsed.step = StepRef("index", found[0].index, " ".join(words))
 
     def select(self, answer: Answer, sparql: str, **bindings: Any) -> list[dict[str, Term]]:
         rows = self.kb.select(sparql, **bindings)

@@ -63,6 +63,7 @@ class Parsed:
     question: str
     intent: str  # step parts tools role process count duration total_time requires products_requiring which_step
     #              quantity part_role | refusals: rejected unsupported ambiguous unknown
+    #              | attribute (resolved by the engine: a step's name, or unsupported)
     product: Optional[str] = None  # a catalog product ID
     unknown_product: Optional[str] = None  # as the question writes it ("connector cm99")
     step: Optional[StepRef] = None
@@ -179,6 +180,8 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     elif (m := _PART_ROLE.search(low)) and parsed.step is not None:
         parsed.intent = "part_role"
         parsed.feature = _clean_feature(m.group(1)) or m.group(1).strip()
+    elif parsed.role == "tooling" and parsed.step is None and parsed.product:
+        parsed.intent = "tools"  # "what tooling does vp3 require": every tool and fixture of the product
     elif parsed.role and (parsed.step is not None or parsed.product):
         parsed.intent = "role"
     elif _PARTS.search(low) and not (_TOOL_WORD.search(low) and not _PART_WORD.search(low)):
@@ -192,12 +195,27 @@ def parse(question: str, catalog: Catalog) -> Parsed:
         parsed.notes.append("a step to start from is missing")
     elif _PROCESS.search(low) or (parsed.product and _DESCRIBE.search(low)):
         parsed.intent = "process"
+        if not _PROCESS.search(low) and (asked := _asks_other_attribute(low)):
+            # "What is the gear ratio of gx9" is not about its process; "describe the window glass
+            # fitting of dm2" is about one step. The engine decides against the product's steps.
+            parsed.intent = "attribute"
+            parsed.feature = asked
     elif parsed.product and grammar.has("intents", "describe", low):
         parsed.intent = "step"  # "what happens during the relief valve installation": the engine finds the step
     if parsed.intent == "step" and (asked := _asks_other_noun(low)):
         parsed.intent = "unsupported"  # "which station does step 2 run on": not a question about the step itself
         parsed.feature = asked
     return parsed
+
+
+def _asks_other_attribute(low: str) -> Optional[str]:
+    m = re.match(r"^(?:what\s+is|what's|what\s+are|describe|tell\s+me\s+about|explain|show)\s+(?:me\s+)?(?:the\s+)?"
+                 r"((?:[\w-]+\s+){0,2}?[\w-]+)\s+(?:of|for|in)\b", low)
+    if not m:
+        return None
+    nouns = set(grammar.tables()["process_nouns"]["words"])
+    words = m.group(1).split()
+    return None if any(w in nouns for w in words) else m.group(1)
 
 
 def _asks_other_noun(low: str) -> Optional[str]:
@@ -515,7 +533,7 @@ def _which_step_feature(low: str, parsed: Parsed, catalog: Catalog) -> Optional[
     text = _strip_mentions(low, parsed, catalog)
     text = re.sub(r"^(?:(?:in|at|during|on)\s+)?(?:which|what)\s+(?:steps?|operations?|stages?)\s*(?:of\s*)?|^when\s+|^where\s+in\s+", " ", text.strip())
     text = re.sub(r"^where\s+", " ", text.strip())
-    text = re.sub(r"\b(?:uses?|used|using|is|are|does|do|done|performed|carried\s+out|happens?|needed|required|needs?|involves?|included?|includes|takes?\s+place|applied|installed|mounted|fitted|inserted|placed|added|go|goes|gets?|put|there|contains?)\b", " ", text)
+    text = re.sub(r"\b(?:uses?|used|using|is|are|does|do|done|performed|carried\s+out|happens?|needed|required|needs?|involves?|included?|includes|takes?\s+place|applied|installed|mounted|fitted|inserted|placed|added|go|goes|gets?|put|there|contains?|appears?|occurs?|shows?\s+up|comes?\s+in|enters?|features?|mentioned|listed|consumed)\b", " ", text)
     return _clean_feature(text)
 
 

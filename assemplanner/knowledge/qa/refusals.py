@@ -7,6 +7,7 @@ Each ends as an answer with `answerable: false` that names no part.
 
 from __future__ import annotations
 
+import re
 from typing import TYPE_CHECKING
 
 from assemplanner.knowledge.qa.answer import Answer
@@ -35,9 +36,11 @@ def unknown(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
 
 
 def unsupported(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
-    answer.entities["asked"] = parsed.feature
+    # The asked-for thing in the question's words, without part numbers: a refusal names no part.
+    asked = " ".join(w for w in (parsed.feature or "").split() if not re.fullmatch(r"[a-z]{0,3}-?\d+[\w-]*", w)) or "this"
+    answer.entities["asked"] = asked
     raise Unanswerable(
-        f"The process documents do not state \"{parsed.feature}\": the knowledge base holds steps, their order, parts, "
+        f"The process documents do not state \"{asked}\": the knowledge base holds steps, their order, parts, "
         "tools, part roles and times, so it cannot answer this question."
     )
 
