@@ -27,6 +27,8 @@ import json, resource, sys, time
 from pathlib import Path
 mode, kb_dir, *docs = sys.argv[1:]
 t0 = time.perf_counter()
+import resource as _r
+_before = _r.getrusage(_r.RUSAGE_SELF)
 if mode == "extend":
     import pyoxigraph as ox
     from assemplanner.knowledge.ingest import read_document
@@ -41,6 +43,7 @@ if mode == "extend":
             del data
         del graphs
     store = ox.Store(kb_dir)
+    _before = _r.getrusage(_r.RUSAGE_SELF)  # the clock and the CPU count start here, after the quads are made
     t = time.perf_counter()
     store.extend(quads)
     store.flush()
@@ -54,7 +57,9 @@ else:
         results = ingest_paths(kb, [Path(d) for d in docs])
     seconds = time.perf_counter() - t
     out = {"seconds": seconds, "triples": sum(r.triples for r in results), "status": ",".join(sorted({r.status for r in results}))}
-out["peak_rss_mb"] = round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1)
+use = resource.getrusage(resource.RUSAGE_SELF)
+out["peak_rss_mb"] = round(use.ru_maxrss / 1024, 1)
+out["cpu_s"] = (use.ru_utime + use.ru_stime) - (_before.ru_utime + _before.ru_stime)  # all threads: what load cannot inflate much
 out["process_s"] = time.perf_counter() - t0
 print(json.dumps(out))
 '''
@@ -116,15 +121,18 @@ def main() -> None:
         rows["generated document, end to end"] = _summary(e2e)
         rows["generated document, unchanged re-ingest"] = _summary(unchanged)
         rows["same quads, pyoxigraph Store.extend (one transaction)"] = _summary(extend)
-        ratio = rows["generated document, end to end"]["triples_per_s"] / rows["same quads, pyoxigraph Store.extend (one transaction)"]["triples_per_s"]
+        e2e_row, ext_row = rows["generated document, end to end"], rows["same quads, pyoxigraph Store.extend (one transaction)"]
+        ratio = e2e_row["triples_per_s"] / ext_row["triples_per_s"]
+        cpu_ratio = e2e_row["triples_per_cpu_s"] / ext_row["triples_per_cpu_s"]
         for name, row in rows.items():
             rate = f"  {row['triples_per_s']:>9,.0f} triples/s" if "unchanged" not in name else ""
             print(f"{name:56} {row['median_s']:8.2f} s  {row['triples']:>9,} triples{rate}  peak RSS {row['peak_rss_mb']:7.0f} MB  [{row['status']}]")
-        print(f"end to end / Store.extend: {ratio:.2f}")
+        print(f"end to end / Store.extend: {ratio:.2f} by wall time, {cpu_ratio:.2f} by CPU time "
+              f"(end to end {e2e_row['triples_per_cpu_s']:,} triples per CPU second, Store.extend {ext_row['triples_per_cpu_s']:,})")
         load = os.getloadavg()
         args.out.parent.mkdir(parents=True, exist_ok=True)
         args.out.write_text(json.dumps({"runs": args.runs, "big_runs": args.big_runs, "load_average": load,
-                                        "ratio_end_to_end_over_extend": round(ratio, 3), "results": rows}, indent=2) + "\n")
+                                        "ratio_end_to_end_over_extend": round(ratio, 3), "ratio_by_cpu_time": round(cpu_ratio, 3), "results": rows}, indent=2) + "\n")
         print(f"load average {load[0]:.1f} {load[1]:.1f} {load[2]:.1f} on {os.cpu_count()} cores; wrote {args.out}")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
@@ -139,6 +147,8 @@ def _summary(runs: list[dict]) -> dict:
         "triples": n,
         "triples_per_s": round(n / t) if t else None,
         "peak_rss_mb": max(r["peak_rss_mb"] for r in runs),
+        "median_cpu_s": round(statistics.median(r["cpu_s"] for r in runs), 3),
+        "triples_per_cpu_s": round(n / statistics.median(r["cpu_s"] for r in runs)) if n else None,
         "status": runs[0]["status"],
     }
 
