@@ -43,6 +43,18 @@ def pattern(section: str, name: str) -> "re.Pattern[str]":
     return re.compile(_alternation(phrases), re.IGNORECASE)
 
 
+@lru_cache(maxsize=None)
+def cue(name: str, section: str = "cues") -> "re.Pattern[str]":
+    """A cue table compiled in its own order (its entries are alternatives by priority)."""
+    entries = tables()[section][name]
+    return re.compile("|".join(f"(?:{e[3:]})" if e.startswith("re:") else r"\b" + re.escape(e) + r"\b" for e in entries))
+
+
+def roles() -> list[tuple["re.Pattern[str]", str]]:
+    """(pattern, role) in the order the roles are tried."""
+    return [(cue(role, "roles"), role) for role in tables()["roles"] if not role.startswith("_")]
+
+
 def has(section: str, name: str, text: str) -> bool:
     return pattern(section, name).search(text) is not None
 

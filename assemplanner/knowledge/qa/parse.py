@@ -279,19 +279,10 @@ def _find_product(low: str, catalog: Catalog, parsed: Parsed) -> None:
 # ---------------------------------------------------------------------------- steps
 
 
-_REL_NEXT = re.compile(
-    r"\b(?:next|following|subsequent|succeeding)\s+(?:step|operation|one)\b"
-    r"|\b(?:right|directly|immediately|just)?\s*(?:after|following)\b"
-    r"|\b(?:follows?|comes?\s+after|come\s+next|comes\s+next|is\s+next|succeeds?)\b"
-    r"|\bdownstream\s+(?:of|from)\b"
-)
-_REL_PREV = re.compile(
-    r"\b(?:previous|preceding|prior|earlier)\s+(?:step|operation|one)\b"
-    r"|\b(?:right|directly|immediately|just)?\s*(?:before|prior\s+to|preceding)\b"
-    r"|\b(?:precedes?|comes?\s+before|predecessors?|prerequisites?)\b|\bupstream\s+(?:of|from)\b"
-)
+_REL_NEXT = grammar.cue("next")
+_REL_PREV = grammar.cue("previous")
 # "which steps depend on step 2" asks for its successors; "what does step 5 depend on", its predecessors.
-_DEPENDS = re.compile(r"\b(?:depends?|depending|dependent|relies|rely|relying|waits?|waiting)\s+(?:on|upon|for)\b")
+_DEPENDS = grammar.cue("depends")
 
 
 def _without_product(low: str, parsed: "Parsed", catalog: "Catalog") -> str:
@@ -418,15 +409,7 @@ def _base_ref(text: str) -> Optional[_Base]:
 # ---------------------------------------------------------------------------- roles and intents
 
 
-_ROLE_PATTERNS = [
-    (re.compile(r"\b(?:reference|base|datum|carrier|host)\s+(?:part|component|piece)s?\b|\bwhat\s+is\s+it\s+(?:installed|assembled|mounted|fitted)\s+(?:on|onto|into|in)\b|\b(?:onto|into)\s+what\b"), "base"),
-    (re.compile(r"\bassembly\s+(?:part|component|piece)s?\b|\bassembled\s+part\b|\b(?:what|which)\s+(?:parts?\s+|components?\s+)?(?:is|gets|are|get)\s+(?:being\s+)?(?:installed|assembled|mounted|inserted|fitted|added)\b"), "assembly"),
-    (re.compile(r"\btooling\b|\bfixtures?\b|\bjigs?\b"), "tooling"),
-    (re.compile(
-        r"\b(?:which|what)\s+(?:part\s+|one\s+)?is\s+the\s+(?:finished\s+)?product\s*(?:$|,|;|\bin\b"
-        r"|\bof\s+(?:the\s+)?(?:step|operation|\d+(?:st|nd|rd|th)|first|second|third|last|final)\b)"
-        r"|\bproduct\s+role\b|\brole\s+of\s+the\s+product\b"), "product"),
-]
+_ROLE_PATTERNS = grammar.roles()
 
 _PRODUCTS_LIST = re.compile(
     r"\b(?:which|what|list|name|show|find|any)\b(?:\s+(?:all|the|of\s+the))*\s+products\b"
@@ -439,32 +422,23 @@ _PART_ROLE = re.compile(
     r"\brole\s+(?:of|does|do)\s+(?:the\s+)?([a-z0-9][a-z0-9 -]*?)\s+(?:play\s+|have\s+)?(?:in|at|during|for|of)\s+(?:the\s+)?(?:step|operation|\d|first|last|[a-z]+th\b)"
 )
 # "Which step uses the electric screwdriver in cm13?", "When is laser marking done in cm5?"
-_WHICH_STEP = re.compile(
-    r"^(?:(?:in|at|during|on)\s+)?(?:which|what)\s+(?:steps?|operations?|stages?)\b(?!\s+(?:(?:directly|immediately|right|just)\s+)?(?:comes?|follows?|precedes?|succeeds?|depends?|is\s+(?:next|after|before)))"
-    r"|^when\s+(?:is|are|does|do|will)\b|^where\s+in\b"
-)
+_WHICH_STEP = grammar.cue("which_step")
 # "How many positioning springs are installed in step 2?"
 _QUANTITY = re.compile(r"\bhow\s+many\s+(?!steps\b|operations\b|stages\b|products\b|parts\b|tools\b)([a-z][a-z0-9 -]*?)\s+(?:are|is|get|do|does|will)\b")
 # "Where is part p617 used in hc2?", "Where does the packing tool go?"
-_WHERE = re.compile(r"^where\s+(?:is|are|does|do|will|would)\b")
-_YESNO = re.compile(r"^(?:does|do|did|is|are|will|would|must|should|can|has|have|shall)\b")
+_WHERE = grammar.cue("where")
+_YESNO = grammar.cue("yes_no")
 _VERBS = "(?:" + grammar.words("verbs", "use") + ")"
-_COUNT = re.compile(r"\bhow\s+many\s+(?:process\s+|assembly\s+|work\s+)?(?:steps|operations|stages|tasks)\b|\bnumber\s+of\s+(?:process\s+|assembly\s+|work\s+)?(?:steps|operations|tasks|stages)\b|\bcount\s+(?:the\s+|all\s+)?(?:steps|operations|tasks)\b|\bstep\s+count\b|\bhow\s+long\s+is\s+the\s+(?:process|sequence)\b")
-_TOTAL = re.compile(r"\btotal\s+(?:assembly\s+|process\s+|work\s+)?(?:time|duration)\b|\bcycle\s+time\b|\bhow\s+long\s+does\s+(?:it\s+take\s+to\s+(?:assemble|build|make)|the\s+(?:whole\s+|complete\s+)?(?:assembly|process))\b|\bsum\s+of\s+(?:the\s+)?(?:step\s+)?times\b|\boverall\s+time\b")
+_COUNT = grammar.cue("count_steps")
+_TOTAL = grammar.cue("total_time")
 _DURATION = grammar.pattern("intents", "duration")
-_PARTS = re.compile(r"\bparts?\b|\bcomponents?\b|\bmaterials?\b|\bbill\s+of\s+materials?\b|\bwhat\s+(?:is|are)\s+(?:needed|required)\b|\bwhat\s+do\s+(?:i|you|we)\s+need\b|\bneeded\s+for\b|\brequired\s+for\b")
+_PARTS = grammar.cue("parts")
 # "What tools are required for ...": "required for" says parts only when no tool is asked for.
 _TOOL_WORD = re.compile(r"\b(?:" + grammar.words("slots", "tools") + r")\b")
 _PART_WORD = re.compile(r"\b(?:" + grammar.words("slots", "parts") + r")\b")
-_TOOLS = re.compile(r"\btools?\b|\bequipment\b|\binstruments?\b|\bdevices?\b|\bwhat\s+(?:is|are)\s+used\b|\bwith\s+what\b|\busing\s+what\b")
-_PROCESS = re.compile(
-    r"\b(?:complete|whole|full|entire|overall|total)\s+(?:assembly\s+)?(?:process|procedure|sequence|routing|route|workflow|operations)\b"
-    r"|\ball\s+(?:the\s+)?(?:steps|operations)\b|\blist\s+(?:the\s+|all\s+)?(?:steps|operations)\b|\b(?:steps|operations)\s+(?:of|for|in)\b"
-    r"|\bassembly\s+(?:process|procedure|sequence|steps)\b|\bhow\s+(?:is|are|do\s+(?:i|you|we))\s+.*\b(?:assembled|assemble|built|build|made|make)\b"
-    r"|\bprocess\s+(?:of|for)\b|\bassembly\s+of\b"
-    r"|\b(?:operation|operations|assembly|process|step|work)\s+(?:sequence|order|list|flow|plan)\b|\bsequence\s+of\s+(?:operations|steps)\b"
-)
-_DESCRIBE = re.compile(r"^(?:what\s+is|describe|tell\s+me\s+about|explain|show|summari[sz]e)\b")
+_TOOLS = grammar.cue("tools")
+_PROCESS = grammar.cue("process")
+_DESCRIBE = grammar.cue("describe_product")
 
 
 def _role(low: str) -> Optional[str]:
