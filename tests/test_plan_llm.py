@@ -38,6 +38,7 @@ def script_valve(server, finish_stations):
     server.push(tool_calls=[{"name": "locate", "arguments": {"item": 17}}])  # off the schema
     server.push(tool_calls=[{"name": "get_process", "arguments": {"product": "prv9"}}])  # a product the KB lacks
     server.push(tool_calls=[{"name": "workstations", "arguments": {}}])
+    server.push(tool_calls=[{"name": "balance", "arguments": '{"product": "prv1", "stations": 5'}])  # not JSON
     server.push(tool_calls=[{"name": "balance", "arguments": {"product": "prv1", "stations": 5}}])
     server.push(tool_calls=[{"name": "finish", "arguments": {"product": "prv1", "stations": finish_stations}}])
 
@@ -47,19 +48,19 @@ def test_llm_policy_plans_through_the_tools_and_recovers_from_bad_calls(scripted
     client = LLMClient(scripted_llm.model, api_base=scripted_llm.url)
     out = run(Request("assemble one valve"), Context(kb=kb, scene=load_scene()), LLMPolicy(client))
     plan = out.plan
-    assert scripted_llm.pending == 0 and len(scripted_llm.chat_requests) == 8
+    assert scripted_llm.pending == 0 and len(scripted_llm.chat_requests) == 9
     assert [e.tool for e in out.trace] == ["find_product", "get_weather", "get_process", "locate", "get_process",
-                                           "workstations", "balance", "finish"]
+                                           "workstations", "balance", "balance", "finish"]
     errors = [e for e in out.trace if e.error]
-    assert [e.tool for e in errors] == ["get_weather", "locate", "get_process"]
+    assert [e.tool for e in errors] == ["get_weather", "locate", "get_process", "balance"]
     assert "unknown tool" in errors[0].observation["error"] and "prv9" in errors[2].observation["error"]
-    assert plan["trace"]["errors"] == 3 and plan["policy"] == "llm"
+    assert plan["trace"]["errors"] == 4 and plan["policy"] == "llm"
     assert plan["status"] == "complete" and plan["check"]["valid"] and plan["optimal"] and plan["cycle_time"] == 240
     # the model saw the tool schemas and, after each call, the observation
     last = scripted_llm.chat_requests[-1]
     assert {t["function"]["name"] for t in last["tools"]} >= {"find_product", "balance", "locate", "finish"}
     tool_msgs = [m for m in last["messages"] if m["role"] == "tool"]
-    assert len(tool_msgs) == 7 and "unknown tool" in tool_msgs[1]["content"]
+    assert len(tool_msgs) == 8 and "unknown tool" in tool_msgs[1]["content"]
 
 
 def test_llm_allocation_that_breaks_precedence_is_checked_not_trusted(scripted_llm, kb):
@@ -100,7 +101,7 @@ def test_plan_cli_with_llm_policy_and_trace(scripted_llm, tmp_path):
     assert r.returncode == 0, r.stderr
     assert json.loads(r.stdout)["cycle_time"] == 240
     entries = [json.loads(x) for x in trace.read_text().splitlines()]
-    assert len(entries) == 8 and sum(e["error"] for e in entries) == 3 and entries[0]["tokens"] > 0
+    assert len(entries) == 9 and sum(e["error"] for e in entries) == 4 and entries[0]["tokens"] > 0
     # the recorded trace reproduces the plan offline, with no model
     env.pop("ASSEMPLANNER_MODEL")
     r2 = subprocess.run([CLI, "plan", "assemble one valve", "--replay-trace", str(trace), "--json"],
@@ -114,3 +115,15 @@ def test_llm_policy_without_a_model_is_bad_input(tmp_path):
     env["ASSEMPLANNER_HOME"] = str(tmp_path)
     r = subprocess.run([CLI, "plan", "prv1", "--policy", "llm"], capture_output=True, text=True, env=env)
     assert r.returncode == 2 and "--model" in r.stderr
+
+
+def test_a_reply_without_a_tool_call_is_an_error_the_model_is_told(scripted_llm, kb):
+    scripted_llm.push(text="I think station 1 should do everything.")
+    scripted_llm.push(tool_calls=[{"name": "balance", "arguments": {"product": "prv1", "stations": 5}}])
+    scripted_llm.push(tool_calls=[{"name": "finish", "arguments": {"product": "prv1", "stations": OPTIMUM}}])
+    client = LLMClient(scripted_llm.model, api_base=scripted_llm.url)
+    out = run(Request("prv1"), Context(kb=kb, scene=load_scene()), LLMPolicy(client))
+    assert out.trace[0].error and out.plan["check"]["valid"]
+    second = scripted_llm.chat_requests[1]["messages"]
+    assert second[-1]["role"] == "user" and "Call one of the tools" in second[-1]["content"]
+    assert all(c["function"]["name"] != "(no tool call)" for m in second for c in m.get("tool_calls") or [])

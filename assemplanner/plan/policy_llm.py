@@ -11,6 +11,7 @@ recover from and the trace counts. A reply without a tool call is such an error 
 from __future__ import annotations
 
 import json
+import re
 from typing import Any, Optional
 
 from assemplanner.plan.agent import Action, Request, TraceEntry
@@ -82,6 +83,12 @@ class LLMPolicy:
         msgs.append({"role": "user", "content": ask})
         for e in trace:
             call_id = f"call_{e.step}"
+            if not re.fullmatch(r"[A-Za-z0-9_-]{1,64}", e.tool or ""):
+                # A reply with no (or an unnameable) call: providers refuse such a name in the
+                # history, so it goes back as text and the error as the next user turn.
+                msgs.append({"role": "assistant", "content": e.thought or str(e.arguments)[:2000]})
+                msgs.append({"role": "user", "content": f"Error: {_dump(e.observation)} Call one of the tools."})
+                continue
             msgs.append({"role": "assistant", "content": e.thought or None, "tool_calls": [
                 {"id": call_id, "type": "function",
                  "function": {"name": e.tool or "none", "arguments": json.dumps(e.arguments, default=str)}}]})
