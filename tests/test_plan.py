@@ -367,3 +367,19 @@ def test_tools_validate_every_call_and_answer_errors_as_observations(kb):
     assert not failed and obs["locations"] == [] and obs["quantity"] == 0
     ablated = Context(kb=kb, scene=load_scene(), use_scene=False)
     assert "locate" not in {t["function"]["name"] for t in openai_tools(ablated)}
+
+
+@pytest.mark.parametrize("args,where", [
+    (["prv1", "--trace", "/nonexistent/t.jsonl"], "--trace"),
+    (["prv1", "-o", "/"], "--output"),
+    (["prv1 cycle time 1e400 s"], "INSTRUCTION"),
+    (["prv1", "--kb", "/nonexistent"], "--kb"),
+    (["prv1", "--cycle-time", "nan"], "--cycle-time"),
+    (["prv1", "--stations", "0"], "--stations"),
+    (["prv1", "--shots", "5"], "--shots"),
+    (["x" * 5000], "INSTRUCTION"),
+])
+def test_plan_bad_input_is_one_line_and_exit_2(home, args, where):
+    r = subprocess.run([CLI, "plan", *args], capture_output=True, text=True)
+    assert r.returncode == 2 and where in r.stderr and "Traceback" not in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1

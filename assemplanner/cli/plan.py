@@ -54,6 +54,11 @@ def plan(
         raise InputError(f"--quantity must be 1 or more, got {quantity}", "--quantity")
     if not (math.isfinite(time_limit) and time_limit > 0):
         raise InputError(f"--time-limit must be a positive number of seconds, got {time_limit}", "--time-limit")
+    for path, option in ((output, "--output"), (trace, "--trace")):
+        if path is not None:
+            _writable(path, option)
+    if kb is not None and not Path(kb).is_dir():
+        raise InputError("no such knowledge-base folder", "--kb")
     the_scene = load_scene(scene, kb)
     with open_kb(kb, endpoint) as base:
         outcome = make_plan(Request(instruction, stations, cycle_time, quantity), base, the_scene, policy=policy,
@@ -137,6 +142,19 @@ def _why(result: dict[str, Any]) -> str:
     parts = [f"the scene lacks {m['kind']} {m['item']} (steps {', '.join(map(str, m['steps']))})" for m in result["missing"]]
     parts += list(result["conflicts"])
     return "; ".join(parts) or "no allocation"
+
+
+def _writable(path: Path, option: str) -> None:
+    """Refuse an output path that cannot be written before any work is done."""
+    import os
+
+    parent = Path(path).parent if str(Path(path).parent) else Path(".")
+    if Path(path).is_dir():
+        raise InputError(f"{path} is a folder; give a file name", option)
+    if not parent.is_dir():
+        raise InputError(f"the folder {parent} does not exist", option)
+    if not os.access(parent, os.W_OK):
+        raise InputError(f"the folder {parent} is not writable", option)
 
 
 def _write_json(path: Path, data: Any) -> None:

@@ -25,8 +25,8 @@ _NUM = r"(\d+|" + "|".join(sorted(NUMBER_WORDS, key=len, reverse=True)) + r")"
 _STATIONS = re.compile(rf"\b(?:on|with|using|across|over|in)?\s*{_NUM}\b\s*(?:work\s*)?stations?\b"
                        r"|\bstations?\s*[:=]?\s*(\d+)\b", re.I)
 _CYCLE = re.compile(r"\b(?:cycle|takt)[\s-]*time\s*(?:of|=|:|<=|≤|at\s+most|under|below|within|max(?:imum)?)?\s*"
-                    r"(\d+(?:\.\d+)?)\s*(s|sec|secs|seconds?|min|mins|minutes?)?\b"
-                    r"|\bct\s*[:=]?\s*(\d+(?:\.\d+)?)\s*(s|sec|seconds?|min|minutes?)?\b", re.I)
+                    r"(\d+(?:\.\d+)?(?:e[+-]?\d+)?)\s*(s|sec|secs|seconds?|min|mins|minutes?)?\b"
+                    r"|\bct\s*[:=]?\s*(\d+(?:\.\d+)?(?:e[+-]?\d+)?)\s*(s|sec|seconds?|min|minutes?)?\b", re.I)
 _QUANTITY = re.compile(rf"\b{_NUM}\b\s*(?:x\s+|units?\b|pieces?\b|pcs\b|items?\b)?", re.I)
 MAX_QUANTITY = 1_000_000
 
