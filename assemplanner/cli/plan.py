@@ -54,6 +54,11 @@ def plan(
         raise InputError(f"--quantity must be 1 or more, got {quantity}", "--quantity")
     if not (math.isfinite(time_limit) and time_limit > 0):
         raise InputError(f"--time-limit must be a positive number of seconds, got {time_limit}", "--time-limit")
+    for path, option in ((output, "--output"), (trace, "--trace")):
+        if path is not None:
+            _writable(path, option)
+    if kb is not None and not Path(kb).is_dir():
+        raise InputError("no such knowledge-base folder", "--kb")
     the_scene = load_scene(scene, kb)
     with open_kb(kb, endpoint) as base:
         outcome = make_plan(Request(instruction, stations, cycle_time, quantity), base, the_scene, policy=policy,
@@ -139,6 +144,19 @@ def _why(result: dict[str, Any]) -> str:
     return "; ".join(parts) or "no allocation"
 
 
+def _writable(path: Path, option: str) -> None:
+    """Refuse an output path that cannot be written before any work is done."""
+    import os
+
+    parent = Path(path).parent if str(Path(path).parent) else Path(".")
+    if Path(path).is_dir():
+        raise InputError(f"{path} is a folder; give a file name", option)
+    if not parent.is_dir():
+        raise InputError(f"the folder {parent} does not exist", option)
+    if not os.access(parent, os.W_OK):
+        raise InputError(f"the folder {parent} is not writable", option)
+
+
 def _write_json(path: Path, data: Any) -> None:
     import os
     import tempfile
@@ -175,14 +193,12 @@ def render(result: dict[str, Any]) -> None:
         table.add_row(str(st["index"]), ", ".join(map(str, st["steps"])), f"{st['load']:g}", ", ".join(st["tools"]) or "-", bar)
     out.print(table)
     sub = Table(title="Subtasks (one cycle)", title_justify="left")
-    for col in ("id", "st.", "action", "item", "from", "to", "step", "what"):
-        sub.add_column(col)
+    for col in ("id", "st.", "action", "item", "where", "step"):
+        sub.add_column(col, justify="right" if col in ("st.", "step") else "left")
+    operations = {st["index"]: st["operation"] for st in result["steps"]}
     for s in result["subtasks"]:
-        src = s.get("from") or {}
-        origin = f"{src.get('shelf')}, {src.get('room')}" if "shelf" in src else (f"station {src['station']}" if "station" in src else "")
-        to = s.get("to") or {}
-        sub.add_row(s["id"], str(s["station"]), s["action"], str(s.get("item") or ""), origin,
-                    f"ws {to.get('station')} {to.get('target', '')}".strip(), str(s.get("step") or ""), s["text"])
+        item = s.get("item") or (operations.get(s.get("step"), "-") if s["action"] == "process" else "-")
+        sub.add_row(s["id"], str(s["station"]), s["action"], str(item), _where(s), str(s.get("step") or ""))
     out.print(sub)
     for m in result["missing"]:
         out.print(f"[red]missing[/red] {m['kind']} {m['item']} (steps {', '.join(map(str, m['steps']))}): {m['reason']}")
@@ -196,6 +212,17 @@ def render(result: dict[str, Any]) -> None:
     chk = result["check"]
     out.print(f"check: {'valid' if chk['valid'] else 'INVALID'} (Task {int(chk['task'])}, Subtask {chk['subtask']:.0%}, "
               f"Location {chk['location']:.0%}, Object {chk['object']:.0%})")
+
+
+def _where(s: dict[str, Any]) -> str:
+    """Where a subtask happens, in a few words: the shelf of a pick, the target of a place."""
+    src, to = s.get("from") or {}, s.get("to") or {}
+    target = str(to.get("target", "")).replace("_", " ")
+    if s["action"] == "pick":
+        return f"{src.get('shelf')}, {src.get('room')}"
+    if s["action"] == "transfer":
+        return f"ws {src.get('station')} -> ws {to.get('station')} {target}".rstrip()
+    return f"ws {to.get('station')} {target}".rstrip()
 
 
 def register(app: typer.Typer) -> None:
