@@ -36,7 +36,9 @@ from assemplanner.scene import layout
 from assemplanner.scene.model import KINDS, Scene, Slot, Stock, item_key
 
 SYNONYMS_FILE = Path(__file__).with_name("synonyms.json")
-KB_SYNONYMS = "scene_synonyms.json"  # a knowledge-base folder's own additions
+# A knowledge-base folder's own additions live beside its scenes (DIR/scenes/), where neither
+# the store's first-read seeding nor `kb ingest DIR` takes them for process documents.
+KB_SYNONYMS = "scenes/synonyms.json"
 DEFAULT_STATIONS = 5  # the paper's valve line
 
 _TYPES = {"room": "room", "rooms": "room", "shelf": "shelf", "shelves": "shelf", "tool": "tool", "tools": "tool",
