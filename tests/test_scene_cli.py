@@ -155,10 +155,10 @@ def test_load_joins_process_and_scene_in_one_query(tmp_path):
     kb = tmp_path / "kb"
     kb.mkdir()
     (kb / "prv1.md").write_text((packaged_kb_dir() / "prv1.md").read_text())
-    assert _rows(kb) == []  # the scene is not in the store yet
-    info = cli_json("scene", "load", str(VALVE), "--kb", str(kb))
+    info = cli_json("scene", "load", str(VALVE), "--kb", str(kb))  # the first use of this folder
     assert info["graph"] == "https://assemplanner.org/graph/scene/valve_cell" and info["triples"] > 400
     rows = _rows(kb)
+    assert rows, "the join found nothing"
     usages = cli_json("kb", "query", 'SELECT ?u WHERE { ?p ap:productId "prv1" ; ap:hasStep/ap:hasPartUsage ?u . ?u ap:part ?x }',
                       "--kb", str(kb))["results"]["bindings"]
     assert len(rows) == len(usages) == 16  # every part usage of prv1 found its shelf
@@ -169,6 +169,12 @@ def test_load_joins_process_and_scene_in_one_query(tmp_path):
     assert _rows(kb) == rows
     listed = cli_json("kb", "list", "--kb", str(kb))
     assert [d["name"] for d in listed["documents"]] == ["prv1.md"]
+    # An export carries the scene's graph; ingesting it restores the join.
+    backup = tmp_path / "backup.trig"
+    assert cli("kb", "export", "-f", "trig", "-o", str(backup), "--kb", str(kb)).returncode == 0
+    restored = tmp_path / "restored"
+    assert cli("kb", "ingest", str(backup), "--kb", str(restored)).returncode == 0
+    assert _rows(restored) == rows
     # A changed scene replaces the old content in one write.
     moved = tmp_path / "moved.ttl"
     moved.write_text(VALVE.read_text().replace('rdfs:label "Shelf 3"', 'rdfs:label "Shelf 3 (moved)"'))

@@ -344,6 +344,10 @@ def load(
     from assemplanner.scene import load_scene
 
     sc = load_scene(file or scene, kb)
+    # Opening for reading first builds a new folder's store from its documents (a store first
+    # opened for writing would start empty and never be seeded).
+    with open_kb(kb, endpoint):
+        pass
     with open_kb(kb, endpoint, write=True) as store:
         info = load_into(store, sc)
     if as_json:
