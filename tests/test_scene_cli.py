@@ -181,3 +181,18 @@ def test_load_joins_process_and_scene_in_one_query(tmp_path):
     cli_json("scene", "load", str(moved), "--kb", str(kb))
     assert _rows(kb)[0]["shelf"] == "Shelf 3 (moved)"
     assert len(_rows(kb)) == 16
+
+
+def test_show_never_sends_control_characters_or_markup_from_the_file(tmp_path):
+    from assemplanner.scene.layout import Item, lay_out
+    from assemplanner.scene.rdf import write
+
+    scene = lay_out("odd", "title \x1b[31mred [bold]x[/]", 1,
+                    [Item("tool \x1b]0;pwned\x07", "tool", 1), Item("p1", "part", 2, "n\x1b[2J \u202e")])
+    path = tmp_path / "odd.ttl"
+    write(scene, path)
+    for args in (("show",), ("locate", "p1"), ("locate", "tool \x1b]0;pwned\x07")):
+        res = cli("scene", *args, "--scene", str(path))
+        assert res.returncode == 0, res.stderr
+        assert "\x1b" not in res.stdout and "\x07" not in res.stdout and "\u202e" not in res.stdout
+    assert "[bold]x[/]" in cli("scene", "show", "--scene", str(path)).stdout

@@ -180,3 +180,27 @@ def test_scene_path_resolution(tmp_path, monkeypatch):
     assert scene_path(kb_dir=kb) == tmp_path / "env.ttl"
     assert scene_path(Path("x.ttl"), kb) == Path("x.ttl")
     assert load_scene(VALVE).name == "valve_cell"
+
+
+def test_every_term_a_scene_uses_is_in_the_vocabulary():
+    import re
+
+    import pyoxigraph as ox
+
+    import assemplanner.scene as scene_pkg
+
+    vocab = Path(scene_pkg.__file__).with_name("scene.ttl")
+    defined = {t.subject.value for t in ox.parse(vocab.read_bytes(), format=ox.RdfFormat.TURTLE)}
+    process = Path(scene_pkg.__file__).parents[1] / "knowledge" / "vocab.ttl"
+    defined |= {t.subject.value for t in ox.parse(process.read_bytes(), format=ox.RdfFormat.TURTLE)}
+    scene = lay_out("v", "t", 2, _items(2, 2))
+    used = set()
+    for t in ox.parse(to_turtle(scene).encode(), format=ox.RdfFormat.TURTLE):
+        used.add(t.predicate.value)
+        if t.predicate.value.endswith("#type"):
+            used.add(t.object.value)
+    ours = {u for u in used if u.startswith("https://assemplanner.org/ns#")}
+    assert ours and ours <= defined, sorted(ours - defined)
+    # The terms the docs list are all declared.
+    listed = re.findall(r"`(ap:\w+)`", (Path(__file__).resolve().parents[1] / "docs" / "scene.md").read_text())
+    assert {f"https://assemplanner.org/ns#{t[3:]}" for t in listed} <= defined

@@ -23,6 +23,22 @@ def register(app: typer.Typer) -> None:
     app.add_typer(scene_app, name="scene")
 
 
+_CONTROL = None
+
+
+def escape(text: Any) -> str:
+    """Scene text for the terminal: rich markup escaped, control characters shown, never sent."""
+    import re
+
+    from rich.markup import escape as markup_escape
+
+    global _CONTROL
+    if _CONTROL is None:
+        _CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f\u202a-\u202e\u2066-\u2069]")
+    return markup_escape(_CONTROL.sub(lambda m: f"\\x{ord(m.group(0)):02x}" if ord(m.group(0)) < 256
+                                      else f"\\u{ord(m.group(0)):04x}", str(text)))
+
+
 def _fmt(v: Any) -> str:
     return "[" + ", ".join(f"{x:g}" for x in v) + "]"
 
@@ -43,7 +59,6 @@ def show(scene: Optional[Path] = SceneOpt, kb: Optional[Path] = KbOpt, as_json: 
     if as_json:
         print_json(sc.to_dict())
         return
-    from rich.markup import escape
     from rich.table import Table
     from rich.tree import Tree
 
@@ -52,15 +67,15 @@ def show(scene: Optional[Path] = SceneOpt, kb: Optional[Path] = KbOpt, as_json: 
     for st in sc.stock:
         held.setdefault(st.slot, []).append(st)
     for room in sc.rooms:
-        r = tree.add(f"[bold]{escape(room.name)}[/] [dim]{room.id} at {_fmt(room.position)}, size {_fmt(room.size)}[/]")
+        r = tree.add(f"[bold]{escape(room.name)}[/] [dim]{escape(room.id)} at {_fmt(room.position)}, size {_fmt(room.size)}[/]")
         for shelf in (s for s in sc.shelves if s.room == room.id):
-            sh = r.add(f"[bold]{escape(shelf.name)}[/] [dim]{shelf.id} at {_fmt(shelf.position)}[/]")
+            sh = r.add(f"[bold]{escape(shelf.name)}[/] [dim]{escape(shelf.id)} at {_fmt(shelf.position)}[/]")
             for slot in (s for s in sc.slots if s.shelf == shelf.id):
                 items = held.get(slot.id, [])
                 what = "; ".join(
                     f"{st.kind} [green]{escape(st.item)}[/]" + (f" ({escape(st.name)})" if st.name and st.name != st.item else "")
                     + f" × {_qty(st.quantity)}" for st in items) or "[dim]empty[/]"
-                sh.add(f"{slot.id} [dim]level {slot.level} at {_fmt(slot.position)}[/]: {what}")
+                sh.add(f"{escape(slot.id)} [dim]level {slot.level} at {_fmt(slot.position)}[/]: {what}")
     out = console()
     out.print(tree)
     table = Table(title=f"{len(sc.workstations)} workstations", title_justify="left")
@@ -106,7 +121,6 @@ def validate(
         print_json({"scene": sc.name, "source": sc.source, "ok": ok, "findings": [f.to_dict() for f in findings],
                     "products": [c.to_dict() for c in checks], "unknown_stock": strangers})
     else:
-        from rich.markup import escape
         from rich.table import Table
 
         out = console()
@@ -114,7 +128,7 @@ def validate(
             style = "bold red" if f.level == "error" else "yellow"
             out.print(f"[{style}]{f.level}:[/] {escape(f.message)}")
         for s in strangers:
-            out.print(f"[yellow]warning:[/] {s['kind']} {escape(s['item'])} in {s['slot']} is used by no product of the knowledge base")
+            out.print(f"[yellow]warning:[/] {s['kind']} {escape(s['item'])} in {escape(s['slot'])} is used by no product of the knowledge base")
         short = [c for c in checks if c.missing]
         if short:
             table = Table(title=f"What scene {sc.name} lacks", title_justify="left")
@@ -196,12 +210,11 @@ def locate(
     if as_json:
         print_json(data)
         return
-    from rich.markup import escape
 
     out = console()
     label = f"{first.kind} [green]{escape(first.item)}[/]" + (f" ({escape(stock_name)})" if stock_name else "")
     for loc in found:
-        out.print(f"{label}: {escape(loc.room)} / {escape(loc.shelf)} / {loc.slot} at {_fmt(loc.position)}, "
+        out.print(f"{label}: {escape(loc.room)} / {escape(loc.shelf)} / {escape(loc.slot)} at {_fmt(loc.position)}, "
                   f"quantity {_qty(loc.quantity)}")
 
 
@@ -244,7 +257,6 @@ def import_(
     if as_json:
         print_json(data)
         return
-    from rich.markup import escape
     from rich.table import Table
 
     out = console()
@@ -256,7 +268,7 @@ def import_(
     for col in ("node", "name", "kind", "KB item", "by", "where"):
         t.add_column(col, overflow="fold")
     for e in report.mapped:
-        t.add_row(e["node"], escape(e["name"]), e["kind"], f"[green]{escape(e['item'])}[/]", e["by"], escape(where(e)))
+        t.add_row(escape(e["node"]), escape(e["name"]), e["kind"], f"[green]{escape(e['item'])}[/]", e["by"], escape(where(e)))
     out.print(t)
     if report.ambiguous:
         t = Table(title=f"Ambiguous (not stocked): {len(report.ambiguous)}", title_justify="left")
@@ -264,17 +276,17 @@ def import_(
             t.add_column(col, overflow="fold")
         for e in report.ambiguous:
             cands = ", ".join(c["item"] + (f" ({'/'.join(c['products'][:3])})" if c["products"] else "") for c in e["candidates"])
-            t.add_row(e["node"], escape(e["name"]), e["kind"], escape(cands), escape(where(e)))
+            t.add_row(escape(e["node"]), escape(e["name"]), e["kind"], escape(cands), escape(where(e)))
         out.print(t)
     if report.unmapped:
         t = Table(title=f"Unmapped (not stocked): {len(report.unmapped)}", title_justify="left")
         for col in ("node", "name", "kind", "near names in the KB (not used)", "where"):
             t.add_column(col, overflow="fold")
         for e in report.unmapped:
-            t.add_row(e["node"], escape(e["name"]), e["kind"], escape(", ".join(e["near"])) or "-", escape(where(e)))
+            t.add_row(escape(e["node"]), escape(e["name"]), e["kind"], escape(", ".join(e["near"])) or "-", escape(where(e)))
         out.print(t)
     for r in report.renamed:
-        out.print(f"[dim]room {r['node']}: {escape(r['name'])!s} is repeated; named {escape(r['as'])}[/]")
+        out.print(f"[dim]room {escape(r['node'])}: {escape(r['name'])!s} is repeated; named {escape(r['as'])}[/]")
     for n in report.notes:
         out.print(f"[dim]note: {escape(n)}[/]")
     dest = f"; written to {escape(str(output))}" if output is not None else " (not written: pass -o FILE.ttl)"
