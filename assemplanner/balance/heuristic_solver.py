@@ -73,22 +73,41 @@ def _fill_empty(ctx: H.Context, plan: H.Plan) -> H.Plan:
     """Split stations so that none of a fixed number stays empty (loads only fall).
 
     A station's units are kept in topological order, so cutting it in two keeps precedence.
+    A cut that would put a tool on more stations than it has copies is not taken: the
+    heaviest station is cut nearest its middle among the cuts the tool copies allow.
     """
     m = len(plan)
     plan = [list(s) for s in plan if s]
     topo = {x: p for p, x in enumerate(ctx.units.inst.topo)}
     t = ctx.units.inst.times
+    tools = ctx.units.tools
+    copies = ctx.side.copies
+
+    def stations_with(tool: str) -> int:
+        return sum(1 for st in plan if any(tool in tools[u] for u in st))
+
+    def allowed(head: list[int], tail: list[int]) -> bool:
+        both = set().union(*(tools[u] for u in head)) & set().union(*(tools[u] for u in tail))
+        return all(stations_with(tool) < copies[tool] for tool in both if tool in copies)
+
     while len(plan) < m:
-        k = max((k for k in range(len(plan)) if len(plan[k]) > 1), key=lambda k: sum(t[i] for i in plan[k]), default=None)
-        if k is None:
-            raise CheckFailed(f"the tasks cannot fill all {m} stations (tasks that must share a station leave too few groups)")
-        st = sorted(plan[k], key=topo.__getitem__)
-        total = sum(t[i] for i in st)
-        acc, cut = 0, 1
-        for j in range(len(st) - 1):
-            acc += t[st[j]]
-            cut = j + 1
-            if 2 * acc >= total:
+        best = None
+        for k in sorted((k for k in range(len(plan)) if len(plan[k]) > 1), key=lambda k: -sum(t[i] for i in plan[k])):
+            st = sorted(plan[k], key=topo.__getitem__)
+            total = sum(t[i] for i in st)
+            acc, cuts = 0, []
+            for j in range(len(st) - 1):
+                acc += t[st[j]]
+                cuts.append((abs(2 * acc - total), j + 1))
+            for _gap, cut in sorted(cuts):
+                if allowed(st[:cut], st[cut:]):
+                    best = (k, st, cut)
+                    break
+            if best is not None:
                 break
+        if best is None:
+            raise CheckFailed(f"the tasks cannot fill all {m} stations (tasks that must share a station, or tools "
+                              "with few copies, leave too few groups)")
+        k, st, cut = best
         plan[k:k + 1] = [st[:cut], st[cut:]]
     return plan
