@@ -17,6 +17,7 @@ plus `SEGMENT_OVERHEAD` for acceleration and settling of the controller.
 from __future__ import annotations
 
 import math
+import random
 from dataclasses import dataclass, field
 from typing import Iterable, Optional
 
@@ -27,6 +28,7 @@ SPEED_FRACTION = 0.5  # of each joint's URDF velocity limit
 SEGMENT_OVERHEAD = 0.3  # seconds per path segment
 LIFT = 0.15  # metres: height of the via-points of the retry path
 NEAR = 1.6  # metres: bodies this close to the arm base are checked for contact
+RANDOM_SEEDS = 16  # IK restarts from random configurations after the structured seeds
 PENETRATION = 0.001  # metres: a closer approach than -1 mm between bodies not meant to touch is a collision
 
 
@@ -152,13 +154,13 @@ class Arm:
         start = self.joints()
         ranges = [hi - lo for lo, hi in zip(m.lower, m.upper)]
         best: Optional[tuple[list[float], float, float]] = None
-        for seed in (start, m.ready):
+        for seed in self._seeds(start, position):
             self._set_raw(seed)
             q = list(seed)
             for _ in range(8):
                 sol = pb.calculateInverseKinematics(
                     m.body, m.tcp_link, list(position), list(orientation), lowerLimits=m.lower, upperLimits=m.upper,
-                    jointRanges=ranges, restPoses=list(m.ready), maxNumIterations=200, residualThreshold=1e-6)
+                    jointRanges=ranges, restPoses=list(seed), maxNumIterations=200, residualThreshold=1e-6)
                 q = [min(max(v, lo), hi) for v, lo, hi in zip(sol[:len(m.arm_joints)], m.lower, m.upper)]
                 self._set_raw(q)
                 perr, oerr = pose_error(self.tcp(), (position, orientation))
@@ -171,6 +173,30 @@ class Arm:
         self._set_raw(start)
         assert best is not None
         return best
+
+    def _seeds(self, start, position):
+        """Start configurations for the IK: the present one, the ready pose, then the ready pose turned to face
+        the target with the wrist at several angles (damped least squares stalls at a wrist limit otherwise)."""
+        yield start
+        m = self.model
+        yield list(m.ready)
+        if len(m.ready) < 7:
+            return
+        base_pos, base_orn = self.cell.base_frame(m.body)
+        inv = self.pb.invertTransform(base_pos, base_orn)
+        local = self.pb.multiplyTransforms(inv[0], inv[1], position, (0, 0, 0, 1))[0]
+        facing = math.atan2(local[1], local[0])
+        for wrist in (m.ready[-1], m.ready[-1] - 1.6, m.ready[-1] + 1.6, m.ready[-1] - 2.4, m.ready[-1] + 2.0):
+            seed = list(m.ready)
+            seed[0] = min(max(facing, m.lower[0]), m.upper[0])
+            seed[-1] = min(max(wrist, m.lower[-1]), m.upper[-1])
+            yield seed
+        # Then random restarts (a fixed generator: the same program replays the same way).
+        rng = random.Random(7)
+        for _ in range(RANDOM_SEEDS):
+            seed = [rng.uniform(lo + 0.1 * (hi - lo), hi - 0.1 * (hi - lo)) for lo, hi in zip(m.lower, m.upper)]
+            seed[0] = min(max(facing + rng.uniform(-0.6, 0.6), m.lower[0]), m.upper[0])
+            yield seed
 
     def _set_raw(self, q) -> None:
         for j, v in zip(self.model.arm_joints, q):

@@ -13,7 +13,10 @@ pybullet is imported here, inside `build_cell`, never at module import.
 
 from __future__ import annotations
 
+import contextlib
 import math
+import os
+import sys
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
@@ -101,6 +104,14 @@ class Cell:
 
     def pose(self, body: int) -> tuple[tuple[float, ...], tuple[float, ...]]:
         return self.pb.getBasePositionAndOrientation(body)
+
+    def base_frame(self, body: int) -> tuple[tuple[float, ...], tuple[float, ...]]:
+        """The body's URDF origin (pybullet's base pose is its centre of mass, offset for a loaded robot)."""
+        pos, orn = self.pose(body)
+        info = self.pb.getDynamicsInfo(body, -1)
+        inv = self.pb.invertTransform(info[3], info[4])
+        p, o = self.pb.multiplyTransforms(pos, orn, inv[0], inv[1])
+        return tuple(p), tuple(o)
 
     def rest_point(self, body: int) -> tuple[float, float, float]:
         """The centre of a free body's bottom face (its reference point, see sim.bodies)."""
@@ -223,19 +234,43 @@ def slot_levels(scene: Scene, shelf_id: str) -> list[float]:
     return sorted({round(s.position[2], 4) for s in scene.slots if s.shelf == shelf_id})
 
 
+@contextlib.contextmanager
+def quiet_stdio():
+    """pybullet's C code writes banners ("pybullet build time", "argv[0]=") straight to fds 1 and 2,
+    which would corrupt `--json` output."""
+    saved: list[tuple[int, int]] = []
+    try:
+        for stream in (sys.stdout, sys.stderr):
+            try:
+                fd = stream.fileno()
+            except (AttributeError, OSError, ValueError):
+                continue
+            stream.flush()
+            saved.append((fd, os.dup(fd)))
+        with open(os.devnull, "w") as null:
+            for fd, _ in saved:
+                os.dup2(null.fileno(), fd)
+            yield
+    finally:
+        for fd, copy in saved:
+            os.dup2(copy, fd)
+            os.close(copy)
+
+
 def build_cell(scene: Scene, gui: bool = False) -> Cell:
     """Connect a pybullet client (DIRECT unless `gui`) and build `scene` in it."""
-    import pybullet
-    import pybullet_data
-    from pybullet_utils.bullet_client import BulletClient
+    with quiet_stdio():
+        import pybullet
+        import pybullet_data
+        from pybullet_utils.bullet_client import BulletClient
 
-    if gui:
-        try:
-            pb = BulletClient(connection_mode=pybullet.GUI)
-        except Exception as exc:  # no display
-            raise InputError(f"the pybullet window could not open ({exc}); run without --gui", "--gui") from exc
-    else:
-        pb = BulletClient(connection_mode=pybullet.DIRECT)
+        if gui:
+            try:
+                pb = BulletClient(connection_mode=pybullet.GUI)
+            except Exception as exc:  # no display
+                raise InputError(f"the pybullet window could not open ({exc}); run without --gui", "--gui") from exc
+        else:
+            pb = BulletClient(connection_mode=pybullet.DIRECT)
     pb.setAdditionalSearchPath(pybullet_data.getDataPath())
     pb.setGravity(0, 0, -9.81)
     pb.setPhysicsEngineParameter(fixedTimeStep=1.0 / 240.0, numSolverIterations=50)

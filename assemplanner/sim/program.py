@@ -157,11 +157,15 @@ def parse_program(data: Any, source: str = "PROGRAM.json") -> Program:
                     pos = _num_list(target["position"], 3, f"{iat}.target.position")
                 if target.get("orientation") is not None:
                     orn = _quat(target["orientation"], f"{iat}.target.orientation")
-            if op in NEEDS_TARGET and pos is None:
-                raise InputError(f"a {op} needs a target position", f"{iat}.target")
             params = ins.get("params") or {}
             if not isinstance(params, dict):
                 raise InputError("'params' must be an object", iat)
+            if params.get("joints") is not None:
+                if not isinstance(params["joints"], list) or not all(
+                        isinstance(x, (int, float)) and not isinstance(x, bool) for x in params["joints"]):
+                    raise InputError("'params.joints' must be a list of joint angles (rad)", f"{iat}.params.joints")
+            elif op in NEEDS_TARGET and pos is None:
+                raise InputError(f"a {op} needs a target position (or params.joints)", f"{iat}.target")
             obj = ins.get("object")
             if isinstance(obj, dict):  # tolerate {"item": ...} / {"name": ...}
                 obj = obj.get("item") or obj.get("name") or obj.get("id")

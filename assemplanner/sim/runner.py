@@ -17,7 +17,7 @@ from typing import Any, Callable, Optional
 
 from assemplanner.errors import InputError
 from assemplanner.scene.model import Scene, item_key
-from assemplanner.sim.arm import PENETRATION, Arm, pose_error, quat_angle_deg
+from assemplanner.sim.arm import PENETRATION, Arm, pose_error
 from assemplanner.sim.bodies import body_kind
 from assemplanner.sim.cell import Body, Cell, build_cell
 from assemplanner.sim.checks import TOLERANCES, Check, Report, StationVerdict, Verdict
@@ -325,7 +325,7 @@ class Replay:
                 return p
         return top
 
-    def _settle(self, bodies: list[int]) -> tuple[float, float]:
+    def _settle(self, bodies: list[int], limit: float = SETTLE_MAX) -> tuple[float, float]:
         """Run dynamics until `bodies` rest (speed < the rest tolerance for SETTLE_QUIET s): (time, last speed)."""
         cell = self.state.cell
         pb = cell.pb
@@ -335,14 +335,12 @@ class Replay:
         quiet = 0
         speed = 0.0
         steps = 0
-        for steps in range(1, int(SETTLE_MAX / DT) + 1):
+        for steps in range(1, max(1, int(min(limit, SETTLE_MAX) / DT)) + 1):
             pb.stepSimulation()
             speed = max(_speed(pb, b) for b in bodies)
             quiet = quiet + 1 if speed < TOLERANCES["rest_speed_m_s"] else 0
             if quiet >= quiet_needed and steps >= quiet_needed:
                 break
-        if self.options.gui:
-            time.sleep(0.0)
         return steps * DT, speed
 
     # ================================================================== the arm
@@ -370,7 +368,19 @@ class Replay:
         return q if bad is None else None
 
     def _op_mov(self, arm: Arm, ins: Instruction, v: Verdict) -> None:
-        q = self._reach(arm, v, ins.position, self._orientation(ins))
+        joints = ins.params.get("joints")
+        if joints is not None:  # a joint-space move (MOVJ): the program gives the configuration itself
+            if len(joints) != len(arm.model.arm_joints):
+                v.add(Check("joint_limits", False, f"{len(joints)} joint angles for an arm with "
+                                                   f"{len(arm.model.arm_joints)} joints"))
+                return
+            q = [float(x) for x in joints]
+            bad = arm.within_limits(q)
+            v.add(Check("joint_limits", bad is None, bad or "every joint inside its URDF limits"))
+            if bad is not None:
+                return
+        else:
+            q = self._reach(arm, v, ins.position, self._orientation(ins))
         if q is None:
             return
         hits, t, segments = arm.move_to(q, ignore=self._intended(arm, ins))
@@ -453,7 +463,7 @@ class Replay:
         body = arm.detach()
         assert body is not None
         arm.set_fingers(GRIPPER_MAX)
-        t, speed = self._settle([body])
+        t, speed = self._settle([body], float(ins.params.get("settle", SETTLE_MAX)))
         perr, oerr = pose_error(cell.pose(body), (p, o))
         ok = perr <= TOLERANCES["release_position_m"] and oerr <= TOLERANCES["release_orientation_deg"]
         v.add(Check("at_target", ok, f"{cell.bodies[body].name} rests {perr * 1000:.1f} mm and {oerr:.1f} deg from "
