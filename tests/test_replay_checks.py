@@ -141,7 +141,7 @@ def test_unreachable_target_fails_reachable_at_that_instruction():
 
 def test_collision_with_the_table_fails_collision():
     steps = pick_and_place()
-    steps.insert(0, mov("1.0", WS.position[0], 0.0, WS.position[2] * 2 - 0.01))  # TCP 1 cm into the table top
+    steps.insert(0, mov("1.0", WS.position[0] + 0.25, -0.05, WS.position[2] * 2 - 0.01))  # TCP 1 cm into the table top
     r = run(program(steps))
     assert failure(r) == ("1.0", "collision")
     detail = next(c for c in r.verdicts[0].checks if c.name == "collision").detail
