@@ -25,6 +25,7 @@ def replay(
     gui: bool = typer.Option(False, "--gui", help="Open the pybullet window (needs a display)."),
     size: str = typer.Option("480x360", "--size", help="Frame size WIDTHxHEIGHT for --frames and --gif."),
     all_rows: bool = typer.Option(False, "--all", help="List every instruction, not only the failed ones."),
+    mapping: str = typer.Option("skills", "--mapping", help="How a PLAN.json becomes programs: skills (the skills library, `skills map`) or direct (the replay's own minimal reading of the subtasks)."),
     json_out: bool = JsonOpt,
 ) -> None:
     """Replay robot programs in a physics simulation (pybullet, headless) and check each instruction."""
@@ -37,6 +38,8 @@ def replay(
             raise ValueError
     except ValueError:
         raise InputError(f"--size must be WIDTHxHEIGHT between 16 and 4096, got {size!r}", "--size") from None
+    if mapping not in ("skills", "direct"):
+        raise InputError(f"--mapping must be skills or direct, got {mapping!r}", "--mapping")
     if not source.is_file():
         raise InputError(f"no such file: {source}", str(source))
     scene_obj = None
@@ -45,7 +48,7 @@ def replay(
 
         scene_obj = load_scene(scene)
     options = Options(frames=frames, gif=gif, gui=gui, frame_size=(w, h))
-    result = replay_file(source, scene_obj, options)
+    result = replay_file(source, scene_obj, options, mapping=mapping)
     data = result.to_dict()
     if report is not None:
         import json

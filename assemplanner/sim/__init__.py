@@ -26,37 +26,61 @@ def is_plan(data: Any) -> bool:
                                        ("subtasks" in data and "steps" in data))
 
 
-def program_for_plan(plan: dict[str, Any], scene, source: str) -> tuple[Program, str]:
-    """Programs for a plan: through the skills library when it is installed, else the direct reading."""
-    from assemplanner.sim.direct import program_from_plan
+def program_for_plan(plan: dict[str, Any], scene, source: str, mapping: str = "skills") -> tuple[Program, str]:
+    """Programs for a plan: mapped by the skills library (issue 10), or by the replay's direct reading."""
+    if mapping == "direct":
+        from assemplanner.sim.direct import program_from_plan
 
-    return program_from_plan(plan, scene, source), "direct"
+        return program_from_plan(plan, scene, source), "direct"
+    from assemplanner.sim.ground import from_skills_program
+    from assemplanner.skills.program import map_plan, rules_for
+
+    return from_skills_program(map_plan(plan, scene, rules_for(plan), where=source), scene, source), "skills"
 
 
-def load_input(path: Path, scene) -> tuple[Program, str, str, dict[int, float]]:
+def load_input(path: Path, scene, mapping: str = "skills") -> tuple[Program, str, str, dict[int, float]]:
     """(program, input kind, mapping, planned loads) for a PROGRAM.json or a PLAN.json."""
     data = read_program_file(path)
     if is_plan(data):
         if data.get("status") == "blocked":
             raise InputError("the plan is blocked (see its 'missing' and 'conflicts'); nothing to replay", str(path))
-        program, mapping = program_for_plan(data, scene, str(path))
+        program, mapping = program_for_plan(data, scene, str(path), mapping)
         loads = {int(s["index"]): float(s["load"]) for s in data.get("stations") or []
                  if isinstance(s, dict) and isinstance(s.get("load"), (int, float))}
         return program, "plan", mapping, loads
+    from assemplanner.sim.ground import from_skills_program, is_skills_program
+
+    if is_skills_program(data):
+        return from_skills_program(data, scene, str(path)), "program", "", _plan_loads(data)
     return parse_program(data, str(path)), "program", "", {}
+
+
+def _plan_loads(program: dict[str, Any]) -> dict[int, float]:
+    """Planned loads for a skills program: from the plan it names, when that file is here."""
+    import json
+
+    plan = program.get("plan")
+    if not plan or not Path(str(plan)).is_file():
+        return {}
+    try:
+        data = json.loads(Path(str(plan)).read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return {}
+    return {int(s["index"]): float(s["load"]) for s in data.get("stations") or []
+            if isinstance(s, dict) and isinstance(s.get("load"), (int, float))}
 
 
 def replay(program: Program, scene, options: Optional[Options] = None, **kw) -> Report:
     return Replay(scene, program, options, **kw).run()
 
 
-def replay_file(path: Path, scene=None, options: Optional[Options] = None) -> Report:
+def replay_file(path: Path, scene=None, options: Optional[Options] = None, mapping: str = "skills") -> Report:
     """Replay a PROGRAM.json or PLAN.json in `scene` (default: the plan's scene, else the packaged cell)."""
     from assemplanner.scene import load_scene
 
     data = read_program_file(path)
     if scene is None:
-        src = (data.get("scene") or {}).get("source") if is_plan(data) and isinstance(data.get("scene"), dict) else None
+        src = (data.get("scene") or {}).get("source") if isinstance(data, dict) and isinstance(data.get("scene"), dict) else None
         scene = load_scene(Path(src)) if src and Path(src).is_file() else load_scene()
-    program, kind, mapping, loads = load_input(path, scene)
+    program, kind, mapping, loads = load_input(path, scene, mapping)
     return Replay(scene, program, options, loads=loads, input_kind=kind, mapping=mapping).run()

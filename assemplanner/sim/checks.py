@@ -58,6 +58,8 @@ class Verdict:
     sim_time: float = 0.0
     status: str = "pass"  # pass | fail | skipped
     seq: int = 0  # execution order across carrier moves and instructions
+    target: Optional[list[float]] = None  # the TCP position used (after grounding)
+    program_target: Optional[list[float]] = None  # the position the program wrote, when grounding changed it
 
     def add(self, check: Check) -> Check:
         self.checks.append(check)
@@ -73,8 +75,13 @@ class Verdict:
         return next((c for c in self.checks if not c.passed), None)
 
     def to_dict(self) -> dict[str, Any]:
-        return {"id": self.id, "station": self.station, "op": self.op, "subtask": self.subtask, "object": self.object,
-                "status": self.status, "sim_time": round(self.sim_time, 3), "checks": [c.to_dict() for c in self.checks]}
+        d = {"id": self.id, "station": self.station, "op": self.op, "subtask": self.subtask, "object": self.object,
+             "status": self.status, "sim_time": round(self.sim_time, 3), "checks": [c.to_dict() for c in self.checks]}
+        if self.target is not None:
+            d["target"] = [round(x, 5) for x in self.target]
+        if self.program_target is not None:
+            d["program_target"] = [round(x, 5) for x in self.program_target]
+        return d
 
 
 @dataclass

@@ -92,6 +92,9 @@ class Program:
     source: str = ""
     cycle_time: Optional[float] = None
     notes: list[str] = field(default_factory=list)
+    grounding: bool = False  # targets name scene places, grounded at run time (sim.ground)
+    merge_steps: bool = False  # parts set on the work piece join it when their process subtask ends
+    home_tool: str = "gripper"  # the tool_change object that means "the bare gripper"
 
     def instructions(self) -> list[Instruction]:
         return [i for s in self.stations for i in s.instructions]

@@ -29,6 +29,7 @@ SETTLE_QUIET = 0.1  # seconds the body must stay under the rest speed
 CARRIER_SPEED = 0.5  # m/s
 CARRIER_HANDLING = 2.0  # seconds to pick up and set down
 GRIPPER_MAX = 0.08  # Panda opening, metres
+FINGER_TIP = 0.011  # the Panda's fingertips reach this far below its TCP
 DEFAULTS = {"grasp_s": 0.5, "release_s": 0.5, "press_speed": 0.01, "press_travel": 0.03, "press_dwell_s": 1.0,
             "screw_turns": 3.0, "screw_rps": 1.0, "screw_dwell_s": 1.0, "tool_change_s": 5.0}
 
@@ -56,6 +57,8 @@ class _State:
     assembly: list[int] = field(default_factory=list)  # bodies fused onto the work piece
     taken: dict[str, int] = field(default_factory=dict)  # item key -> units taken from stock
     tool_home: dict[int, tuple] = field(default_factory=dict)  # tool body -> pose it was mounted from
+    new_on_work: list[int] = field(default_factory=list)  # parts set on the work piece in this subtask
+    spots: dict[tuple[int, str], tuple[float, float, float]] = field(default_factory=dict)  # grounded destinations
     seq: int = 0
 
 
@@ -123,6 +126,7 @@ class Replay:
                     v.add(Check("robot", False, f"workstation {st.index} has no robot in the scene"))
                 else:
                     if last_subtask is not None and ins.subtask != last_subtask:
+                        self._end_subtask()
                         self._frame(f"s{st.index}-{last_subtask}", st.index)
                     last_subtask = ins.subtask
                     self._execute(arm, ins, v)
@@ -134,6 +138,8 @@ class Replay:
                         self.options.progress(f"{v.id}: {c.name if c else '?'} failed")
                 vs.append(v)
             if last_subtask is not None:
+                if not stopped:
+                    self._end_subtask()
                 self._frame(f"s{st.index}-{last_subtask}", st.index)
             inst_v.extend(vs)
             sim_total += station_time
@@ -347,11 +353,100 @@ class Replay:
     def _execute(self, arm: Arm, ins: Instruction, v: Verdict) -> None:
         handler = getattr(self, f"_op_{ins.op}")
         try:
+            if self.program.grounding:
+                ins = self._ground(arm, ins, v)
+            if ins.position is not None:
+                v.target = list(ins.position)
             handler(arm, ins, v)
         except InputError:
             raise
         except Exception as exc:  # pybullet errors become a failed check, not a traceback
             v.add(Check("simulation", False, f"pybullet: {exc}"))
+
+    # ------------------------------------------------------------------ grounding (sim.ground)
+    def _place_at(self, station: int, pos) -> Optional[tuple[str, Body, float]]:
+        """(which, box body, clearance) when `pos` is a station place's top face or straight above it."""
+        cell = self.state.cell
+        for which in ("tray", "tool_rack", "fixture"):
+            try:
+                box = cell.station_box(station, which)
+            except InputError:
+                continue
+            top = _top(cell, box.id)
+            if math.dist(top[:2], pos[:2]) < 0.002 and pos[2] >= top[2] - 0.002:
+                return which, box, pos[2] - top[2]
+        return None
+
+    def _stack_top(self, x: float, y: float, exclude: set[int]) -> float:
+        """Height of the top of the work piece's stack (or the fixture) at (x, y)."""
+        s = self.state
+        cell = s.cell
+        best = None
+        for b in [s.workpiece, *s.assembly]:
+            if b is None or b in exclude:
+                continue
+            lo, hi = cell.pb.getAABB(b)
+            if lo[0] - 0.005 <= x <= hi[0] + 0.005 and lo[1] - 0.005 <= y <= hi[1] + 0.005:
+                top = cell.rest_point(b)[2] + (cell.bodies[b].size or (0, 0, 0))[2]
+                best = top if best is None else max(best, top)
+        return best if best is not None else -math.inf
+
+    def _ground(self, arm: Arm, ins: Instruction, v: Verdict) -> Instruction:
+        from dataclasses import replace
+
+        s = self.state
+        cell = s.cell
+        if ins.op in ("press", "screw"):
+            return replace(ins, position=None)  # guarded along the tool axis from where the arm is
+        if ins.position is None:
+            return ins
+        place = self._place_at(arm.model.station, ins.position)
+        if place is None:
+            return ins
+        which, box, clearance = place
+        top = _top(cell, box.id)
+        new = None
+        if arm.held is not None and ins.op in ("mov", "release"):
+            held = arm.held.body
+            hang = arm.tcp()[0][2] - cell.rest_point(held)[2]
+            if which == "fixture":
+                surface = max(top[2], self._stack_top(top[0], top[1], {held}))
+                new = (top[0], top[1], surface + hang + 0.001 + clearance)
+            else:
+                key = (arm.model.station, f"{held}")
+                spot = s.spots.get(key) or self._free_spot(arm.model.station, which, cell.bodies[held].size)
+                s.spots[key] = spot
+                new = (spot[0], spot[1], spot[2] + hang + 0.001 + clearance)
+        elif ins.op == "tool_change":
+            name = ins.object or ins.params.get("tool")
+            if name is None or item_key(str(name)) == item_key(self.program.home_tool):
+                if arm.tool is not None and arm.tool.body in s.tool_home:
+                    home = s.tool_home[arm.tool.body]
+                    size = cell.bodies[arm.tool.body].size
+                    new = (home[0][0], home[0][1], home[0][2] - size[2] / 2 + grasp_height(size) + clearance)
+                else:
+                    new = None
+                    ins = replace(ins, position=None)  # nothing to put back: the arm stays
+            else:
+                body, _ = self._find(arm, str(name), kinds=("tool",), station=arm.model.station)
+                if body is not None:
+                    r = cell.rest_point(body.id)
+                    new = (r[0], r[1], r[2] + grasp_height(body.size) + clearance)
+        elif ins.object:
+            on_work = self._is_workpiece(ins.object) or any(
+                cell.bodies[b].item and item_key(cell.bodies[b].item) == item_key(ins.object) for b in s.assembly)
+            if on_work and which == "fixture":
+                surface = max(top[2], self._stack_top(top[0], top[1], set()))
+                new = (top[0], top[1], surface + FINGER_TIP + 0.01 + clearance)
+            else:
+                body, _ = self._find(arm, ins.object, station=arm.model.station)
+                if body is not None:
+                    r = cell.rest_point(body.id)
+                    new = (r[0], r[1], r[2] + grasp_height(body.size) + clearance)
+        if new is None:
+            return ins
+        v.program_target = list(ins.position) if ins.position is not None else None
+        return replace(ins, position=tuple(new))
 
     def _orientation(self, ins: Instruction) -> tuple:
         return ins.orientation or DOWN
@@ -398,7 +493,8 @@ class Replay:
         names = [names] if isinstance(names, str) else list(names)
         return {b.id for n in names for b in self.state.cell.items(str(n))}
 
-    def _find(self, arm: Arm, name: str, kinds=("part", "tool", "workpiece")) -> tuple[Optional[Body], float]:
+    def _find(self, arm: Arm, name: str, kinds=("part", "tool", "workpiece"),
+              station: Optional[int] = None) -> tuple[Optional[Body], float]:
         """The nearest free body of item `name` to the TCP, and its gap to the TCP (m)."""
         cell = self.state.cell
         tcp = arm.tcp()[0]
@@ -407,7 +503,7 @@ class Replay:
         else:
             cands = [b for b in cell.items(name) if b.kind in kinds and b.slot is None]
         held = {a.held.body for a in self.state.arms.values() if a.held} | {a.tool.body for a in self.state.arms.values() if a.tool}
-        cands = [b for b in cands if b.id not in held]
+        cands = [b for b in cands if b.id not in held and (station is None or b.station == station)]
         best, gap = None, math.inf
         for b in cands:
             lo, hi = cell.pb.getAABB(b.id)
@@ -475,6 +571,7 @@ class Replay:
         arm.allowed.discard(frozenset((arm.model.body, body)))
         if s.workpiece is not None and body != s.workpiece and self._on_workpiece(body):
             s.assembly.append(body)
+            s.new_on_work.append(body)
         cell.bodies[body].station = arm.model.station
         assemble = ins.params.get("assemble")
         if assemble:
@@ -490,6 +587,17 @@ class Replay:
             if other is not None and cell.pb.getClosestPoints(body, other, 0.002):
                 return True
         return False
+
+    def _end_subtask(self) -> None:
+        """With `merge_steps`, the parts set on the work piece in the subtask that ends join it."""
+        s = self.state
+        if not self.program.merge_steps:
+            return
+        for b in list(s.assembly):
+            if b in s.new_on_work:
+                s.assembly.remove(b)
+                s.cell.remove(b)
+        s.new_on_work.clear()
 
     def _assemble(self, names) -> None:
         """Parts joined to the work piece at the end of their step: the work piece body stands for them from now."""
@@ -608,7 +716,8 @@ class Replay:
             strokes += 1
         bad = arm.within_limits(arm.joints())
         v.add(Check("joint_limits", bad is None, bad or f"{turns:g} turns in {strokes} wrist strokes inside the limits"))
-        rps = float(ins.params.get("speed_rps", DEFAULTS["screw_rps"]))
+        rps = float(ins.params.get("speed_rps") or (float(ins.params["speed"]) / 60 if isinstance(
+            ins.params.get("speed"), (int, float)) else DEFAULTS["screw_rps"]))
         v.sim_time = travelled / DEFAULTS["press_speed"] + abs(turns) / max(rps, 1e-3) + float(
             ins.params.get("dwell", DEFAULTS["screw_dwell_s"]))
         if ins.params.get("assemble"):
@@ -621,40 +730,63 @@ class Replay:
         if not name:
             v.add(Check("tool", False, "a tool_change names no tool (object)"))
             return
-        if not any(item_key(st.item) == item_key(str(name)) and st.kind == "tool" for st in self.scene.stock):
+        to_gripper = item_key(str(name)) == item_key(self.program.home_tool)
+        if not to_gripper and not any(item_key(st.item) == item_key(str(name)) and st.kind == "tool"
+                                      for st in self.scene.stock):
             v.add(Check("tool", False, f"the scene holds no tool {name!r}"))
             return
+        if ins.position is not None:  # the change happens at this pose: the arm goes there first
+            self._op_mov(arm, ins, v)
+            if v.status == "fail":
+                return
+            t_move = v.sim_time
+        else:
+            t_move = 0.0
         rack = cell.station_box(arm.model.station, "tool_rack")
         tcp = arm.tcp()[0]
         rpos = cell.pose(rack.id)[0]
         d = math.dist(tcp[:2], rpos[:2])
-        ok = d <= TOLERANCES["rack_reach_m"] + max(rack.size[0], rack.size[1]) / 2
-        v.add(Check("at_rack", ok, f"the TCP is {d * 1000:.0f} mm from the tool rack's centre", value=d,
-                    limit=TOLERANCES["rack_reach_m"], unit="m"))
-        if not ok:
+        limit = TOLERANCES["rack_reach_m"] + max(rack.size[0], rack.size[1]) / 2
+        if not (to_gripper and arm.tool is None):
+            v.add(Check("at_rack", d <= limit, f"the TCP is {d * 1000:.0f} mm from the tool rack's centre", value=d,
+                        limit=round(limit, 4), unit="m"))
+            if d > limit:
+                return
+        mounted = cell.bodies[arm.tool.body].item if arm.tool is not None else None
+        if to_gripper and mounted is None or (mounted and item_key(mounted) == item_key(str(name))):
+            v.add(Check("tool", True, f"{name} is already on the arm"))
+            v.sim_time = t_move
             return
-        if arm.tool is not None and cell.bodies[arm.tool.body].item and item_key(cell.bodies[arm.tool.body].item) == item_key(str(name)):
-            v.add(Check("tool", True, f"{name} is already mounted"))
-            return
-        body, gap = self._find(arm, str(name), kinds=("tool",))
-        if body is None:
-            v.add(Check("tool", False, f"no {name!r} has been brought to workstation {arm.model.station}"))
-            return
-        v.add(Check("tool", True, f"{name} found {gap * 1000:.0f} mm from the TCP"))
+        body = None
+        if not to_gripper:
+            body, gap = self._find(arm, str(name), kinds=("tool",), station=arm.model.station)
+            if body is None:
+                v.add(Check("tool", False, f"no {name!r} has been brought to workstation {arm.model.station}"))
+                return
+            if gap > TOLERANCES["rack_reach_m"]:
+                v.add(Check("tool", False, f"{name} lies {gap * 1000:.0f} mm from the TCP", value=gap,
+                            limit=TOLERANCES["rack_reach_m"], unit="m"))
+                return
         if arm.tool is not None:  # put the mounted tool back where it came from
             old = arm.tool.body
             arm.detach(as_tool=True)
+            arm.allowed.discard(frozenset((arm.model.body, old)))
             home = s.tool_home.pop(old, None)
             if home is not None:
                 cell.pb.resetBasePositionAndOrientation(old, *home)
-        s.tool_home[body.id] = cell.pose(body.id)
-        # Mounted beside the hand (6 cm off the finger plane, 6 cm back from the TCP): it rides along and is
-        # checked for contact with the cell like the arm itself, but it leaves the fingers free.
-        arm.attach(body.id, as_tool=True, rel=((0.0, 0.075, -0.05), (0, 0, 0, 1)))
-        arm.allowed.add(frozenset((arm.model.body, body.id)))
+        if body is not None:
+            s.tool_home[body.id] = cell.pose(body.id)
+            # Mounted beside the hand (7.5 cm off the finger plane, 5 cm back from the TCP): it rides along and is
+            # checked for contact with the cell like the arm itself, but it leaves the fingers free.
+            arm.attach(body.id, as_tool=True, rel=((0.0, 0.075, -0.05), (0, 0, 0, 1)))
+            arm.allowed.add(frozenset((arm.model.body, body.id)))
+            if arm.held is not None:
+                arm.allowed.add(frozenset((arm.held.body, body.id)))
+        v.add(Check("tool", True, f"{'the gripper' if body is None else name} is on the arm"
+                                  + (f", {mounted} is back on the rack" if mounted else "")))
         hits = arm.contacts(arm.candidates())
         v.add(Check("collision", not hits, "; ".join(h.text() for h in hits[:3]) or "the mounted tool is clear"))
-        v.sim_time = float(ins.params.get("duration", DEFAULTS["tool_change_s"]))
+        v.sim_time = t_move + float(ins.params.get("duration", DEFAULTS["tool_change_s"]))
 
     def _op_wait(self, arm: Arm, ins: Instruction, v: Verdict) -> None:
         for key in ("duration", "seconds", "duration_s", "time"):
@@ -694,14 +826,18 @@ class Replay:
 
 
 def spot_grid(box_size, item_size) -> list[tuple[float, float]]:
-    """Offsets on a box's top for items: rows along x 10 cm apart (the fingers close along y), then y."""
-    bx, by = box_size[0], box_size[1]
-    pitch_x = 0.10
-    nx = max(1, int((bx - item_size[0]) / pitch_x) + 1)
-    ny = max(1, int((by - item_size[1]) / 0.08) + 1)
-    xs = [(-(nx - 1) / 2 + k) * pitch_x for k in range(nx)]
-    ys = [(-(ny - 1) / 2 + k) * 0.08 for k in range(ny)]
-    return [(x, y) for y in ys for x in xs]
+    """Offsets on a box's top for items, best first: a grid 10 cm apart (the open gripper spans 12 cm across
+    its fingers), then the spots of a denser grid (8 cm across y) for a crowded tray."""
+    out: list[tuple[float, float]] = []
+    for pitch_x, pitch_y in ((0.10, 0.10), (0.10, 0.08)):
+        nx = max(1, int((box_size[0] - item_size[0]) / pitch_x + 1e-9) + 1)
+        ny = max(1, int((box_size[1] - item_size[1]) / pitch_y + 1e-9) + 1)
+        for ky in range(ny):
+            for kx in range(nx):
+                spot = (round((-(nx - 1) / 2 + kx) * pitch_x, 4), round((-(ny - 1) / 2 + ky) * pitch_y, 4))
+                if spot not in out:
+                    out.append(spot)
+    return out
 
 
 def _top(cell: Cell, body: int) -> tuple[float, float, float]:
