@@ -127,3 +127,18 @@ def test_a_reply_without_a_tool_call_is_an_error_the_model_is_told(scripted_llm,
     second = scripted_llm.chat_requests[1]["messages"]
     assert second[-1]["role"] == "user" and "Call one of the tools" in second[-1]["content"]
     assert all(c["function"]["name"] != "(no tool call)" for m in second for c in m.get("tool_calls") or [])
+
+
+def test_bench_plan_scores_the_llm_policy_through_the_scripted_server(scripted_llm, tmp_path, monkeypatch):
+    from assemplanner.bench.plan import run
+
+    monkeypatch.setenv("ASSEMPLANNER_HOME", str(tmp_path / "home"))
+    for k, v in scripted_llm.env.items():
+        monkeypatch.setenv(k, v)
+    script_valve(scripted_llm, OPTIMUM)
+    data = Path(__file__).resolve().parents[1] / "benchmarks" / "data" / "assemplanner-paper"
+    result = run(data, policy="llm", model=scripted_llm.model, ablations=False, only=["prv1"], paper_scene=False,
+                 work=tmp_path / "kb")
+    row = result.rows[0]
+    assert row["policy"] == "llm" and row["products"] == 1 and row["task"] == 1.0 and row["optimal"] == 1.0
+    assert scripted_llm.pending == 0

@@ -100,7 +100,9 @@ def cases(paper_kb: Any) -> list[Case]:
 
 def run(data: Optional[Path] = None, *, policy: str = "rules", model: Optional[str] = None, shots: int = 0,
         ablations: bool = True, time_limit: float = 10.0, work: Optional[Path] = None,
+        only: Optional[list[str]] = None, paper_scene: bool = True,
         progress: Optional[Callable[[str], None]] = None) -> Result:
+    """Plan and score every case (`only`: the cases with these names); the paper-scene part uses the rules policy."""
     from assemplanner.knowledge.store import default_home, open_knowledge_base
     from assemplanner.plan.agent import Refusal, Request
     from assemplanner.plan.checker import check_plan
@@ -140,7 +142,10 @@ def run(data: Optional[Path] = None, *, policy: str = "rules", model: Optional[s
 
         variants = ABLATIONS if ablations else {"full": {}}
         for variant, switches in variants.items():
-            rows = cases(paper_kb)
+            rows = [c for c in cases(paper_kb) if not only or c.name in only]
+            if not rows:
+                raise InputError(f"no case is named {', '.join(only or [])} (cases: the product IDs, prv1, "
+                                 "ambiguous, unknown, blocked)", "--case")
             for case in rows:
                 if progress:
                     progress(f"{variant}: {case.name}")
@@ -166,14 +171,14 @@ def run(data: Optional[Path] = None, *, policy: str = "rules", model: Optional[s
             result.cases[variant] = rows
             reference = {c.name: c.plan["cycle_time"] for c in result.cases["full"] if c.plan and c.plan["optimal"]}
             result.rows.append(_row(f"{policy}" + ("" if variant == "full" else f" --{variant}"), rows, reference))
-        result.paper_scene = _on_paper_scene(source, paper_kb, default_kb, policy, model, shots, time_limit, folder)
+        if paper_scene:
+            result.paper_scene = _on_paper_scene(source, paper_kb, default_kb, time_limit, folder)
     result.seconds = time.perf_counter() - started
     return result
 
 
-def _on_paper_scene(source: Path, paper_kb: Any, default_kb: Any, policy: str, model: Optional[str], shots: int,
-                    time_limit: float, folder: Path) -> dict[str, Any]:
-    """Plan every valve on the paper's released scene graph (imported): what does it lack?"""
+def _on_paper_scene(source: Path, paper_kb: Any, default_kb: Any, time_limit: float, folder: Path) -> dict[str, Any]:
+    """Plan every valve on the paper's released scene graph (imported) with the rules policy: what does it lack?"""
     from collections import Counter
 
     from assemplanner.plan.agent import Request
@@ -191,8 +196,8 @@ def _on_paper_scene(source: Path, paper_kb: Any, default_kb: Any, policy: str, m
     rows = []
     lacking: Counter = Counter()
     for (kb, pid), product in zip(valves, products):
-        plan = make_plan(Request(f"assemble {pid}"), kb, scene, policy=policy, model=model, shots=shots,
-                         kb_dir=folder if kb is paper_kb else None, time_limit=time_limit).plan
+        plan = make_plan(Request(f"assemble {pid}"), kb, scene, kb_dir=folder if kb is paper_kb else None,
+                         time_limit=time_limit).plan
         for m in plan["missing"]:
             lacking[f"{m['kind']} {m['item']}"] += 1
         rows.append({"product": pid, "status": plan["status"], "valid": plan["check"]["valid"],

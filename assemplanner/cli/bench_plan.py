@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Optional
+from typing import List, Optional
 
 import typer
 
@@ -24,6 +24,8 @@ def bench_plan(
     shots: int = typer.Option(2, "--shots", help="llm policy: worked examples from other products (0, 1, 2)."),
     no_ablations: bool = typer.Option(False, "--no-ablations", help="Only the full agent (skip Table 5)."),
     time_limit: float = typer.Option(10.0, "--time-limit", help="Seconds per balancer call."),
+    case: Optional[List[str]] = typer.Option(None, "--case", help="Only these cases (product IDs, prv1, ambiguous, "
+                                             "unknown, blocked); repeatable.", show_default=False),
     as_json: bool = JsonOpt,
 ) -> None:
     """Plan all 38 products of the paper's documents and prv1, check every plan, and score Table 4 / Table 5."""
@@ -32,7 +34,7 @@ def bench_plan(
     con = console(stderr=True)
     with con.status("planning") as status:
         result = run(data, policy=policy, model=model, shots=shots if policy == "llm" else 0,
-                     ablations=not no_ablations, time_limit=time_limit,
+                     ablations=not no_ablations, time_limit=time_limit, only=case or None, paper_scene=not case,
                      progress=lambda msg: status.update(f"planning {msg}"))
     data_out = result.to_dict()
     if as_json:
