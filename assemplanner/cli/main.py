@@ -15,7 +15,8 @@ from assemplanner.cli.common import register_modules
 
 app = typer.Typer(
     name="assemplanner",
-    help="Plan flexible assembly lines from process documents: knowledge base, grounded QA, line balancing.",
+    help="Plan flexible assembly lines from process documents: \"assemplanner plan 'assemble one valve'\" gives a balanced, "
+    "checked task list over the knowledge base, the line balancer and the scene graph.",
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
@@ -38,7 +39,7 @@ def _root(
     """AssemPlanner command line."""
 
 
-register_modules(app, ("kb", "qa", "balance", "scene", "plan", "bench", "skills", "replay"))
+register_modules(app, ("plan", "kb", "qa", "balance", "scene", "skills", "replay", "bench"))
 
 
 def run() -> None:
