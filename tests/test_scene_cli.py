@@ -155,10 +155,10 @@ def test_load_joins_process_and_scene_in_one_query(tmp_path):
     kb = tmp_path / "kb"
     kb.mkdir()
     (kb / "prv1.md").write_text((packaged_kb_dir() / "prv1.md").read_text())
-    assert _rows(kb) == []  # the scene is not in the store yet
-    info = cli_json("scene", "load", str(VALVE), "--kb", str(kb))
+    info = cli_json("scene", "load", str(VALVE), "--kb", str(kb))  # the first use of this folder
     assert info["graph"] == "https://assemplanner.org/graph/scene/valve_cell" and info["triples"] > 400
     rows = _rows(kb)
+    assert rows, "the join found nothing"
     usages = cli_json("kb", "query", 'SELECT ?u WHERE { ?p ap:productId "prv1" ; ap:hasStep/ap:hasPartUsage ?u . ?u ap:part ?x }',
                       "--kb", str(kb))["results"]["bindings"]
     assert len(rows) == len(usages) == 16  # every part usage of prv1 found its shelf
@@ -169,9 +169,30 @@ def test_load_joins_process_and_scene_in_one_query(tmp_path):
     assert _rows(kb) == rows
     listed = cli_json("kb", "list", "--kb", str(kb))
     assert [d["name"] for d in listed["documents"]] == ["prv1.md"]
+    # An export carries the scene's graph; ingesting it restores the join.
+    backup = tmp_path / "backup.trig"
+    assert cli("kb", "export", "-f", "trig", "-o", str(backup), "--kb", str(kb)).returncode == 0
+    restored = tmp_path / "restored"
+    assert cli("kb", "ingest", str(backup), "--kb", str(restored)).returncode == 0
+    assert _rows(restored) == rows
     # A changed scene replaces the old content in one write.
     moved = tmp_path / "moved.ttl"
     moved.write_text(VALVE.read_text().replace('rdfs:label "Shelf 3"', 'rdfs:label "Shelf 3 (moved)"'))
     cli_json("scene", "load", str(moved), "--kb", str(kb))
     assert _rows(kb)[0]["shelf"] == "Shelf 3 (moved)"
     assert len(_rows(kb)) == 16
+
+
+def test_show_never_sends_control_characters_or_markup_from_the_file(tmp_path):
+    from assemplanner.scene.layout import Item, lay_out
+    from assemplanner.scene.rdf import write
+
+    scene = lay_out("odd", "title \x1b[31mred [bold]x[/]", 1,
+                    [Item("tool \x1b]0;pwned\x07", "tool", 1), Item("p1", "part", 2, "n\x1b[2J \u202e")])
+    path = tmp_path / "odd.ttl"
+    write(scene, path)
+    for args in (("show",), ("locate", "p1"), ("locate", "tool \x1b]0;pwned\x07")):
+        res = cli("scene", *args, "--scene", str(path))
+        assert res.returncode == 0, res.stderr
+        assert "\x1b" not in res.stdout and "\x07" not in res.stdout and "\u202e" not in res.stdout
+    assert "[bold]x[/]" in cli("scene", "show", "--scene", str(path)).stdout
