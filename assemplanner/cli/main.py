@@ -38,7 +38,7 @@ def _root(
     """AssemPlanner command line."""
 
 
-register_modules(app, ("kb", "qa", "balance", "bench"))
+register_modules(app, ("kb", "qa", "balance", "bench", "report"))
 
 
 def run() -> None:
