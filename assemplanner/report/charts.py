@@ -57,7 +57,7 @@ def precedence_svg(steps: Sequence[dict[str, Any]], station_of: dict[int, int], 
 
     svg = Svg(width, height, "Precedence graph", f"{len(nodes)} steps in {layout.layers} layers, {len(edges)} "
               "precedence relations, drawn left to right: a step stands right of every step it follows. "
-              "Each box is a step (its number), linked to its row in the steps table.", cls="chart graph", ident="precedence")
+              "Each box is a step (its number), linked to its row in the steps table.", cls="chart graph", ident="svg-precedence")
     svg.add('<defs><marker id="arrow" viewBox="0 0 8 8" refX="8" refY="4" markerWidth="7" markerHeight="7" '
             'orient="auto-start-reverse"><path d="M0 0 L8 4 L0 8 z" class="arrowhead"/></marker></defs>')
     for a, b, bends in layout.edges:
@@ -108,7 +108,7 @@ def balance_svg(stations: Sequence[dict[str, Any]], cycle_time: Optional[float],
     svg = Svg(width, height, "Station loads against the cycle time",
               f"{n} stations; bars are station loads in seconds; the dashed line is the cycle time "
               f"({fmt(cycle_time, 's')}), the dotted line the proven lower bound ({fmt(lower_bound, 's')}).",
-              ident="balance")
+              ident="svg-balance")
     for t in ticks:
         svg.line(left, Y(t), left + slot * n, Y(t), cls="grid")
         svg.text(left - 6, Y(t) + 4, fmt(t), size=11, anchor="end")
@@ -166,7 +166,7 @@ def gantt_svg(stations: Sequence[dict[str, Any]], steps: dict[int, dict[str, Any
     svg = Svg(width, height, "Gantt chart of the stations",
               "One row per station: its steps in execution order, as bars as long as their times; a triangle "
               "above a bar marks a tool load at the start of that step; the dashed line is the cycle time.",
-              ident="gantt")
+              ident="svg-gantt")
     for t in ticks:
         x = left + t * scale
         svg.line(x, head, x, head + row * n, cls="grid")
@@ -259,7 +259,7 @@ def scene_svg(scene: dict[str, Any], subtasks: Sequence[dict[str, Any]], station
               "Rooms, shelves and workstations at their scene positions (x to the right, y up, metres); "
               "coloured curves are the plan's pick-and-place paths from a shelf slot to a workstation's tray "
               "(parts, solid) or tool rack (tools, dashed), arrows along the line the work piece transfers.",
-              cls="chart scene", ident="scene")
+              cls="chart scene", ident="svg-scene")
     svg.add('<defs><marker id="tip" viewBox="0 0 8 8" refX="7" refY="4" markerWidth="6" markerHeight="6" '
             'orient="auto"><path d="M0 0 L8 4 L0 8 z" class="arrowhead"/></marker></defs>')
     # 1 m scale bar.
