@@ -38,7 +38,7 @@ def _root(
     """AssemPlanner command line."""
 
 
-register_modules(app, ("kb", "qa", "balance", "bench", "report"))
+register_modules(app, ("kb", "qa", "balance", "plan", "bench", "skills", "report"))
 
 
 def run() -> None:
