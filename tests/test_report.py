@@ -229,7 +229,7 @@ def test_blocked_page_shows_the_missing_resources_in_red(tmp_path):
     assert len(nodes) == 3
     scene = svgs(doc)["scene"]
     red = [t.text for t in scene.iter(f"{SVG}text") if t.get("class") == "bad"]
-    assert red == ["✗ missing tool: thread tightening tool (steps 6, 7, 12)", "✗ missing part: p212 (steps 12)"]
+    assert red == ["✗ missing tool: thread tightening tool (steps 6, 7, 12)", "✗ missing part: p212 (step 12)"]
     for s in plan["steps"]:
         assert s["operation"] in text_of(by_id(doc, f"step-{s['index']}"))
     assert set(svgs(doc)) == {"precedence", "scene"}  # no stations: no loads, no Gantt

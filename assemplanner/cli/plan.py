@@ -31,6 +31,7 @@ def plan(
     trace: Optional[Path] = typer.Option(None, "--trace", help="Write the agent's trace (JSON lines) to this file."),
     replay_trace: Optional[Path] = typer.Option(None, "--replay-trace", help="Reproduce a plan from a recorded trace, offline."),
     markdown: bool = typer.Option(False, "--markdown", help="Print a work instruction in Markdown."),
+    html: Optional[Path] = typer.Option(None, "--html", help="Also write the plan's HTML report (`assemplanner report`) to this file."),
     json_out: bool = JsonOpt,
 ) -> None:
     """Plan an instruction: a balanced, resource-complete task list, checked before it is shown.
@@ -60,6 +61,10 @@ def plan(
     result = outcome.plan
     if output is not None:
         _write_json(output, result)
+    if html is not None:  # a blocked plan gets its page too: it shows what is missing
+        from assemplanner.report import build_report
+
+        build_report(output, html, plan=result, kb_dir=kb)
     if json_out:
         print_json(result)
     elif markdown:

@@ -77,22 +77,33 @@ def find_scene(plan: dict[str, Any], scene_file: Optional[Path], plan_dir: Path)
                   f"{DEFAULT_SCENE})")
 
 
-def find_sources(plan: dict[str, Any], kb_dir: Optional[Path], plan_dir: Path) -> dict[str, dict[str, Any]]:
-    """The source documents the steps cite ("prv1.md:9"): their lines, keyed by document name."""
-    cited: dict[str, set[int]] = {}
+DOCUMENT_SUFFIXES = (".md", ".markdown", ".txt", ".csv", ".tsv", ".json", ".yaml", ".yml")
+MAX_DOCUMENT_BYTES = 2_000_000
+
+
+def _cited(plan: dict[str, Any]) -> dict[int, tuple[Optional[str], int]]:
+    """Each step's source as (document or None, line): "prv1.md:9" (docs/plan-format.md) or "line 9"."""
+    import re
+
+    out: dict[int, tuple[Optional[str], int]] = {}
     for s in plan.get("steps") or []:
         src = s.get("source") if isinstance(s, dict) else None
-        if isinstance(src, str) and ":" in src:
-            doc, _, line = src.rpartition(":")
-            if line.isdigit():
-                cited.setdefault(doc, set()).add(int(line))
-    if not cited:
-        return {}
+        if not isinstance(src, str):
+            continue
+        m = re.fullmatch(r"\s*(?:(.+?):|line\s+)(\d+)\s*", src)
+        if m:
+            out[s["index"]] = (m.group(1), int(m.group(2)))
+    return out
+
+
+def _folders(plan: dict[str, Any], kb_dir: Optional[Path], plan_dir: Path) -> list[Path]:
     folders: list[Path] = []
     if kb_dir is not None:
         folders.append(Path(kb_dir))
-    if isinstance(plan.get("kb"), str) and plan["kb"]:
-        folders.append(Path(plan["kb"]))
+    kb = plan.get("kb")
+    if isinstance(kb, str) and kb and "://" not in kb:
+        p = Path(kb)
+        folders += [p, p.parent] if p.name == "store" else [p]  # a local store lives in DIR/store
     folders.append(plan_dir)
     try:
         from assemplanner.knowledge.store import packaged_kb_dir
@@ -100,35 +111,95 @@ def find_sources(plan: dict[str, Any], kb_dir: Optional[Path], plan_dir: Path) -
         folders.append(packaged_kb_dir())
     except InputError:
         pass
+    return [f for f in dict.fromkeys(folders) if f.is_dir()]
+
+
+def _read_lines(path: Path) -> Optional[list[str]]:
+    try:
+        if path.stat().st_size > MAX_DOCUMENT_BYTES:
+            return None
+        return path.read_text(encoding="utf-8", errors="replace").splitlines()
+    except OSError:
+        return None
+
+
+def _matches(lines: list[str], steps: dict[int, dict[str, Any]], cited: dict[int, int]) -> int:
+    """Steps whose cited line of this document names the step's operation."""
+    score = 0
+    for i, line in cited.items():
+        op = str(steps.get(i, {}).get("operation") or "").casefold()
+        if op and 1 <= line <= len(lines) and op in lines[line - 1].casefold():
+            score += 1
+    return score
+
+
+def find_sources(plan: dict[str, Any], kb_dir: Optional[Path], plan_dir: Path
+                 ) -> tuple[dict[str, dict[str, Any]], dict[int, tuple[str, int]]]:
+    """The source documents the steps cite, and each step's (document, line).
+
+    A source that names its document ("prv1.md:9") is looked up in the knowledge-base folders;
+    one that gives only a line ("line 9") is matched to the document, among those folders,
+    whose cited lines name the steps' operations (the product's own process document).
+    """
+    cited = _cited(plan)
+    if not cited:
+        return {}, {}
+    folders = _folders(plan, kb_dir, plan_dir)
+    steps = {s["index"]: s for s in plan.get("steps") or []}
+    docs: dict[str, tuple[Path, list[str]]] = {}
+    links: dict[int, tuple[str, int]] = {}
+    for doc in sorted({d for d, _ in cited.values() if d}):
+        path = Path(doc) if Path(doc).is_absolute() else next((f / doc for f in folders if (f / doc).is_file()), None)
+        lines = _read_lines(path) if path is not None else None
+        if lines is not None:
+            docs[doc] = (path, lines)
+    bare = {i: line for i, (d, line) in cited.items() if not d}
+    if bare:
+        best: Optional[tuple[int, str, Path, list[str]]] = None
+        for folder in folders:
+            for path in sorted(folder.iterdir()):
+                if not (path.is_file() and path.suffix.lower() in DOCUMENT_SUFFIXES):
+                    continue
+                lines = _read_lines(path)
+                if lines is None:
+                    continue
+                score = _matches(lines, steps, bare)
+                if score and (best is None or score > best[0]):
+                    best = (score, path.name, path, lines)
+        if best is not None and best[0] * 2 >= len(bare):
+            docs.setdefault(best[1], (best[2], best[3]))
+            for i, line in bare.items():
+                links[i] = (best[1], line)
+    for i, (d, line) in cited.items():
+        if d and d in docs:
+            links[i] = (d, line)
     out: dict[str, dict[str, Any]] = {}
-    for doc, lines in cited.items():
-        path = next((f / doc for f in ([Path()] if Path(doc).is_absolute() else folders) if (f / doc).is_file()), None)
-        if path is None:
-            continue
-        try:
-            text = path.read_text(encoding="utf-8", errors="replace").splitlines()
-        except OSError:
-            continue
-        if len(text) <= WHOLE_DOCUMENT_LINES:
-            keep = range(1, len(text) + 1)
+    for doc, (path, lines) in docs.items():
+        wanted = {line for d, line in links.values() if d == doc and 1 <= line <= len(lines)}
+        if len(lines) <= WHOLE_DOCUMENT_LINES:
+            keep = range(1, len(lines) + 1)
         else:
-            keep = sorted({n for c in lines for n in range(c - CONTEXT, c + CONTEXT + 1) if 1 <= n <= len(text)})
+            keep = sorted({n for c in wanted for n in range(c - CONTEXT, c + CONTEXT + 1) if 1 <= n <= len(lines)})
         out[doc] = {"path": str(path.resolve()), "url": path.resolve().as_uri(),
-                    "lines": {n: text[n - 1] for n in keep}, "cited": {n for n in lines if 1 <= n <= len(text)}}
-    return out
+                    "lines": {n: lines[n - 1] for n in keep}, "cited": wanted}
+    links = {i: v for i, v in links.items() if v[1] in out[v[0]]["cited"]}
+    return out, links
 
 
-def build_report(plan_path: Path, output: Path, *, program_path: Optional[Path] = None,
+def build_report(plan_path: Optional[Path], output: Path, *, program_path: Optional[Path] = None,
                  replay_path: Optional[Path] = None, scene_file: Optional[Path] = None,
                  kb_dir: Optional[Path] = None, plan: Optional[dict[str, Any]] = None) -> Report:
-    """Read the plan (or take `plan` already read from `plan_path`), write the page to `output`."""
+    """Read the plan at `plan_path` (or take `plan`, already in memory), write the page to `output`."""
     from assemplanner import __version__
 
-    plan_path = Path(plan_path)
     if plan is None:
-        plan = read_json(plan_path, "plan")
-    plan = check_plan(plan, str(plan_path))
-    plan_dir = plan_path.resolve().parent
+        if plan_path is None:
+            raise InputError("no plan to report on")
+        plan = read_json(Path(plan_path), "plan")
+    where = str(plan_path) if plan_path is not None else "plan"
+    plan = check_plan(plan, where)
+    plan_dir = Path(plan_path).resolve().parent if plan_path is not None else Path.cwd()
+    plan_name = Path(plan_path).name if plan_path is not None else f"the plan of \"{plan.get('instruction', '')}\""
     scene, scene_note = find_scene(plan, scene_file, plan_dir)
     program = None
     if program_path is not None:
@@ -137,12 +208,12 @@ def build_report(plan_path: Path, output: Path, *, program_path: Optional[Path] 
     if replay_path is not None:
         replay = replay_view(read_json(Path(replay_path), "replay report"), str(replay_path),
                              Path(replay_path).resolve().parent)
-    sources = find_sources(plan, kb_dir, plan_dir)
+    sources, links = find_sources(plan, kb_dir, plan_dir)
     try:
-        text = render(plan, plan_name=plan_path.name, scene=scene, scene_note=scene_note, sources=sources,
+        text = render(plan, plan_name=plan_name, scene=scene, scene_note=scene_note, sources=sources, links=links,
                       program=program, replay=replay, version=__version__)
     except ValueError as exc:  # a cycle in the precedence graph
-        raise InputError(str(exc), f"{plan_path}: steps") from None
+        raise InputError(str(exc), f"{where}: steps") from None
     output = Path(output)
     try:
         output.parent.mkdir(parents=True, exist_ok=True)
@@ -153,8 +224,10 @@ def build_report(plan_path: Path, output: Path, *, program_path: Optional[Path] 
 
     sections = re.findall(r'<section id="([^"]+)"', text)
     notes = [scene_note] if scene_note else []
-    cited = {s.get("source", "").rpartition(":")[0] for s in plan["steps"] if s.get("source")}
-    notes += [f"source document {d} not found (steps link to no line; pass --kb DIR)" for d in sorted(cited - set(sources)) if d]
+    unlinked = sorted(set(_cited(plan)) - set(links))
+    if unlinked:
+        notes.append(f"{len(unlinked)} step(s) cite a source line in no document found (steps {unlinked[0]}"
+                     f"{'…' if len(unlinked) > 1 else ''}); pass --kb DIR with the process documents")
     return Report(output=output, bytes=len(text.encode("utf-8")), steps=len(plan["steps"]),
                   stations=len(plan.get("stations") or []), subtasks=len(plan.get("subtasks") or []),
                   status=str(plan.get("status") or ""), scene=(scene or {}).get("name"), sections=sections, notes=notes)

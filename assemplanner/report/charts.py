@@ -215,8 +215,12 @@ def _xy(v: Any) -> Optional[tuple[float, float]]:
 
 
 def scene_svg(scene: dict[str, Any], subtasks: Sequence[dict[str, Any]], stations_used: int,
-              missing: Sequence[dict[str, Any]]) -> str:
-    """Top view (x right, y up) of the scene's boxes, the plan's pick-and-place paths on it."""
+              missing: Sequence[dict[str, Any]], flagged_stations: Optional[dict[int, list[str]]] = None) -> str:
+    """Top view (x right, y up) of the scene's boxes, the plan's pick-and-place paths on it.
+
+    `flagged_stations`: station -> the missing items its steps need (outlined in red, ✗).
+    """
+    flagged_stations = flagged_stations or {}
     boxes = [*scene.get("rooms", []), *scene.get("shelves", []), *scene.get("workstations", [])]
     xs: list[float] = []
     ys: list[float] = []
@@ -236,7 +240,7 @@ def scene_svg(scene: dict[str, Any], subtasks: Sequence[dict[str, Any]], station
     scale = max(40.0, min(80.0, 1000.0 / (x1 - x0)))
     pad = 10
     label_strip = 22  # workstation labels under the tables
-    miss_h = 20 * len(missing) + (8 if missing else 0)
+    miss_h = 20 * len(missing) + (12 if missing else 0)
     width = (x1 - x0) * scale + 2 * pad
     plot_h = (y1 - y0) * scale
     height = plot_h + 2 * pad + label_strip + miss_h
@@ -311,9 +315,13 @@ def scene_svg(scene: dict[str, Any], subtasks: Sequence[dict[str, Any]], station
                        title=f"{w['robot'].get('name', 'robot')}: {w['robot'].get('model', '')}")
         if got:
             left, top, bw, bh = got
-            label = f"WS {k}"
+            lacking = flagged_stations.get(k) if isinstance(k, int) else None
+            label = f"WS {k}" + (" ✗" if lacking else "")
+            if lacking:
+                svg.rect(left - 3, top - 3, bw + 6, bh + 6, cls="ws-flag",
+                         title=f"{w.get('name', '')} lacks {', '.join(lacking)}")
             if text_width(label, 11) <= bw:
-                svg.text(left + bw / 2, top + bh + 16, label, size=11, anchor="middle")
+                svg.text(left + bw / 2, top + bh + 16, label, size=11, anchor="middle", cls="bad" if lacking else "")
     # Paths: one curve per (slot, station, target), however many units travel it.
     seen: dict[tuple, dict[str, Any]] = {}
     for t in subtasks:
@@ -349,7 +357,7 @@ def scene_svg(scene: dict[str, Any], subtasks: Sequence[dict[str, Any]], station
         label = f"✗ missing {m.get('kind', 'item')}: {m.get('item', '?')}"
         steps = m.get("steps") or []
         if steps:
-            label += f" (steps {', '.join(str(s) for s in steps)})"
+            label += f" (step{'s' if len(steps) > 1 else ''} {', '.join(str(s) for s in steps)})"
         svg.rect(pad, y, text_width(label, 12) + 10, 18, cls="missing-box")
         svg.text(pad + 5, y + 13, label, size=12, cls="bad")
         y += 20

@@ -90,6 +90,7 @@ svg .robot{fill:#fff;stroke:#1b1b1b;stroke-width:1.5}
 svg .route{fill:none;stroke-width:1.6;opacity:.75}svg .route.tool{stroke-dasharray:6 3}
 svg .transfer{fill:none;stroke:#1b1b1b;stroke-width:2}
 svg .missing-box{fill:#fdecee;stroke:var(--bad);stroke-width:1.5}
+svg .ws-flag{fill:none;stroke:var(--bad);stroke-width:3;stroke-dasharray:6 3}
 svg text.bad{fill:var(--bad)}
 .c0{fill:#eee}
 .c1{fill:#f6cf7f}.c2{fill:#a6d5f2}.c3{fill:#8fd5bf}.c4{fill:#f2ea8c}.c5{fill:#93bde0}.c6{fill:#e7b6d3}.c7{fill:#d2d2d2}
@@ -218,10 +219,12 @@ def _image(path: Path, budget: list[int]) -> tuple[Optional[str], str]:
 
 def render(plan: dict[str, Any], *, plan_name: str = "plan.json", scene: Optional[dict[str, Any]] = None,
            scene_note: str = "", sources: Optional[dict[str, dict[str, Any]]] = None,
+           links: Optional[dict[int, tuple[str, int]]] = None,
            program: Optional[dict[str, Any]] = None, replay: Optional[dict[str, Any]] = None,
            version: str = "") -> str:
     """The report page for `plan` (a checked plan dict) as one HTML string."""
     sources = sources or {}
+    links = links or {}
     steps: list[dict[str, Any]] = list(plan.get("steps") or [])
     by_index = {s["index"]: s for s in steps}
     stations: list[dict[str, Any]] = [st for st in plan.get("stations") or [] if isinstance(st, dict)]
@@ -237,6 +240,12 @@ def render(plan: dict[str, Any], *, plan_name: str = "plan.json", scene: Optiona
                                                                   for p in s.get("parts") or [] if isinstance(p, dict)]
         if keys & set(names):
             flagged.add(s["index"])
+    lacking: dict[int, list[str]] = {}  # station -> missing items its steps need
+    for m in missing:
+        for s in m.get("steps") or []:
+            k = station_of.get(s)
+            if isinstance(k, int) and str(m.get("item")) not in lacking.setdefault(k, []):
+                lacking[k].append(str(m.get("item")))
     product = plan.get("product") or "?"
     kind = plan.get("product_kind") or ""
     title = f"Assembly plan: {product}" + (f" ({kind})" if kind else "")
@@ -288,15 +297,13 @@ def render(plan: dict[str, Any], *, plan_name: str = "plan.json", scene: Optiona
     for s in steps:
         i = s["index"]
         src = s.get("source") or ""
-        link = "–"
-        if src:
-            doc, _, line = src.rpartition(":")
-            if doc and doc in sources and line.isdigit():
-                link = f'<a href="#{source_anchor(doc, line)}">{esc(src)}</a>'
-            elif doc and doc in sources and sources[doc].get("url"):
-                link = f'<a href="{esc(sources[doc]["url"])}">{esc(src)}</a>'
-            else:
-                link = esc(src)
+        link = esc(src) or "–"
+        if i in links:
+            doc, line = links[i]
+            shown = src if doc in src else f"{doc}:{line}"
+            link = f'<a href="#{source_anchor(doc, line)}">{esc(shown)}</a>'
+        elif src:
+            link += ' <span class="muted">(document not found)</span>'
         parts = "; ".join(
             esc(f"{p.get('quantity', 1)} × {p.get('name', '')} {p.get('part_number') or ''}".strip())
             + (f' <span class="muted">({esc(p["role"])})</span>' if p.get("role") else "")
@@ -425,12 +432,13 @@ def render(plan: dict[str, Any], *, plan_name: str = "plan.json", scene: Optiona
                  f"{len(scene.get('shelves', []))} shelves, {len(scene.get('workstations', []))} workstations"
                  + (f" ({len(stations)} used by this plan)" if stations else "") + ".</p>")
         page.add('<figure aria-labelledby="scene-cap"><div class="scroll">'
-                 + scene_svg(scene, subtasks, len(stations), missing)
+                 + scene_svg(scene, subtasks, len(stations), missing, lacking)
                  + '</div><figcaption id="scene-cap">Top view, metres (scale bar bottom left). Rooms (pale), shelves '
                    "(brown) with their slots (dots; hover for what they hold), workstations (grey tables with fixture, "
                    "parts tray and tool rack; the circle is the robot). Curves: a pick and place from a slot to a "
-                   "station, solid for parts, dashed for tools, coloured by station; black arrows: work-piece transfers. "
-                   "Missing resources are listed in red."
+                   "station, solid for parts, dashed for tools, coloured by station; black arrows: work-piece transfers."
+                   + (" Missing resources are listed in red under the view; a station whose steps need one is "
+                      "outlined in red and marked ✗." if missing else "")
                    + (f" {esc(scene_note)}" if scene_note else "") + "</figcaption></figure>")
 
     # ------------------------------------------------------------ program
