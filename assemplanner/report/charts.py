@@ -115,6 +115,7 @@ def balance_svg(stations: Sequence[dict[str, Any]], cycle_time: Optional[float],
     svg.line(left, top, left, top + plot_h, cls="axis")
     svg.line(left, top + plot_h, left + slot * n, top + plot_h, cls="axis")
     bar = slot * 0.62
+    refs_at = (cycle_time, lower_bound, limit)
     for i, (st, load) in enumerate(zip(stations, loads)):
         k = st.get("index", i + 1)
         x = left + slot * i + (slot - bar) / 2
@@ -124,7 +125,10 @@ def balance_svg(stations: Sequence[dict[str, Any]], cycle_time: Optional[float],
         svg.text(cx, top + plot_h + 15, str(k), size=11, anchor="middle")
         value = fmt(load)
         if text_width(value, 10) <= slot - 2:
-            svg.text(cx, Y(load) - 4, value, size=10, anchor="middle")
+            # Above the bar, unless a reference line runs there; then just inside its top.
+            crossed = any(0 <= Y(load) - Y(v) <= 16 for v in refs_at if v is not None)
+            inside = crossed and top + plot_h - Y(load) >= 18
+            svg.text(cx, Y(load) + 13 if inside else Y(load) - 4, value, size=10, anchor="middle")
     svg.text(left + slot * n / 2, top + plot_h + 36, "station", size=11, anchor="middle", cls="muted")
     svg.text(8, top - 4 if top > 12 else 12, "s", size=11, cls="muted")
     # Reference lines, labelled at the right; labels pushed apart when the values are close.

@@ -65,7 +65,7 @@ figcaption{color:var(--muted);font-size:.92em;margin:.3em 0}
 .key{display:inline-block;width:1.6em;height:.8em;border:1px solid #333;vertical-align:middle;margin-right:.3em}
 .filter{margin:.5em 0}
 select{font:inherit;padding:.15em .3em}
-pre.src{margin:0;font-size:12px;white-space:pre-wrap}
+pre.src{margin:0;font-size:12px;white-space:pre;overflow-x:auto;border:1px solid var(--line);padding:.3em}
 pre.src span{display:block}
 pre.src span:target,tr:target td{background:#fff3b0}
 details{margin:.4em 0}
@@ -354,7 +354,7 @@ def render(plan: dict[str, Any], *, plan_name: str = "plan.json", scene: Optiona
         page.add('<ul class="metrics" aria-label="Line-balancing metrics">'
                  + "".join(f"<li>{esc(k)}<b>{esc(v)}</b></li>" for k, v in cards) + "</ul>")
         extra = {k: v for k, v in (plan.get("metrics") or {}).items()
-                 if k not in ("lbr", "LBR", "smoothness", "smoothness_index", "tool_changes", "TCT")}
+                 if k not in ("lbr", "LBR", "smoothness", "smoothness_index", "tool_changes", "TCT", "CT", "stations")}
         if extra:
             page.add('<p class="muted">Other metrics: ' + esc(", ".join(f"{k} {fmt(v)}" for k, v in extra.items())) + "</p>")
         page.add('<h3 id="loads-h">Station loads</h3>')
