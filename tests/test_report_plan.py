@@ -87,3 +87,22 @@ def test_report_finds_the_documents_of_a_kb_folder(tmp_path):
     assert json.loads(res.stdout)["notes"] == []
     doc = parse((tmp_path / "r.html").read_text(encoding="utf-8"))
     assert "valve.md:9" in text_of(by_id(doc, "step-1"))
+
+
+def test_plan_program_and_html_put_the_real_programs_on_the_page(tmp_path):
+    res = cli("plan", "assemble one valve", "-o", str(tmp_path / "plan.json"), "--program", str(tmp_path / "prog.json"),
+              "--html", str(tmp_path / "plan.html"))
+    assert res.returncode == 0, res.stderr
+    program = json.loads((tmp_path / "prog.json").read_text(encoding="utf-8"))
+    text = (tmp_path / "plan.html").read_text(encoding="utf-8")
+    doc = parse(text)
+    rows = by_id(doc, "program-table").find(f"{NS}tbody").findall(f"{NS}tr")
+    assert [text_of(r.findall(f"{NS}td")[1]) for r in rows] == [str(len(s["instructions"])) for s in program["stations"]]
+    for s in program["stations"]:
+        for i in s["instructions"]:
+            assert f"<th scope=\"row\">{i['id']}</th>" in text
+    summary = text_of(by_id(doc, "program"))
+    r = program["redundancy"]
+    assert f"saved {r['saved']} steps ({r['before']} → {r['after']})" in summary
+    assert_unique_ids(doc)
+    assert_self_contained(doc, text)

@@ -115,14 +115,19 @@ def program_view(data: Any, where: str) -> dict[str, Any]:
                 continue
             target = i.get("target") if isinstance(i.get("target"), dict) else {}
             rows.append({
-                "id": i.get("id"), "subtask": i.get("subtask"), "skill": i.get("skill"), "op": i.get("op"),
+                "id": i.get("id"), "subtask": i.get("subtask"), "skill": i.get("skill"), "phase": i.get("phase"),
+                "op": i.get("op"),
                 "position": target.get("position"), "orientation": target.get("orientation"),
                 "object": i.get("object"), "params": i.get("params") if isinstance(i.get("params"), dict) else {},
             })
         out.append({"index": _first(st, "index", "station") or n + 1, "robot": st.get("robot"), "instructions": rows})
-    return {"product": data.get("product"), "stations": out,
-            "removed": _first(data, "removed", "redundant_removed", "saved"),
-            "format": data.get("format")}
+    redundancy = data.get("redundancy") if isinstance(data.get("redundancy"), dict) else {}
+    skills = data.get("skills") if isinstance(data.get("skills"), dict) else {}
+    labels = {k: str(v.get("label")) for k, v in skills.items() if isinstance(v, dict) and v.get("label")}
+    return {"product": data.get("product"), "stations": out, "format": data.get("format"), "labels": labels,
+            "before": redundancy.get("before"), "after": redundancy.get("after"),
+            "removed": _first(redundancy, "saved") if redundancy else _first(data, "removed", "saved"),
+            "removed_by": redundancy.get("removed") if isinstance(redundancy.get("removed"), dict) else {}}
 
 
 def _checks(value: Any) -> list[dict[str, Any]]:

@@ -515,14 +515,22 @@ def _verdict(v: Optional[bool]) -> str:
 def _program_section(page: Page, program: dict[str, Any]) -> None:
     stations = program.get("stations") or []
     total = sum(len(st["instructions"]) for st in stations)
-    page.add(f"<p>{total} instructions on {len(stations)} stations"
-             + (f"; the redundancy removal saved {esc(fmt(program['removed']))} steps" if program.get("removed") is not None else "")
-             + ".</p>")
+    labels = program.get("labels") or {}
+    text = f"{total} instructions on {len(stations)} stations"
+    if program.get("removed") is not None:
+        text += f"; the redundancy removal saved {fmt(program['removed'])} steps"
+        if program.get("before") is not None:
+            text += f" ({fmt(program['before'])} → {fmt(program.get('after'))})"
+        if program.get("removed_by"):
+            text += ": " + ", ".join(f"{k.replace('_', ' ')} {fmt(v)}" for k, v in program["removed_by"].items())
+    page.add(f"<p>{esc(text)}.</p>")
     rows = []
     for st in stations:
         skills: dict[str, int] = {}
         for i in st["instructions"]:
-            skills[str(i.get("skill") or i.get("op") or "?")] = skills.get(str(i.get("skill") or i.get("op") or "?"), 0) + 1
+            name = str(i.get("skill") or i.get("op") or "?")
+            name = labels.get(name, name)
+            skills[name] = skills.get(name, 0) + 1
         rows.append(tr([esc(st["index"]), esc(st.get("robot") or ""), str(len(st["instructions"])),
                         esc(", ".join(f"{k} {v}" for k, v in skills.items()))], numeric=(0, 2), header_first=True))
     page.add(table("Programs per station", ["Station", "Robot", "Instructions", "Skills (count)"], rows,
@@ -534,7 +542,9 @@ def _program_section(page: Page, program: dict[str, Any]) -> None:
         budget -= len(shown)
         if not ins:
             continue
-        trs = [tr([esc(i.get("id")), esc(i.get("subtask")), esc(i.get("skill")), esc(i.get("op")), esc(_pos(i.get("position"))),
+        trs = [tr([esc(i.get("id")), esc(i.get("subtask")), esc(labels.get(str(i.get("skill")), i.get("skill")))
+                   + (f' <span class="muted">{esc(i["phase"])}</span>' if i.get("phase") else ""),
+                   esc(i.get("op")), esc(_pos(i.get("position"))),
                    esc(i.get("object")), esc(", ".join(f"{k}={v}" for k, v in (i.get("params") or {}).items()))],
                   header_first=True) for i in shown]
         more = f" ({len(ins) - len(shown)} more not shown)" if len(shown) < len(ins) else ""
