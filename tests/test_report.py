@@ -455,3 +455,46 @@ def test_layered_layout_of_a_chain_and_a_tree_has_no_crossings():
     assert tree.crossings == 0 and tree.layer[7] == 2
     with pytest.raises(ValueError):
         layered_layout([1, 2], [(1, 2), (2, 1)])
+
+
+def test_the_replay_report_shape_of_issue_11(tmp_path):
+    """`replay --report` (assemplanner-replay/1): status words, checks with value/limit/unit/detail,
+    carrier moves under "setup", per-station time checks, the first failure, frames beside the report."""
+    (tmp_path / "frames").mkdir()
+    (tmp_path / "frames" / "S011.png").write_bytes(tiny_png())
+    replay = {
+        "format": "assemplanner-replay/1", "product": "prv1", "passed": False,
+        "first_failure": {"id": "I0042", "station": 1, "op": "press", "subtask": "S011", "check": "reachable",
+                          "detail": "IK error 12 mm"},
+        "sim_time": 41.2, "wall_time": 20.6, "real_time_factor": 2.0,
+        "stations": [{"index": 1, "robot": "Robot 1", "instructions": 2, "passed": 1, "failed": 1, "skipped": 0,
+                      "sim_time": 40.1, "load": 226, "status": "fail",
+                      "time_check": {"name": "station_time", "passed": True, "detail": "40.1 s within 1.10 x 226 s"}}],
+        "setup": [{"id": "C001", "station": 1, "op": "carry", "subtask": "S001", "status": "pass", "checks": []}],
+        "instructions": [
+            {"id": "I0041", "station": 1, "op": "mov", "subtask": "S011", "status": "pass",
+             "checks": [{"name": "reachable", "passed": True, "value": 0.0012, "limit": 0.005, "unit": "m", "detail": ""}]},
+            {"id": "I0042", "station": 1, "op": "press", "subtask": "S011", "status": "fail",
+             "checks": [{"name": "reachable", "passed": False, "value": 0.012, "limit": 0.005, "unit": "m",
+                         "detail": "IK error 12 mm"}]},
+            {"id": "I0043", "station": 1, "op": "release", "subtask": "S011", "status": "skipped", "checks": []},
+        ],
+        "frames": ["frames/S011.png"], "gif": None, "notes": ["headless, pybullet DIRECT"],
+    }
+    (tmp_path / "REPORT.json").write_text(json.dumps(replay), encoding="utf-8")
+    _, text, doc = render(tmp_path, prv1_plan(), "prv1", replay_path=tmp_path / "REPORT.json")
+    section = text_of(by_id(doc, "replay"))
+    assert "Verdict: ✗ fail. 4 instructions checked, 1 failed" in section
+    assert "first failure: I0042 (station 1, press): reachable, IK error 12 mm" in section
+    assert "real-time factor 2" in section and "headless, pybullet DIRECT" in section
+    rows = by_id(doc, "replay-table").find(f"{NS}tbody").findall(f"{NS}tr")
+    ids = [text_of(r.find(f"{NS}th")) for r in rows]
+    assert ids[0] == "I0042" and set(ids) == {"C001", "I0041", "I0042", "I0043"}
+    assert "✗ reachable 0.012 m (tolerance 0.005): IK error 12 mm" in text_of(rows[0])
+    assert "skipped" in text_of(rows[ids.index("I0043")])
+    assert "carrier: carry" in text_of(rows[ids.index("C001")])
+    stations = by_id(doc, "replay-stations").find(f"{NS}tbody").findall(f"{NS}tr")
+    assert "✗ fail" in text_of(stations[0]) and "40.1" in text_of(stations[0]) and "226" in text_of(stations[0])
+    assert len([i for i in doc.iter(f"{NS}img")]) == 1
+    assert_self_contained(doc, text)
+    assert_unique_ids(doc)

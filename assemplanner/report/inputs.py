@@ -141,6 +141,7 @@ def _checks(value: Any) -> list[dict[str, Any]]:
     for c in items:
         out.append({"name": _first(c, "name", "check", "kind") or "check", "passed": verdict(c),
                     "value": _first(c, "value", "measured", "error"), "tolerance": _first(c, "tolerance", "limit", "threshold"),
+                    "unit": c.get("unit") if isinstance(c.get("unit"), str) else "",
                     "message": _first(c, "message", "reason", "detail")})
     return out
 
@@ -152,7 +153,7 @@ def replay_view(data: Any, where: str, base: Path) -> dict[str, Any]:
     instructions: list[dict[str, Any]] = []
     stations: list[dict[str, Any]] = []
 
-    def take(ins: Any, station: Any) -> None:
+    def take(ins: Any, station: Any, kind: str = "") -> None:
         for i in ins if isinstance(ins, list) else []:
             if not isinstance(i, dict):
                 continue
@@ -160,20 +161,28 @@ def replay_view(data: Any, where: str, base: Path) -> dict[str, Any]:
             v = verdict(i)
             if v is None and checks and all(c["passed"] is not None for c in checks):
                 v = all(c["passed"] for c in checks)
+            status = i.get("status") if isinstance(i.get("status"), str) else ""
+            skill = _first(i, "skill", "op")
             instructions.append({"id": _first(i, "id", "instruction"), "station": _first(i, "station", "workstation") or station,
-                                 "subtask": i.get("subtask"), "skill": _first(i, "skill", "op"), "passed": v,
+                                 "subtask": i.get("subtask"), "skill": f"{kind}: {skill}" if kind and skill else kind or skill,
+                                 "passed": v, "status": status, "object": i.get("object"),
                                  "checks": checks, "message": _first(i, "message", "reason", "failure", "error")})
 
+    take(data.get("setup"), None, "carrier")  # issue 11's carrier moves that bring tools and parts
     take(data.get("instructions"), None)
     for n, st in enumerate(_first(data, "stations", "workstations") or []):
         if not isinstance(st, dict):
             continue
         index = _first(st, "index", "station") or n + 1
         take(st.get("instructions"), index)
+        time_check = _checks([st["time_check"]]) if isinstance(st.get("time_check"), dict) else []
+        note = _first(st, "message", "reason")
+        if note is None and time_check and time_check[0]["message"]:
+            note = time_check[0]["message"]
         stations.append({"index": index, "passed": verdict(st), "robot": st.get("robot"),
                          "simulated": _first(st, "simulated_time", "sim_time", "simulated", "time"),
                          "planned": _first(st, "planned_load", "planned", "load"),
-                         "message": _first(st, "message", "reason")})
+                         "message": note})
     frames = []
     for f in _first(data, "frames", "snapshots") or []:
         if isinstance(f, str):
@@ -186,7 +195,14 @@ def replay_view(data: Any, where: str, base: Path) -> dict[str, Any]:
     overall = verdict(data)
     if overall is None and instructions and all(i["passed"] is not None for i in instructions):
         overall = all(i["passed"] for i in instructions)
+    message = _first(data, "message", "reason")
+    first = data.get("first_failure")
+    if message is None and isinstance(first, dict):
+        message = (f"first failure: {first.get('id')} (station {first.get('station')}, {first.get('op')}): "
+                   f"{first.get('check')}" + (f", {first['detail']}" if first.get("detail") else ""))
+    notes = [str(n) for n in data.get("notes") or [] if isinstance(n, (str, int, float))]
     return {"passed": overall, "instructions": instructions, "stations": stations, "frames": frames,
             "gif": str(gif) if isinstance(gif, str) else None, "base": base,
             "real_time_factor": _first(data, "real_time_factor", "rtf"),
-            "message": _first(data, "message", "reason", "failure")}
+            "sim_time": data.get("sim_time"), "wall_time": data.get("wall_time"),
+            "message": message, "notes": notes}

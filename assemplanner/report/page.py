@@ -504,12 +504,12 @@ def _note(x: Any) -> str:
     return str(x)
 
 
-def _verdict(v: Optional[bool]) -> str:
+def _verdict(v: Optional[bool], status: str = "") -> str:
     if v is True:
         return '<span class="good">✓ pass</span>'
     if v is False:
         return '<span class="bad">✗ fail</span>'
-    return '<span class="muted">not reported</span>'
+    return f'<span class="muted">{esc(status) if status else "not reported"}</span>'
 
 
 def _program_section(page: Page, program: dict[str, Any]) -> None:
@@ -557,8 +557,12 @@ def _replay_section(page: Page, replay: dict[str, Any]) -> None:
     ins = replay.get("instructions") or []
     failed = [i for i in ins if i["passed"] is False]
     page.add(f"<p>Verdict: {_verdict(replay.get('passed'))}. {len(ins)} instructions checked, {len(failed)} failed"
+             + (f"; simulated {esc(fmt(replay['sim_time'], 's'))}" if replay.get("sim_time") is not None else "")
+             + (f" in {esc(fmt(replay['wall_time'], 's'))}" if replay.get("wall_time") is not None else "")
              + (f"; real-time factor {esc(fmt(replay['real_time_factor']))}" if replay.get("real_time_factor") is not None else "")
              + (f". {esc(replay['message'])}" if replay.get("message") else "") + ".</p>")
+    if replay.get("notes"):
+        page.add("<ul>" + "".join(f"<li>{esc(n)}</li>" for n in replay["notes"]) + "</ul>")
     if replay.get("stations"):
         page.add(table("Replay per station", ["Station", "Verdict", "Simulated time (s)", "Planned load (s)", "Note"], [
             tr([esc(st["index"]), _verdict(st["passed"]), esc(fmt(st.get("simulated"))), esc(fmt(st.get("planned"))),
@@ -571,11 +575,11 @@ def _replay_section(page: Page, replay: dict[str, Any]) -> None:
         for i in shown:
             checks = "; ".join(
                 f"{'✓' if c['passed'] else '✗' if c['passed'] is False else '·'} {c['name']}"
-                + (f" {fmt(c['value'])}" if c.get("value") is not None else "")
+                + (f" {fmt(c['value'])}{(' ' + c['unit']) if c.get('unit') else ''}" if c.get("value") is not None else "")
                 + (f" (tolerance {fmt(c['tolerance'])})" if c.get("tolerance") is not None else "")
                 + (f": {c['message']}" if c.get("message") else "") for c in i["checks"])
             rows.append(tr([esc(i.get("id")), esc(i.get("station")), esc(i.get("subtask")), esc(i.get("skill")),
-                            _verdict(i["passed"]), esc(checks) or "–", esc(i.get("message") or "")],
+                            _verdict(i["passed"], i.get("status") or ""), esc(checks) or "–", esc(i.get("message") or "")],
                            header_first=True, attrs='class="flagged"' if i["passed"] is False else ""))
         more = f" ({len(ins) - len(shown)} passing instructions not shown)" if len(shown) < len(ins) else ""
         page.add(table("Verdict per instruction (failures first)" + more, ["Instruction", "Station", "Subtask", "Skill",
@@ -592,7 +596,8 @@ def _replay_section(page: Page, replay: dict[str, Any]) -> None:
         skipped = []
         for m in media:
             path = Path(m["path"])
-            path = path if path.is_absolute() else base / path
+            if not path.is_absolute():  # beside the replay report, else where the replay ran
+                path = base / path if (base / path).is_file() or not path.is_file() else path
             uri, why = _image(path, budget)
             if uri:
                 page.add(f'<figure><img class="frame" src="{uri}" alt="{esc(m["caption"])}">'

@@ -123,6 +123,11 @@ def fmt(value: object, unit: str = "") -> str:
     if isinstance(value, bool):
         return "yes" if value else "no"
     if isinstance(value, (int, float)):
-        text = f"{value:.2f}".rstrip("0").rstrip(".") if isinstance(value, float) else str(value)
+        if isinstance(value, int) or float(value).is_integer():
+            text = str(int(value))
+        elif abs(value) >= 100:
+            text = f"{value:.1f}"
+        else:
+            text = f"{value:.4g}"  # 39.99, 0.005, 0.0012: tolerances keep their digits
         return f"{text} {unit}".strip()
     return str(value)
