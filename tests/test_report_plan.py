@@ -106,3 +106,30 @@ def test_plan_program_and_html_put_the_real_programs_on_the_page(tmp_path):
     assert f"saved {r['saved']} steps ({r['before']} → {r['after']})" in summary
     assert_unique_ids(doc)
     assert_self_contained(doc, text)
+
+
+def test_a_real_replay_with_frames_and_gif_on_the_page(tmp_path):
+    """plan -> skills program -> pybullet replay (--report, --frames, --gif) -> report --program --replay."""
+    res = cli("plan", "assemble one valve", "-o", "plan.json", "--program", "program.json", cwd=tmp_path)
+    assert res.returncode == 0, res.stderr
+    res = cli("replay", "program.json", "--report", "r.json", "--frames", "frames", "--gif", "run.gif", cwd=tmp_path,
+              timeout=600)
+    assert res.returncode == 0, res.stdout + res.stderr
+    replay = json.loads((tmp_path / "r.json").read_text(encoding="utf-8"))
+    res = cli("report", "plan.json", "--program", "program.json", "--replay", "r.json", "-o", "out/full.html",
+              cwd=tmp_path)
+    assert res.returncode == 0, res.stderr
+    text = (tmp_path / "out" / "full.html").read_text(encoding="utf-8")
+    doc = parse(text)
+    section = text_of(by_id(doc, "replay"))
+    assert section.count("✓ pass") >= len(replay["instructions"]) and "✗ fail" not in section
+    rows = by_id(doc, "replay-table").find(f"{NS}tbody").findall(f"{NS}tr")
+    assert len(rows) == len(replay["instructions"]) + len(replay["setup"])
+    for v in replay["instructions"]:
+        assert f"<th scope=\"row\">{v['id']}</th>" in text
+    imgs = list(doc.iter(f"{NS}img"))
+    assert imgs and all(i.get("src").startswith("data:image/") for i in imgs)
+    assert imgs[0].get("src").startswith("data:image/gif;base64,")  # the animation first, then the frames
+    assert len(imgs) + text.count("not embedded") >= 1 + len(replay["frames"])
+    assert_self_contained(doc, text)
+    assert_unique_ids(doc)
