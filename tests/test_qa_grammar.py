@@ -281,3 +281,19 @@ def test_cli_exit_codes_answered_refused_empty(tmp_path):
     qs.write_text(json.dumps({"question": ""}) + "\n")
     r = run("--questions", str(qs))
     assert r.returncode == 2 and f"{qs}:1" in r.stderr
+
+
+@pytest.mark.parametrize("question,want", [
+    ("Which step takes longest in wd3?", "The longest step of winch wd3: step 6 (Load test), 300 s."),
+    # 0.5 min and 30 s: a tie, both named
+    ("What is the shortest step of hp8?", "2 steps tie as the shortest of hand pump hp8: step 1 (Insert piston cup) and step 4 (Fit check valve), 30 s each."),
+    ("Which operation is the bottleneck of prv1?", "step 11 (Install stem assembly), 147 s"),
+])
+def test_longest_and_shortest_step(engine, question, want):
+    a, text = ask(engine, question)
+    assert a.answerable and want in text, text
+
+
+def test_longest_step_without_times_is_not_answered(engine):
+    a, text = ask(engine, "Which is the quickest operation of cm1?")
+    assert not a.answerable and "does not state step times" in text

@@ -63,7 +63,7 @@ class Parsed:
     question: str
     intent: str  # step parts tools role process count duration total_time requires products_requiring which_step
     #              quantity part_role | refusals: rejected unsupported ambiguous unknown
-    #              | attribute (resolved by the engine: a step's name, or unsupported)
+    #              | attribute (resolved by the engine: a step's name, or unsupported) | extreme_time
     product: Optional[str] = None  # a catalog product ID
     unknown_product: Optional[str] = None  # as the question writes it ("connector cm99")
     step: Optional[StepRef] = None
@@ -154,6 +154,10 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     elif (m := _QUANTITY.search(low)) and parsed.step is not None:
         parsed.intent = "quantity"
         parsed.feature = _clean_feature(m.group(1))
+    elif _extreme(parsed, parsed.text):
+        parsed.intent = "extreme_time"  # "which step takes longest", "the shortest step"
+        parsed.step = None
+        parsed.feature = "longest" if grammar.has("slots", "longest", parsed.text) else "shortest"
     elif counted and parsed.step is None:
         parsed.intent = "count"
         parsed.counted = counted
@@ -225,6 +229,14 @@ def _asks_other_noun(low: str) -> Optional[str]:
     word = m.group(1)
     ok = set(grammar.tables()["step_question_words"]["words"])
     return None if word in ok else word
+
+
+def _extreme(parsed: Parsed, low: str) -> bool:
+    if not (grammar.has("slots", "longest", low) or grammar.has("slots", "shortest", low)):
+        return False
+    ref = parsed.step
+    # "the shortest step" reads as a step named "shortest": that is the question, not a step.
+    return ref is None or (ref.kind == "name" and (grammar.has("slots", "longest", ref.text) or grammar.has("slots", "shortest", ref.text)))
 
 
 def _counted(low: str) -> Optional[str]:

@@ -101,4 +101,27 @@ def _count_related(eng: "QAEngine", parsed: Parsed, product: ProductRef, answer:
     answer.answerable = True
 
 
-HANDLERS = {"count": count, "duration": duration, "total_time": total_time}
+
+def extreme_time(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
+    """"Which step takes longest / is the quickest": the step time the documents state, ties named together."""
+    product = eng.product(parsed, answer)
+    rows = eng.select(answer, TIMES_QUERY, prod=node(product.iri))
+    if not rows:
+        raise Unanswerable(f"The document does not state step times for {product.label}.")
+    times = {int(r["index"].value): (r["op"].value, float(r["dur"].value), r["s"].value) for r in rows}
+    want = max if parsed.feature == "longest" else min
+    best = want(t for _, t, _ in times.values())
+    steps = [(i, op) for i, (op, t, _) in sorted(times.items()) if t == best]
+    doc = v.document_name_from_graph(product.graph)
+    for i, (op, t, s_iri) in times.items():
+        if t == best:
+            answer.evidence.append(Evidence(s_iri, "ap:duration", num(t), doc))
+    named = join([f"step {i} ({op})" for i, op in steps])
+    note = "" if len(times) == len(eng.outline(product, answer)) else f" (of the {len(times)} steps whose time the document states)"
+    tie = f"{len(steps)} steps tie as the {parsed.feature}" if len(steps) > 1 else f"the {parsed.feature} step"
+    answer.text = f"{cap(tie)} of {product.label}{note}: {named}, {num(best)} s{' each' if len(steps) > 1 else ''}."
+    answer.entities["steps"] = [i for i, _ in steps]
+    answer.answerable = True
+
+
+HANDLERS = {"count": count, "duration": duration, "total_time": total_time, "extreme_time": extreme_time}
