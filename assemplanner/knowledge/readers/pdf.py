@@ -30,8 +30,18 @@ _OPERATION_START = re.compile(r"^[A-Z][\w'-]*(?:\s+[\w'-]+){0,5}:\s")
 _TEXT_TABLES = {"vertical_strategy": "text", "horizontal_strategy": "text"}
 
 
+def _quiet() -> None:
+    """pdfminer logs every oddity of a damaged file on the root handler; the library never prints."""
+    import logging
+
+    for name in ("pdfminer", "pdfplumber"):
+        logging.getLogger(name).setLevel(logging.CRITICAL)
+
+
 def _pages(data: bytes, source: str):
     import pdfplumber
+
+    _quiet()
 
     if not data.lstrip().startswith(b"%PDF"):
         raise InputError("not a PDF file (it does not start with %PDF)", source)
@@ -47,13 +57,15 @@ def _pages(data: bytes, source: str):
     return pdf, pages
 
 
-def _page_content(page, number: int, strategy=None):
+def _page_content(page, number: int, source: str, strategy=None):
     """Text lines outside tables and the page's tables, each with its vertical position."""
     try:
         tables = page.find_tables(strategy) if strategy else page.find_tables()
         lines = page.extract_text_lines()
     except Exception as exc:
-        raise InputError(f"cannot read the text of the page ({type(exc).__name__}: {str(exc)[:160]})", f"page {number}") from None
+        raise InputError(
+            f"cannot read the text of the page ({type(exc).__name__}: {str(exc)[:160]})", f"{source}:page {number}"
+        ) from None
     sizes = [c.get("size", 0) for line in lines for c in line.get("chars", [])]
     body = statistics.median(sizes) if sizes else 0
 
@@ -81,21 +93,32 @@ def _page_content(page, number: int, strategy=None):
 
 def read(data: bytes, source: str) -> list[Product]:
     pdf, pages = _pages(data, source)
-    with pdf:
-        if not any(page.chars for page in pages):
-            images = sum(len(page.images) for page in pages)
-            raise InputError(
-                "the PDF has no text layer" + (f" (only {images} image{'s' if images > 1 else ''}: a scanned document?)" if images else "")
-                + "; run OCR on it first (e.g. ocrmypdf) or give the document as text", f"{source}:page 1",
-            )
-        content = [(number, _page_content(page, number)) for number, page in enumerate(pages, start=1)]
-        if not _has_step_table(content):
-            text_tables = [(number, _page_content(page, number, _TEXT_TABLES)) for number, page in enumerate(pages, start=1)]
-            if _has_step_table(text_tables):
-                content = text_tables
-        if _has_step_table(content):
-            return grid_products(_table_blocks(content), source, Namer(source))
-        return read_lines(_paragraphs(content), source, "PDF")
+    try:
+        return _read(pdf, pages, source)
+    except InputError:
+        raise
+    except Exception as exc:  # pdfminer parses lazily: a damaged object fails when its page is read
+        raise InputError(f"cannot read the PDF (damaged: {type(exc).__name__} {str(exc)[:160]})".rstrip(), source) from None
+    finally:
+        pdf.close()
+
+
+def _read(pdf, pages, source: str) -> list[Product]:
+    if not any(page.chars for page in pages):
+        images = sum(len(page.images) for page in pages)
+        scan = f" (only {images} image{'s' if images > 1 else ''}: a scanned document?)" if images else ""
+        raise InputError(
+            f"the PDF has no text layer{scan}; run OCR on it first (e.g. ocrmypdf) or give the document as text",
+            f"{source}:page 1",
+        )
+    content = [(number, _page_content(page, number, source)) for number, page in enumerate(pages, start=1)]
+    if not _has_step_table(content):
+        aligned = [(number, _page_content(page, number, source, _TEXT_TABLES)) for number, page in enumerate(pages, start=1)]
+        if _has_step_table(aligned):
+            content = aligned
+    if _has_step_table(content):
+        return grid_products(_table_blocks(content), source, Namer(source))
+    return read_lines(_paragraphs(content), source, "PDF")
 
 
 def _has_step_table(content) -> bool:
@@ -163,5 +186,9 @@ def _paragraphs(content) -> list[tuple[str, str]]:
 def text(data: bytes, source: str) -> str:
     """The PDF's text (for the LLM extractor)."""
     pdf, pages = _pages(data, source)
-    with pdf:
+    try:
         return "\n\n".join(page.extract_text() or "" for page in pages)
+    except Exception as exc:
+        raise InputError(f"cannot read the PDF (damaged: {type(exc).__name__} {str(exc)[:160]})".rstrip(), source) from None
+    finally:
+        pdf.close()

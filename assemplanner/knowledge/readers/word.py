@@ -43,9 +43,16 @@ def _open(data: bytes, source: str):
 
 def _blocks(data: bytes, source: str):
     """('paragraph', text, location, style, list kind) and ('table', rows, table number) in body order."""
+    document = _open(data, source)
+    try:
+        return _walk(document)
+    except Exception as exc:  # a damaged body (python-docx reads the XML lazily)
+        raise InputError(f"cannot read the Word document ({type(exc).__name__}: {str(exc)[:200]})", source) from None
+
+
+def _walk(document):
     from docx.table import Table
 
-    document = _open(data, source)
     out = []
     paragraphs = tables = 0
     counters: dict[str, int] = {}

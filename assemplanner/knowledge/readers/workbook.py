@@ -69,6 +69,15 @@ def _open(data: bytes, source: str, data_only: bool):
 
 def sheets(data: bytes, source: str) -> list[tuple[str, list[list[str]], object]]:
     """(sheet name, rows of cell texts with merged cells filled, cell locator) of every visible sheet."""
+    try:
+        return _sheets(data, source)
+    except InputError:
+        raise
+    except Exception as exc:  # a damaged sheet fails while it is read
+        raise InputError(f"cannot read the workbook ({type(exc).__name__}: {str(exc)[:200]})", source) from None
+
+
+def _sheets(data: bytes, source: str):
     from openpyxl.utils import get_column_letter
 
     book = _open(data, source, data_only=True)
