@@ -163,14 +163,28 @@ def read(text: str, source: str) -> list[Product]:
 
 
 _SEPARATOR_LINE = re.compile(r"^[\W_]{3,}$")
-# A word of a sentence: letters (lower-case after the first, or a short acronym), a part ID or a number.
-_WORD = re.compile(r"^(?:[^\W\d_][^\W\d_A-Z]+(?:[-'][^\W\d_]+)*|[A-Z]{2,5}|[A-Za-z]{1,3}\d+|\d+(?:[.,]\d+)?%?)$")
+# A word of a sentence: letters (hyphens and apostrophes inside) in the case a word has, a short
+# acronym, or a part ID; or text in a script without spaces (Chinese, Japanese, Korean).
+_LETTERS = re.compile(r"^[^\W\d_]+(?:[-'][^\W\d_]+)*$")
+_PART_OR_ACRONYM = re.compile(r"^(?:[A-Za-z]{1,3}\d+|[A-Z]{2,6})$")
+_CJK = re.compile(r"[\u2e80-\u9fff\u3040-\u30ff\uac00-\ud7af]")
+
+
+def _is_word(token: str) -> bool:
+    if _CJK.search(token):
+        return True
+    if _PART_OR_ACRONYM.match(token):
+        return True
+    if not _LETTERS.match(token):
+        return False
+    rest = token[1:]
+    return rest == rest.lower() or token.isupper() or len(token) <= 4
 
 
 def _has_words(line: str) -> bool:
     """Whether a line has something of a step: real words, not a blob of base64 or symbols."""
-    tokens = [t.strip(".,;:!?()[]\"'«»") for t in line.split()]
-    words = [t for t in tokens if t and _WORD.match(t) and not t[0].isdigit()]
+    tokens = [t.strip(".,;:!?()[]\"'«»，。；：") for t in line.split()]
+    words = [t for t in tokens if t and _is_word(t)]
     if not words:
         return False
     letters = sum(len(t) for t in tokens if t)

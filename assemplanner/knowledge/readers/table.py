@@ -53,12 +53,17 @@ def read(text: str, source: str) -> list[Product]:
         first = next((i for i, ln in enumerate(lines) if ln.strip()), None)
         if first is None:
             raise InputError("the routing sheet is empty (no header row)", f"{source}:1")
-        candidate = lines[first]
-        if not any(d in candidate for d in _DELIMITERS):
-            raise InputError("cannot find the column delimiter (expected ',', ';' or tab)", f"{source}:{first + 1}")
+        with_cells = [i for i, ln in enumerate(lines) if ln.strip() and any(d in ln for d in _DELIMITERS)]
+        if not with_cells:
+            raise InputError(
+                "no header row (expected a row of column names separated by ',', ';' or tab, e.g. 'Operation,Time,Tools')",
+                f"{source}:{first + 1}",
+            )
+        candidate = lines[with_cells[0]]
         d = max(_DELIMITERS, key=candidate.count)
-        map_header(next(csv.reader([candidate], delimiter=d), []), f"{source}:{first + 1}")
-        raise InputError("no header row with an Operation column and another known column", f"{source}:{first + 1}")
+        map_header(next(csv.reader([candidate], delimiter=d), []), f"{source}:{with_cells[0] + 1}")
+        raise InputError("no header row with an Operation column and another known column (e.g. Time, Tools, Parts)",
+                         f"{source}:{with_cells[0] + 1}")
     # Lines above the header: a heading, a title, 'Product:,HC2', 'Product family;hydraulic cylinders'.
     for i in range(start):
         cells = [c.strip() for c in next(csv.reader([lines[i]], delimiter=delim), [])] if lines[i].strip() else []

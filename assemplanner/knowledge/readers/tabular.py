@@ -88,6 +88,10 @@ NAME_HINT = (
     "name the product above the table (a heading such as '# Ball valve bv40', or a line 'Product: bv40') "
     "or in a Product column"
 )
+_SHEET_HINT = (
+    "name the product in a row above the header (a title such as 'Ball valve bv40', or 'Product: bv40'), "
+    "in a Product column, or name the sheet after it"
+)
 
 
 def map_header(headers: list[str], where: str) -> dict[int, str]:
@@ -217,7 +221,8 @@ def group_products(rows: list[Row], source: str, context: Optional[Context], whe
         elif context.id:
             kind, pid = None, context.id
         else:
-            raise InputError(f"no product for this step row: {NAME_HINT}", row.at(source))
+            hint = _SHEET_HINT if source.lower().endswith((".xlsx", ".xlsm")) else NAME_HINT
+            raise InputError(f"no product for this step row: {hint}", row.at(source))
         key = product_key(pid)
         groups.setdefault(key, []).append(row)
         ids.setdefault(key, context.id if key == default_key else pid)
