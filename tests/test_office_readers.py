@@ -373,3 +373,32 @@ def test_office_files_in_a_folder_and_through_the_cli(tmp_path):
     assert again.stdout.count('"unchanged"') == 2
     shown = cli("kb", "validate", "--kb", str(tmp_path / "kb"), "--json")
     assert shown.returncode == 1 and "product-twice" in shown.stdout
+
+
+@pytest.mark.parametrize("ext", ["xlsx", "docx", "pdf"])
+def test_mutated_office_files_read_or_fail_as_input_errors(tmp_path, ext):
+    """Bytes flipped, cut out or cut off: the reader answers, or names the file in one input error."""
+    import random
+
+    base = WRITERS[ext](tmp_path / f"base.{ext}").read_bytes()
+    rng = random.Random(12)
+    outcomes = set()
+    for case in range(25):
+        data = bytearray(base)
+        if case % 3 == 0:
+            for _ in range(rng.randint(1, 20)):
+                data[rng.randrange(len(data))] = rng.randrange(256)
+        elif case % 3 == 1:
+            at = rng.randrange(len(data))
+            del data[at:at + rng.randint(1, 2000)]
+        else:
+            data = data[: rng.randrange(len(data))]
+        path = tmp_path / f"m{case}.{ext}"
+        path.write_bytes(bytes(data))
+        try:
+            doc, _ = read_document(path)
+            outcomes.add("read")
+        except InputError as exc:
+            assert exc.where and exc.where.startswith(str(path)), exc
+            outcomes.add("refused")
+    assert "refused" in outcomes

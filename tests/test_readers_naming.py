@@ -204,7 +204,10 @@ def test_prose_refuses_a_line_with_nothing_of_a_step(tmp_path):
     with pytest.raises(InputError) as err:
         prose.read(one_line, "blob.txt")
     assert err.value.where == "blob.txt:3" and len(err.value.message) < 200
-    # Separator lines and short real steps are fine.
+    # Separator lines, short real steps and steps in other scripts are fine.
+    [cn] = prose.read("Assembly process for connector cm3\n安装插座部件：将插座部件p44装入绝缘芯p76。\nO-ring.\n", "cn.txt")
+    assert cn.steps[0].operation == "安装插座部件" and [u.part_number for u in cn.steps[0].parts] == ["p44", "p76"]
+    assert len(cn.steps) == 2
     [p] = prose.read("Assembly process for connector cm2\n-----\nBlow.\nPress-fit: press p4 into p5.\n", "ok.txt")
     assert [s.operation for s in p.steps] == ["Blow", "Press-fit"]
     # Through ingest, the same.

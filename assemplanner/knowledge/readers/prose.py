@@ -35,7 +35,7 @@ from assemplanner.knowledge.readers.naming import name_line
 
 NAME = "prose"
 
-PART_ID = re.compile(r"\bp\d+\b", re.IGNORECASE)
+PART_ID = re.compile(r"(?<![A-Za-z0-9_])p\d+(?![A-Za-z0-9_])", re.IGNORECASE)  # also between CJK characters
 NUMBERED = re.compile(r"^\s*(?:step\s+)?\d+\s*[.)]\s+\S", re.IGNORECASE)
 # Sentence ends: a period, ! or ? followed by space or end; never the point of "0.5 mm".
 SENTENCE_END = re.compile(r"(?<=[.!?])\s+(?=\S)")
@@ -195,9 +195,9 @@ def _has_words(line: str) -> bool:
 
 
 def _step(index: int, line: str, lineno: int, raw: Optional[str] = None) -> Step:
-    if ":" in line:
-        operation, description = line.split(":", 1)
-        operation, description = operation.strip(), description.strip()
+    colon = re.search(r"[:\uff1a]", line)  # ':' or the full-width '：' of CJK text
+    if colon:
+        operation, description = line[: colon.start()].strip(), line[colon.end():].strip()
     else:
         operation, description = line.rstrip(". ").strip(), ""
     body = description or ""
