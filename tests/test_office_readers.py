@@ -402,3 +402,28 @@ def test_mutated_office_files_read_or_fail_as_input_errors(tmp_path, ext):
             assert exc.where and exc.where.startswith(str(path)), exc
             outcomes.add("refused")
     assert "refused" in outcomes
+
+
+@pytest.mark.parametrize("name", ["data_valve.txt", "data_connector.txt"])
+def test_the_papers_documents_as_pdf_and_docx_read_as_their_text(tmp_path, paper_dir, name):
+    """The paper's 38 products typeset (wrapped lines, page breaks) or put in Word read exactly as the text does."""
+    import docx
+    from fpdf import FPDF
+
+    text = (paper_dir / "QA" / name).read_text(encoding="utf-8")
+    text = text.encode("latin-1", "replace").decode("latin-1")  # the PDF core fonts are Latin-1
+    pdf = FPDF()
+    pdf.add_page()
+    pdf.set_font("Helvetica", size=11)
+    word = docx.Document()
+    for line in text.splitlines():
+        if line.strip():
+            pdf.multi_cell(0, 6, line, new_x="LMARGIN", new_y="NEXT")
+            word.add_paragraph(line)
+        else:
+            pdf.ln(4)
+    pdf.output(str(tmp_path / "doc.pdf"))
+    word.save(tmp_path / "doc.docx")
+    reference = graph_without_provenance(write(tmp_path / "doc.txt", text))
+    assert graph_without_provenance(tmp_path / "doc.pdf") == reference
+    assert graph_without_provenance(tmp_path / "doc.docx") == reference

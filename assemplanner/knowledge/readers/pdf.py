@@ -169,8 +169,9 @@ def _paragraphs(content) -> list[tuple[str, str]]:
             p_number, _, p_obj, _ = previous
             full = p_obj["x1"] >= right - 0.08 * (right - left)
             gap = p_number == number and pitch and obj["top"] - p_obj["top"] > 1.6 * pitch
-            starts = _STEP_START.match(text) or (_OPERATION_START.match(text) and re.search(r"[.!?]$", out[-1][0]))
-            if full and not gap and not starts:
+            ended = bool(re.search(r"[.!?:]$", out[-1][0]))
+            starts = _STEP_START.match(text) or (ended and (_OPERATION_START.match(text) or _short_sentence(text)))
+            if full and not gap and not starts and not _would_fit(p_obj, obj, right):
                 out[-1] = (out[-1][0] + " " + text, out[-1][1])
                 previous = (number, k, obj, big)
                 continue
@@ -181,6 +182,20 @@ def _paragraphs(content) -> list[tuple[str, str]]:
             out.append(("", location))
         previous = (number, k, obj, big)
     return out
+
+
+def _would_fit(previous, line, right: float) -> bool:
+    """Whether the line's first word had room at the end of the line before: then that line ended by choice."""
+    words = line["text"].split()
+    if not words or not line["text"]:
+        return False
+    per_char = (line["x1"] - line["x0"]) / max(1, len(line["text"]))
+    return previous["x1"] + per_char * (len(words[0]) + 1) < right - per_char
+
+
+def _short_sentence(text: str) -> bool:
+    """'High-pressure air blow.': a whole short step, not the tail of a wrapped one."""
+    return bool(re.match(r"^[A-Z]", text)) and len(text.split()) <= 4 and text.endswith((".", "!", "?"))
 
 
 def text(data: bytes, source: str) -> str:
