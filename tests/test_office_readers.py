@@ -17,6 +17,7 @@ from assemplanner.knowledge import vocab as v
 from assemplanner.knowledge.ingest import ingest_paths, read_document
 from assemplanner.knowledge.store import LocalKnowledgeBase
 from kbtools import cli, write
+from llm_server import scripted_llm  # noqa: F401
 
 TITLE = "Ball valve bv40 (rev. C)"
 HEADER = ["Op", "Operation", "Description", "Tools", "Parts", "Time (s)", "After"]
@@ -427,3 +428,23 @@ def test_the_papers_documents_as_pdf_and_docx_read_as_their_text(tmp_path, paper
     reference = graph_without_provenance(write(tmp_path / "doc.txt", text))
     assert graph_without_provenance(tmp_path / "doc.pdf") == reference
     assert graph_without_provenance(tmp_path / "doc.docx") == reference
+
+
+def test_free_form_word_memo_goes_to_the_llm_extractor_as_text(tmp_path, scripted_llm):
+    import json
+
+    import docx
+
+    d = docx.Document()
+    d.add_paragraph("Shift memo, line 3, housing hx1.")
+    d.add_paragraph("First the operator fits O-ring p501 into housing p500 (20 s) with the O-ring tool.")
+    d.save(tmp_path / "memo.docx")
+    scripted_llm.push(json={"products": [{"id": "hx1", "kind": "housing", "steps": [
+        {"operation": "Fit O-ring", "duration": 20, "tools": ["O-ring tool"],
+         "parts": [{"name": "O-ring", "part_number": "p501"}, {"name": "housing", "part_number": "p500", "role": "base"}]}]}]})
+    kb = str(tmp_path / "kb")
+    res = cli("kb", "ingest", str(tmp_path / "memo.docx"), "--extractor", "llm", "--kb", kb, "--json", env=scripted_llm.env)
+    assert res.returncode == 0, res.stdout + res.stderr
+    assert '"reader": "llm"' in res.stdout
+    sent = json.dumps(scripted_llm.chat_requests[0])
+    assert "fits O-ring p501 into housing p500" in sent
