@@ -38,7 +38,7 @@ def _root(
     """AssemPlanner command line."""
 
 
-register_modules(app, ("kb", "qa", "balance", "plan", "bench", "skills"))
+register_modules(app, ("kb", "qa", "balance", "scene", "plan", "bench", "skills"))
 
 
 def run() -> None:
