@@ -63,6 +63,7 @@ class Parsed:
     question: str
     intent: str  # step parts tools role process count duration total_time requires products_requiring which_step
     #              quantity part_role | refusals: rejected unsupported ambiguous unknown
+    #              | attribute (resolved by the engine: a step's name, or unsupported)
     product: Optional[str] = None  # a catalog product ID
     unknown_product: Optional[str] = None  # as the question writes it ("connector cm99")
     step: Optional[StepRef] = None
@@ -179,6 +180,8 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     elif (m := _PART_ROLE.search(low)) and parsed.step is not None:
         parsed.intent = "part_role"
         parsed.feature = _clean_feature(m.group(1)) or m.group(1).strip()
+    elif parsed.role == "tooling" and parsed.step is None and parsed.product:
+        parsed.intent = "tools"  # "what tooling does vp3 require": every tool and fixture of the product
     elif parsed.role and (parsed.step is not None or parsed.product):
         parsed.intent = "role"
     elif _PARTS.search(low) and not (_TOOL_WORD.search(low) and not _PART_WORD.search(low)):
@@ -192,9 +195,36 @@ def parse(question: str, catalog: Catalog) -> Parsed:
         parsed.notes.append("a step to start from is missing")
     elif _PROCESS.search(low) or (parsed.product and _DESCRIBE.search(low)):
         parsed.intent = "process"
+        if not _PROCESS.search(low) and (asked := _asks_other_attribute(low)):
+            # "What is the gear ratio of gx9" is not about its process; "describe the window glass
+            # fitting of dm2" is about one step. The engine decides against the product's steps.
+            parsed.intent = "attribute"
+            parsed.feature = asked
     elif parsed.product and grammar.has("intents", "describe", low):
         parsed.intent = "step"  # "what happens during the relief valve installation": the engine finds the step
+    if parsed.intent == "step" and (asked := _asks_other_noun(low)):
+        parsed.intent = "unsupported"  # "which station does step 2 run on": not a question about the step itself
+        parsed.feature = asked
     return parsed
+
+
+def _asks_other_attribute(low: str) -> Optional[str]:
+    m = re.match(r"^(?:what\s+is|what's|what\s+are|describe|tell\s+me\s+about|explain|show)\s+(?:me\s+)?(?:the\s+)?"
+                 r"((?:[\w-]+\s+){0,2}?[\w-]+)\s+(?:of|for|in)\b", low)
+    if not m:
+        return None
+    nouns = set(grammar.tables()["process_nouns"]["words"])
+    words = m.group(1).split()
+    return None if any(w in nouns for w in words) else m.group(1)
+
+
+def _asks_other_noun(low: str) -> Optional[str]:
+    m = re.match(r"^(?:(?:in|at|on|for|during)\s+)?(?:what|which)\s+([a-z'-]+)", low)
+    if not m:
+        return None
+    word = m.group(1)
+    ok = set(grammar.tables()["step_question_words"]["words"])
+    return None if word in ok else word
 
 
 def _counted(low: str) -> Optional[str]:
@@ -249,18 +279,10 @@ def _find_product(low: str, catalog: Catalog, parsed: Parsed) -> None:
 # ---------------------------------------------------------------------------- steps
 
 
-_REL_NEXT = re.compile(
-    r"\b(?:next|following|subsequent|succeeding)\s+(?:step|operation|one)\b"
-    r"|\b(?:right|directly|immediately|just)?\s*(?:after|following)\b"
-    r"|\b(?:follows?|comes?\s+after|come\s+next|comes\s+next|is\s+next|succeeds?)\b"
-)
-_REL_PREV = re.compile(
-    r"\b(?:previous|preceding|prior|earlier)\s+(?:step|operation|one)\b"
-    r"|\b(?:right|directly|immediately|just)?\s*(?:before|prior\s+to|preceding)\b"
-    r"|\b(?:precedes?|comes?\s+before|predecessors?|prerequisites?)\b"
-)
+_REL_NEXT = grammar.cue("next")
+_REL_PREV = grammar.cue("previous")
 # "which steps depend on step 2" asks for its successors; "what does step 5 depend on", its predecessors.
-_DEPENDS = re.compile(r"\b(?:depends?|depending|dependent|relies|rely|relying|waits?|waiting)\s+(?:on|upon|for)\b")
+_DEPENDS = grammar.cue("depends")
 
 
 def _without_product(low: str, parsed: "Parsed", catalog: "Catalog") -> str:
@@ -293,7 +315,11 @@ def _step_ref(low: str) -> Optional[StepRef]:
     rel = None
     nxt = [m.start() for m in _REL_NEXT.finditer(before)]
     prv = [m.start() for m in _REL_PREV.finditer(before)]
-    if _DEPENDS.search(before):
+    if re.search(r"\b(?:once|when|as\s+soon\s+as)\s*$", before) and re.search(
+        r"^\s*(?:(?:of|in|on|for)\s+(?:the\s+)?)?(?:is|are|has\s+been|have\s+been)\s+(?:done|finished|complete|completed|over)\b", after
+    ):
+        rel = "next"  # "what can start once step 1 is done"
+    elif _DEPENDS.search(before):
         rel = "next"
     elif _DEPENDS.search(after):
         rel = "previous"
@@ -383,19 +409,11 @@ def _base_ref(text: str) -> Optional[_Base]:
 # ---------------------------------------------------------------------------- roles and intents
 
 
-_ROLE_PATTERNS = [
-    (re.compile(r"\b(?:reference|base|datum|carrier|host)\s+(?:part|component|piece)s?\b|\bwhat\s+is\s+it\s+(?:installed|assembled|mounted|fitted)\s+(?:on|onto|into|in)\b|\b(?:onto|into)\s+what\b"), "base"),
-    (re.compile(r"\bassembly\s+(?:part|component|piece)s?\b|\bassembled\s+part\b|\b(?:what|which)\s+(?:parts?\s+|components?\s+)?(?:is|gets|are|get)\s+(?:being\s+)?(?:installed|assembled|mounted|inserted|fitted|added)\b"), "assembly"),
-    (re.compile(r"\btooling\b|\bfixtures?\b|\bjigs?\b"), "tooling"),
-    (re.compile(
-        r"\b(?:which|what)\s+(?:part\s+|one\s+)?is\s+the\s+(?:finished\s+)?product\s*(?:$|,|;|\bin\b"
-        r"|\bof\s+(?:the\s+)?(?:step|operation|\d+(?:st|nd|rd|th)|first|second|third|last|final)\b)"
-        r"|\bproduct\s+role\b|\brole\s+of\s+the\s+product\b"), "product"),
-]
+_ROLE_PATTERNS = grammar.roles()
 
 _PRODUCTS_LIST = re.compile(
     r"\b(?:which|what|list|name|show|find|any)\b(?:\s+(?:all|the|of\s+the))*\s+products\b"
-    r"|\b(?:which|what|list|name|show|find|any)\b(?:\s+(?:all|the|of\s+the))*\s+product\s+(?:requires?|needs?|uses?|has|have|involves?)\b"
+    r"|\b(?:which|what|list|name|show|find|any)\b(?:\s+(?:all|the|of\s+the))*\s+product\s+(?:" + grammar.words("verbs", "use") + r"|is|are|gets?)\b"
     r"|\bproducts?\s+(?:that|which|requiring|needing|using|with|involving)\b"
     r"|\bhow\s+many\s+products\b"
 )
@@ -404,32 +422,23 @@ _PART_ROLE = re.compile(
     r"\brole\s+(?:of|does|do)\s+(?:the\s+)?([a-z0-9][a-z0-9 -]*?)\s+(?:play\s+|have\s+)?(?:in|at|during|for|of)\s+(?:the\s+)?(?:step|operation|\d|first|last|[a-z]+th\b)"
 )
 # "Which step uses the electric screwdriver in cm13?", "When is laser marking done in cm5?"
-_WHICH_STEP = re.compile(
-    r"^(?:(?:in|at|during|on)\s+)?(?:which|what)\s+(?:steps?|operations?|stages?)\b(?!\s+(?:(?:directly|immediately|right|just)\s+)?(?:comes?|follows?|precedes?|succeeds?|depends?|is\s+(?:next|after|before)))"
-    r"|^when\s+(?:is|are|does|do|will)\b|^where\s+in\b"
-)
+_WHICH_STEP = grammar.cue("which_step")
 # "How many positioning springs are installed in step 2?"
 _QUANTITY = re.compile(r"\bhow\s+many\s+(?!steps\b|operations\b|stages\b|products\b|parts\b|tools\b)([a-z][a-z0-9 -]*?)\s+(?:are|is|get|do|does|will)\b")
 # "Where is part p617 used in hc2?", "Where does the packing tool go?"
-_WHERE = re.compile(r"^where\s+(?:is|are|does|do|will|would)\b")
-_YESNO = re.compile(r"^(?:does|do|did|is|are|will|would|must|should|can|has|have|shall)\b")
+_WHERE = grammar.cue("where")
+_YESNO = grammar.cue("yes_no")
 _VERBS = "(?:" + grammar.words("verbs", "use") + ")"
-_COUNT = re.compile(r"\bhow\s+many\s+(?:process\s+|assembly\s+)?(?:steps|operations|stages)\b|\bnumber\s+of\s+(?:process\s+|assembly\s+)?(?:steps|operations)\b|\bstep\s+count\b|\bhow\s+long\s+is\s+the\s+(?:process|sequence)\b")
-_TOTAL = re.compile(r"\btotal\s+(?:assembly\s+|process\s+|work\s+)?(?:time|duration)\b|\bcycle\s+time\b|\bhow\s+long\s+does\s+(?:it\s+take\s+to\s+(?:assemble|build|make)|the\s+(?:whole\s+|complete\s+)?(?:assembly|process))\b|\bsum\s+of\s+(?:the\s+)?(?:step\s+)?times\b|\boverall\s+time\b")
+_COUNT = grammar.cue("count_steps")
+_TOTAL = grammar.cue("total_time")
 _DURATION = grammar.pattern("intents", "duration")
-_PARTS = re.compile(r"\bparts?\b|\bcomponents?\b|\bmaterials?\b|\bbill\s+of\s+materials?\b|\bwhat\s+(?:is|are)\s+(?:needed|required)\b|\bwhat\s+do\s+(?:i|you|we)\s+need\b|\bneeded\s+for\b|\brequired\s+for\b")
+_PARTS = grammar.cue("parts")
 # "What tools are required for ...": "required for" says parts only when no tool is asked for.
 _TOOL_WORD = re.compile(r"\b(?:" + grammar.words("slots", "tools") + r")\b")
 _PART_WORD = re.compile(r"\b(?:" + grammar.words("slots", "parts") + r")\b")
-_TOOLS = re.compile(r"\btools?\b|\bequipment\b|\binstruments?\b|\bdevices?\b|\bwhat\s+(?:is|are)\s+used\b|\bwith\s+what\b|\busing\s+what\b")
-_PROCESS = re.compile(
-    r"\b(?:complete|whole|full|entire|overall|total)\s+(?:assembly\s+)?(?:process|procedure|sequence|routing|route|workflow|operations)\b"
-    r"|\ball\s+(?:the\s+)?(?:steps|operations)\b|\blist\s+(?:the\s+|all\s+)?(?:steps|operations)\b|\b(?:steps|operations)\s+(?:of|for|in)\b"
-    r"|\bassembly\s+(?:process|procedure|sequence|steps)\b|\bhow\s+(?:is|are|do\s+(?:i|you|we))\s+.*\b(?:assembled|assemble|built|build|made|make)\b"
-    r"|\bprocess\s+(?:of|for)\b|\bassembly\s+of\b"
-    r"|\b(?:operation|operations|assembly|process|step|work)\s+(?:sequence|order|list|flow|plan)\b|\bsequence\s+of\s+(?:operations|steps)\b"
-)
-_DESCRIBE = re.compile(r"^(?:what\s+is|describe|tell\s+me\s+about|explain|show|summari[sz]e)\b")
+_TOOLS = grammar.cue("tools")
+_PROCESS = grammar.cue("process")
+_DESCRIBE = grammar.cue("describe_product")
 
 
 def _role(low: str) -> Optional[str]:
@@ -464,7 +473,8 @@ def _strip_mentions(text: str, parsed: Parsed, catalog: Catalog) -> str:
 
 
 def _clean_feature(text: str) -> Optional[str]:
-    # "part p17", "part number p17": the part is its number.
+    # "part p17", "part number p17": the part is its number ("is part p1403 part of dm2").
+    text = re.sub(r"^((?:part\s+)?[a-z]{0,3}-?\d+[a-z0-9-]*)\s+(?:a\s+)?parts?$", r"\1", text.strip())
     text = re.sub(r"\b(?:the\s+)?(?:part|parts|component|item|article)\s+(?:number\s+|no\.?\s*|#\s*|id\s+)?(?=[a-z]{0,3}-?\d)", " ", text)
     text = re.sub(r"\b(?:the\s+)?(?:assembly|assembling|production|manufacturing)(?:\s+process)?\s+(?:of|for)\b", " ", text)
     text = re.sub(r"\b(?:during|in|for|as\s+part\s+of)\s+(?:its|the)\s+(?:assembly|process|production)\b", " ", text)
@@ -497,7 +507,7 @@ def _which_step_feature(low: str, parsed: Parsed, catalog: Catalog) -> Optional[
     text = _strip_mentions(low, parsed, catalog)
     text = re.sub(r"^(?:(?:in|at|during|on)\s+)?(?:which|what)\s+(?:steps?|operations?|stages?)\s*(?:of\s*)?|^when\s+|^where\s+in\s+", " ", text.strip())
     text = re.sub(r"^where\s+", " ", text.strip())
-    text = re.sub(r"\b(?:uses?|used|using|is|are|does|do|done|performed|carried\s+out|happens?|needed|required|needs?|involves?|included?|includes|takes?\s+place|applied|installed|mounted|fitted|inserted|placed|added|go|goes|gets?|put|there|contains?)\b", " ", text)
+    text = re.sub(r"\b(?:uses?|used|using|is|are|does|do|done|performed|carried\s+out|happens?|needed|required|needs?|involves?|included?|includes|takes?\s+place|applied|installed|mounted|fitted|inserted|placed|added|go|goes|gets?|put|there|contains?|appears?|occurs?|shows?\s+up|comes?\s+in|enters?|features?|mentioned|listed|consumed)\b", " ", text)
     return _clean_feature(text)
 
 
