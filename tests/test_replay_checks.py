@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import json
+import os
 import struct
+import subprocess
 from pathlib import Path
 
 import pytest
@@ -12,7 +14,7 @@ from assemplanner.errors import InputError
 from assemplanner.scene import load_scene
 from assemplanner.sim import Options, replay
 from assemplanner.sim.program import parse_program
-from kbtools import cli
+from kbtools import EXE, cli
 
 SCENE = load_scene()
 WS = SCENE.workstation(1)
@@ -261,3 +263,30 @@ def test_cli_bad_input_exits_2(tmp_path):
     assert res.returncode == 2 and "bad.json:" in res.stderr and "Traceback" not in res.stderr
     res = cli("replay", str(tmp_path / "nope.json"))
     assert res.returncode == 2
+
+
+def test_carrier_checks_the_stock():
+    data = program([{"id": "1.1", "op": "wait"}])
+    data["setup"] = [{"id": "C1", "station": 1, "item": "p999", "kind": "part", "to": {"target": "tray"}}]
+    assert failure(run(data)) == ("C1", "stock")
+    # The valve cell holds one O-ring tool: a second delivery of it has nothing left to take.
+    data["setup"] = [{"id": f"C{k}", "station": 1, "item": "O-ring tool", "kind": "tool", "to": {"target": "tool_rack"}}
+                     for k in (1, 2)]
+    r = run(data)
+    assert failure(r) == ("C2", "stock") and r.setup[0].passed
+
+
+def test_tool_change_needs_the_tool_at_the_station():
+    z_tool = RACK[2] + 0.03
+    steps = [mov("1.1", RACK[0], RACK[1], z_tool), {"id": "1.2", "op": "tool_change", "object": "pressing tool"}]
+    r = run(program(steps, setup=True))  # only the valve seat was delivered
+    assert failure(r) == ("1.2", "tool")
+    assert "has been brought" in r.verdicts[1].failed_check().detail
+
+
+def test_gui_without_a_display_is_an_input_error(tmp_path):
+    prog = tmp_path / "p.json"
+    prog.write_text(json.dumps(program([{"id": "1.1", "op": "wait"}], setup=False)))
+    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
+    res = subprocess.run([EXE, "replay", str(prog), "--gui"], env=env, capture_output=True, text=True, timeout=120)
+    assert res.returncode == 2 and "--gui" in res.stderr and "display" in res.stderr

@@ -82,5 +82,9 @@ def replay_file(path: Path, scene=None, options: Optional[Options] = None, mappi
     if scene is None:
         src = (data.get("scene") or {}).get("source") if isinstance(data, dict) and isinstance(data.get("scene"), dict) else None
         scene = load_scene(Path(src)) if src and Path(src).is_file() else load_scene()
+        named = (data.get("scene") or {}).get("name") if isinstance(data.get("scene"), dict) else None
+        if named and named != scene.name:
+            raise InputError(f"{path.name} ran in the scene {named!r}, whose file {src!r} is not here; pass it with "
+                             "--scene", "--scene")
     program, kind, mapping, loads = load_input(path, scene, mapping)
     return Replay(scene, program, options, loads=loads, input_kind=kind, mapping=mapping).run()

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 import random
+import time
 from dataclasses import dataclass, field
 from typing import Iterable, Optional
 
@@ -62,6 +63,7 @@ class Arm:
     held: Optional[Attached] = None
     tool: Optional[Attached] = None  # the mounted tool
     allowed: set[frozenset] = field(default_factory=set)  # body-id pairs that may touch
+    pace: float = 0.0  # seconds to sleep per waypoint (the --gui window shows the motion)
 
     @property
     def pb(self):
@@ -271,6 +273,8 @@ class Arm:
                 hits = self.contacts(cands, ignore)
                 if hits:
                     return hits
+                if self.pace:
+                    time.sleep(self.pace)
         return None
 
     def move_to(self, q_goal: list[float], ignore: set[int] = frozenset()) -> tuple[Optional[list[Contact]], float, int]:

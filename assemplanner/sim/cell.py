@@ -155,7 +155,7 @@ def _box(pb, size, centre, color, mass: float = 0.0, yaw: float = 0.0, collide: 
 
 def _shelf_parts(shelf: Box, levels: list[float]) -> list[tuple[tuple[float, float, float], tuple[float, float, float]]]:
     """(half extents, offset from the shelf centre) of each panel and board of an open shelf."""
-    (sx, sy, sz), (cx, cy, cz) = shelf.size, shelf.position
+    (sx, sy, sz), cz = shelf.size, shelf.position[2]
     parts = [
         ((PANEL / 2, sy / 2, sz / 2), (-sx / 2 + PANEL / 2, 0.0, 0.0)),  # left side
         ((PANEL / 2, sy / 2, sz / 2), (sx / 2 - PANEL / 2, 0.0, 0.0)),  # right side
@@ -259,6 +259,10 @@ def quiet_stdio():
 
 def build_cell(scene: Scene, gui: bool = False) -> Cell:
     """Connect a pybullet client (DIRECT unless `gui`) and build `scene` in it."""
+    if gui and sys.platform.startswith("linux") and not os.environ.get("DISPLAY"):
+        # pybullet's GUI ends the whole process when it finds no X server, so ask first.
+        raise InputError("--gui needs a display and DISPLAY is not set; run headless (the default) and look at "
+                         "--frames DIR or --gif FILE instead", "--gui")
     with quiet_stdio():
         import pybullet
         import pybullet_data

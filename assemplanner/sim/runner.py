@@ -90,7 +90,7 @@ class Replay:
             cell.close()
 
     def _run(self, cell: Cell, t0: float) -> Report:
-        s = _State(cell=cell, arms={i: Arm(cell, m) for i, m in cell.robots.items()})
+        s = _State(cell=cell, arms={i: Arm(cell, m, pace=0.01 if self.options.gui else 0.0) for i, m in cell.robots.items()})
         bodies = {k: len(cell.of_kind(k)) for k in ("floor", "room", "shelf", "table", "fixture", "tray", "tool_rack",
                                                     "robot", "part", "tool")}
         bodies["total"] = len(cell.bodies)
@@ -343,6 +343,8 @@ class Replay:
         steps = 0
         for steps in range(1, max(1, int(min(limit, SETTLE_MAX) / DT)) + 1):
             pb.stepSimulation()
+            if self.options.gui:
+                time.sleep(DT)
             speed = max(_speed(pb, b) for b in bodies)
             quiet = quiet + 1 if speed < TOLERANCES["rest_speed_m_s"] else 0
             if quiet >= quiet_needed and steps >= quiet_needed:
@@ -612,8 +614,6 @@ class Replay:
 
     def _guarded(self, arm: Arm, ins: Instruction, v: Verdict, what: str) -> Optional[float]:
         """Approach along the TCP's +z until the gripper, its load or its tool touches the work: travelled m."""
-        s = self.state
-        cell = s.cell
         reopen = arm.held is None
         if reopen:
             arm.set_fingers(0.0)  # a closed gripper is the press ram
@@ -684,7 +684,7 @@ class Replay:
         m = arm.model
         q0 = arm.joints()
         wrist = len(q0) - 1
-        lo, hi = m.lower[wrist], m.upper[wrist]
+        hi = m.upper[wrist]
         remaining = abs(turns) * 2 * math.pi
         strokes = 0
         cands = arm.candidates()
