@@ -7,6 +7,7 @@ import re
 
 import pytest
 from kbtools import cli, cli_json
+from oxigraph_server import endpoint  # noqa: F401
 
 from assemplanner.knowledge.store import packaged_kb_dir
 from assemplanner.scene import packaged_scenes_dir
@@ -196,3 +197,14 @@ def test_show_never_sends_control_characters_or_markup_from_the_file(tmp_path):
         assert res.returncode == 0, res.stderr
         assert "\x1b" not in res.stdout and "\x07" not in res.stdout and "\u202e" not in res.stdout
     assert "[bold]x[/]" in cli("scene", "show", "--scene", str(path)).stdout
+
+
+def test_load_into_a_sparql_server_and_join_there(endpoint, tmp_path):
+    assert cli("kb", "ingest", str(packaged_kb_dir() / "prv1.md"), "--endpoint", endpoint).returncode == 0
+    info = cli_json("scene", "load", str(VALVE), "--endpoint", endpoint)
+    assert info["graph"] == "https://assemplanner.org/graph/scene/valve_cell"
+    data = cli_json("kb", "query", JOIN, "--endpoint", endpoint)
+    rows = data["results"]["bindings"]
+    assert len(rows) == 16 and rows[0]["shelf"]["value"] == "Shelf 3"
+    # The scene commands read the process from the server too.
+    assert cli_json("scene", "validate", "-p", "prv1", "--endpoint", endpoint)["ok"] is True
