@@ -17,6 +17,7 @@ from assemplanner.knowledge import vocab as v
 from assemplanner.knowledge.ingest import ingest_paths, read_document
 from assemplanner.knowledge.store import LocalKnowledgeBase
 from kbtools import cli, write
+from llm_server import scripted_llm  # noqa: F401
 
 TITLE = "Ball valve bv40 (rev. C)"
 HEADER = ["Op", "Operation", "Description", "Tools", "Parts", "Time (s)", "After"]
@@ -373,3 +374,77 @@ def test_office_files_in_a_folder_and_through_the_cli(tmp_path):
     assert again.stdout.count('"unchanged"') == 2
     shown = cli("kb", "validate", "--kb", str(tmp_path / "kb"), "--json")
     assert shown.returncode == 1 and "product-twice" in shown.stdout
+
+
+@pytest.mark.parametrize("ext", ["xlsx", "docx", "pdf"])
+def test_mutated_office_files_read_or_fail_as_input_errors(tmp_path, ext):
+    """Bytes flipped, cut out or cut off: the reader answers, or names the file in one input error."""
+    import random
+
+    base = WRITERS[ext](tmp_path / f"base.{ext}").read_bytes()
+    rng = random.Random(12)
+    outcomes = set()
+    for case in range(25):
+        data = bytearray(base)
+        if case % 3 == 0:
+            for _ in range(rng.randint(1, 20)):
+                data[rng.randrange(len(data))] = rng.randrange(256)
+        elif case % 3 == 1:
+            at = rng.randrange(len(data))
+            del data[at:at + rng.randint(1, 2000)]
+        else:
+            data = data[: rng.randrange(len(data))]
+        path = tmp_path / f"m{case}.{ext}"
+        path.write_bytes(bytes(data))
+        try:
+            doc, _ = read_document(path)
+            outcomes.add("read")
+        except InputError as exc:
+            assert exc.where and exc.where.startswith(str(path)), exc
+            outcomes.add("refused")
+    assert "refused" in outcomes
+
+
+@pytest.mark.parametrize("name", ["data_valve.txt", "data_connector.txt"])
+def test_the_papers_documents_as_pdf_and_docx_read_as_their_text(tmp_path, paper_dir, name):
+    """The paper's 38 products typeset (wrapped lines, page breaks) or put in Word read exactly as the text does."""
+    import docx
+    from fpdf import FPDF
+
+    text = (paper_dir / "QA" / name).read_text(encoding="utf-8")
+    text = text.encode("latin-1", "replace").decode("latin-1")  # the PDF core fonts are Latin-1
+    pdf = FPDF()
+    pdf.add_page()
+    pdf.set_font("Helvetica", size=11)
+    word = docx.Document()
+    for line in text.splitlines():
+        if line.strip():
+            pdf.multi_cell(0, 6, line, new_x="LMARGIN", new_y="NEXT")
+            word.add_paragraph(line)
+        else:
+            pdf.ln(4)
+    pdf.output(str(tmp_path / "doc.pdf"))
+    word.save(tmp_path / "doc.docx")
+    reference = graph_without_provenance(write(tmp_path / "doc.txt", text))
+    assert graph_without_provenance(tmp_path / "doc.pdf") == reference
+    assert graph_without_provenance(tmp_path / "doc.docx") == reference
+
+
+def test_free_form_word_memo_goes_to_the_llm_extractor_as_text(tmp_path, scripted_llm):
+    import json
+
+    import docx
+
+    d = docx.Document()
+    d.add_paragraph("Shift memo, line 3, housing hx1.")
+    d.add_paragraph("First the operator fits O-ring p501 into housing p500 (20 s) with the O-ring tool.")
+    d.save(tmp_path / "memo.docx")
+    scripted_llm.push(json={"products": [{"id": "hx1", "kind": "housing", "steps": [
+        {"operation": "Fit O-ring", "duration": 20, "tools": ["O-ring tool"],
+         "parts": [{"name": "O-ring", "part_number": "p501"}, {"name": "housing", "part_number": "p500", "role": "base"}]}]}]})
+    kb = str(tmp_path / "kb")
+    res = cli("kb", "ingest", str(tmp_path / "memo.docx"), "--extractor", "llm", "--kb", kb, "--json", env=scripted_llm.env)
+    assert res.returncode == 0, res.stdout + res.stderr
+    assert '"reader": "llm"' in res.stdout
+    sent = json.dumps(scripted_llm.chat_requests[0])
+    assert "fits O-ring p501 into housing p500" in sent
