@@ -39,7 +39,7 @@ def _root(
     """AssemPlanner command line."""
 
 
-register_modules(app, ("plan", "kb", "qa", "balance", "scene", "skills", "replay", "bench"))
+register_modules(app, ("plan", "kb", "qa", "balance", "scene", "skills", "replay", "bench", "report"))
 
 
 def run() -> None:

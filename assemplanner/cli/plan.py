@@ -33,6 +33,7 @@ def plan(
     markdown: bool = typer.Option(False, "--markdown", help="Print a work instruction in Markdown."),
     program: Optional[Path] = typer.Option(None, "--program", help="Also map the plan to robot programs and write them "
                                            "here (the JSON of `skills map`)."),
+    html: Optional[Path] = typer.Option(None, "--html", help="Also write the plan's HTML report (`assemplanner report`) to this file."),
     json_out: bool = JsonOpt,
 ) -> None:
     """Plan an instruction: a balanced, resource-complete task list, checked before it is shown.
@@ -71,6 +72,12 @@ def plan(
         from assemplanner.skills import load_rules, map_plan
 
         _write_json(program, map_plan(result, the_scene, load_rules(kb), where=str(output) if output else None))
+    if html is not None:  # a blocked plan gets its page too: it shows what is missing
+        from assemplanner.report import build_report
+
+        wrote_program = program is not None and result["status"] == "complete" and result["check"]["valid"]
+        build_report(output, html, plan=result, kb_dir=kb, scene_file=the_scene.source or None,
+                     program_path=program if wrote_program else None)
     if json_out:
         print_json(result)
     elif markdown:
