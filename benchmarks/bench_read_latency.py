@@ -35,7 +35,7 @@ kb_dir, n = Path(sys.argv[1]), int(sys.argv[2])
 for _ in range(n):
     t = time.perf_counter()
     with LocalKnowledgeBase(kb_dir) as kb:
-        docs = len(kb.fingerprints())  # open, one small query (what every command pays), close
+        docs = len(kb.documents())  # open, list the documents (counts their triples), close
     print(f"{time.time():.3f} {time.perf_counter() - t:.4f} {docs}", flush=True)
 '''
 
