@@ -383,3 +383,16 @@ def test_plan_bad_input_is_one_line_and_exit_2(home, args, where):
     r = subprocess.run([CLI, "plan", *args], capture_output=True, text=True)
     assert r.returncode == 2 and where in r.stderr and "Traceback" not in r.stderr
     assert len(r.stderr.strip().splitlines()) == 1
+
+
+def test_too_few_parts_for_the_quantity_blocks_with_counts(kb):
+    plan = make_plan(Request("assemble 50 units of prv1"), kb, load_scene()).plan  # the cell stocks 40 of each part
+    assert plan["status"] == "blocked"
+    m = next(m for m in plan["missing"] if m["item"] == "p201")
+    assert m["needed"] == 50 and m["available"] == 40 and m["steps"] == [1]
+
+
+def test_plan_names_the_source_document_line(valve_plan):
+    first = valve_plan.plan["steps"][0]
+    assert first["source"] == "prv1.md:9"
+    assert not valve_plan.plan["kb"].endswith("store")

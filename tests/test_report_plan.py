@@ -32,9 +32,9 @@ def test_plan_html_writes_the_report_of_the_real_prv1_plan(tmp_path):
     for s in plan["steps"]:
         row = by_id(doc, f"step-{s['index']}")
         assert s["operation"] in text_of(row)
-        # The planner writes "line 9"; the page finds prv1.md and links the step to that line.
+        # The planner writes "prv1.md:9"; the page links the step to that line of the document.
         link = [a for a in row.iter(f"{NS}a") if a.get("href", "").startswith("#src-")]
-        assert link and text_of(link[0]) == f"prv1.md:{s['source'].split()[-1]}"
+        assert link and text_of(link[0]) == s["source"]  # "prv1.md:9", as docs/plan-format.md says
         assert s["operation"] in text_of(by_id(doc, link[0].get("href")[1:]))
     for t in plan["subtasks"]:
         assert t["text"] in text_of(by_id(doc, f"subtask-{t['id']}"))

@@ -29,6 +29,7 @@ def _num(v: Any) -> Any:
 
 def compose(request: Request, ctx: Context, policy: str, final: dict[str, Any], trace: list[TraceEntry]) -> dict[str, Any]:
     product = ctx.product(final["product"])
+    document = next((p.get("document") or "" for p in ctx.catalogue() if p["id"] == product.id), "")
     times = step_times(product, ctx.kb_dir)
     steps = {s.index: s for s in product.steps}
     allocation = [list(st) for st in final.get("stations") or []]
@@ -44,14 +45,16 @@ def compose(request: Request, ctx: Context, policy: str, final: dict[str, Any], 
         key = (need.kind, item_key(need.item))
         found = scene.locate(need.item, need.kind) if scene is not None else []
         locations[key] = found[0] if found else None
+        needed = _num(need.quantity * quantity) if need.consumed else 1
         if not found:
-            missing.append({"item": need.item, "kind": need.kind, "steps": need.steps,
+            missing.append({"item": need.item, "kind": need.kind, "steps": need.steps, "needed": needed, "available": 0,
                             "reason": "no scene" if scene is None else f"the scene {scene.name} holds no {need.kind} {need.item}"})
-        elif need.consumed and found[0].quantity is not None:
+        elif need.consumed and all(f.quantity is not None for f in found):
             have = sum(f.quantity or 0 for f in found)
             if have < need.quantity * quantity:
-                missing.append({"item": need.item, "kind": need.kind, "steps": need.steps,
-                                "reason": f"the scene holds {have}; {_num(need.quantity * quantity)} are needed for {quantity} unit(s)"})
+                missing.append({"item": need.item, "kind": need.kind, "steps": need.steps, "needed": needed,
+                                "available": have,
+                                "reason": f"the scene holds {have}; {needed} are needed for {quantity} unit(s)"})
     if any(loc is not None and loc.quantity is None for loc in locations.values()):
         note = "the scene does not give the quantity of some items; assumed sufficient"
         if note not in assumptions:
@@ -111,7 +114,7 @@ def compose(request: Request, ctx: Context, policy: str, final: dict[str, Any], 
         "quantity": quantity,
         "status": status,
         "policy": policy,
-        "kb": getattr(ctx.kb, "location", ""),
+        "kb": _kb_location(ctx.kb),
         "scene": ({"name": scene.name, "source": scene.source, "workstations": len(scene.workstations)}
                   if scene is not None else None),
         "cycle_time": _num(cycle_time) if cycle_time is not None else None,
@@ -131,7 +134,7 @@ def compose(request: Request, ctx: Context, policy: str, final: dict[str, Any], 
             "tools": list(s.tools),
             "parts": [{"part_number": u.part_number, "name": u.name, "quantity": _num(u.quantity or 1), "role": u.role,
                        "fetched": fetched(u)} for u in s.parts],
-            "source": _source(ctx, s.line),
+            "source": _source(document, s.line),
         } for s in product.steps],
         "stations": stations_out,
         "subtasks": subtasks,
@@ -157,5 +160,17 @@ def _matching_balance(trace: list[TraceEntry], allocation: list[list[int]]) -> d
     return None
 
 
-def _source(ctx: Context, line: Any) -> str | None:
-    return f"line {line}" if line else None
+def _source(document: str, line: Any) -> str | None:
+    """Where the step is written: "prv1.md:9" (the document's name in the knowledge base)."""
+    if not line:
+        return document or None
+    return f"{document}:{line}" if document else f"line {line}"
+
+
+def _kb_location(kb: Any) -> str:
+    """The knowledge base as the user names it: the folder (not its store inside) or the endpoint."""
+    from pathlib import Path
+
+    location = str(getattr(kb, "location", "") or "")
+    path = Path(location)
+    return str(path.parent) if path.name == "store" else location
