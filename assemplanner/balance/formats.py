@@ -161,7 +161,7 @@ def read_alb_text(text: str, source: str, name: str = "") -> Problem:
             raise InputError(f"task {k} has a negative time", where)
         times[k] = t
     if len(times) != n:
-        missing = min(set(range(1, n + 1)) - set(times))
+        missing = next(k for k in range(1, n + 1) if k not in times)  # not a set of all n: n may be huge
         raise InputError(f"task {missing} has no time (the file declares {n} tasks)", f"{source}:{first_tag_line['task times']}")
     prec = []
     for ln, tok in sections.get("precedence relations", []):

@@ -118,7 +118,7 @@ class Problem:
                 raise InputError(f"task ID {t.id} appears twice", where)
             seen.add(t.id)
             if (t.time is None or isinstance(t.time, bool) or not isinstance(t.time, (int, float))
-                    or not math.isfinite(t.time) or t.time < 0):
+                    or not _finite(t.time) or t.time < 0):
                 raise InputError(f"task {t.id} has no valid time (need a finite number >= 0, got {t.time!r})", where)
         for a, b in self.precedence:
             for x in (a, b):
@@ -139,15 +139,17 @@ class Problem:
                     if x not in seen:
                         raise InputError(f"{group_name} names task {x}, which does not exist", where)
         if self.cycle_time is not None and (isinstance(self.cycle_time, bool) or not isinstance(self.cycle_time, (int, float))
-                                            or not math.isfinite(self.cycle_time) or self.cycle_time <= 0):
+                                            or not _finite(self.cycle_time) or self.cycle_time <= 0):
             raise InputError(f"cycle time must be a finite positive number, got {self.cycle_time!r}", where or "--cycle-time")
         for key in ("stations", "max_stations", "max_tools_per_station"):
             v = getattr(self, key)
-            if v is not None and (not isinstance(v, int) or v < 1):
-                raise InputError(f"{key} must be a positive integer, got {v!r}", where)
+            if v is not None and (isinstance(v, bool) or not isinstance(v, int) or v < 1):
+                raise InputError(f"{key} must be a positive integer, got {v!r}"[:200], where)
+            if v is not None and v > 10**6:
+                raise InputError(f"{key} must be at most 1000000, got {v}"[:200], where)
         for tool, k in self.tool_copies.items():
-            if not isinstance(k, int) or k < 0:
-                raise InputError(f"tool_copies for {tool!r} must be an integer >= 0, got {k!r}", where)
+            if isinstance(k, bool) or not isinstance(k, int) or k < 0:
+                raise InputError(f"tool_copies for {tool!r} must be an integer >= 0, got {k!r}"[:200], where)
         for k in self.station_tools:
             if not isinstance(k, int) or k < 1:
                 raise InputError(f"station_tools keys are 1-based station numbers, got {k!r}", where)
@@ -185,53 +187,80 @@ class Problem:
 
     @classmethod
     def from_dict(cls, data: Any, where: str = "") -> "Problem":
-        """Build and validate a problem from the JSON schema above; errors name `where` (file:line if known)."""
+        """Build and validate a problem from the JSON schema above; errors name `where` (file:line if known).
+
+        Every value is type-checked here (a JSON file can hold anything in any key), so that a
+        wrong type is an input error naming the key, never a TypeError further on."""
+        loc = where or None
         if not isinstance(data, dict):
-            raise InputError("a problem file holds one JSON object", where or None)
+            raise InputError("a problem file holds one JSON object", loc)
         known = {"name", "tasks", "precedence", "cycle_time", "stations", "max_stations", "tool_copies",
                  "station_tools", "max_tools_per_station", "must_share", "must_not_share", "description", "source"}
-        unknown = sorted(set(data) - known)
+        unknown = sorted(set(data) - known, key=str)
         if unknown:
-            raise InputError(f"unknown key {unknown[0]!r} (expected one of {', '.join(sorted(known))})", where or None)
+            raise InputError(f"unknown key {unknown[0]!r} (expected one of {', '.join(sorted(known))})", loc)
         raw_tasks = data.get("tasks")
         if not isinstance(raw_tasks, list) or not raw_tasks:
-            raise InputError("'tasks' must be a non-empty list", where or None)
+            raise InputError("'tasks' must be a non-empty list", loc)
         tasks = []
         for i, t in enumerate(raw_tasks, start=1):
             if not isinstance(t, dict) or "time" not in t:
-                raise InputError(f"task #{i} must be an object with 'id' and 'time'", where or None)
+                raise InputError(f"task #{i} must be an object with 'id' and 'time'", loc)
             tools = t.get("tools", [])
             if isinstance(tools, str):
                 tools = [tools]
             if not isinstance(tools, list) or not all(isinstance(x, str) for x in tools):
-                raise InputError(f"task #{i}: 'tools' must be a list of names", where or None)
-            time = t["time"]
-            if isinstance(time, bool) or not isinstance(time, (int, float)):
-                raise InputError(f"task #{i}: 'time' must be a number, got {time!r}", where or None)
-            tasks.append(Task(id=str(t.get("id", i)), time=time, name=str(t.get("name", "")), tools=list(tools)))
+                raise InputError(f"task #{i}: 'tools' must be a list of names", loc)
+            time = _number(t["time"], f"task #{i}: 'time'", loc)
+            name = t.get("name", "")
+            if not isinstance(name, (str, int, float)) or isinstance(name, bool):
+                raise InputError(f"task #{i}: 'name' must be text", loc)
+            tasks.append(Task(id=_ident(t.get("id", i), f"task #{i}: 'id'", loc), time=time, name=str(name), tools=list(tools)))
         prec = []
-        for pair in data.get("precedence", []) or []:
+        raw_prec = data.get("precedence") or []
+        if not isinstance(raw_prec, list):
+            raise InputError("'precedence' must be a list of [before, after] pairs", loc)
+        for pair in raw_prec:
             if not isinstance(pair, (list, tuple)) or len(pair) != 2:
-                raise InputError(f"precedence entries are [before, after] pairs, got {pair!r}", where or None)
-            prec.append((str(pair[0]), str(pair[1])))
+                raise InputError(f"precedence entries are [before, after] pairs, got {pair!r}", loc)
+            prec.append((_ident(pair[0], "precedence", loc), _ident(pair[1], "precedence", loc)))
         station_tools: dict[int, list[str]] = {}
-        for k, v in (data.get("station_tools") or {}).items():
+        raw_st = data.get("station_tools") or {}
+        if not isinstance(raw_st, dict):
+            raise InputError("'station_tools' must map station numbers to lists of tools", loc)
+        for k, v in raw_st.items():
             try:
-                station_tools[int(k)] = list(v)
+                key = int(k)
             except (TypeError, ValueError):
-                raise InputError(f"station_tools keys are station numbers, got {k!r}", where or None) from None
+                raise InputError(f"station_tools keys are station numbers, got {k!r}", loc) from None
+            if isinstance(v, str):
+                v = [v]
+            if not isinstance(v, list) or not all(isinstance(x, str) for x in v):
+                raise InputError(f"station_tools for station {k}: a list of tool names, got {v!r}", loc)
+            station_tools[key] = list(v)
+        copies = data.get("tool_copies") or {}
+        if not isinstance(copies, dict):
+            raise InputError("'tool_copies' must map tool names to counts", loc)
+        groups = {}
+        for key in ("must_share", "must_not_share"):
+            raw = data.get(key) or []
+            if not isinstance(raw, list) or not all(isinstance(g, list) for g in raw):
+                raise InputError(f"'{key}' must be a list of lists of task IDs", loc)
+            groups[key] = [[_ident(x, key, loc) for x in g] for g in raw]
+        cycle = data.get("cycle_time")
+        name = data.get("name", "")
         p = cls(
             tasks=tasks,
             precedence=prec,
-            cycle_time=data.get("cycle_time"),
+            cycle_time=None if cycle is None else _number(cycle, "'cycle_time'", loc),
             stations=data.get("stations"),
             max_stations=data.get("max_stations"),
-            tool_copies=dict(data.get("tool_copies") or {}),
+            tool_copies={str(k): v for k, v in copies.items()},
             station_tools=station_tools,
             max_tools_per_station=data.get("max_tools_per_station"),
-            must_share=[[str(x) for x in g] for g in data.get("must_share") or []],
-            must_not_share=[[str(x) for x in g] for g in data.get("must_not_share") or []],
-            name=str(data.get("name", "")),
+            must_share=groups["must_share"],
+            must_not_share=groups["must_not_share"],
+            name=name if isinstance(name, str) else str(name),
             source=where,
         )
         p.validate()
@@ -262,6 +291,33 @@ class Problem:
             if all(abs(v * s - round(v * s)) < 1e-9 for v in values):
                 return s
         return 1000
+
+
+def _finite(v: float) -> bool:
+    try:
+        return math.isfinite(v)
+    except OverflowError:  # an int beyond any float
+        return False
+
+
+def _number(v: Any, what: str, where: Optional[str]) -> float:
+    """A JSON number as a finite float or int (no bools, strings, or ints beyond a float)."""
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        raise InputError(f"{what} must be a number, got {v!r}"[:200], where)
+    try:
+        f = float(v)
+    except OverflowError:
+        raise InputError(f"{what} is too large: {str(v)[:20]}...", where) from None
+    if not math.isfinite(f):
+        raise InputError(f"{what} must be a finite number, got {v!r}", where)
+    return v
+
+
+def _ident(v: Any, what: str, where: Optional[str]) -> str:
+    """A task ID: text or a whole number (as JSON files write either)."""
+    if isinstance(v, bool) or not isinstance(v, (str, int)):
+        raise InputError(f"{what}: a task ID is text or a whole number, got {v!r}"[:200], where)
+    return str(v)
 
 
 def _num(v: float) -> float | int:
