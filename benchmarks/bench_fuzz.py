@@ -15,6 +15,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import random
 import sys
 import tempfile
 import time
@@ -31,6 +32,9 @@ def main() -> int:
     ap.add_argument("--time-cap", type=float, default=120.0, help="seconds per target")
     ap.add_argument("--only", default="", help="comma-separated target names (default: all)")
     ap.add_argument("--out", type=Path, default=HERE / "results" / "fuzz.json")
+    ap.add_argument("--engine", choices=("random", "hypothesis"), default="random",
+                    help="random: the mutators driven by random.Random (fast; the default); hypothesis: as the tests")
+    ap.add_argument("--seed", type=int, default=None, help="random engine seed (default: a fresh one, printed)")
     ap.add_argument("--memory-mb", type=int, default=2048,
                     help="cap on the heap (RLIMIT_DATA): an input that makes a reader allocate without bound is a "
                          "MemoryError, counted as a failure, instead of the machine running out")
@@ -47,12 +51,14 @@ def main() -> int:
         from fuzz_targets import TARGETS, run
 
         names = [n for n in args.only.split(",") if n] or sorted(TARGETS)
+        seed = args.seed if args.seed is not None else random.randrange(2**32)
+        print(f"engine {args.engine}, seed {seed}, up to {args.cases} cases or {args.time_cap:g} s per target")
         reports = []
         started = time.monotonic()
         for name in names:
             with tempfile.TemporaryDirectory() as work:
                 rep = run(TARGETS[name], Path(work), examples=args.cases, collect=True, time_cap=args.time_cap,
-                          derandomize=False)
+                          derandomize=False, engine=args.engine, seed=seed)
             reports.append(rep)
             rate = rep.cases / rep.seconds if rep.seconds else 0.0
             print(f"{name:24} {rep.cases:8d} cases  {rep.failures:6d} failures  {rep.seconds:7.1f} s  ({rate:,.0f}/s)",
@@ -64,7 +70,7 @@ def main() -> int:
     print(f"total: {total} cases over {len(reports)} targets, {failed} failures, {time.monotonic() - started:.0f} s")
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps({
-        "cases_per_target": args.cases, "time_cap_s": args.time_cap, "total_cases": total, "total_failures": failed,
+        "engine": args.engine, "seed": seed, "cases_per_target": args.cases, "time_cap_s": args.time_cap, "total_cases": total, "total_failures": failed,
         "targets": [r.to_dict() for r in reports],
     }, indent=2, ensure_ascii=False) + "\n", encoding="utf-8")
     return 1 if failed else 0

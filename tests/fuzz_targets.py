@@ -27,6 +27,7 @@ import contextlib
 import copy
 import io
 import json
+import random
 import re
 import time
 from dataclasses import dataclass, field
@@ -95,110 +96,164 @@ SPECIALS = ["\x00", "\ufeff", "\r", "\r\n", "\n\n", "\t", "|", ",", ";", ":", "#
 NUMBER = re.compile(r"-?\d+(?:[.,]\d+)?(?:e[-+]?\d+)?", re.I)
 
 
-def _strategies():
-    from hypothesis import strategies as st
+class Draw:
+    """Where the mutators take their choices from: hypothesis (the tests: choices it can
+    shrink) or a seeded random.Random (the benchmark: about 20 times as many cases a second)."""
 
-    @st.composite
-    def mutated(draw, seeds: list[str], max_size: int):
-        text = draw(st.sampled_from(seeds))
-        for _ in range(draw(st.integers(1, 6))):
-            op = draw(st.integers(0, 9))
-            n = len(text)
-            i = draw(st.integers(0, n))
-            if op == 0 and n:  # delete a span
-                j = draw(st.integers(i, min(n, i + 80)))
-                text = text[:i] + text[j:]
-            elif op == 1:  # insert random characters
-                text = text[:i] + draw(st.text(max_size=12)) + text[i:]
-            elif op == 2:  # insert separators and control characters
-                text = text[:i] + "".join(draw(st.lists(st.sampled_from(SPECIALS), min_size=1, max_size=4))) + text[i:]
-            elif op == 3:  # a number replaced by an extreme value
-                nums = list(NUMBER.finditer(text))
-                if nums:
-                    m = nums[draw(st.integers(0, len(nums) - 1))]
-                    text = text[:m.start()] + draw(st.sampled_from(EXTREMES)) + text[m.end():]
-            elif op == 4:  # cut
-                text = text[:i]
-            else:  # line operations
-                lines = text.split("\n")
-                k = draw(st.integers(0, max(0, len(lines) - 1)))
-                if op == 5:
-                    lines.insert(k, lines[k] if lines else "")
-                elif op == 6 and len(lines) > 1:
-                    del lines[k]
-                elif op == 7 and len(lines) > 1:
-                    k2 = draw(st.integers(0, len(lines) - 1))
-                    lines[k], lines[k2] = lines[k2], lines[k]
-                elif op == 8 and lines:
-                    lines[k:k + 1] = [lines[k]] * draw(st.integers(2, 30))
-                elif lines:  # a line from another seed
-                    other = draw(st.sampled_from(seeds)).split("\n")
-                    lines.insert(k, draw(st.sampled_from(other)))
-                text = "\n".join(lines)
-        return text[:max_size]
+    def __init__(self, draw: Any = None, rng: Optional[random.Random] = None) -> None:
+        self._draw, self._rng = draw, rng
+        if draw is not None:
+            from hypothesis import strategies as st
 
-    @st.composite
-    def soup(draw, tokens: list[str], max_size: int):
-        words = draw(st.lists(st.sampled_from(tokens), max_size=60))
-        seps = st.sampled_from([" ", " ", " ", "\n", ", ", ". ", ": ", "|", "\t"])
-        return "".join(w + draw(seps) for w in words)[:max_size]
+            self._st = st
 
-    values = st.one_of(
-        st.sampled_from([0, -1, 1, 10**400, -10**30, 1e308, -1e308, float("nan"), float("inf"), float("-inf"),
-                         0.5, 1e-320, True, False, None, "", "x", "1", "-1", "1e400", [], {}, [[]], ["1", "1"], {"": ""}]),
-        st.integers(), st.floats(), st.text(max_size=8),
-    )
+    def integer(self, lo: int, hi: int) -> int:
+        if self._draw is not None:
+            return self._draw(self._st.integers(lo, hi))
+        return self._rng.randint(lo, hi)
 
-    @st.composite
-    def tree(draw, seeds: list[str], dump: Callable[[Any], str], max_size: int):
-        """A JSON seed parsed, a few of its values replaced, keys dropped or lists cut, then written back."""
-        parsed = []
-        for seed in seeds:
+    def choice(self, seq: Any) -> Any:
+        seq = list(seq)
+        if self._draw is not None:
+            return self._draw(self._st.sampled_from(seq))
+        return seq[self._rng.randrange(len(seq))]
+
+    def text(self, max_size: int) -> str:
+        if self._draw is not None:
+            return self._draw(self._st.text(max_size=max_size))
+        n = self._rng.randint(0, max_size)
+        out = []
+        for _ in range(n):
+            r = self._rng.random()
+            if r < 0.6:
+                out.append(chr(self._rng.randint(32, 126)))
+            elif r < 0.7:
+                out.append(self._rng.choice(SPECIALS))
+            else:
+                c = self._rng.randint(0, 0x10FFFF)
+                out.append(chr(c) if not 0xD800 <= c <= 0xDFFF else "\ufffd")
+        return "".join(out)
+
+    def value(self) -> Any:
+        k = self.integer(0, 3)
+        if k == 0:
+            return self.integer(-2**70, 2**70)
+        if k == 1:
+            return self.text(8)
+        return copy.deepcopy(self.choice(VALUES))  # a copy: the listed [] and {} are shared
+
+
+VALUES = [0, -1, 1, 10**400, -10**30, 1e308, -1e308, float("nan"), float("inf"), float("-inf"), 0.5, 1e-320,
+          True, False, None, "", "x", "1", "-1", "1e400", [], {}, [[]], ["1", "1"], {"": ""}]
+
+
+def mutate(d: Draw, seeds: list[str], max_size: int) -> str:
+    """A seed with one to six mutations: spans deleted, characters inserted, numbers made
+    extreme, a cut, lines duplicated, dropped, swapped, repeated or taken from another seed."""
+    text = d.choice(seeds)
+    for _ in range(d.integer(1, 6)):
+        op = d.integer(0, 9)
+        n = len(text)
+        i = d.integer(0, n)
+        if op == 0 and n:  # delete a span
+            j = d.integer(i, min(n, i + 80))
+            text = text[:i] + text[j:]
+        elif op == 1:  # insert random characters
+            text = text[:i] + d.text(12) + text[i:]
+        elif op == 2:  # insert separators and control characters
+            text = text[:i] + "".join(d.choice(SPECIALS) for _ in range(d.integer(1, 4))) + text[i:]
+        elif op == 3:  # a number replaced by an extreme value
+            nums = list(NUMBER.finditer(text))
+            if nums:
+                m = nums[d.integer(0, len(nums) - 1)]
+                text = text[:m.start()] + d.choice(EXTREMES) + text[m.end():]
+        elif op == 4:  # cut
+            text = text[:i]
+        else:  # line operations
+            lines = text.split("\n")
+            k = d.integer(0, max(0, len(lines) - 1))
+            if op == 5:
+                lines.insert(k, lines[k])
+            elif op == 6 and len(lines) > 1:
+                del lines[k]
+            elif op == 7 and len(lines) > 1:
+                k2 = d.integer(0, len(lines) - 1)
+                lines[k], lines[k2] = lines[k2], lines[k]
+            elif op == 8:
+                lines[k:k + 1] = [lines[k]] * d.integer(2, 30)
+            else:  # a line from another seed
+                lines.insert(k, d.choice(d.choice(seeds).split("\n")))
+            text = "\n".join(lines)
+    return text[:max_size]
+
+
+def soup(d: Draw, tokens: list[str], max_size: int) -> str:
+    """Tokens of the seeds in a random order, with random separators."""
+    seps = [" ", " ", " ", "\n", ", ", ". ", ": ", "|", "\t"]
+    return "".join(d.choice(tokens) + d.choice(seps) for _ in range(d.integer(0, 60)))[:max_size]
+
+
+def tree(d: Draw, json_seeds: list[str], dump: Callable[[Any], str], max_size: int) -> str:
+    """A JSON seed parsed, a few of its values replaced, keys dropped or added, entries
+    repeated, then written back (so the mutated file is still well-formed JSON or YAML)."""
+    data = json.loads(d.choice(json_seeds))
+    for _ in range(d.integer(1, 5)):
+        node, path = data, []
+        while isinstance(node, (dict, list)) and node and d.integer(0, 3) > 0:
+            key = d.choice(sorted(node) if isinstance(node, dict) else range(len(node)))
+            path.append((node, key))
+            node = node[key]
+        if not path:
+            continue
+        parent, key = path[-1]
+        op = d.integer(0, 3)
+        if op == 0 and isinstance(parent, dict):
+            del parent[key]
+        elif op == 1 and isinstance(parent, list):
+            parent.insert(key, copy.deepcopy(parent[key]))
+        elif op == 2 and isinstance(parent, dict):
+            parent[d.text(6)] = d.value()
+        else:
+            parent[key] = d.value()
+    return dump(data)[:max_size]
+
+
+class Generator:
+    """A target's inputs: mutated seeds (half of them), token soup, random text, the seeds
+    themselves, and for JSON seeds mutated trees."""
+
+    def __init__(self, target: Target) -> None:
+        self.target = target
+        self.seeds = target.seeds() or [""]
+        self.tokens = sorted({t for s in self.seeds for t in re.findall(r"\w+|[^\w\s]", s)}) or ["x"]
+        self.json_seeds = []
+        for seed in self.seeds:
             try:
-                parsed.append(seed if isinstance(json.loads(seed), (dict, list)) else None)
+                if isinstance(json.loads(seed), (dict, list)):
+                    self.json_seeds.append(seed)
             except ValueError:
                 pass
-        parsed = [p for p in parsed if p] or [json.dumps({})]
-        data = json.loads(draw(st.sampled_from(parsed)))
-        for _ in range(draw(st.integers(1, 5))):
-            node, path = data, []
-            while isinstance(node, (dict, list)) and node and draw(st.integers(0, 3)) > 0:
-                key = draw(st.sampled_from(sorted(node) if isinstance(node, dict) else range(len(node))))
-                path.append((node, key))
-                node = node[key]
-            if not path:
-                continue
-            parent, key = path[-1]
-            op = draw(st.integers(0, 3))
-            if op == 0 and isinstance(parent, dict):
-                del parent[key]
-            elif op == 1 and isinstance(parent, list):
-                parent.insert(key, parent[key])
-            elif op == 2 and isinstance(parent, dict):
-                parent[draw(st.text(max_size=6))] = copy.deepcopy(draw(values))
-            else:
-                parent[key] = copy.deepcopy(draw(values))  # a copy: the sampled [] and {} are shared
-        return dump(data)[:max_size]
 
-    return st, mutated, soup, tree
+    def __call__(self, d: Draw) -> str:
+        size = self.target.max_size
+        k = d.integer(0, 9 if self.target.dump and self.json_seeds else 6)
+        if k <= 2:
+            return mutate(d, self.seeds, size)
+        if k == 3:
+            return soup(d, self.tokens, size)
+        if k == 4:
+            return d.text(300)
+        if k <= 6:
+            return d.choice(self.seeds) if k == 5 else mutate(d, self.seeds, size)
+        return tree(d, self.json_seeds, self.target.dump, size)
 
 
 def inputs(target: Target):
     """The hypothesis strategy of a target's inputs."""
-    st, mutated, soup, tree = _strategies()
-    seeds = target.seeds() or [""]
-    tokens = sorted({t for s in seeds for t in re.findall(r"\w+|[^\w\s]", s)}) or ["x"]
-    options = [
-        mutated(seeds, target.max_size),
-        mutated(seeds, target.max_size),
-        mutated(seeds, target.max_size),
-        soup(tokens, target.max_size),
-        st.text(max_size=300),
-        st.sampled_from(seeds),
-    ]
-    if target.dump is not None:
-        options += [tree(target.seeds(), target.dump, target.max_size)] * 3
-    return st.one_of(*options)
+    from hypothesis import strategies as st
+
+    gen = Generator(target)
+    return st.composite(lambda draw: gen(Draw(draw=draw)))()
 
 
 def _json_dump(data: Any) -> str:
@@ -234,11 +289,12 @@ class _TimeUp(BaseException):
 
 
 def run(target: Target, workdir: Path, examples: int, collect: bool = False, time_cap: Optional[float] = None,
-        derandomize: bool = True) -> Report:
+        derandomize: bool = True, engine: str = "hypothesis", seed: Optional[int] = None) -> Report:
     """Run a target for `examples` cases. `collect=False` (the tests): the first violation
     raises, shrunk by hypothesis to a small input. `collect=True` (the benchmark): violations
     are counted and the first few distinct ones kept, and the run goes on to the end or to
-    `time_cap` seconds."""
+    `time_cap` seconds. `engine="random"` draws the same mutations from random.Random
+    (`seed`) instead of hypothesis: no shrinking, far more cases a second."""
     from hypothesis import HealthCheck, Phase, given, settings
 
     report = Report(target.name)
@@ -268,6 +324,18 @@ def run(target: Target, workdir: Path, examples: int, collect: bool = False, tim
                     seen.add(key)
                     report.first.append({"error": str(exc)[:300], "input": text[:300]})
 
+        if engine == "random":
+            rng = random.Random(seed)
+            gen = Generator(target)
+            draw = Draw(rng=rng)
+            try:
+                for _ in range(examples):
+                    one(gen(draw))
+            except _TimeUp:
+                pass
+            if target.snapshot and not target.snapshot_each and target.snapshot(ctx) != before:
+                raise Violation(f"{target.name}: the store changed during the run")
+            return report
         prop = settings(
             max_examples=examples, deadline=None, database=None, derandomize=derandomize,
             phases=[Phase.explicit, Phase.generate] if collect else [Phase.explicit, Phase.generate, Phase.shrink],
@@ -466,14 +534,6 @@ def _store_setup(workdir: Path) -> Any:
     return kb_dir
 
 
-def _store_state(kb_dir: Path) -> Any:
-    from assemplanner.knowledge.store import open_knowledge_base
-
-    with open_knowledge_base(kb_dir=kb_dir) as store:
-        rows = store.query("SELECT ?g ?s ?p ?o WHERE { GRAPH ?g { ?s ?p ?o } }", union=False).rows
-    return sorted(tuple(str(t) for t in r.values()) for r in rows)
-
-
 class _QAContext:
     def __init__(self, workdir: Path) -> None:
         from assemplanner.knowledge.qa import QAEngine
@@ -485,8 +545,7 @@ class _QAContext:
 
 
 def _qa_state(ctx: _QAContext) -> Any:
-    rows = ctx.store.query("SELECT ?g ?s ?p ?o WHERE { GRAPH ?g { ?s ?p ?o } }", union=False).rows
-    return sorted(tuple(str(t) for t in r.values()) for r in rows)
+    return _store_digest(ctx.store)
 
 
 register(Target(
@@ -496,30 +555,55 @@ register(Target(
 ))
 
 
-def _ingest_case(kb_dir: Path, text: str) -> Any:
+class _IngestContext:
+    """One store opened for writing for the whole run, holding prv1 and the paper's connectors."""
+
+    def __init__(self, workdir: Path) -> None:
+        from assemplanner.knowledge.store import open_knowledge_base
+
+        self.kb_dir = _store_setup(workdir)
+        self.store = open_knowledge_base(kb_dir=self.kb_dir, write=True)
+        self.incoming = workdir / "incoming" / "fuzzed.txt"
+        self.incoming.parent.mkdir(parents=True, exist_ok=True)
+
+    def state(self) -> Any:
+        return _store_digest(self.store)
+
+
+def _store_digest(store: Any) -> str:
+    """Every quad of the store, as one digest (straight from pyoxigraph when the store is the
+    embedded one: the SPARQL way converts 30k rows into Python terms, 0.3 s a call)."""
+    import hashlib
+
+    raw = getattr(store, "_store", None)
+    if raw is not None and hasattr(raw, "quads_for_pattern"):
+        quads = sorted(str(q) for q in raw.quads_for_pattern(None, None, None, None))
+    else:
+        rows = store.query("SELECT ?g ?s ?p ?o WHERE { GRAPH ?g { ?s ?p ?o } }", union=False).rows
+        quads = sorted(" ".join(str(t) for t in r.values()) for r in rows)
+    return hashlib.sha256("\n".join(quads).encode("utf-8", "surrogatepass")).hexdigest() + f":{len(quads)}"
+
+
+def _ingest_case(ctx: _IngestContext, text: str) -> Any:
     """Ingest one fuzzed document beside the ones already there: a document that fails leaves
     the store exactly as it was; one that reads is taken out again (so the next case starts
     from the same store)."""
     from assemplanner.knowledge.ingest import ingest_paths
-    from assemplanner.knowledge.store import open_knowledge_base
 
-    path = kb_dir.parent / "incoming" / "fuzzed.txt"
-    path.parent.mkdir(exist_ok=True)
-    path.write_bytes(text.encode("utf-8", "surrogateescape"))
-    before = _store_state(kb_dir)
-    with open_knowledge_base(kb_dir=kb_dir, write=True) as store:
-        [result] = ingest_paths(store, [path])
-        if result.status != "failed":
-            store.remove_document(path.name)
+    ctx.incoming.write_bytes(text.encode("utf-8", "surrogateescape"))
+    before = ctx.state()
+    [result] = ingest_paths(ctx.store, [ctx.incoming])
     if result.status == "failed":
         if not result.error or ":" not in result.error:
             raise Violation(f"ingest failed without a location: {result.error!r}")
-        if _store_state(kb_dir) != before:
+        if ctx.state() != before:
             raise Violation(f"a failed ingest changed the store ({result.error})")
+    else:
+        ctx.store.remove_document(ctx.incoming.name)
     return result
 
 
 register(Target(
-    name="ingest.store", parse=_ingest_case, seeds=_reader_seeds("auto"), setup=_store_setup,
-    examples=40, max_size=3000,
+    name="ingest.store", parse=_ingest_case, seeds=_reader_seeds("auto"), setup=_IngestContext,
+    teardown=lambda ctx: ctx.store.close(), snapshot=lambda ctx: ctx.state(), examples=60, max_size=3000,
 ))
