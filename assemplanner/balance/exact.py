@@ -635,8 +635,13 @@ def solve(problem: Problem, objective: str, time_limit: float = 10.0, workers: i
         cap = value
     tb = ""
     tb_start = _time.monotonic()
+    if tie_break_stages and tb_budget > 0.01:
+        # The tie-breakers' budget starts once CP-SAT is loaded: the one-off import (0.5-1.5 s,
+        # begun with the solve) may take what the limit has left, not the tie-breakers' share.
+        cp_model_ready(end, start=end - tb_start >= 0.5)
+        tb_start = _time.monotonic()
     tb_deadline = min(tb_start + tb_budget, end)
-    if tie_break_stages and tb_deadline - tb_start > 0.01:
+    if tie_break_stages and tb_deadline - _time.monotonic() > 0.01:
         report("tie-break", value if spec.objective == "salbp1" else spec.seconds(value),
                lb if spec.objective == "salbp1" else spec.seconds(lb))
         plan, tb = run_tie_break(ctx, plan, cap, spec.fixed, tb_deadline, workers)
