@@ -53,6 +53,7 @@ class Target:
     examples: int = 200  # cases per run of the test suite
     max_size: int = 20000  # characters of an input
     dump: Optional[Callable[[Any], str]] = None  # seeds are JSON: also mutate the parsed tree, written back by this
+    found: list[str] = field(default_factory=list)  # inputs that once broke the property: always run first
 
 
 TARGETS: dict[str, Target] = {}
@@ -324,6 +325,8 @@ def run(target: Target, workdir: Path, examples: int, collect: bool = False, tim
                     seen.add(key)
                     report.first.append({"error": str(exc)[:300], "input": text[:300]})
 
+        for text in target.found:
+            one(text)
         if engine == "random":
             rng = random.Random(seed)
             gen = Generator(target)
@@ -607,3 +610,17 @@ register(Target(
     name="ingest.store", parse=_ingest_case, seeds=_reader_seeds("auto"), setup=_IngestContext,
     teardown=lambda ctx: ctx.store.close(), snapshot=lambda ctx: ctx.state(), examples=60, max_size=3000,
 ))
+
+
+# Inputs the fuzzer found breaking the property (fixed since); each is run before every fuzz run.
+TARGETS["balance.alb"].found += [
+    "<number of tasks>\n-1\n<order strength>\n10\n<cycle time>\n0,500\n<task times>",  # StopIteration
+    "<number of tasks>\n99999999999999999\n<task times>\n1 3\n<end>\n",  # a set of all n tasks: out of memory
+]
+TARGETS["balance.json"].found += [
+    '{"tasks": [{"id": "1", "time": 3}], "precedence": -1, "stations": 1}',  # TypeError
+    '{"tasks": [{"id": "1", "time": 3}], "cycle_time": 1' + "0" * 400 + "}",  # OverflowError
+]
+TARGETS["reader.table"].found += [
+    "Product,Op,Operation,Description,Tool,Parts,Time (s),After\nvx1,\x85|\nvx1,\x85|\n\n\x0c10,P",  # IndexError
+]

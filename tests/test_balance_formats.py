@@ -139,3 +139,25 @@ def test_real_files_parse():
     assert arc.n == 111 and arc.total_time() == 150399 and max(t.time for t in arc.tasks) == 5689
     alb = read_problem(SALBP / "otto2013" / "small_n20" / "instance_n=20_1.alb")
     assert alb.n == 20 and alb.cycle_time == 1000
+
+
+def test_fuzz_findings_are_input_errors():
+    """Inputs the fuzzer (tests/fuzz_targets.py) found breaking the readers, kept as cases."""
+    from assemplanner.balance.formats import read_alb_text, read_json_text
+    from assemplanner.errors import InputError
+
+    bad_alb = "<number of tasks>\n-1\n<order strength>\n10\n<cycle time>\n0,500\n<task times>"
+    with pytest.raises(InputError, match="must be positive") as err:
+        read_alb_text(bad_alb, "x.alb")
+    assert err.value.where == "x.alb:2"
+    huge = "<number of tasks>\n99999999999999999\n<task times>\n1 3\n<end>\n"
+    with pytest.raises(InputError, match="task 2 has no time"):
+        read_alb_text(huge, "x.alb")  # without building a set of all the declared tasks
+    base = {"tasks": [{"id": "1", "time": 3}, {"id": "2", "time": 4}], "cycle_time": 5}
+    for change, words in (({"precedence": -1}, "'precedence'"), ({"cycle_time": 10**400}, "too large"),
+                          ({"stations": True}, "stations must be a positive integer"),
+                          ({"station_tools": {"1": 5}}, "station_tools"), ({"must_share": [1]}, "'must_share'"),
+                          ({"tasks": [{"id": [1], "time": 1}]}, "task ID"), ({"tasks": [{"id": "1", "time": 10**400}]}, "too large"),
+                          ({"tool_copies": {"press": False}}, "tool_copies"), ({"cycle_time": float("nan")}, "finite")):
+        with pytest.raises(InputError, match=words):
+            read_json_text(json.dumps({**base, **change}), "p.json")

@@ -141,6 +141,8 @@ def read_alb_text(text: str, source: str, name: str = "") -> Problem:
         raise InputError("empty <number of tasks> section", f"{source}:{first_tag_line['number of tasks']}")
     ln, tok = sections["number of tasks"][0]
     n = _int(tok, f"{source}:{ln}", "the number of tasks")
+    if n < 1:
+        raise InputError(f"the number of tasks must be positive, got {n}", f"{source}:{ln}")
     cycle = None
     if sections.get("cycle time"):
         ln, tok = sections["cycle time"][0]

@@ -277,7 +277,7 @@ def _parse(text: str, allow_numeric: bool) -> Optional[tuple[Optional[str], str,
             if is_id_token(token) and prev_word.lower().rstrip(".") not in _NOT_BEFORE:
                 found.append((k, m))
             prev_word = token
-    if not found and allow_numeric:
+    if not found and allow_numeric and segments:  # a name of separators only has no segment (found by fuzzing)
         last = segments[-1]
         tokens = list(_TOKEN.finditer(last))
         if tokens and tokens[-1].group(0)[0].isdigit() and tokens[-1].end() == len(last.rstrip(" .:")):
