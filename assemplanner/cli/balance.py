@@ -85,6 +85,10 @@ def balance(
     left = time_limit - (time.monotonic() - STARTED) - (0.01 + (0.0 if json_out else 2e-4 * problem.n))
     with progress_display(json_out) as progress:
         sol = solve(problem, objective=objective, solver=solver, time_limit=max(0.01, left), progress=progress, **options)
+    if solver in ("exact", "heuristic"):
+        import assemplanner.cli
+
+        assemplanner.cli.FAST_EXIT = True  # the time limit includes the exit: skip the teardown
     if json_out:
         data = sol.to_dict()
         data["problem"] = problem.name or target

@@ -6,6 +6,7 @@ Sub-apps are registered here; each lives in its own module. Library errors
 
 from __future__ import annotations
 
+import os
 import sys
 
 import typer
@@ -42,6 +43,7 @@ register_modules(app, ("kb", "qa", "balance", "scene", "plan", "bench", "skills"
 
 
 def run() -> None:
+    from assemplanner import cli
     from assemplanner.errors import AssemPlannerError
 
     try:
@@ -52,3 +54,12 @@ def run() -> None:
     except KeyboardInterrupt:
         sys.stderr.write("interrupted\n")
         sys.exit(130)
+    except SystemExit as exc:
+        if not cli.FAST_EXIT:
+            raise
+        # The command asked to skip the interpreter's teardown (freeing OR-Tools, pandas and a
+        # solve's models takes 0.5 s or more): its output is written, its stores are closed.
+        code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(code)
