@@ -33,6 +33,7 @@ def plan(
     markdown: bool = typer.Option(False, "--markdown", help="Print a work instruction in Markdown."),
     program: Optional[Path] = typer.Option(None, "--program", help="Also map the plan to robot programs and write them "
                                            "here (the JSON of `skills map`)."),
+    html: Optional[Path] = typer.Option(None, "--html", help="Also write the plan's HTML report (`assemplanner report`) to this file."),
     json_out: bool = JsonOpt,
 ) -> None:
     """Plan an instruction: a balanced, resource-complete task list, checked before it is shown.
@@ -54,6 +55,11 @@ def plan(
         raise InputError(f"--quantity must be 1 or more, got {quantity}", "--quantity")
     if not (math.isfinite(time_limit) and time_limit > 0):
         raise InputError(f"--time-limit must be a positive number of seconds, got {time_limit}", "--time-limit")
+    for path, option in ((output, "--output"), (trace, "--trace")):
+        if path is not None:
+            _writable(path, option)
+    if kb is not None and not Path(kb).is_dir():
+        raise InputError("no such knowledge-base folder", "--kb")
     the_scene = load_scene(scene, kb)
     with open_kb(kb, endpoint) as base:
         outcome = make_plan(Request(instruction, stations, cycle_time, quantity), base, the_scene, policy=policy,
@@ -66,6 +72,12 @@ def plan(
         from assemplanner.skills import load_rules, map_plan
 
         _write_json(program, map_plan(result, the_scene, load_rules(kb), where=str(output) if output else None))
+    if html is not None:  # a blocked plan gets its page too: it shows what is missing
+        from assemplanner.report import build_report
+
+        wrote_program = program is not None and result["status"] == "complete" and result["check"]["valid"]
+        build_report(output, html, plan=result, kb_dir=kb, scene_file=the_scene.source or None,
+                     program_path=program if wrote_program else None)
     if json_out:
         print_json(result)
     elif markdown:
@@ -137,6 +149,19 @@ def _why(result: dict[str, Any]) -> str:
     parts = [f"the scene lacks {m['kind']} {m['item']} (steps {', '.join(map(str, m['steps']))})" for m in result["missing"]]
     parts += list(result["conflicts"])
     return "; ".join(parts) or "no allocation"
+
+
+def _writable(path: Path, option: str) -> None:
+    """Refuse an output path that cannot be written before any work is done."""
+    import os
+
+    parent = Path(path).parent if str(Path(path).parent) else Path(".")
+    if Path(path).is_dir():
+        raise InputError(f"{path} is a folder; give a file name", option)
+    if not parent.is_dir():
+        raise InputError(f"the folder {parent} does not exist", option)
+    if not os.access(parent, os.W_OK):
+        raise InputError(f"the folder {parent} is not writable", option)
 
 
 def _write_json(path: Path, data: Any) -> None:
