@@ -24,7 +24,7 @@ def register(app: typer.Typer) -> None:
 @kb_app.command("ingest")
 def ingest(
     paths: List[Path] = typer.Argument(..., help="Process documents or folders of them.", show_default=False),
-    fmt: str = typer.Option("auto", "--format", "-f", help="auto, numbered, prose, markdown, table, json, yaml or rdf."),
+    fmt: str = typer.Option("auto", "--format", "-f", help="auto, numbered, prose, markdown, table, xlsx, docx, pdf, json, yaml or rdf."),
     extractor: str = typer.Option("rules", "--extractor", help="rules (the readers) or llm (free-form text, needs --model)."),
     model: Optional[str] = ModelOpt,
     kb: Optional[Path] = KbOpt,
