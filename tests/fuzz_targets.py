@@ -624,3 +624,52 @@ TARGETS["balance.json"].found += [
 TARGETS["reader.table"].found += [
     "Product,Op,Operation,Description,Tool,Parts,Time (s),After\nvx1,\x85|\nvx1,\x85|\n\n\x0c10,P",  # IndexError
 ]
+
+
+# ---------------------------------------------------------------------------- the plan reader of `check`
+
+
+class _PlanContext:
+    """prv1's knowledge base, the valve cell and a real plan of it: the seed every case mutates."""
+
+    def __init__(self, workdir: Path) -> None:
+        from assemplanner.knowledge.store import open_knowledge_base
+        from assemplanner.plan.agent import Request
+        from assemplanner.plan.planner import make_plan
+        from assemplanner.scene import load_scene
+
+        kb_dir = workdir / "plan-kb"
+        kb_dir.mkdir(parents=True, exist_ok=True)
+        (kb_dir / "prv1.md").write_bytes((REPO / "kb" / "prv1.md").read_bytes())
+        self.store = open_knowledge_base(kb_dir=kb_dir)
+        self.scene = load_scene()
+        self.product = self.store.load_product("prv1")
+        self.seed = json.dumps(make_plan(Request("prv1"), self.store, self.scene).plan, indent=1)
+
+
+def _check_plan(ctx: Any, text: str) -> Any:
+    from assemplanner.plan.checker import check_plan, read_plan
+
+    plan = read_plan(text, "plan.json")
+    if plan["product"].strip().lower() != "prv1":
+        raise InputError(f"the plan is for product {plan['product']!r}", "plan.json")  # as `check` refuses it
+    report = check_plan(plan, ctx.product, ctx.scene)
+    assert isinstance(report["valid"], bool) and all(v["message"] for v in report["violations"])
+    return report
+
+
+_PLAN_CTX: list[Any] = []
+
+
+def _plan_seeds() -> list[str]:
+    return [_PLAN_CTX[0].seed] if _PLAN_CTX else []
+
+
+def _plan_setup(workdir: Path) -> Any:
+    ctx = _PlanContext(workdir)
+    _PLAN_CTX[:] = [ctx]
+    return ctx
+
+
+register(Target(name="plan.check", parse=_check_plan, seeds=_plan_seeds, setup=_plan_setup,
+                teardown=lambda ctx: ctx.store.close(), dump=lambda tree: json.dumps(tree), examples=150))

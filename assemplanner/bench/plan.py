@@ -10,7 +10,6 @@ Ablations (Table 5) remove the knowledge, scene or balance tools from the agent.
 
 from __future__ import annotations
 
-import os
 import shutil
 import statistics
 import time
@@ -29,20 +28,14 @@ STATIONS = 5
 
 
 def paper_data(explicit: Optional[Path] = None) -> Path:
-    """The paper's released documents: --data, $ASSEMPLANNER_SHARED/datasets, or the repository's vendored copy."""
-    candidates = []
-    if explicit is not None:
-        candidates.append(Path(explicit))
-    if os.environ.get("ASSEMPLANNER_SHARED"):
-        candidates.append(Path(os.environ["ASSEMPLANNER_SHARED"]) / "datasets" / "assemplanner-paper")
-    here = Path(__file__).resolve()
-    candidates += [Path.cwd() / "benchmarks" / "data" / "assemplanner-paper",
-                   here.parents[2] / "benchmarks" / "data" / "assemplanner-paper"]
-    for c in candidates:
-        if (c / "QA" / "data_valve.txt").is_file() and (c / "QA" / "data_connector.txt").is_file():
-            return c
-    raise InputError("the paper's documents were not found (pass --data DIR, the folder that holds QA/data_valve.txt)",
-                     "--data")
+    """The paper's released documents: --data, else the packaged benchmark data (assemplanner.bench.data)."""
+    from assemplanner.bench.data import data_dir
+
+    folder = Path(explicit) if explicit is not None else data_dir() / "assemplanner-paper"
+    if not ((folder / "QA" / "data_valve.txt").is_file() and (folder / "QA" / "data_connector.txt").is_file()):
+        raise InputError(f"the paper's documents are not in {folder} (pass --data DIR, the folder that holds "
+                         "QA/data_valve.txt)", "--data")
+    return folder
 
 
 @dataclass

@@ -16,7 +16,7 @@ def register(bench_app: typer.Typer) -> None:
 
 def bench_plan(
     data: Optional[Path] = typer.Option(None, "--data", help="The paper's data folder (holds QA/data_valve.txt). "
-                                        "Default: $ASSEMPLANNER_SHARED/datasets/assemplanner-paper or benchmarks/data.",
+                                        "Default: the packaged copy of benchmarks/data/assemplanner-paper.",
                                         show_default=False),
     policy: str = typer.Option("rules", "--policy", help="rules, or llm (needs --model; recorded replies are replayed "
                                "from $ASSEMPLANNER_LLM_CACHE)."),
