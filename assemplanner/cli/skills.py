@@ -129,7 +129,10 @@ def rules_cmd(
 
     con = console()
     table = Table(title="skill-mapping rules (first match wins)")
-    for col in ("#", "rule", "when", "skill", "Start / Operation / End", "parameters (default)", "source"):
+    from assemplanner.skills.rules import PACKAGED
+
+    own = any(r.source != PACKAGED for r in rs.rules)  # the source column only when a KB adds rules
+    for col in ("#", "rule", "when", "skill", "Start / Operation / End", "parameters (default)") + (("source",) if own else ()):
         table.add_column(col)
     for k, r in enumerate(rs.rules, 1):
         skill = rs.skills[r.skill]
@@ -147,7 +150,7 @@ def rules_cmd(
                            for n, s in rs.param_specs(r).items())
         table.add_row(str(k), r.id, when, f"{r.skill} ({skill.label})",
                       f"{ops(phases['start'])} / {ops(phases['operation'])} / {ops(phases['end'])}", params or "–",
-                      Path(r.source).name if r.source else "")
+                      *((("packaged" if r.source == PACKAGED else r.source),) if own else ()))
     con.print(table)
 
 
