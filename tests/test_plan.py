@@ -396,3 +396,19 @@ def test_plan_names_the_source_document_line(valve_plan):
     first = valve_plan.plan["steps"][0]
     assert first["source"] == "prv1.md:9"
     assert not valve_plan.plan["kb"].endswith("store")
+
+
+def test_a_kb_folder_keeps_its_scene_in_scenes_and_ingest_leaves_it_alone(tmp_path):
+    from assemplanner.knowledge.ingest import expand_paths
+    from assemplanner.knowledge.store import packaged_kb_dir
+    from assemplanner.scene import rdf as scene_rdf
+
+    (tmp_path / "prv1.md").write_bytes((packaged_kb_dir() / "prv1.md").read_bytes())
+    (tmp_path / "scenes").mkdir()
+    scene_rdf.write(load_scene(), tmp_path / "scenes" / "cell.ttl")
+    assert expand_paths([tmp_path]) == [tmp_path / "prv1.md"]
+    r = subprocess.run([CLI, "plan", "prv1", "--kb", str(tmp_path), "--json"], capture_output=True, text=True,
+                       env={**os.environ, "ASSEMPLANNER_HOME": str(tmp_path / "home")})
+    assert r.returncode == 0, r.stderr
+    plan = json.loads(r.stdout)
+    assert plan["scene"]["source"].endswith("cell.ttl") and plan["cycle_time"] == 240

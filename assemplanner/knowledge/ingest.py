@@ -51,7 +51,8 @@ def expand_paths(paths: list[Path]) -> list[Path]:
         if path.is_dir():
             for p in sorted(path.rglob("*")):
                 rel = p.relative_to(path).parts
-                if any(part.startswith(".") or part == STORE_DIRNAME or part.endswith(".index") for part in rel):
+                # scenes/ holds the folder's scene graphs (assemplanner.scene.scene_path), not process documents.
+                if any(part.startswith(".") or part in (STORE_DIRNAME, "scenes") or part.endswith(".index") for part in rel):
                     continue
                 if (p.is_file() and p.suffix.lower() in SUFFIXES and p.name.lower() not in NOT_DOCUMENTS
                         and not _json_data_not_document(p)):
