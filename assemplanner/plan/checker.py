@@ -190,7 +190,7 @@ def check_plan(plan: dict[str, Any], product: Product, scene: Optional[Scene]) -
         last_station = max(last_station, station)
         labels = s.get("labels")
         want_labels = {"pick": ["location", "object"], "place": ["location"], "process": [], "transfer": None}[action]
-        if want_labels is not None and sorted(_labels(s)) != sorted(want_labels) or not isinstance(labels, list):
+        if not isinstance(labels, list) or (want_labels is not None and sorted(_labels(s)) != sorted(want_labels)):
             r.add("structure", f"a {action} has labels {labels!r}; expected {want_labels}", sid)
         if action == "process":
             step = s.get("step")

@@ -13,7 +13,7 @@ from __future__ import annotations
 from typing import Any, Optional
 
 from assemplanner.plan.agent import Action, Request, TraceEntry
-from assemplanner.plan.tools import Context
+from assemplanner.plan.tools import Context, available
 
 
 def _last(trace: list[TraceEntry], tool: str, ok: bool = True) -> Optional[TraceEntry]:
@@ -27,7 +27,7 @@ class RulesPolicy:
     name = "rules"
 
     def next(self, request: Request, trace: list[TraceEntry], ctx: Context) -> Action:
-        tools = {t.name for t in __import__("assemplanner.plan.tools", fromlist=["available"]).available(ctx)}
+        tools = {t.name for t in available(ctx)}
         # 1. Which product (and how many, on how many stations, at what cycle time)?
         found = _last(trace, "find_product")
         if found is None:
@@ -116,9 +116,6 @@ class RulesPolicy:
                     handover = sorted(short)
                     conflicts.append("too few tool copies (" + ", ".join(f"{t}: {q}" for t, q in short.items()) +
                                      "), and no balance fits the copies: the tools are handed over between stations")
-        if any(n["kind"] == "tool" for n in needs) and located and any(
-                located.get((n["item"], n["kind"]), {}).get("quantity", 0) is None for n in needs):
-            assumptions.append("the scene does not give the quantity of some items; assumed sufficient")
         return self._finish(product, allocation, quantity, cycle_time, conflicts, assumptions, handover)
 
     # ------------------------------------------------------------------ balance rules
@@ -166,7 +163,6 @@ class RulesPolicy:
                 # Even the whole line is too short: ask for the bound that proves it.
                 return None, Action(f"{cycle_time:g} s is infeasible on {cap} stations: how many would it need?",
                                     "balance", {"product": product, "cycle_time": cycle_time})
-            need = last.observation.get("lower_bound")
             conflicts.append(f"the cycle time {cycle_time:g} s is infeasible: {last.observation.get('message')}")
             return None, None
         conflicts.append(f"no balance: {last.observation.get('message')}")
