@@ -8,6 +8,7 @@ features.py). With a model, the LLM path (llm.py) answers from the retrieved con
 
 from __future__ import annotations
 
+import re
 import time
 from typing import Any, Optional
 
@@ -17,7 +18,9 @@ from assemplanner.knowledge.qa.answer import Answer, Evidence, QueryRun
 from assemplanner.knowledge.qa.facts import NoSuchNeighbour, OutlineStep, ProductRef, StepData, Unanswerable, Usage
 from assemplanner.knowledge.qa.names import content_words, find_step, match_operation
 from assemplanner.knowledge.qa.parse import Catalog, parse, Parsed, StepRef
-from assemplanner.knowledge.qa.queries import AFTER_ALL_QUERY, BEFORE_ALL_QUERY, CATALOG_QUERY, node, OUTLINE_QUERY, PRED_QUERY, STEP_QUERY, SUCC_QUERY
+from assemplanner.knowledge.qa.queries import (
+    AFTER_ALL_QUERY, BEFORE_ALL_QUERY, CATALOG_QUERY, node, OUTLINE_QUERY, PART_OWNERS_QUERY, PRED_QUERY, STEP_QUERY, SUCC_QUERY,
+)
 from assemplanner.knowledge.qa.render import step_evidence
 from assemplanner.knowledge.qa.text import canon, cap, code_number, join, natural
 from assemplanner.knowledge.store import KnowledgeBase, Term
@@ -191,6 +194,8 @@ class QAEngine:
             raise Unanswerable(f"{parsed.unknown_product} is not in the knowledge base.")
         elif len(catalog) == 1:
             product = next(iter(catalog.values()))
+        elif owner := self._part_owner(parsed, answer):
+            product = catalog[owner]
         elif not catalog:
             raise Unanswerable("The knowledge base is empty: ingest process documents first (assemplanner kb ingest).")
         else:
@@ -201,6 +206,26 @@ class QAEngine:
             )
         answer.entities["product"] = {"id": product.id, "kind": product.kind, "iri": product.iri}
         return product
+
+    def _part_owner(self, parsed: Parsed, answer: Answer) -> Optional[str]:
+        """The one product whose steps use every part number the question names ("which step is p2574 needed for"), or None."""
+        tokens = {t for t in re.findall(r"(?<![\w-])([a-z]{1,3}-?\d{2,}[a-z0-9-]*)(?![\w-])", parsed.text)
+                  if not re.fullmatch(r"(?:op|no|nr|id)-?\d+", t)}
+        if not tokens:
+            return None
+        owners: Optional[set[str]] = None
+        catalog = self.catalog()
+        for tok in sorted(tokens):
+            rows = self.select(answer, PART_OWNERS_QUERY, pn=tok)
+            found = {r["pid"].value for r in rows if r["pid"].value in catalog and r["g"].value == catalog[r["pid"].value].graph}
+            owners = found if owners is None else owners & found
+        if owners and len(owners) == 1:
+            owner = next(iter(owners))
+            answer.notes.append(f"the question names no product; only {owner} uses {join(sorted(tokens))}")
+            return owner
+        if owners:
+            raise Unanswerable(f"{join(sorted(tokens))} is used by {join(sorted(owners, key=natural))}; say which product you mean.")
+        return None
 
     def outline(self, product: ProductRef, answer: Answer) -> list[OutlineStep]:
         if product.id not in self._outlines:
@@ -261,6 +286,16 @@ class QAEngine:
             matches = match_operation(ref.value, outline)
             if not matches:
                 raise Unanswerable(f"No step of {product.label} is called or described as \"{ref.value}\".")
+            if len({canon(s.operation) for s in matches}) > 1:
+                # The rest of the question may tell them apart ("the press-in step of the valve seat").
+                exclude = set(canon(product.kind).split()) | {product.id.lower()}
+                best, _ = find_step(parsed.text, outline, exclude)
+                narrowed = [s for s in matches if s in best]
+                if narrowed and len({canon(s.operation) for s in narrowed}) == 1:
+                    matches = narrowed
+            if len({canon(s.operation) for s in matches}) > 1:
+                listed = join([f"step {s.index} ({s.operation})" for s in matches])
+                raise Unanswerable(f"\"{ref.value}\" could mean {listed} of {product.label}; say which step.")
             found = matches[0]
             if len(matches) > 1:
                 others = ", ".join(str(s.index) for s in matches[1:])

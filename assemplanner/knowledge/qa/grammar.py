@@ -101,3 +101,16 @@ def unsupported(low: str) -> Optional[str]:
         if w:
             return w.group(0)
     return None
+
+
+@lru_cache(maxsize=1)
+def _rewrites() -> tuple[tuple["re.Pattern[str]", str], ...]:
+    return tuple((re.compile(p), r) for p, r in tables()["rewrites"])
+
+
+def rewrite(low: str) -> str:
+    """The lower-cased question in the grammar's own words: contractions spelled out, abbreviations
+    ("op", "ops", "secs") expanded, a polite preamble ("could you tell me ...") dropped."""
+    for pat, rep in _rewrites():
+        low = pat.sub(rep, low)
+    return re.sub(r"\s+", " ", low).strip()

@@ -23,10 +23,18 @@ def match_operation(phrase: str, outline: list[OutlineStep]) -> list[OutlineStep
         longest = max(len(canon(s.operation)) for s in inside)
         return [s for s in inside if len(canon(s.operation)) == longest]
     words = [w for w in p.split() if w not in STOP]
-    if words:
-        allw = [s for s in outline if all(any(word_match(w, o) for o in canon(s.operation).split()) for w in words)]
-        if allw:
-            return allw
+    # Every word of the phrase, then only its content words ("the pawl goes in" names "Fit pawl";
+    # "we can close the tube" names "Close tube"): grammar words never name an operation.
+    for ws in (words, content_words(phrase)):
+        if ws:
+            allw = [s for s in outline if all(any(word_match(w, o) for o in canon(s.operation).split()) for w in ws)]
+            if len({canon(s.operation) for s in allw}) > 1:
+                # "the fan is fitted": "Fit fan" is named completely, "Fit fan cover" is not.
+                whole = [s for s in allw if all(any(word_match(w, o) for w in ws) for o in canon(s.operation).split() if o not in STOP)]
+                if len({canon(s.operation) for s in whole}) == 1:
+                    return whole
+            if allw:
+                return allw
     op_type = classify(phrase)
     if op_type not in ("other", "insertion"):
         return [s for s in outline if s.op_type == op_type]

@@ -117,7 +117,7 @@ def normalise(question: str) -> str:
 
 def parse(question: str, catalog: Catalog) -> Parsed:
     q = normalise(question)
-    low = q.lower().rstrip(" ?.!")
+    low = grammar.rewrite(q.lower().rstrip(" ?.!")).rstrip(" ?.!,")
     if not low:
         return Parsed(question, "unknown", notes=["empty question"])
     if _INJECTION.search(q):
@@ -151,6 +151,9 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     elif _YESNO.match(low) and (feat := _yesno_feature(low, parsed, catalog)):
         parsed.intent = "requires"
         parsed.feature = feat
+        if parsed.step is None and (subject := _yesno_subject(low, parsed, catalog)):
+            # "does the installation of the gasket on wp6 use a nut runner": that step, not the whole product.
+            parsed.step = StepRef("name", subject, subject)
     elif (m := _QUANTITY.search(low)) and parsed.step is not None:
         parsed.intent = "quantity"
         parsed.feature = _clean_feature(m.group(1))
@@ -167,7 +170,8 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     elif _COUNT.search(low):
         parsed.intent = "count"
         parsed.counted = "steps"
-    elif parsed.step is None and parsed.product and (_WHICH_STEP.search(low) or _WHERE.search(low)):
+    elif parsed.step is None and (parsed.product or _PART_NUMBER.search(low)) and (_WHICH_STEP.search(low) or _WHERE.search(low)):
+        # Without a product, a part number names it when only one product uses that part (the engine checks).
         parsed.intent = "which_step"
         parsed.feature = _which_step_feature(low, parsed, catalog)
     elif parsed.step is None and (_TOTAL.search(low) or (grammar.has("intents", "total", low) and _DURATION.search(low))):
@@ -197,6 +201,8 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     elif parsed.product and re.search(r"\b(?:next|after|follows?|following|before|previous|preceding|precedes?)\b", low):
         parsed.intent = "step"
         parsed.notes.append("a step to start from is missing")
+    elif parsed.product and grammar.has("intents", "describe_step", low) and not _PROCESS.search(low):
+        parsed.intent = "step"  # "what does the pawl fitting involve": the engine finds the step
     elif _PROCESS.search(low) or (parsed.product and _DESCRIBE.search(low)):
         parsed.intent = "process"
         if not _PROCESS.search(low) and (asked := _asks_other_attribute(low)):
@@ -286,6 +292,19 @@ def _find_product(low: str, catalog: Catalog, parsed: Parsed) -> None:
     m = re.search(r"\b(?:of|for|in|does|do|on|about)\s+(?:the\s+)?(?:product\s+)?([a-z]{1,8}-?\d+[a-z0-9-]*)\b", low)
     if m and not re.fullmatch(r"(?:p|op|m|step|no|hole|line)-?\d+[a-z0-9-]*", m.group(1)):
         parsed.unknown_product = m.group(1)
+        return
+    # "the water pump", "the door latch": a kind that names one product of the catalog names
+    # that product (two linear actuators: the question names none of them).
+    for kind in sorted(catalog.kinds - _GENERIC_KINDS, key=len, reverse=True):
+        if re.search(rf"(?<![\w-]){re.escape(kind)}(?![\w-])", low):
+            owners = [pid for pid, k in catalog.products.items() if k and k.lower() == kind]
+            if len(owners) == 1:
+                parsed.product = owners[0]
+                parsed.notes.append(f"the product is read from its kind (\"{kind}\": only {owners[0]} is one)")
+            return
+
+
+_GENERIC_KINDS = {"product", "assembly", "unit", "part", "module", "system", "item", "component"}
 
 
 # ---------------------------------------------------------------------------- steps
@@ -422,6 +441,7 @@ def _base_ref(text: str) -> Optional[_Base]:
 
 
 _ROLE_PATTERNS = grammar.roles()
+_PART_NUMBER = re.compile(r"(?<![\w-])p-?\d{2,}(?![\w-])")
 
 _PRODUCTS_LIST = re.compile(
     r"\b(?:which|what|list|name|show|find|any)\b(?:\s+(?:all|the|of\s+the))*\s+products\b"
@@ -505,6 +525,10 @@ def _clean_feature(text: str) -> Optional[str]:
 
 def _feature_after_verb(low: str, parsed: Parsed, catalog: Catalog) -> Optional[str]:
     text = _strip_mentions(low, parsed, catalog)
+    # The passive: "which product is the hydraulic press needed for", "what products is the test rig used on".
+    m = re.search(rf"\b(?:products?|ones?)\s+(?:is|are|was|were|do|does|will)\s+(.+?)\s+{_VERBS}(?:\s+(?:for|on|in|with|by|at|during|to))?\s*$", text)
+    if m:
+        return _clean_feature(m.group(1))
     m = re.search(rf"\b{_VERBS}\b\s+(.*)$", text)
     if m:
         return _clean_feature(m.group(1))
@@ -521,6 +545,19 @@ def _which_step_feature(low: str, parsed: Parsed, catalog: Catalog) -> Optional[
     text = re.sub(r"^where\s+", " ", text.strip())
     text = re.sub(r"\b(?:uses?|used|using|is|are|does|do|done|performed|carried\s+out|happens?|needed|required|needs?|involves?|included?|includes|takes?\s+place|applied|installed|mounted|fitted|inserted|placed|added|go|goes|gets?|put|there|contains?|appears?|occurs?|shows?\s+up|comes?\s+in|enters?|features?|mentioned|listed|consumed)\b", " ", text)
     return _clean_feature(text)
+
+
+def _yesno_subject(low: str, parsed: Parsed, catalog: Catalog) -> Optional[str]:
+    """The operation a yes/no question is about when it names one before its verb ("does the gasket installation use ...")."""
+    from assemplanner.knowledge.qa.names import content_words
+
+    text = _strip_mentions(low, parsed, catalog)
+    m = re.match(rf"^(?:does|do|did|will|would|must|should|can)\s+(.+?)\s+{_VERBS}\b", text)
+    if not m:
+        return None
+    kind = catalog.products.get(parsed.product or "", "")
+    subject = m.group(1).strip()
+    return subject if content_words(subject, set(kind.lower().split())) else None
 
 
 def _yesno_feature(low: str, parsed: Parsed, catalog: Catalog) -> Optional[str]:

@@ -60,6 +60,12 @@ ROLES_QUERY = P + """SELECT ?s ?index ?name ?pn ?role ?g WHERE {
              ap:part ?part . ?part ap:partNumber ?pn }
 } ORDER BY ?index"""
 
+# The products whose steps use a part number (?pn bound, lower case): "which step is p2574 needed for".
+PART_OWNERS_QUERY = P + """SELECT DISTINCT ?pid ?g WHERE {
+  GRAPH ?g { ?prod ap:productId ?pid ; ap:hasStep ?s . ?s ap:hasPartUsage ?u . ?u ap:part ?pt . ?pt ap:partNumber ?num }
+  FILTER(LCASE(STR(?num)) = ?pn)
+}"""
+
 COUNT_QUERY = P + """SELECT (COUNT(DISTINCT ?s) AS ?n) WHERE { GRAPH ?g { ?prod ap:hasStep ?s } }"""
 
 TIMES_QUERY = P + """SELECT ?s ?index ?op ?dur WHERE {
