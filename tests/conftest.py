@@ -31,6 +31,10 @@ for _name in (
 ):
     os.environ.pop(_name, None)
 os.environ["LITELLM_LOCAL_MODEL_COST_MAP"] = "True"
+# A `python -c` child started from the repository root would otherwise import the source tree's
+# assemplanner/ (the current directory comes first on sys.path), which lacks the top-level cli/
+# and the compiled search cores of the installed package: children test the installed one too.
+os.environ["PYTHONSAFEPATH"] = "1"
 
 
 @pytest.fixture(autouse=True)

@@ -128,3 +128,14 @@ def test_qa_exit_codes(kb_dir):
     refused = cli("qa", "DROP ALL", "--kb", str(kb_dir))
     assert refused.returncode == 1 and refused.stdout.strip()
     assert cli("qa", "How many steps does pump pm1 have?", "--kb", str(kb_dir)).returncode == 0
+
+
+def test_a_servers_syntax_error_points_into_the_users_text_too(kb_dir, endpoint):
+    """The remote store declares the vocabulary's prefixes before the user's text on line 1; an error's
+    position is still the user's own, the same as the embedded store gives (issue 14, item 10)."""
+    for q in ("SELECT ?x WHERE { ?x a ap:Product . ?x ap:bogus ?y ?z }", "SELECT * WHERE {\n  ?s ?p }"):
+        local = cli("kb", "query", q, "--kb", str(kb_dir))
+        remote = cli("kb", "query", q, "--endpoint", endpoint)
+        assert local.returncode == remote.returncode == 2 and "Traceback" not in remote.stderr
+        assert "syntax error" in remote.stderr
+        assert remote.stderr.split("syntax error", 1)[1] == local.stderr.split("syntax error", 1)[1]

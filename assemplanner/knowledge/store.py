@@ -921,12 +921,19 @@ class RemoteKnowledgeBase(KnowledgeBase):
 
     def query(self, sparql: str, *, union: bool = True, prefixes: Optional[dict[str, str]] = None,
               allow_service: bool = True) -> QueryResult:
+        text = sparql
         if prefixes:
             declared = sparql.lower()
             head = "".join(f"PREFIX {p}: <{ns}> " for p, ns in prefixes.items() if f"prefix {p}:" not in declared)
-            sparql = head + sparql  # on the first line, so the server's line numbers stay the user's
+            text = head + sparql  # on the first line, so the server's line numbers stay the user's
         accept = "application/sparql-results+json, application/n-triples;q=0.9, text/turtle;q=0.8"
-        data, ctype = self._post(self.query_url, "query", sparql, accept)
+        try:
+            data, ctype = self._post(self.query_url, "query", text, accept)
+        except InputError:
+            # The server counts columns of line 1 in the declarations put before the user's text:
+            # when the embedded parser finds the error too, its position is in the user's own text.
+            _raise_local_syntax_error(sparql, prefixes)
+            raise
         text = data.decode("utf-8")
         stripped = text.lstrip()
         if stripped.startswith("{") and "json" in (ctype or "json"):
@@ -956,6 +963,24 @@ class RemoteKnowledgeBase(KnowledgeBase):
         if fmt in QUAD_FORMATS:
             return ox.serialize(quads, format=_OX_FORMATS[fmt]())
         return _serialize_union(quads, fmt)
+
+
+def _raise_local_syntax_error(sparql: str, prefixes: Optional[dict[str, str]]) -> None:
+    """An InputError at the user's own line:column if pyoxigraph's parser rejects `sparql`.
+
+    A query with SERVICE is left to the server (evaluating it here could reach the network)."""
+    import pyoxigraph as ox
+
+    from assemplanner.knowledge.userquery import tokens
+
+    if any(t.kind == "word" and t.text.upper() == "SERVICE" for t in tokens(sparql)):
+        return
+    try:
+        ox.Store().query(sparql, prefixes=prefixes)  # an empty in-memory store: parsed, nothing to evaluate
+    except SyntaxError as exc:
+        raise InputError(f"SPARQL syntax error: {exc}") from None
+    except Exception:  # noqa: BLE001 - anything else is not a syntax error: the server's message stands
+        return
 
 
 def endpoint_url(base: str, leaf: str) -> str:
