@@ -66,6 +66,7 @@ class Parsed:
     #              | attribute (resolved by the engine: a step's name, or unsupported) | extreme_time
     product: Optional[str] = None  # a catalog product ID
     unknown_product: Optional[str] = None  # as the question writes it ("connector cm99")
+    product_words: Optional[str] = None  # the kind that named the product when its ID is not written ("the hinge")
     step: Optional[StepRef] = None
     role: Optional[str] = None
     feature: Optional[str] = None
@@ -295,11 +296,18 @@ def _find_product(low: str, catalog: Catalog, parsed: Parsed) -> None:
         return
     # "the water pump", "the door latch": a kind that names one product of the catalog names
     # that product (two linear actuators: the question names none of them).
-    for kind in sorted(catalog.kinds - _GENERIC_KINDS, key=len, reverse=True):
-        if re.search(rf"(?<![\w-]){re.escape(kind)}(?![\w-])", low):
-            owners = [pid for pid, k in catalog.products.items() if k and k.lower() == kind]
+    # "The hinge" names the cabinet hinge the same way. A kind word followed by a word that is not
+    # grammar ("the hinge cup") names a part, not the product.
+    follow = r"(?![\w-])(?!\s+(?!(?:" + "|".join(sorted(grammar.generic(), key=len, reverse=True)) + r")\b)[a-z])"
+    kinds = sorted(catalog.kinds - _GENERIC_KINDS, key=len, reverse=True)
+    families = sorted({k.split()[-1] for k in kinds} - _GENERIC_KINDS - set(kinds), key=len, reverse=True)
+    for kind, whole in [(k, True) for k in kinds] + [(f, False) for f in families]:
+        if re.search(rf"(?<![\w-]){re.escape(kind)}{follow}", low):
+            owners = [pid for pid, k in catalog.products.items()
+                      if k and (k.lower() == kind if whole else k.lower().split()[-1] == kind)]
             if len(owners) == 1:
                 parsed.product = owners[0]
+                parsed.product_words = kind
                 parsed.notes.append(f"the product is read from its kind (\"{kind}\": only {owners[0]} is one)")
             return
 
@@ -320,6 +328,8 @@ def _without_product(low: str, parsed: "Parsed", catalog: "Catalog") -> str:
     """The question without its product mention ("before labelling ts3" names the step "labelling")."""
     if not parsed.product:
         return low
+    if parsed.product_words:
+        low = _strip_kind(low, parsed.product_words)
     kind = catalog.products.get(parsed.product, "")
     kinds = "|".join(re.escape(k) for k in {kind, "product"} if k)
     return re.sub(rf"(?:\b(?:the\s+)?(?:{kinds})\s+)?(?<![\w-]){re.escape(parsed.product.lower())}(?![\w-])(?:'s)?", " ", low)
@@ -361,6 +371,13 @@ def _step_ref(low: str) -> Optional[StepRef]:
     elif re.search(r"^\s*(?:is|are)?\s*(?:preceded|before)\b", after):
         rel = "previous"
     return StepRef(ref.kind, ref.value, ref.text, _transitive(rel, text))
+
+
+_ONCE = re.compile(
+    r"^(?:what|which)\b(?:\s+(?:steps?|operations?|tasks?|work|one|ones))?\s+(?:can|could|may|might|will|is\s+allowed\s+to|comes?|is)\s+"
+    r"(?:start|begin|be\s+started|be\s+done|follow|happen|proceed|go\s+ahead|next)\b.*?"
+    r"\b(?:once|as\s+soon\s+as|when)\s+(?:the\s+|a\s+|an\s+)?(.+?)\s+(?:is|are|has\s+been|have\s+been|gets?|got)\s+([a-z-]+)\b"
+)
 
 
 @dataclass
@@ -407,13 +424,18 @@ def _base_ref(text: str) -> Optional[_Base]:
         return _Base("code", f"op {int(m.group(1))}", m.group(0).strip(), m.span())
     # The first or last operation in other words ("what do you do first", "how does it end",
     # "which operation finishes the valve"), unless the question is about steps around another one.
-    if not re.search(r"\b(?:before|after|prior\s+to|following|preceding)\b", text):
+    if not re.search(r"\b(?:before|after|prior\s+to|following|preceding|once|as\s+soon\s+as|until)\b", text):
         last = grammar.pattern("slots", "last").search(text)
         first = grammar.pattern("slots", "first").search(text)
         if last and not first:
             return _Base("last", None, last.group(0).strip(), last.span())
         if first and not last:
             return _Base("index", 1, first.group(0).strip(), first.span())
+    # "What can start once the motor is mounted": the steps after the one named in the clause.
+    m = _ONCE.search(text)
+    if m:
+        phrase = f"{m.group(1)} {m.group(2)}".strip()
+        return _Base("name", phrase, phrase, m.span(), "next")
     # An operation named in words ("the laser marking", "after press-fit"): resolved
     # against the product's outline by the engine.
     m = re.search(
@@ -448,6 +470,7 @@ _PRODUCTS_LIST = re.compile(
     r"|\b(?:which|what|list|name|show|find|any)\b(?:\s+(?:all|the|of\s+the))*\s+product\s+(?:" + grammar.words("verbs", "use") + r"|is|are|gets?)\b"
     r"|\bproducts?\s+(?:that|which|requiring|needing|using|with|involving)\b"
     r"|\bhow\s+many\s+products\b"
+    r"|^(?:what|which)\s+(?:gets|get|is|are)\s+(?:assembled|built|made|put\s+together|produced|mounted|fitted)\s+(?:with|using|on|by)\b"
 )
 # "What is the role of the inspection plate in step 5?", "What role does p60 play in step 5?"
 _PART_ROLE = re.compile(
@@ -492,7 +515,13 @@ def _kind_list(low: str, catalog: Catalog, parsed: Parsed) -> bool:
     return False
 
 
+def _strip_kind(text: str, words: str) -> str:
+    return re.sub(rf"(?:\b(?:of|for|in|by|on)\s+)?(?:\b(?:the|a|an|this|our)\s+)?(?<![\w-]){re.escape(words)}(?![\w-])(?:'s)?", " ", text)
+
+
 def _strip_mentions(text: str, parsed: Parsed, catalog: Catalog) -> str:
+    if parsed.product_words:
+        text = _strip_kind(text, parsed.product_words)
     if parsed.product:
         kind = catalog.products.get(parsed.product, "")
         pid = re.escape(parsed.product.lower())
@@ -513,6 +542,7 @@ def _clean_feature(text: str) -> Optional[str]:
     text = re.sub(r"\b(?:any|some|a|an|the|its|their|at\s+all|ever)\b", " ", text)
     text = re.sub(r"\b(?:step|steps|operation|operations|process|stage|station)\b", " ", text)
     text = re.sub(r"\b(?:to\s+be\s+)?(?:performed|done|carried\s+out|used|required|needed)\b\s*$", " ", text)
+    text = re.sub(r"\s+(?:in|on|for|inside|into|of)\s+(?:it|them|this|that|there)\s*$", " ", text)
     text = re.sub(r"\s+(?:in|for|of|to|on|by|during|with)\s*$", " ", text)
     text = re.sub(r"\s+", " ", text).strip(" ,;:-")
     if not text or len(text) > 80:
@@ -529,9 +559,11 @@ def _feature_after_verb(low: str, parsed: Parsed, catalog: Catalog) -> Optional[
     m = re.search(rf"\b(?:products?|ones?)\s+(?:is|are|was|were|do|does|will)\s+(.+?)\s+{_VERBS}(?:\s+(?:for|on|in|with|by|at|during|to))?\s*$", text)
     if m:
         return _clean_feature(m.group(1))
-    m = re.search(rf"\b{_VERBS}\b\s+(.*)$", text)
-    if m:
-        return _clean_feature(m.group(1))
+    for m in re.finditer(rf"\b{_VERBS}\b\s+", text):
+        rest = text[m.end():]
+        if re.match(rf"{_VERBS}\b", rest):
+            continue  # "what gets assembled with the pin press": the feature follows the last verb
+        return _clean_feature(rest)
     m = re.search(r"\bproducts?\s+(?:with|having)\s+(.*)$", text)
     if m:
         return _clean_feature(m.group(1))
@@ -544,6 +576,7 @@ def _which_step_feature(low: str, parsed: Parsed, catalog: Catalog) -> Optional[
     text = re.sub(r"^(?:(?:in|at|during|on)\s+)?(?:which|what)\s+(?:steps?|operations?|stages?)\s*(?:of\s*)?|^when\s+|^where\s+in\s+", " ", text.strip())
     text = re.sub(r"^where\s+", " ", text.strip())
     text = re.sub(r"\b(?:uses?|used|using|is|are|does|do|done|performed|carried\s+out|happens?|needed|required|needs?|involves?|included?|includes|takes?\s+place|applied|installed|mounted|fitted|inserted|placed|added|go|goes|gets?|put|there|contains?|appears?|occurs?|shows?\s+up|comes?\s+in|enters?|features?|mentioned|listed|consumed)\b", " ", text)
+    text = re.sub(rf"\b{_VERBS}\b", " ", text)  # "which operation consumes item p2168"
     return _clean_feature(text)
 
 
