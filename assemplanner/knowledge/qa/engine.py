@@ -16,7 +16,7 @@ from assemplanner.knowledge import vocab as v
 from assemplanner.knowledge.qa import features, parts, refusals, steps, times
 from assemplanner.knowledge.qa.answer import Answer, Evidence, QueryRun
 from assemplanner.knowledge.qa.facts import NoSuchNeighbour, OutlineStep, ProductRef, StepData, Unanswerable, Usage
-from assemplanner.knowledge.qa.names import content_words, find_step, match_operation
+from assemplanner.knowledge.qa.names import content_words, find_step, match_operation, names_all
 from assemplanner.knowledge.qa.parse import Catalog, parse, Parsed, StepRef
 from assemplanner.knowledge.qa.queries import (
     AFTER_ALL_QUERY, BEFORE_ALL_QUERY, CATALOG_QUERY, node, OUTLINE_QUERY, PART_OWNERS_QUERY, PRED_QUERY, STEP_QUERY, SUCC_QUERY,
@@ -194,7 +194,7 @@ class QAEngine:
             raise Unanswerable(f"{parsed.unknown_product} is not in the knowledge base.")
         elif len(catalog) == 1:
             product = next(iter(catalog.values()))
-        elif owner := self._part_owner(parsed, answer):
+        elif (owner := self._part_owner(parsed, answer)) or (owner := self._operation_owner(parsed, answer)):
             product = catalog[owner]
         elif not catalog:
             raise Unanswerable("The knowledge base is empty: ingest process documents first (assemplanner kb ingest).")
@@ -225,6 +225,27 @@ class QAEngine:
             return owner
         if owners:
             raise Unanswerable(f"{join(sorted(tokens))} is used by {join(sorted(owners, key=natural))}; say which product you mean.")
+        return None
+
+    def _operation_owner(self, parsed: Parsed, answer: Answer) -> Optional[str]:
+        """The one product with a step the question names completely by its operation's words
+        ("what tools are needed for fitting the throttle plate"), or None. Several: the question must say which."""
+        if parsed.intent not in _STEP_INTENTS and not (parsed.step is not None and parsed.step.kind == "name"):
+            return None
+        text = parsed.step.text if parsed.step is not None and parsed.step.kind == "name" else parsed.text
+        owners: dict[str, str] = {}
+        for pid, ref in self.catalog().items():
+            exclude = set(canon(ref.kind).split()) | {pid.lower()}
+            found, words = find_step(text, self.outline(ref, answer), exclude)
+            if found and len({canon(s.operation) for s in found}) == 1 and names_all(words, found[0]):
+                owners[pid] = found[0].operation
+        if len(owners) == 1:
+            pid, op = next(iter(owners.items()))
+            answer.notes.append(f"the question names no product; only {pid} has a step \"{op}\"")
+            return pid
+        if owners:
+            listed = join([f"{pid} ({op})" for pid, op in sorted(owners.items(), key=lambda kv: natural(kv[0]))])
+            raise Unanswerable(f"That operation is a step of {listed}; say which product you mean.")
         return None
 
     def outline(self, product: ProductRef, answer: Answer) -> list[OutlineStep]:

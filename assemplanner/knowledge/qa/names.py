@@ -87,3 +87,9 @@ def find_step(text: str, outline: list[OutlineStep], exclude: set[str] = frozens
     if len({canon(s.operation) for _, s, _ in top}) == 1 and top[0][0][1] < 0.5:
         return [], asked  # one word of a long name ("cylinder" of "Clean cylinder tube") names no step
     return [s for _, s, _ in top], top[0][2]
+
+
+def names_all(words: list[str], step: OutlineStep) -> bool:
+    """Whether the words name every word of the step's operation ("fitting the throttle plate": "Fit throttle plate")."""
+    op_words = [w for w in canon(step.operation).split() if w not in STOP and len(w) > 1]
+    return bool(op_words) and all(any(word_match(a, w) for a in words) for w in op_words)

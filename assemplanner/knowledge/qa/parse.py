@@ -72,6 +72,7 @@ class Parsed:
     feature: Optional[str] = None
     kind_filter: Optional[str] = None  # "which valves need ...": the family asked about
     counted: Optional[str] = None  # what a count question counts: steps | tools | parts
+    span: Optional[tuple[str, int]] = None  # "the first three steps": ("first", 3), for the process intent
     text: str = ""  # the normalised question, lower case, for resolving operation words against a product's steps
     notes: list[str] = field(default_factory=list)
 
@@ -135,6 +136,16 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     if clash:
         parsed.intent = "ambiguous"
         parsed.notes.append(clash)
+        return parsed
+    m = re.search(rf"\b(first|last|final)\s+({_CARD}|\d+)\s+(?:process\s+|assembly\s+)?(?:steps|operations|tasks|stages|ops)\b", low)
+    if m and (_COUNT.search(low) or _DURATION.search(low)):
+        parsed.intent = "several_steps"  # "how long do the first two steps take": not one step, not the total
+        parsed.feature = m.group(0)
+        return parsed
+    if m:
+        n = CARDINALS.get(m.group(2)) or int(m.group(2))
+        parsed.intent = "process"  # "the first two steps of tb8": that part of the process
+        parsed.span = ("first" if m.group(1) == "first" else "last", n)
         return parsed
     parsed.step = _step_ref(_without_product(low, parsed, catalog))
     # An operation named in words ("after the pin part installation") must not steer the
@@ -396,9 +407,12 @@ def _base_ref(text: str) -> Optional[_Base]:
         (r"\b(?:step|process\s+step|stage|task)\s*(?:no\.?|number|#)?\s*(\d+)\b(?!\s*(?:s\b|sec|seconds|mm|%))", "index"),
         (rf"\b(\d+)\s*(?:st|nd|rd|th)\s+{_STEPWORD}\b", "index"),
         (rf"\b{_STEPWORD}\s+({_CARD})\b", "card"),
-        (rf"\b(?:second|2nd)[- ]to[- ]last\s+{_STEPWORD}\b|\bpenultimate\s+{_STEPWORD}\b|\bnext[- ]to[- ]last\s+{_STEPWORD}\b", "penultimate"),
+        (rf"\b(?:second|2nd)[- ]to[- ]last\s+{_STEPWORD}\b|\bpenultimate\s+{_STEPWORD}\b|\bnext[- ]to[- ]last\s+{_STEPWORD}\b"
+         rf"|\b(?:{_STEPWORD}|one)\s+(?:right\s+|just\s+)?before\s+(?:the\s+)?(?:last|final)(?:\s+{_STEPWORD}|\s+one)?\b|\b(?:second|2nd)[- ]to[- ]last\b|\bpenultimate\b", "penultimate"),
         (rf"\b(last|final|concluding|closing)\s+{_STEPWORD}\b|\b{_STEPWORD}\s+(last|at\s+the\s+end)\b", "last"),
         (rf"\b({_ORD})\s+{_STEPWORD}\b|\b{_STEPWORD}\s+({_ORD})\b", "ordinal"),
+        # "what comes second", "which task is third": an ordinal word as the predicate.
+        (rf"^(?:what|which)(?:\s+{_STEPWORD}|\s+one)?\s+(?:comes?|is|happens?|goes|is\s+done|gets\s+done|is\s+performed)\s+(?:in\s+)?({_ORD}|\d+(?:st|nd|rd|th))\b(?!\s+(?:{_STEPWORD}|of\s+all))", "ordinal"),
         (r"\b(?:start|begin)(?:s|ning)?\b.*\b(?:with|by)\b|\bfirst\s+thing\b|\bbegins?\s+with\b", "first"),
         (r"\b(?:ends?|finish(?:es)?)\s+(?:with|by)\b|\blast\s+thing\b", "last_word"),
     ]
@@ -411,8 +425,9 @@ def _base_ref(text: str) -> Optional[_Base]:
         if kind == "card":
             return _Base("index", CARDINALS[m.group(1)], m.group(0).strip(), m.span())
         if kind == "ordinal":
-            word = m.group(1) or m.group(2)
-            return _Base("index", ORDINALS[word], m.group(0).strip(), m.span())
+            word = next(g for g in m.groups() if g)
+            value = ORDINALS[word] if word in ORDINALS else int(re.match(r"\d+", word).group(0))
+            return _Base("index", value, m.group(0).strip(), m.span())
         if kind == "first":
             return _Base("index", 1, m.group(0).strip(), m.span())
         if kind in ("last", "last_word"):

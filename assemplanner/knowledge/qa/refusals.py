@@ -50,4 +50,11 @@ def ambiguous(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     raise Unanswerable(f"This is two questions in one ({what}); ask them one at a time.")
 
 
-HANDLERS = {"rejected": rejected, "unknown": unknown, "unsupported": unsupported, "ambiguous": ambiguous}
+def several_steps(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
+    raise Unanswerable(
+        f"The embedded engine gives the time or count of one step or of the whole product, not of \"{parsed.feature}\"; "
+        "ask for each step."
+    )
+
+
+HANDLERS = {"several_steps": several_steps, "rejected": rejected, "unknown": unknown, "unsupported": unsupported, "ambiguous": ambiguous}

@@ -6,6 +6,7 @@ from typing import TYPE_CHECKING, Any
 
 from assemplanner.knowledge import vocab as v
 from assemplanner.knowledge.qa.answer import Answer, Evidence
+from assemplanner.knowledge.qa.facts import Unanswerable
 from assemplanner.knowledge.qa.parse import Parsed
 from assemplanner.knowledge.qa.queries import node, PROCESS_QUERY
 from assemplanner.knowledge.qa.render import describe
@@ -69,6 +70,15 @@ def process(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         items.append(f"{i}. {st['op']}{parts}")
         answer.evidence.append(Evidence(st["iri"], "ap:operationName", st["op"], doc, st["line"]))
     n = len(items)
+    if parsed.span:
+        end, k = parsed.span
+        if k > n:
+            raise Unanswerable(f"{cap(product.label)} has only {n} step{'s' if n != 1 else ''}.")
+        part = items[:k] if end == "first" else items[n - k:]
+        answer.evidence = answer.evidence[:k] if end == "first" else answer.evidence[n - k:]
+        answer.text = f"The {end} {k} of the {n} steps of {product.label}: " + "; ".join(part) + "."
+        answer.answerable = True
+        return
     answer.text = f"{cap(product.label)} is assembled in {n} step{'s' if n != 1 else ''}: " + "; ".join(items) + "."
     answer.answerable = True
 
