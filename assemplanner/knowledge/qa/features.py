@@ -89,7 +89,7 @@ def products_requiring(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     if not by_product:
         if not feature_known(eng, answer, feature):
             raise Unanswerable(f"The knowledge base does not mention \"{feature}\" in any process.")
-        answer.text = f"No {family} in the knowledge base require {feature}."
+        answer.text = ("No, n" if _asks_yes_no(parsed) else "N") + f"o {family} in the knowledge base require {feature}."
         answer.answerable = True
         return
     items = []
@@ -98,9 +98,15 @@ def products_requiring(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         label = f"{kinds[pid]} {pid}" if kinds[pid] and kinds[pid] != "product" else pid
         items.append(f"{label} (step{'s' if len(idx) > 1 else ''} {', '.join(str(i) for i in idx)})")
     n = len(items)
-    answer.text = f"{n} {family if n != 1 else family.rstrip('s')} require{'s' if n == 1 else ''} {feature}: {join(items)}."
+    answer.text = ("Yes: " if _asks_yes_no(parsed) else "") + (
+        f"{n} {family if n != 1 else family.rstrip('s')} require{'s' if n == 1 else ''} {feature}: {join(items)}.")
     answer.entities["products"] = sorted(by_product, key=natural)
     answer.answerable = True
+
+
+def _asks_yes_no(parsed: Parsed) -> bool:
+    """"Do any products use a nut runner": the answer says yes or no before it lists them."""
+    return re.match(r"^(?:do|does|is|are|will|can|has|have|did)\b", parsed.text) is not None
 
 
 def feature_hits(eng: "QAEngine", answer: Answer, feature: str, product: Optional[ProductRef]) -> list[dict[str, Any]]:
@@ -134,7 +140,7 @@ def feature_hits(eng: "QAEngine", answer: Answer, feature: str, product: Optiona
         seen.add(key)
         hits.append(
             {"pid": pid, "kind": known.kind, "s": row["s"].value, "index": int(row["index"].value),
-             "op": row["op"].value, "how": how}
+             "op": row["op"].value, "how": how, "text": row["text"].value if row.get("text") else ""}
         )
         answer.evidence.append(
             Evidence(row["s"].value, "ap:operationName", row["op"].value, v.document_name_from_graph(row["g"].value))
@@ -150,6 +156,12 @@ def feature_matches(eng: "QAEngine", answer: Answer, feature: str, product: Opti
     """
     hits = feature_hits(eng, answer, feature, product)
     lexical = [h for h in hits if h["how"] != "operation type"]
+    # Where the words stand as the phrase asked ("spring hook", a tool), the same words in another
+    # order ("Hook spring", an operation) are another thing.
+    phrase = phrase_pattern(feature_words(feature))
+    exact = [h for h in lexical if phrase and phrase.search(h["text"])]
+    if exact and len(feature_words(feature)) > 1:
+        return exact
     if lexical:
         return lexical
     typed = [h for h in hits if h["how"] == "operation type"]

@@ -156,7 +156,7 @@ def parse(question: str, catalog: Catalog) -> Parsed:
 
     counted = _counted(low)
     if _PRODUCTS_LIST.search(low) or _kind_list(low, catalog, parsed) or (
-        not parsed.product and not parsed.unknown_product and _WHERE.search(low)
+        not parsed.product and not parsed.unknown_product and (_WHERE.search(low) or _WHAT_USES.search(low))
     ):
         parsed.intent = "products_requiring"
         parsed.feature = _feature_after_verb(low, parsed, catalog)
@@ -313,7 +313,7 @@ def _find_product(low: str, catalog: Catalog, parsed: Parsed) -> None:
     kinds = sorted(catalog.kinds - _GENERIC_KINDS, key=len, reverse=True)
     families = sorted({k.split()[-1] for k in kinds} - _GENERIC_KINDS - set(kinds), key=len, reverse=True)
     for kind, whole in [(k, True) for k in kinds] + [(f, False) for f in families]:
-        if re.search(rf"(?<![\w-]){re.escape(kind)}{follow}", low):
+        if re.search(rf"(?<![\w-])(?<!which )(?<!what )(?<!any )(?<!every )(?<!each )(?<!all )(?<!no ){re.escape(kind)}{follow}", low):
             owners = [pid for pid, k in catalog.products.items()
                       if k and (k.lower() == kind if whole else k.lower().split()[-1] == kind)]
             if len(owners) == 1:
@@ -454,13 +454,17 @@ def _base_ref(text: str) -> Optional[_Base]:
     # An operation named in words ("the laser marking", "after press-fit"): resolved
     # against the product's outline by the engine.
     m = re.search(
-        r"\b(after|before|following|preceding|prior\s+to|follows?|precedes?|succeeds?)\s+(?:the\s+|a\s+|an\s+)?(.+?)"
+        r"\b(after|before|following|preceding|prior\s+to|follows?|precedes?|succeeds?|downstream\s+(?:of|from)|upstream\s+(?:of|from)"
+        r"|(?:depends?|depending|waits?|waiting|rel(?:y|ies|ying))\s+(?:on|upon|for))\s+(?:the\s+|a\s+|an\s+)?(.+?)"
         r"(?:\s+(?:step|operation|process))?(?:\s+(?:of|for|in|on)\s+.*)?$",
         text,
     )
-    if m and m.group(2).strip() and not re.fullmatch(r"(?:it|that|this|them|assembly|which)", m.group(2).strip()):
+    d = re.search(r"^(?:what|which(?:\s+steps?|\s+operations?)?)\s+(?:does|do|did|will)\s+(?:the\s+)?(.+?)\s+(?:depend|rely|wait)\s+(?:on|upon|for)\b", text)
+    if d and not re.fullmatch(r"(?:it|that|this|them|step|operation)", d.group(1).strip()):
+        return _Base("name", d.group(1).strip(), d.group(1).strip(), d.span(1), "previous")  # "what does the gasket install depend on"
+    if m and m.group(2).strip() and not re.fullmatch(r"(?:it|that|this|them|assembly|which|in|on|of|for|at|to)", m.group(2).strip()):
         phrase = m.group(2).strip()
-        rel = "next" if m.group(1) in ("after", "following", "follows", "follow", "succeed", "succeeds") else "previous"
+        rel = "next" if m.group(1) in ("after", "following", "follows", "follow", "succeed", "succeeds") or m.group(1).startswith(("downstream", "depend", "wait", "rel")) else "previous"
         return _Base("name", phrase, phrase, (m.start(), m.end(2)), rel)
     m = re.search(r"\b(?:the|in|during|for|of)\s+((?:[a-z][a-z-]*\s+){0,5}?[a-z][a-z-]*)\s+(?:step|operation)\b", text)
     if m:
@@ -478,13 +482,15 @@ def _base_ref(text: str) -> Optional[_Base]:
 
 
 _ROLE_PATTERNS = grammar.roles()
+# "what uses the spring hook" (no product named): the products and steps that use it.
+_WHAT_USES = re.compile(r"^(?:what|which)\s+(?:" + grammar.words("verbs", "use") + r")\b")
 _PART_NUMBER = re.compile(r"(?<![\w-])p-?\d{2,}(?![\w-])")
 
 _PRODUCTS_LIST = re.compile(
     r"\b(?:which|what|list|name|show|find|any)\b(?:\s+(?:all|the|of\s+the))*\s+products\b"
     r"|\b(?:which|what|list|name|show|find|any)\b(?:\s+(?:all|the|of\s+the))*\s+product\s+(?:" + grammar.words("verbs", "use") + r"|is|are|gets?)\b"
     r"|\bproducts?\s+(?:that|which|requiring|needing|using|with|involving)\b"
-    r"|\bhow\s+many\s+products\b"
+    r"|\bhow\s+many\s+products\b|\b(?:on|in|by|for)\s+any\s+(?:of\s+the\s+)?products?\b|^(?:do|does|is|are)\s+any\s+(?:of\s+the\s+)?products?\b"
     r"|^(?:what|which)\s+(?:gets|get|is|are)\s+(?:assembled|built|made|put\s+together|produced|mounted|fitted)\s+(?:with|using|on|by)\b"
 )
 # "What is the role of the inspection plate in step 5?", "What role does p60 play in step 5?"
@@ -526,6 +532,9 @@ def _kind_list(low: str, catalog: Catalog, parsed: Parsed) -> bool:
         plural = kind + ("es" if kind.endswith(("s", "x", "ch", "sh")) else "s")
         if re.search(rf"\b(?:which|what|list|name|all|any)\s+(?:the\s+|of\s+the\s+)?{re.escape(plural)}\b", low) and re.search(rf"\b(?:{_VERBS}|are|get|is)\b", low):
             parsed.kind_filter = kind
+            return True
+        if not parsed.product and re.search(rf"^(?:which|what)\s+{re.escape(kind)}\s+(?:{_VERBS}|is|gets)\b", low):
+            parsed.kind_filter = kind  # "which actuator uses a torque wrench"
             return True
     return False
 
@@ -570,6 +579,11 @@ def _clean_feature(text: str) -> Optional[str]:
 
 def _feature_after_verb(low: str, parsed: Parsed, catalog: Catalog) -> Optional[str]:
     text = _strip_mentions(low, parsed, catalog)
+    text = re.sub(r"\s*\b(?:on|in|by|for|of)\s+any\s+(?:of\s+the\s+)?(?:products?|ones?)\b", " ", text).strip()
+    text = re.sub(r"^((?:do|does|is|are|will|can|has|have|did)\s+)(?:any|all|some)\s+(?:of\s+the\s+)?(?:products?|ones?)\s+", r"\1", text)
+    m = re.match(rf"^(?:is|are|was|were)\s+(?:there\s+)?(.+?)\s+{_VERBS}\s*$", text)
+    if m:
+        return _clean_feature(m.group(1))  # "is the torque screwdriver used on any product"
     # The passive: "which product is the hydraulic press needed for", "what products is the test rig used on".
     m = re.search(rf"\b(?:products?|ones?)\s+(?:is|are|was|were|do|does|will)\s+(.+?)\s+{_VERBS}(?:\s+(?:for|on|in|with|by|at|during|to))?\s*$", text)
     if m:
