@@ -197,4 +197,15 @@ def which_step(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     answer.answerable = True
 
 
-HANDLERS = {"requires": requires, "products_requiring": products_requiring, "which_step": which_step}
+def catalog(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
+    """"How many products are there", "which products do you know": the catalog."""
+    products = sorted(eng.catalog().values(), key=lambda p: natural(p.id))
+    if not products:
+        raise Unanswerable("The knowledge base is empty: ingest process documents first (assemplanner kb ingest).")
+    n = len(products)
+    answer.entities["products"] = [p.id for p in products]
+    answer.text = f"The knowledge base holds {n} product{'s' if n != 1 else ''}: {join([p.label for p in products])}."
+    answer.answerable = True
+
+
+HANDLERS = {"catalog": catalog, "requires": requires, "products_requiring": products_requiring, "which_step": which_step}

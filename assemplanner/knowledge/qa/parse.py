@@ -155,26 +155,31 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     parsed.role = _role(low)
 
     counted = _counted(low)
-    if _PRODUCTS_LIST.search(low) or _kind_list(low, catalog, parsed) or (
+    if _CATALOG.search(low) and not parsed.product:
+        parsed.intent = "catalog"  # "how many products are there", "which products do you know"
+    elif _PRODUCTS_LIST.search(low) or _kind_list(low, catalog, parsed) or (
         not parsed.product and not parsed.unknown_product and (_WHERE.search(low) or _WHAT_USES.search(low))
     ):
         parsed.intent = "products_requiring"
         parsed.feature = _feature_after_verb(low, parsed, catalog)
+    elif _YESNO.match(low) and parsed.role and parsed.step is not None and (who := _role_subject(low, parsed, catalog)):
+        parsed.intent = "part_role"  # "is p2540 the base part of step 1": the role the document gives it
+        parsed.feature = who
     elif _YESNO.match(low) and (feat := _yesno_feature(low, parsed, catalog)):
         parsed.intent = "requires"
         parsed.feature = feat
         if parsed.step is None and (subject := _yesno_subject(low, parsed, catalog)):
             # "does the installation of the gasket on wp6 use a nut runner": that step, not the whole product.
             parsed.step = StepRef("name", subject, subject)
-    elif (m := _QUANTITY.search(low)) and parsed.step is not None:
+    elif not counted and (m := _QUANTITY.search(low)) and (parsed.step is not None or parsed.product):
         parsed.intent = "quantity"
         parsed.feature = _clean_feature(m.group(1))
     elif _extreme(parsed, parsed.text):
         parsed.intent = "extreme_time"  # "which step takes longest", "the shortest step"
         parsed.step = None
         parsed.feature = "longest" if grammar.has("slots", "longest", parsed.text) else "shortest"
-    elif counted and parsed.step is None:
-        parsed.intent = "count"
+    elif counted and (parsed.step is None or not parsed.step.relation):
+        parsed.intent = "count"  # of a whole product, or of one step ("how many parts go into step 5")
         parsed.counted = counted
     elif _COUNT.search(low) and parsed.step is not None and parsed.step.relation:
         parsed.intent = "count"
@@ -260,7 +265,8 @@ def _extreme(parsed: Parsed, low: str) -> bool:
 def _counted(low: str) -> Optional[str]:
     """What "how many ..." counts, when it counts tools or part numbers of a whole product."""
     m = re.search(r"\b(?:how\s+many|number\s+of|count\s+of)\s+(?:different\s+|distinct\s+|unique\s+|kinds\s+of\s+|types\s+of\s+)?"
-                  r"(tools?|tooling|equipment|instruments?|part\s+numbers?|parts|components|part\s+types)\b", low)
+                  r"(?:(?:pieces|items|kinds|types|sorts)\s+of\s+)?"
+                  r"(tools?|tooling|equipment|instruments?|part\s+numbers?|parts|components|part\s+types|items)\b", low)
     if not m:
         return None
     return "tools" if m.group(1).startswith(("tool", "equip", "instr")) else "parts"
@@ -484,6 +490,10 @@ def _base_ref(text: str) -> Optional[_Base]:
 _ROLE_PATTERNS = grammar.roles()
 # "what uses the spring hook" (no product named): the products and steps that use it.
 _WHAT_USES = re.compile(r"^(?:what|which)\s+(?:" + grammar.words("verbs", "use") + r")\b")
+_CATALOG = re.compile(
+    r"^(?:how\s+many|which|what)\s+(?:different\s+)?products\s+(?:are\s+there|do\s+(?:you|we)\s+(?:know|have)|are\s+(?:in|known|stored|described)|exist|does\s+the\s+knowledge\s+base)"
+    r"|^(?:list|name|show)\s+(?:me\s+)?(?:all\s+)?(?:the\s+)?products\s*(?:in\s+the\s+knowledge\s+base|you\s+know)?$"
+)
 _PART_NUMBER = re.compile(r"(?<![\w-])p-?\d{2,}(?![\w-])")
 
 _PRODUCTS_LIST = re.compile(
@@ -500,7 +510,7 @@ _PART_ROLE = re.compile(
 # "Which step uses the electric screwdriver in cm13?", "When is laser marking done in cm5?"
 _WHICH_STEP = grammar.cue("which_step")
 # "How many positioning springs are installed in step 2?"
-_QUANTITY = re.compile(r"\bhow\s+many\s+(?!steps\b|operations\b|stages\b|products\b|parts\b|tools\b)([a-z][a-z0-9 -]*?)\s+(?:are|is|get|do|does|will)\b")
+_QUANTITY = re.compile(r"\bhow\s+many\s+(?!(?:steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types)\b)([a-z][a-z0-9 -]*?)\s+(?:are|is|get|do|does|will)\b")
 # "Where is part p617 used in hc2?", "Where does the packing tool go?"
 _WHERE = grammar.cue("where")
 _YESNO = grammar.cue("yes_no")
@@ -607,6 +617,13 @@ def _which_step_feature(low: str, parsed: Parsed, catalog: Catalog) -> Optional[
     text = re.sub(r"\b(?:uses?|used|using|is|are|does|do|done|performed|carried\s+out|happens?|needed|required|needs?|involves?|included?|includes|takes?\s+place|applied|installed|mounted|fitted|inserted|placed|added|go|goes|gets?|put|there|contains?|appears?|occurs?|shows?\s+up|comes?\s+in|enters?|features?|mentioned|listed|consumed)\b", " ", text)
     text = re.sub(rf"\b{_VERBS}\b", " ", text)  # "which operation consumes item p2168"
     return _clean_feature(text)
+
+
+def _role_subject(low: str, parsed: Parsed, catalog: Catalog) -> Optional[str]:
+    """The part a yes/no role question is about ("is p2540 the base part ...", "is the latch housing the reference")."""
+    text = _strip_mentions(low, parsed, catalog)
+    m = re.match(r"^(?:is|are|was)\s+(?:the\s+)?(.+?)\s+(?:the|a|an)\s+(?:base|reference|datum|carrier|host|assembly|tooling|product)\b", text)
+    return _clean_feature(m.group(1)) if m else None
 
 
 def _yesno_subject(low: str, parsed: Parsed, catalog: Catalog) -> Optional[str]:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from typing import TYPE_CHECKING
 
 from assemplanner.knowledge import vocab as v
@@ -129,8 +130,13 @@ def part_role(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         if not found:
             sentences.append(f"{cap(head)} does not mention the {name}.")
             continue
+        asked = parsed.role if re.match(r"^(?:is|are|was)\b", parsed.text) and parsed.role else None
         for u in found:
-            if u.role:
+            if u.role and asked:
+                stated = True
+                yes = "Yes" if u.role == asked else "No"
+                sentences.append(f"{yes}: in {head}, the {u.label().removeprefix('the ')} is the {ROLE_NAMES[u.role]}.")
+            elif u.role:
                 stated = True
                 sentences.append(f"In {head}, the {u.label().removeprefix('the ')} is the {ROLE_NAMES[u.role]}.")
             else:
@@ -146,6 +152,8 @@ def quantity(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     sentences = []
     known = False
     wanted = " ".join(stem(w) for w in canon(name).split())
+    if parsed.step is None:
+        return _product_quantity(eng, product, name, wanted, answer)
     for st in eng.targets(parsed, product, answer):
         head = step_head(st, product)
         found = [u for u in st.usages if wanted and " ".join(stem(w) for w in canon(u.name).split()).endswith(wanted)]
@@ -161,6 +169,26 @@ def quantity(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     answer.text = " ".join(sentences)
     answer.answerable = known
 
+
+
+def _product_quantity(eng: "QAEngine", product: ProductRef, name: str, wanted: str, answer: Answer) -> None:
+    """"How many rivets does dl5 use": the quantities of every step that uses the part, added up."""
+    from assemplanner.knowledge.qa.queries import STEP_QUERY
+
+    found = []
+    for o in eng.outline(product, answer):
+        for st in eng.subgraphs(answer, STEP_QUERY, s=node(o.iri)):
+            for u in st.usages:
+                if wanted and " ".join(stem(w) for w in canon(u.name).split()).endswith(wanted):
+                    found.append((st, u))
+    if not found:
+        raise Unanswerable(f"No step of {product.label} names {name}.")
+    if any(u.quantity is None for _, u in found):
+        raise Unanswerable(f"The document of {product.label} does not give the quantity of every {name}.")
+    total = sum(u.quantity for _, u in found)
+    where = join([f"{num(u.quantity)} {u.name}" + (f" {u.number}" if u.number else "") + f" in step {st.index} ({st.operation})" for st, u in found])
+    answer.text = f"{cap(product.label)} uses {num(total)} {name}: {where}."
+    answer.answerable = True
 
 
 def tools_of(eng: "QAEngine", product: ProductRef, answer: Answer) -> tuple[dict[str, list[int]], dict[str, list[int]]]:

@@ -20,9 +20,9 @@ def stem(word: str) -> str:
         return w[:-5]
     if len(w) > 6 and w.endswith("ion") and w[-4] in "ct":  # "inspection" -> "inspect"
         return w[:-3]
-    if len(w) > 5 and w.endswith("ing"):
+    if len(w) > 5 and w.endswith("ing") and re.search(r"[aeiouy]", w[:-3]):  # not "spring", "string"
         w = w[:-3]
-    elif len(w) > 4 and w.endswith("ed"):
+    elif len(w) > 4 and w.endswith("ed") and not w.endswith("eed"):  # not "bleed", "feed"
         w = w[:-2]
     elif len(w) > 4 and w.endswith("ies"):
         return w[:-3] + "y"

@@ -18,6 +18,8 @@ if TYPE_CHECKING:
 
 def count(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     product = eng.product(parsed, answer)
+    if parsed.counted in ("tools", "parts") and parsed.step is not None and not parsed.step.relation:
+        return _count_in_step(eng, parsed, product, answer)
     if parsed.counted == "tools":
         return _count_tools(eng, product, answer)
     if parsed.counted == "parts":
@@ -84,6 +86,23 @@ def _count_parts(eng: "QAEngine", product: ProductRef, answer: Answer) -> None:
         raise Unanswerable(f"The document of {product.label} gives no part numbers.")
     n = len(numbers)
     answer.text = f"{cap(product.label)} uses {n} different part number{'s' if n != 1 else ''}: {join(numbers)}."
+    answer.answerable = True
+
+
+def _count_in_step(eng: "QAEngine", parsed: Parsed, product: ProductRef, answer: Answer) -> None:
+    """"How many parts go into step 5", "how many tools does op 30 need": the step's own, counted."""
+    st = eng.targets(parsed, product, answer)[0]
+    head = cap(step_head(st, product))
+    if parsed.counted == "tools":
+        named = st.tools + [u.label() for u in st.usages if u.role == "tooling"]
+        n = len(named)
+        answer.text = f"{head} uses {n} tool{'s' if n != 1 else ''}" + (f": {join(named)}." if named else ".")
+    else:
+        used = [u for u in st.usages if not u.previous and u.role != "tooling"]
+        n = len(used)
+        pieces = sum(u.quantity if u.quantity is not None else 1 for u in used)
+        extra = f" ({num(pieces)} pieces)" if pieces != n else ""
+        answer.text = f"{head} uses {n} different part{'s' if n != 1 else ''}{extra}" + (f": {join([u.label() for u in used])}." if used else ".")
     answer.answerable = True
 
 
