@@ -19,7 +19,7 @@ from assemplanner.knowledge.qa.facts import NoSuchNeighbour, OutlineStep, Produc
 from assemplanner.knowledge.qa.names import content_words, find_step, match_operation, names_all
 from assemplanner.knowledge.qa.parse import Catalog, parse, Parsed, StepRef
 from assemplanner.knowledge.qa.queries import (
-    AFTER_ALL_QUERY, BEFORE_ALL_QUERY, CATALOG_QUERY, node, OUTLINE_QUERY, PART_OWNERS_QUERY, PRED_QUERY, STEP_QUERY, SUCC_QUERY,
+    AFTER_ALL_QUERY, BEFORE_ALL_QUERY, CATALOG_QUERY, node, PART_ID, OUTLINE_QUERY, PART_OWNERS_QUERY, PRED_QUERY, STEP_QUERY, SUCC_QUERY,
 )
 from assemplanner.knowledge.qa.render import step_evidence
 from assemplanner.knowledge.qa.text import canon, cap, code_number, join, natural
@@ -126,7 +126,8 @@ class QAEngine:
             answer.intent = parsed.intent
             HANDLERS[parsed.intent](self, parsed, answer)
         except Unanswerable as exc:
-            answer.text = exc.text
+            # A refusal names no part: echoing a part number back would read as an answer about it.
+            answer.text = exc.text if exc.answerable else PART_ID.sub("that part", exc.text)
             answer.answerable = exc.answerable
         return answer
 
@@ -224,7 +225,7 @@ class QAEngine:
             answer.notes.append(f"the question names no product; only {owner} uses {join(sorted(tokens))}")
             return owner
         if owners:
-            raise Unanswerable(f"{join(sorted(tokens))} is used by {join(sorted(owners, key=natural))}; say which product you mean.")
+            raise Unanswerable(f"That part is used by {join(sorted(owners, key=natural))}; say which product you mean.")
         return None
 
     def _operation_owner(self, parsed: Parsed, answer: Answer) -> Optional[str]:
