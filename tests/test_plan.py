@@ -120,6 +120,8 @@ CATALOGUE = [{"id": "prv1", "kind": "pressure reducing valve"}, {"id": "cn1", "k
     ("assemble cm3, cycle time 250 s", "cm3", 1, None, 250.0),
     ("three check valves cn2 with a takt time of 2 min", "cn2", 3, None, 120.0),
     ("a dozen prv1 on four stations", "prv1", 12, 4, None),
+    ("assemble cm3, takt 90 s", "cm3", 1, None, 90.0),
+    ("assemble a connector cm3 for a customer", "cm3", 1, None, None),
 ])
 def test_instruction_parsing(text, product, qty, stations, ct):
     inst = parse(text, CATALOGUE)
@@ -134,6 +136,19 @@ def test_instruction_parsing(text, product, qty, stations, ct):
     ("", ["empty"]),
 ])
 def test_ambiguous_and_unknown_products_are_refused_with_candidates(text, words):
+    with pytest.raises(InputError) as err:
+        parse(text, CATALOGUE)
+    for w in words:
+        assert w in str(err.value)
+
+
+@pytest.mark.parametrize("text,words", [
+    ("assemble one prv1 in 100 s", ["'in 100 s' is a time", "cycle time"]),
+    ("assemble prv1 within 2 minutes", ["'within 2 minutes' is a time"]),
+    ("build pressure reducing valves in 100 s", ["'in 100 s' is a time"]),  # never 100 units
+    ("assemble 3 prv1 by 17", ["the number 17"]),
+])
+def test_numbers_the_planner_cannot_place_are_refused_not_ignored(text, words):
     with pytest.raises(InputError) as err:
         parse(text, CATALOGUE)
     for w in words:

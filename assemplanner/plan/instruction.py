@@ -24,9 +24,13 @@ NUMBER_WORDS = {
 _NUM = r"(\d+|" + "|".join(sorted(NUMBER_WORDS, key=len, reverse=True)) + r")"
 _STATIONS = re.compile(rf"\b(?:on|with|using|across|over|in)?\s*{_NUM}\b\s*(?:work\s*)?stations?\b"
                        r"|\bstations?\s*[:=]?\s*(\d+)\b", re.I)
-_CYCLE = re.compile(r"\b(?:cycle|takt)[\s-]*time\s*(?:of|=|:|<=|≤|at\s+most|under|below|within|max(?:imum)?)?\s*"
+_CYCLE = re.compile(r"\b(?:cycle|takt)(?:[\s-]*time)?\s*(?:of|=|:|<=|≤|at\s+most|under|below|within|max(?:imum)?)?\s*"
                     r"(\d+(?:\.\d+)?(?:e[+-]?\d+)?)\s*(s|sec|secs|seconds?|min|mins|minutes?)?\b"
                     r"|\bct\s*[:=]?\s*(\d+(?:\.\d+)?(?:e[+-]?\d+)?)\s*(s|sec|seconds?|min|minutes?)?\b", re.I)
+# A duration the words do not tie to the cycle time ("in 100 s", "within 2 minutes") is refused,
+# never ignored and never read as a quantity: it could mean the cycle time, the flow time or a deadline.
+_LOOSE_TIME = re.compile(rf"\b(?:(?:in|within|under|below|at\s+most|every|per|each|for|by)\s+)?{_NUM}(?:\.\d+)?\s*"
+                         r"(?:s|secs?|seconds?|min|mins|minutes?|h|hrs?|hours?)\b", re.I)
 _QUANTITY = re.compile(rf"\b{_NUM}\b\s*(?:x\s+|units?\b|pieces?\b|pcs\b|items?\b)?", re.I)
 MAX_QUANTITY = 1_000_000
 
@@ -167,10 +171,19 @@ def parse(text: str, catalogue: Sequence[dict[str, Any]], *, stations: Optional[
     # Quantities: the first number left once the product ID, stations and cycle time are gone.
     rest_q = re.sub(rf"\b{re.escape(product)}\b", " ", rest, flags=re.I)
     rest_q = re.sub(r"\ban?\s+(dozen|hundred)\b", r"\1", rest_q, flags=re.I)
+    loose = _LOOSE_TIME.search(rest_q)
+    if loose:
+        raise InputError(f"{loose.group(0).strip()!r} is a time, but the instruction does not say of what; write "
+                         "\"cycle time 100 s\" (or pass --cycle-time) for the time per station", "INSTRUCTION")
     words_qty = None
     m = _QUANTITY.search(rest_q)
     if m:
         words_qty = _number(m.group(1))
+        stray = re.search(r"\b\d+(?:\.\d+)?\b", rest_q[m.end():])
+        if stray:
+            raise InputError(f"the number {stray.group(0)} in the instruction is not a quantity, a station count or "
+                             "a cycle time that the planner can read; say e.g. \"3 units of prv1 on 5 stations, "
+                             "cycle time 250 s\"", "INSTRUCTION")
     inst = Instruction(text=text, product=product, matched=matched,
                        quantity=quantity if quantity is not None else (words_qty or 1),
                        stations=stations if stations is not None else words_stations,
