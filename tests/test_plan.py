@@ -155,6 +155,13 @@ def test_numbers_the_planner_cannot_place_are_refused_not_ignored(text, words):
         assert w in str(err.value)
 
 
+def test_a_blocked_plan_prints_why_and_no_empty_tables(home):
+    r = subprocess.run([CLI, "plan", "assemble one valve with a cycle time of 100 s"], capture_output=True, text=True)
+    assert r.returncode == 1 and "Traceback" not in r.stderr
+    assert "blocked, no cycle time" in r.stdout and "cycle time 0 s" not in r.stdout
+    assert "infeasible" in r.stdout and "nothing to execute" in r.stdout and "Station allocation" not in r.stdout
+
+
 def test_unknown_product_is_exit_2_with_candidates(home):
     r = subprocess.run([CLI, "plan", "assemble the gearbox GB9"], capture_output=True, text=True)
     assert r.returncode == 2 and "GB9" in r.stderr and "prv1" in r.stderr and "Traceback" not in r.stderr

@@ -181,14 +181,35 @@ def _write_json(path: Path, data: Any) -> None:
 
 
 def render(result: dict[str, Any]) -> None:
-    from rich.table import Table
-
     out = console()
     ct = result["cycle_time"] or 0
     status = "[green]complete[/green]" if result["status"] == "complete" else "[red]blocked[/red]"
     opt = "proven optimal" if result["optimal"] else (f"lower bound {result['lower_bound']:g} s" if result["lower_bound"] else "not proven optimal")
+    timing = f"cycle time {ct:g} s, {opt}" if result["cycle_time"] is not None else "no cycle time"
     out.print(f"[bold]{result['product']}[/bold] ({result['product_kind']}) x {result['quantity']}: {status}, "
-              f"cycle time {ct:g} s, {opt}; {len(result['stations'])} stations, {len(result['subtasks'])} subtasks")
+              f"{timing}; {len(result['stations'])} stations, {len(result['subtasks'])} subtasks")
+    if result["stations"]:
+        _print_tables(out, result, ct)
+    for m in result["missing"]:
+        out.print(f"[red]missing[/red] {m['kind']} {m['item']} (steps {', '.join(map(str, m['steps']))}): {m['reason']}")
+    for c in result["conflicts"]:
+        out.print(f"[yellow]conflict[/yellow] {c}")
+    for a in result["assumptions"]:
+        out.print(f"assumption: {a}")
+    if result["quantity"] > 1 and result.get("total_time") is not None:
+        out.print(f"{result['quantity']} units: {result['total_time']:g} s (first unit {result['flow_time']:g} s, then one "
+                  f"every {ct:g} s)")
+    chk = result["check"]
+    if not result["stations"]:
+        out.print("check: nothing to execute (the plan is blocked)")
+        return
+    out.print(f"check: {'valid' if chk['valid'] else 'INVALID'} (Task {int(chk['task'])}, Subtask {chk['subtask']:.0%}, "
+              f"Location {chk['location']:.0%}, Object {chk['object']:.0%})")
+
+
+def _print_tables(out: Any, result: dict[str, Any], ct: float) -> None:
+    from rich.table import Table
+
     width = 24
     table = Table(title="Station allocation", title_justify="left")
     for col, just in (("Station", "right"), ("Steps (in order)", "left"), ("Load (s)", "right"), ("Tools", "left"),
@@ -207,18 +228,6 @@ def render(result: dict[str, Any]) -> None:
         item = s.get("item") or (operations.get(s.get("step"), "-") if s["action"] == "process" else "-")
         sub.add_row(s["id"], str(s["station"]), s["action"], str(item), _where(s), str(s.get("step") or ""))
     out.print(sub)
-    for m in result["missing"]:
-        out.print(f"[red]missing[/red] {m['kind']} {m['item']} (steps {', '.join(map(str, m['steps']))}): {m['reason']}")
-    for c in result["conflicts"]:
-        out.print(f"[yellow]conflict[/yellow] {c}")
-    for a in result["assumptions"]:
-        out.print(f"assumption: {a}")
-    if result["quantity"] > 1 and result.get("total_time") is not None:
-        out.print(f"{result['quantity']} units: {result['total_time']:g} s (first unit {result['flow_time']:g} s, then one "
-                  f"every {ct:g} s)")
-    chk = result["check"]
-    out.print(f"check: {'valid' if chk['valid'] else 'INVALID'} (Task {int(chk['task'])}, Subtask {chk['subtask']:.0%}, "
-              f"Location {chk['location']:.0%}, Object {chk['object']:.0%})")
 
 
 def _where(s: dict[str, Any]) -> str:
