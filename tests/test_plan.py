@@ -178,6 +178,15 @@ def test_cycle_time_infeasible_backtracks_to_more_stations(kb):
     assert [e.arguments.get("max_stations") for e in out.trace if e.tool == "balance"] == [4, 5]
 
 
+def test_a_cycle_time_limit_gives_the_fewest_stations_then_the_shortest_cycle_time(kb):
+    """Under 300 s prv1 needs 5 stations (4 take 308 s); on 5 the proven optimum is 240 s, not
+    the first 5-station plan under the limit (295 s, one station full and the others idle)."""
+    plan = make_plan(Request("prv1, cycle time 300 s"), kb, load_scene()).plan
+    assert plan["status"] == "complete" and plan["check"]["valid"]
+    assert len(plan["stations"]) == 5 and plan["cycle_time"] == 240 and plan["lower_bound"] == 240 and plan["optimal"]
+    assert max(st["load"] for st in plan["stations"]) == 240
+
+
 def test_cycle_time_infeasible_on_the_whole_line_reports_the_bound(kb):
     out = make_plan(Request("prv1", cycle_time=150), kb, load_scene())
     plan = out.plan

@@ -129,6 +129,35 @@ def _ask_knowledge(ctx: Context, args: dict[str, Any]) -> dict[str, Any]:
 # ---------------------------------------------------------------------------- balance
 
 
+def _even_line(problem: Any, stations: int, time_limit: float) -> Any:
+    """The shortest cycle time on exactly `stations` stations (SALBP-2), or None."""
+    import dataclasses
+
+    from assemplanner.balance.solvers import solve
+    from assemplanner.errors import CheckFailed
+
+    fixed = dataclasses.replace(problem, stations=stations, cycle_time=None, max_stations=None)
+    try:
+        fixed.validate()
+        sol = solve(fixed, solver="exact", time_limit=time_limit)
+    except CheckFailed:
+        return None
+    return sol if sol.stations and sol.status in ("optimal", "feasible") else None
+
+
+def _cycle_time_bound(tasks: list[Any], stations: int) -> float:
+    """A lower bound on the cycle time over `stations` stations: the longest task, and the work
+    content shared evenly (rounded up when every time is whole). A station count found under a
+    cycle-time limit (SALBP-1) whose cycle time meets it is optimal in both senses."""
+    import math
+
+    times = [float(t.time) for t in tasks]
+    share = sum(times) / stations
+    if all(t.is_integer() for t in times):
+        share = math.ceil(share - 1e-9)
+    return max(max(times), share)
+
+
 def _balance(ctx: Context, args: dict[str, Any]) -> dict[str, Any]:
     from assemplanner.balance.problem import Problem, Task
     from assemplanner.balance.solvers import solve
@@ -161,7 +190,15 @@ def _balance(ctx: Context, args: dict[str, Any]) -> dict[str, Any]:
     if sol.status == "infeasible" or not sol.stations:
         return {"status": "infeasible", "lower_bound": sol.lower_bound, "objective": sol.objective,
                 "message": sol.message or sol.lower_bound_reason or "no plan meets the constraints"}
-    ct_bound = sol.lower_bound if sol.objective == "salbp2" else None
+    ct_bound = sol.lower_bound if sol.objective == "salbp2" else _cycle_time_bound(tasks, len(sol.stations))
+    if sol.objective == "salbp1" and sol.status == "optimal" and sol.cycle_time > ct_bound + 1e-9 and not note:
+        # Fewest stations under the limit, then the shortest cycle time on them: a SALBP-1 plan
+        # alone may leave one station at the limit and the others idle (295 s where 240 s fits).
+        even = _even_line(problem, len(sol.stations), ctx.time_limit)
+        if even is not None and even.cycle_time <= sol.cycle_time:
+            if even.status == "optimal":
+                ct_bound = even.lower_bound
+            sol.stations, sol.cycle_time, sol.metrics = even.stations, even.cycle_time, even.metrics
     return {
         "status": sol.status,
         "objective": sol.objective,
