@@ -91,6 +91,26 @@ def normalize_op_code(text: str) -> Optional[str]:
     return f"op {m.group(1)}" if m else t
 
 
+def numbers_are_codes(numbers: list[str]) -> bool:
+    """Whether a document's step numbers are operation codes: 10, 20, 30 (or 010, 5, 10, 15), not 1, 2, 3.
+
+    Plants number operations in tens so that one can be put in between later; such numbers are
+    codes, and the steps are numbered by position. Numbers that are not all given, not whole or
+    repeat are no codes (the caller's own checks report them).
+    """
+    raw = [n.strip().rstrip(".") for n in numbers]
+    if not raw or not all(n.isdigit() for n in raw):
+        return False
+    values = [int(n) for n in raw]
+    if len(set(values)) != len(values) or 0 in values:
+        return False
+    if values == list(range(1, len(values) + 1)):
+        return False
+    if any(len(n) > 1 and n.startswith("0") for n in raw):
+        return True  # "010", "0020"
+    return all(v % 10 == 0 for v in values) or (len(values) >= 2 and all(v % 5 == 0 for v in values))
+
+
 def parse_part(item: str) -> PartUsage:
     """'1 O-ring p175', '2x spring p91', 'valve housing p109 (base)', 'O-ring p167' -> PartUsage."""
     text = item.strip().rstrip(".")

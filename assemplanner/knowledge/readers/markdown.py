@@ -21,7 +21,7 @@ import re
 
 from assemplanner.errors import InputError
 from assemplanner.knowledge.model import Product
-from assemplanner.knowledge.readers.tabular import Namer, Row, group_products, map_header
+from assemplanner.knowledge.readers.tabular import Namer, Row, group_products, read_header
 
 NAME = "markdown"
 
@@ -56,17 +56,20 @@ def read(text: str, source: str) -> list[Product]:
         line = lines[i]
         if line.strip().startswith("|") and i + 1 < len(lines) and _SEPARATOR.match(lines[i + 1]):
             headers = _cells(line)
-            mapping = map_header(headers, f"{source}:{i + 1}")
+            header = read_header(headers, f"{source}:{i + 1}")
+            header.where = f"line {i + 1}"
             rows: list[Row] = []
+            records: list[list[str]] = []
             j = i + 2
             while j < len(lines) and lines[j].strip().startswith("|"):
                 cells = _cells(lines[j])
                 if any(c for c in cells):
-                    rows.append(Row(j + 1, {key: cells[k] if k < len(cells) else "" for k, key in mapping.items()}))
+                    rows.append(Row(j + 1, header.cells(cells)))
+                    records.append(cells)
                 j += 1
             if not rows:
                 raise InputError("the step table is empty", f"{source}:{i + 1}")
-            products += group_products(rows, source, namer.table(), f"{source}:{i + 1}")
+            products += group_products(rows, source, namer.table(), f"{source}:{i + 1}", header.notes(records))
             i = j
             continue
         if _SETEXT.match(line) and i > 0 and lines[i - 1].strip() and not lines[i - 1].strip().startswith("|"):

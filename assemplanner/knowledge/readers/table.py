@@ -14,7 +14,7 @@ import io
 
 from assemplanner.errors import InputError
 from assemplanner.knowledge.model import Product
-from assemplanner.knowledge.readers.tabular import Namer, Row, column_key, group_products, is_header, map_header
+from assemplanner.knowledge.readers.tabular import Namer, Row, column_key, group_products, is_header, map_header, read_header
 
 NAME = "table"
 _DELIMITERS = ("\t", ";", ",")
@@ -74,8 +74,10 @@ def read(text: str, source: str) -> list[Product]:
         headers = next(reader)
     except (StopIteration, csv.Error) as exc:
         raise InputError(f"cannot read the header row: {exc}", f"{source}:{start + 1}") from None
-    mapping = map_header(headers, f"{source}:{start + 1}")
+    header = read_header(headers, f"{source}:{start + 1}")
+    header.where = f"line {start + 1}"
     rows: list[Row] = []
+    records: list[list[str]] = []
     try:
         for record in reader:
             line = start + reader.line_num
@@ -86,11 +88,12 @@ def read(text: str, source: str) -> list[Product]:
                     f"row has {len(record)} cells but the header has {len(headers)} (quote cells that contain '{delim}')",
                     f"{source}:{line}",
                 )
-            rows.append(Row(line, {key: record[k] if k < len(record) else "" for k, key in mapping.items()}))
+            rows.append(Row(line, header.cells(record)))
+            records.append(record)
     except csv.Error as exc:
         raise InputError(f"malformed row: {exc}", f"{source}:{start + reader.line_num}") from None
     if not rows:
         raise InputError("the routing sheet has a header but no rows", f"{source}:{start + 1}")
     context = namer.table()
     namer.finish()
-    return group_products(rows, source, context, f"{source}:{start + 1}")
+    return group_products(rows, source, context, f"{source}:{start + 1}", header.notes(records))

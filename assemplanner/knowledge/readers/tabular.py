@@ -30,31 +30,148 @@ from typing import Optional
 from assemplanner.errors import InputError
 from assemplanner.knowledge.model import Product, Step
 from assemplanner.knowledge.optypes import classify
-from assemplanner.knowledge.readers.common import normalize_op_code, parse_part, parse_refs, parse_time, split_list
+from assemplanner.knowledge.readers.common import (
+    normalize_op_code,
+    numbers_are_codes,
+    parse_part,
+    parse_refs,
+    parse_time,
+    split_list,
+)
 from assemplanner.knowledge.readers.naming import clean_kind, product_key, split_name
 
+# The synonym table: each column key and the header names plants give it. Headers are compared
+# after `_normal` (lower case, units and '(s)' dropped, punctuation to spaces, each word singular),
+# so "Tool(s)", "TOOLS" and "tools:" are one name, and "Preceding ops" is "preceding op".
 ALIASES = {
-    "step": ("step", "step no", "no", "nr", "num", "number", "#", "seq", "sequence", "index", "step number"),
-    "op": ("op", "op code", "op no", "op nr", "operation no", "operation number", "operation code", "opcode", "op number"),
-    "operation": ("operation", "operation name", "task", "task name", "activity", "name", "work element", "process", "step name"),
-    "description": ("description", "details", "instruction", "instructions", "work instruction", "remarks", "notes", "desc"),
-    "tools": ("tool", "tools", "equipment", "tooling", "resource", "resources", "tool s"),
-    "parts": ("part", "parts", "material", "materials", "component", "components", "part list", "bom", "part s"),
-    "time": ("time", "duration", "cycle time", "process time", "std time", "standard time", "task time", "seconds", "secs", "sec"),
-    "after": ("after", "predecessor", "predecessors", "preceded by", "depends on", "prerequisites", "prerequisite", "follows", "prev"),
-    "product": ("product", "product id", "model", "assembly", "article", "product no"),
-    "kind": ("type", "product type", "family", "kind", "product family"),
+    "step": ("step", "step no", "step nr", "step #", "step number", "no", "nr", "num", "number", "#", "seq", "seq no",
+             "seq nr", "sequence", "sequence no", "sequence number", "index", "pos", "position", "s no", "sl no",
+             "sr no", "serial no", "line no"),
+    "op": ("op", "op code", "op no", "op nr", "op #", "op number", "op id", "operation no", "operation nr",
+           "operation #", "operation number", "operation code", "operation id", "opcode", "opn", "opn no", "oper no",
+           "work step no"),
+    "operation": ("operation", "operation name", "op name", "task", "task name", "activity", "name", "work element",
+                  "process", "process step", "step name", "work step", "action", "job", "operation title"),
+    "description": ("description", "detail", "instruction", "work instruction", "remark", "note", "desc",
+                    "work content", "work description", "content", "step description", "operation description",
+                    "task description", "explanation", "method", "comment", "what to do", "instruction text"),
+    "tools": ("tool", "equipment", "tooling", "resource", "fixture", "jig", "device", "aid", "tool equipment",
+              "tool and equipment", "tool no", "tool id", "tool used", "equipment used", "machine"),
+    "parts": ("part", "material", "component", "part list", "bom", "part no", "part number", "part used",
+              "material used", "component used", "item used", "material no"),
+    "time": ("time", "duration", "cycle time", "process time", "std time", "standard time", "task time", "second",
+             "sec", "work time", "op time", "operation time", "processing time", "time per unit", "time per piece",
+             "labour time", "labor time", "execution time", "minute", "min", "std min", "standard minute", "t",
+             "t e", "te"),
+    "after": ("after", "predecessor", "preceded by", "preceding", "preceding op", "preceding operation",
+              "preceding step", "predecessor op", "predecessor step", "pred", "depends on", "depend on",
+              "dependency", "prerequisite", "prerequisite op", "follow", "prev", "previous", "previous op",
+              "previous step", "previous operation", "prior", "prior op", "prior step", "after op", "after step",
+              "requires", "required op", "precedence", "must follow", "follows op", "follows step"),
+    "before": ("before", "successor", "successor op", "successor step", "next", "next op", "next step",
+               "next operation", "followed by", "precede", "precedes", "before op", "before step"),
+    "product": ("product", "product id", "model", "assembly", "article", "product no", "product code",
+                "product number", "product name", "model no", "article no", "assembly no"),
+    "kind": ("type", "product type", "family", "kind", "product family", "product kind", "product group",
+             "category", "product category"),
 }
+# What a header that matches no alias is read as when one of its words says so (a header such as
+# "Predecessor ops (codes)" or "Depends on op no."): a predecessor column is never dropped silently.
+_KEY_WORDS = {
+    "after": re.compile(r"^(?:pred|preced|depend|prereq|previous|prior)", re.IGNORECASE),
+    "before": re.compile(r"^(?:successor|succeed)", re.IGNORECASE),
+}
+# A time unit written with the header: "Time (min)", "Time [s]", "Cycle time/s", "Std. time, min", "Time in min".
+_UNIT_WORD = r"(?:s|sec|secs|seconds?|min|mins|minutes?|h|hrs?|hours?)"
+_UNIT = re.compile(
+    rf"\s*(?:[(\[]\s*(?:in\s+)?(?P<a>{_UNIT_WORD})\.?\s*[)\]]|/\s*(?P<b>{_UNIT_WORD})\.?$|,\s*(?P<c>{_UNIT_WORD})\.?$|"
+    rf"\s+in\s+(?P<d>{_UNIT_WORD})\.?$)",
+    re.IGNORECASE,
+)
+_UNIT_HEADERS = {"second": "s", "sec": "s", "minute": "min", "min": "min", "std min": "min", "standard minute": "min"}
+
+
+def _singular(word: str) -> str:
+    if len(word) >= 3 and word.endswith("s") and not word.endswith(("ss", "us", "is")):
+        return word[:-1]
+    return word
+
+
+def _normal(header: str) -> tuple[str, Optional[str]]:
+    """(header as compared with the aliases, the time unit it names or None)."""
+    h = " ".join(header.strip().lower().split())
+    unit = None
+    m = _UNIT.search(h)
+    if m:
+        unit = next(g for g in m.groups() if g)
+        h = h[: m.start()] + " " + h[m.end():]
+    h = re.sub(r"\((?:s|es)\)", "", h)  # "Tool(s)"
+    h = re.sub(r"\([^()]*\)|\[[^\[\]]*\]", " ", h)  # "Predecessors (op no.)": a qualifier
+    h = re.sub(r"[^\w#]+", " ", h).strip()
+    h = " ".join(_singular(w) for w in h.split())
+    if unit:
+        unit = "min" if unit.startswith("m") else "h" if unit.startswith("h") else "s"
+    return h, unit
+
+
+_ALIAS_KEYS = {_normal(name)[0]: key for key, names in ALIASES.items() for name in names}
 
 
 def column_key(header: str) -> Optional[str]:
-    h = header.strip().lower()
-    h = re.sub(r"\((?:s|sec|secs|seconds|min)\)|\[(?:s|sec|min)\]", " ", h)
-    h = re.sub(r"[^\w#]+", " ", h).strip()
-    for key, names in ALIASES.items():
-        if h in names:
+    """The column key a header names (ALIASES), or None."""
+    h, _ = _normal(header)
+    if not h:
+        return None
+    if h in _ALIAS_KEYS:
+        return _ALIAS_KEYS[h]
+    for key, pattern in _KEY_WORDS.items():
+        if any(pattern.match(w) for w in h.split()):
             return key
     return None
+
+
+@dataclass
+class Header:
+    """A step table's header row: which column is read as what, and what is not read."""
+
+    names: list[str]
+    mapping: dict[int, str]  # column index -> key
+    units: dict[str, str] = field(default_factory=dict)  # key -> time unit of the header ("min")
+    where: str = ""
+
+    def cells(self, record: list[str]) -> dict[str, str]:
+        """A row's cells by key; a bare number under 'Time (min)' gets its unit."""
+        out = {}
+        for k, key in self.mapping.items():
+            value = record[k] if k < len(record) else ""
+            unit = self.units.get(key)
+            if unit and unit != "s" and re.fullmatch(r"\s*\d+(?:[.,]\d+)?\s*", value):
+                value = f"{value.strip()} {unit}"
+            out[key] = value
+        return out
+
+    def notes(self, records: list[list[str]]) -> list[str]:
+        """Warnings for the columns that are not read (issue 12: never drop a column silently)."""
+        out = []
+        first: dict[str, int] = {k: i for i, k in sorted(self.mapping.items(), reverse=True)}
+        for i, name in enumerate(self.names):
+            if i in self.mapping:
+                continue
+            label = " ".join(name.split())
+            filled = sum(1 for r in records if i < len(r) and r[i].strip())
+            if not label and not filled:
+                continue
+            what = f"column {i + 1}" + (f" {label!r}" if label else " (no header)")
+            held = f" ({filled} {'cell' if filled == 1 else 'cells'} with values)" if filled else ""
+            key = column_key(name) if label else None
+            if key is not None:
+                other = " ".join(self.names[first[key]].split())
+                out.append(f"{what} of the step table at {self.where} is not read: {other!r} is already the {key} "
+                           f"column{held}")
+            else:
+                out.append(f"{what} of the step table at {self.where} is not read: no column the reader knows"
+                           f"{held}; rename it (e.g. Operation, Description, Tools, Parts, Time, After) to have it read")
+        return out
 
 
 @dataclass
@@ -94,7 +211,8 @@ _SHEET_HINT = (
 )
 
 
-def map_header(headers: list[str], where: str) -> dict[int, str]:
+def read_header(headers: list[str], where: str) -> Header:
+    """The header row of a step table; no operation (or description) column is an error at `where`."""
     mapping = header_keys(headers)
     if "operation" not in mapping.values() and "description" not in mapping.values():
         raise InputError(
@@ -102,7 +220,16 @@ def map_header(headers: list[str], where: str) -> dict[int, str]:
             "expected e.g. 'Operation' or 'Task'",
             where,
         )
-    return mapping
+    units = {}
+    for i, key in mapping.items():
+        unit = _normal(headers[i])[1] or _UNIT_HEADERS.get(_normal(headers[i])[0])
+        if key == "time" and unit:
+            units[key] = unit
+    return Header(list(headers), mapping, units, where)
+
+
+def map_header(headers: list[str], where: str) -> dict[int, str]:
+    return read_header(headers, where).mapping
 
 
 def header_keys(headers: list[str]) -> dict[int, str]:
@@ -120,16 +247,37 @@ def is_header(cells: list[str]) -> bool:
     return bool(keys & {"operation", "description"}) and len(keys) >= 2
 
 
+# "Op 10 Fit relay", "OP20: Wire", "Operation 30 - Test" in an operation cell of a table with no op column.
+_OP_IN_CELL = re.compile(r"^(?:op|operation)\.?\s*(\d+)\s*(?:[:.)\-–—]\s*|\s+)(?P<rest>\S.*)$", re.IGNORECASE)
+
+
 def rows_to_steps(rows: list[Row], source: str, product_id: str) -> list[Step]:
+    """Steps of one product's rows, numbered by the step column, else by position.
+
+    Whether a step (Seq, No.) column holds step numbers or operation codes is decided from the
+    data, as for the numbered layout: 10, 20, 30 (or 010, 020) are operation codes, and then the
+    steps are numbered by position (1, 2, 3) and After names the codes; 1, 2, 3 are step numbers.
+    """
     steps: list[Step] = []
-    has_op = any(r.cells.get("op", "").strip() for r in rows)
-    refs: list[tuple[Step, list[str], Row]] = []
+    in_cell = {}
+    if not any(r.cells.get("op", "").strip() for r in rows):
+        for position, row in enumerate(rows, start=1):
+            m = _OP_IN_CELL.match(row.cells.get("operation", "").strip())
+            if m:
+                in_cell[position] = (m.group(1), m.group("rest"))
+    numbers = [r.cells.get("step", "").strip().rstrip(".") for r in rows]
+    step_codes = not in_cell and not any(r.cells.get("op", "").strip() for r in rows) and numbers_are_codes(numbers)
+    has_op = bool(in_cell) or step_codes or any(r.cells.get("op", "").strip() for r in rows)
+    refs: list[tuple[Step, list[str], Row, str]] = []
     by_code: dict[str, Step] = {}
     code_row: dict[str, Row] = {}
     for position, row in enumerate(rows, start=1):
         c = row.cells
         operation = c.get("operation", "").strip()
         description = c.get("description", "").strip()
+        raw_code = c.get("op", "")
+        if position in in_cell:
+            raw_code, operation = in_cell[position]
         if not operation and description:
             operation, _, description = description.partition(":")
         elif ":" in operation and not description:
@@ -138,12 +286,14 @@ def rows_to_steps(rows: list[Row], source: str, product_id: str) -> list[Step]:
         if not operation:
             raise InputError(f"step {position} of {product_id} has no operation", row.at(source, "operation"))
         index = position
-        if c.get("step", "").strip():
+        if step_codes:
+            raw_code = c["step"]
+        elif c.get("step", "").strip():
             raw = c["step"].strip().rstrip(".")
             if not raw.isdigit():
                 raise InputError(f"step number {raw!r} is not a whole number", row.at(source, "step"))
             index = int(raw)
-        code = normalize_op_code(c.get("op", ""))
+        code = normalize_op_code(raw_code)
         step = Step(
             index=index,
             operation=operation,
@@ -161,35 +311,44 @@ def rows_to_steps(rows: list[Row], source: str, product_id: str) -> list[Step]:
             key = _code_key(code)
             if key in by_code:
                 first = code_row[key]
+                column = "step" if step_codes else "op"
                 raise InputError(
                     f"operation code {code} of {product_id} is given twice (first at {first.at(source).rsplit(':', 1)[-1]}); "
                     "each operation needs its own code",
-                    row.at(source, "op"),
+                    row.at(source, column),
                 )
             by_code[key], code_row[key] = step, row
         steps.append(step)
-        if c.get("after", "").strip():
-            refs.append((step, parse_refs(c["after"], row.at(source, "after")), row))
-    by_index = {str(s.index): s.index for s in steps}
-    for step, items, row in refs:
-        preds = []
+        for key in ("after", "before"):
+            if c.get(key, "").strip():
+                refs.append((step, parse_refs(c[key], row.at(source, key)), row, key))
+    by_index = {str(s.index): s for s in steps}
+    preds: dict[int, list[int]] = {}
+    for step, items, row, key in refs:
         for ref in items:
             if has_op:
                 # In a table with operation codes, After names codes: never a row position.
                 target = by_code.get(_code_key(normalize_op_code(ref) or ref))
                 if target is None:
+                    relation = "comes after" if key == "after" else "comes before"
                     raise InputError(
-                        f"step {step.index} of {product_id} comes after operation {ref}, which does not exist "
-                        f"(After names operation codes; codes here: {_codes(by_code)})",
-                        row.at(source, "after"),
+                        f"step {step.index} of {product_id} {relation} operation {ref}, which does not exist "
+                        f"({'After' if key == 'after' else 'Before'} names operation codes; codes here: {_codes(by_code)})",
+                        row.at(source, key),
                     )
-                preds.append(target.index)
             elif ref in by_index:
-                preds.append(by_index[ref])
+                target = by_index[ref]
             else:
-                raise InputError(f"step {step.index} of {product_id} comes after step {ref}, which does not exist",
-                                 row.at(source, "after"))
-        step.predecessors = preds
+                relation = "comes after" if key == "after" else "comes before"
+                raise InputError(f"step {step.index} of {product_id} {relation} step {ref}, which does not exist",
+                                 row.at(source, key))
+            if key == "after":
+                preds.setdefault(step.index, []).append(target.index)
+            else:
+                preds.setdefault(target.index, []).append(step.index)
+    for step in steps:
+        if step.index in preds:
+            step.predecessors = list(dict.fromkeys(preds[step.index]))
     return steps
 
 
@@ -202,14 +361,56 @@ def _codes(by_code: dict[str, Step]) -> str:
     return ", ".join(codes[:12]) + (" ..." if len(codes) > 12 else "")
 
 
-def group_products(rows: list[Row], source: str, context: Optional[Context], where: str) -> list[Product]:
+# A row that sums the steps up ("Total", "Sum", "Total time:", "Σ"): no step.
+_TOTAL = re.compile(
+    r"^(?:grand\s+|sub-?\s*)?(?:total|sum|summe|gesamt|σ|∑)(?:\s+(?:time|work\s+content|cycle\s+time|duration|"
+    r"seconds?|s|min))?(?:\s*\([^()]*\))?\s*[:=]?$",
+    re.IGNORECASE,
+)
+
+
+def split_totals(rows: list[Row], source: str) -> tuple[list[Row], list[str]]:
+    """(the step rows, notes): a Total row is no step; a total that is not the sum of the times is noted."""
+    steps, totals = [], []
+    for row in rows:
+        labels = [row.cells.get(k, "").strip() for k in ("step", "op", "operation", "description", "product")]
+        if any(_TOTAL.match(v) for v in labels if v):
+            totals.append(row)
+        else:
+            steps.append(row)
+    notes = []
+    for row in totals:
+        where = row.at(source).rsplit("/", 1)[-1]
+        try:
+            total = parse_time(row.cells.get("time", ""), where)
+        except InputError:
+            total = None
+        times = []
+        for r in steps:
+            try:
+                times.append(parse_time(r.cells.get("time", ""), where))
+            except InputError:
+                times.append(None)
+        if total is not None and None not in times and abs(sum(times) - total) > 0.5:
+            notes.append(f"the Total row at {where} says {total:g} s, but the steps' times add up to {sum(times):g} s")
+    return steps, notes
+
+
+def group_products(
+    rows: list[Row], source: str, context: Optional[Context], where: str, notes: Optional[list[str]] = None
+) -> list[Product]:
     """Split rows by their product column (or give them the product named above the table), in first-seen order.
 
     A product cell is split into kind and ID like a heading ('ball valve bv40' -> ball valve, bv40), and
     IDs compare case-insensitively, so 'bv40', 'BV40' and 'ball valve bv40' rows are one product.
-    `where` is the table's header, for the error when nothing names a product.
+    `where` is the table's header, for the error when nothing names a product; `notes` (columns
+    not read, a Total row that disagrees) go to every product of the table. A Total row is no step.
     """
     context = context or Context()
+    rows, total_notes = split_totals(rows, source)
+    table_notes = list(notes or []) + total_notes
+    if not rows:
+        raise InputError("the step table has only a Total row, no steps", where)
     default_key = product_key(context.id) if context.id else None
     groups: dict[str, list[Row]] = {}
     ids: dict[str, str] = {}
@@ -235,7 +436,7 @@ def group_products(rows: list[Row], source: str, context: Optional[Context], whe
     for key, prow in groups.items():
         pid = ids[key]
         is_default = key == default_key
-        notes = list(context.notes) if is_default else []
+        notes = (list(context.notes) if is_default else []) + table_notes
         if unnamed_heading and len(groups) == 1:
             notes.append(
                 f"the heading {context.title or context.id!r} names {context.id}, but the product column names {pid}; "
@@ -348,7 +549,7 @@ class Namer:
 # ---------------------------------------------------------------------------- grids (office tables)
 
 # Cells that list items: a line break inside such a cell separates items like ';' does.
-_LIST_KEYS = {"tools", "parts", "after"}
+_LIST_KEYS = {"tools", "parts", "after", "before"}
 # Columns a merged cell (or a cell left empty under a filled one in a PDF) spans down.
 _SPAN_KEYS = {"product", "kind"}
 
@@ -400,7 +601,8 @@ def grid_products(blocks: list, source: str, namer: Namer) -> list[Product]:
                     ):
                         preamble = tail
                         body = [r for r in body if r < gaps[-1]]
-            mapping = map_header(rows[h], f"{source}:{grid.locate(h, 0)}")
+            header = read_header(rows[h], f"{source}:{grid.locate(h, 0)}")
+            mapping = header.mapping
             step_rows: list[Row] = []
             spans: dict[str, str] = {}
             for r in body:
@@ -408,8 +610,8 @@ def grid_products(blocks: list, source: str, namer: Namer) -> list[Product]:
                 if not any(c.strip() for c in cells):
                     continue
                 values: dict[str, str] = {}
-                for k, key in mapping.items():
-                    value = cells[k].strip() if k < len(cells) else ""
+                for key, value in header.cells(cells).items():
+                    value = value.strip()
                     if key in _LIST_KEYS and "\n" in value and ";" not in value and not grid.wrapped:
                         value = ";".join(value.splitlines())
                     value = " ".join(value.split())
@@ -424,7 +626,9 @@ def grid_products(blocks: list, source: str, namer: Namer) -> list[Product]:
                 )
             if not step_rows:
                 raise InputError("the step table has a header but no rows", f"{source}:{grid.locate(h, 0)}")
-            products += group_products(step_rows, source, namer.table(), f"{source}:{grid.locate(h, 0)}")
+            header.where = grid.locate(h, 0)
+            products += group_products(step_rows, source, namer.table(), f"{source}:{grid.locate(h, 0)}",
+                                       header.notes([rows[r] for r in body]))
             for r in preamble:
                 namer.line(_joined(rows[r]), location=grid.locate(r, 0))
     namer.finish()
