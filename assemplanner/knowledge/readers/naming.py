@@ -45,7 +45,14 @@ _DECORATION = [
     re.compile(r"\bpage\s+\d+(?:\s+of\s+\d+)?", re.IGNORECASE),
     re.compile(r"\b\d{4}-\d{1,2}-\d{1,2}\b|\b\d{1,2}[./]\d{1,2}[./]\d{2,4}\b"),
     re.compile(r"\b(?:draft|final|approved|released|obsolete|copy)\b", re.IGNORECASE),
+    re.compile(r"\b(?:variant|var\.|option|configuration|config|model\s+year)\s*[:#]?\s*\w[\w.]*", re.IGNORECASE),
 ]
+# A rating after a kind ("safety relay, 24 V DC", "room thermostat – 230 V", "valve DN 15, PN 16, IP65"): no kind.
+_RATING = re.compile(
+    r"(?<![\w.])(?:\d+(?:[.,]\d+)?\s*(?:v|kv|mv|a|ma|va|w|kw|hz|khz|bar|mbar|psi|°c|nm|mm|l|ml)(?:\s*(?:ac|dc|ac/dc))?|"
+    r"(?:ac|dc|ac/dc)|ip\s?\d{2}|dn\s?\d+|pn\s?\d+|\d+(?:[.,]\d+)?\s*(?:\"|in|inch))(?![\w/])",
+    re.IGNORECASE,
+)
 _SEGMENTS = re.compile(r"\s+[-–—]+\s+|\s*[–—]+\s*|\s*\|\s*|:\s+|\s+/\s+")
 
 PRODUCT_LABELS = {
@@ -223,8 +230,13 @@ def name_from_label(text: str) -> Optional[tuple[Optional[str], str]]:
 
 
 def clean_kind(text: str) -> Optional[str]:
-    """'Hydraulic Cylinders' -> 'hydraulic cylinders'; articles, markup and document words dropped."""
+    """'Hydraulic Cylinders' -> 'hydraulic cylinders'; articles, markup and document words dropped.
+
+    What follows a comma is decoration ('safety relay, 24 V DC', 'room thermostat, wall mounted'),
+    and so is a rating ('24 V DC', '230 V', 'IP65'): the kind is the first piece that is left.
+    """
     t = _strip_decoration(text)
+    t = next((piece for piece in (_RATING.sub(" ", p) for p in re.split(r"[,;]", t)) if _HAS_LETTER.search(piece)), "")
     t = re.sub(r"[^\w\s/&'-]+", " ", t)
     t = " ".join(t.split())
     prev = None
@@ -264,7 +276,38 @@ def _only_id(text: str) -> bool:
 
 
 def _parse(text: str, allow_numeric: bool) -> Optional[tuple[Optional[str], str, list[str]]]:
-    """(kind, id, notes) of a name; None if it has no ID token."""
+    """(kind, id, notes) of a name; None if it has no ID token.
+
+    Parentheses are decoration ('(rev. C)', '(draft)', '(24 V DC)') unless nothing else gives the
+    kind or the ID: 'HG3 (concealed cabinet hinge)' has the kind in them, 'Concealed cabinet hinge
+    (HG3)' the ID.
+    """
+    parsed = _parse_plain(text, allow_numeric)
+    groups = [g for g in (_strip_decoration(g) for g in re.findall(r"\(([^()]*)\)", text)) if g]
+    if parsed is None:
+        # 'Concealed cabinet hinge (HG3)': the one ID is in the parentheses that end the name.
+        last = [g for g in re.finditer(r"\(([^()]*)\)", text) if _strip_decoration(g.group(1))]
+        if not last or _strip_decoration(text[last[-1].end():]):
+            return None
+        inner = _strip_decoration(last[-1].group(1))
+        if not any(is_id_token(t.group(0)) for t in _TOKEN.finditer(inner)):
+            return None
+        return _parse_plain(f"{text[: last[-1].start()]} — {inner}", allow_numeric)
+    if parsed[0] is None:
+        for g in groups:
+            if not any(is_id_token(t.group(0)) for t in _TOKEN.finditer(g)) and not g.lower() in _ROLE_WORDS:
+                kind = clean_kind(g)
+                if kind:
+                    return kind, parsed[1], parsed[2]
+    return parsed
+
+
+# Parentheses that say what a part does, not what it is.
+_ROLE_WORDS = {"base", "base part", "reference", "assembly", "assembly part", "tooling", "fixture", "left", "right",
+               "lh", "rh", "left-hand", "right-hand", "left hand", "right hand", "spare", "kit", "new", "old"}
+
+
+def _parse_plain(text: str, allow_numeric: bool) -> Optional[tuple[Optional[str], str, list[str]]]:
     s = _strip_decoration(text)
     if not s:
         return None
@@ -286,6 +329,7 @@ def _parse(text: str, allow_numeric: bool) -> Optional[tuple[Optional[str], str,
                 found.append((len(segments) - 1, tokens[-1]))
     if not found:
         return None
+    found.sort(key=lambda f: bool(_RATING.fullmatch(f[1].group(0))))  # 'IP65 relay RK2': RK2 (stable otherwise)
     k, m = found[0]
     pid = m.group(0)
     seg = segments[k]
@@ -300,7 +344,8 @@ def _parse(text: str, allow_numeric: bool) -> Optional[tuple[Optional[str], str,
                 if kind:
                     break
     notes = []
-    others = list(dict.fromkeys(f.group(0) for _, f in found[1:] if product_key(f.group(0)) != product_key(pid)))
+    others = list(dict.fromkeys(f.group(0) for _, f in found[1:] if product_key(f.group(0)) != product_key(pid)
+                                and not _RATING.fullmatch(f.group(0))))
     if others:
         notes.append(f"{text.strip()!r} names {pid} and {', '.join(others)}; read as product {pid}")
     return kind, pid, notes
