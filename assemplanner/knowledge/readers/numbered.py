@@ -20,14 +20,27 @@ import re
 from assemplanner.errors import InputError
 from assemplanner.knowledge.model import Product, Step
 from assemplanner.knowledge.optypes import classify
-from assemplanner.knowledge.readers.common import parse_part, parse_refs, parse_time, split_list
+from assemplanner.knowledge.readers.common import numbers_are_codes, parse_part, parse_refs, parse_time, split_list
 from assemplanner.knowledge.readers.naming import name_from_file, name_line
+from assemplanner.knowledge.readers.prose import _has_words
 
 NAME_HINT = "name the product on a line above its steps, e.g. 'Assembly Process for check valve cn1', '# Ball valve bv40' or 'Product: bv40'"
 
 NAME = "numbered"
 
 STEP = re.compile(r"^\s*(?:step\s+)?(\d+)\s*[.):]\s+(.*\S)\s*$", re.IGNORECASE)
+# "Op 10: Fit base: ...", "OP20 - Wire: ...", "Operation 30 Test: ...": a step with its operation code.
+OP_STEP = re.compile(r"^\s*(?:op|operation)\.?\s*(\d+)\s*(?:[.):\-\u2013\u2014]\s*|\s+)(?=[^\W\d_])(.*\S)\s*$", re.IGNORECASE)
+# A line that starts like a step but is not written as one: "3)Fit", "3 - Fit", "Step 3 Fit", "#3 Fit".
+BROKEN_STEP = re.compile(r"^\s*(?:step\s*|#\s*)?\d+(?:\s*[.):\-\u2013\u2014]|\s)\s*\S|^\s*step\s*\d+", re.IGNORECASE)
+# Lines between a product's name and its first step that are plainly notes, not steps.
+NOTE_LABEL = re.compile(
+    r"^(?:notes?|nb|n\.b|caution|warning|attention|important|hint|remarks?|comments?|safety|ppe|info(?:rmation)?|"
+    r"revision|rev|version|ver|author|written by|prepared by|checked by|approved(?: by)?|released(?: by)?|date|issued?|"
+    r"drawing(?: no)?|dwg(?: no)?|doc(?:ument)?(?: no)?|page|line|station|cell|department|dept|plant|valid from|"
+    r"scope|applies to|reference|ref|standard|product family|family|series|customer|order(?: no)?)\s*\.?\s*[:\-\u2013]\s*\S",
+    re.IGNORECASE,
+)
 FIELD = re.compile(r"(?:(?<=[.;:])|^)\s*(tools?|parts?|time|duration|after|predecessors?)\s*:\s*", re.IGNORECASE)
 
 
@@ -35,11 +48,29 @@ def detect(text: str) -> float:
     lines = [ln for ln in text.splitlines() if ln.strip()]
     if not lines:
         return 0.0
-    steps = sum(1 for ln in lines if STEP.match(ln))
-    headings = sum(1 for ln in lines if not STEP.match(ln) and _strong(ln))
+    steps = sum(1 for ln in lines if _match(ln))
+    headings = sum(1 for ln in lines if not _match(ln) and _strong(ln))
     if not headings:
         return 0.1 if steps else 0.0
     return min(1.0, steps / max(1, len(lines) - headings))
+
+
+def _match(line: str):
+    """(number, body, is an op code) of a step line, or None."""
+    m = STEP.match(line)
+    if m:
+        return int(m.group(1)), m.group(2), False
+    m = OP_STEP.match(line)
+    if m:
+        return int(m.group(1)), m.group(2), True
+    return None
+
+
+def _is_note(line: str) -> bool:
+    """A plain note ('Note: wear gloves.', 'All torques per drawing 4711.', 'Revision: C'), not a step and no junk."""
+    if NOTE_LABEL.match(line):
+        return True
+    return len(line.split()) >= 2 and _has_words(line) and not BROKEN_STEP.match(line)
 
 
 def _strong(line: str):
@@ -50,11 +81,16 @@ def _strong(line: str):
 def read(text: str, source: str) -> list[Product]:
     products: list[Product] = []
     current: Product | None = None
-    pending: list[tuple[int, int, str]] = []  # (line, number, text) of the current product's steps
+    pending: list[tuple[int, int, str, bool]] = []  # (line, number, text, op code) of the current product's steps
 
     def flush() -> None:
         if current is not None:
-            current.steps = [_step(n, body, ln, source) for ln, n, body in pending]
+            # 10, 20, 30 (or 'Op 10: ...') are operation codes, as in a routing sheet: steps by position.
+            codes = any(op for *_, op in pending) or numbers_are_codes([str(n) for _, n, _, _ in pending])
+            current.steps = [_step(k if codes else n, body, ln, source, f"op {n}" if codes else None)
+                             for k, (ln, n, body, _) in enumerate(pending, start=1)]
+            if codes:
+                _codes_to_steps(current, pending, source)
             _resolve_order(current, source)
 
     lines = text.splitlines()
@@ -65,7 +101,7 @@ def read(text: str, source: str) -> list[Product]:
             blank_before = True
             continue
         after_blank, blank_before = blank_before, False
-        m = STEP.match(line)
+        m = _match(line)
         name = None if m else name_line(line)
         if name is not None and not name.strong and not (after_blank and _next_is_step(lines, lineno)):
             name = None  # a plain line with an ID mid-text: part of a step, not a title
@@ -88,10 +124,30 @@ def read(text: str, source: str) -> list[Product]:
         if current is None:
             continue  # a title or preamble before the first product
         if m:
-            pending.append((lineno, int(m.group(1)), m.group(2)))
+            pending.append((lineno, m[0], m[1], m[2]))
         elif pending:
-            ln, n, body = pending[-1]
-            pending[-1] = (ln, n, body + " " + line)
+            if re.fullmatch(r"[\W_]{3,}", line):
+                continue  # a separator line between steps
+            if not _has_words(line):
+                shown = line if len(line) <= 40 else line[:37] + "..."
+                raise InputError(
+                    f"this line has nothing of a step in it (no operation, part, tool or sentence): {shown!r}",
+                    f"{source}:{lineno}",
+                )
+            ln, n, body, op = pending[-1]
+            pending[-1] = (ln, n, body + " " + line, op)
+        elif re.fullmatch(r"[\W_]{3,}", line):
+            continue  # a separator line ('-----', '====')
+        elif BROKEN_STEP.match(line):
+            shown = line if len(line) <= 40 else line[:37] + "..."
+            raise InputError(
+                f"this line starts like a step but is not written as one: {shown!r} "
+                "(expected a number, a '.', ')' or ':' and a space, e.g. '3. Fit cover: ...')",
+                f"{source}:{lineno}",
+            )
+        elif _is_note(line):
+            shown = line if len(line) <= 80 else line[:77] + "..."
+            current.notes.append(f"line {lineno} above the first step is read as a note, not a step: {shown!r}")
         else:
             raise InputError("expected a numbered step such as '1. Install O-ring: ...'", f"{source}:{lineno}")
     flush()
@@ -104,7 +160,7 @@ def read(text: str, source: str) -> list[Product]:
 def _next_is_step(lines: list[str], lineno: int) -> bool:
     for raw in lines[lineno:]:
         if raw.strip():
-            if STEP.match(raw.strip()):
+            if _match(raw.strip()):
                 return True
             name = name_line(raw)
             if name is None or not name.family:  # a 'Product family:' line may come between
@@ -112,7 +168,7 @@ def _next_is_step(lines: list[str], lineno: int) -> bool:
     return False
 
 
-def _step(number: int, body: str, line: int, source: str) -> Step:
+def _step(number: int, body: str, line: int, source: str, code: str | None = None) -> Step:
     where = f"{source}:{line}"
     fields: dict[str, str] = {}
     marks = list(FIELD.finditer(body))
@@ -138,12 +194,36 @@ def _step(number: int, body: str, line: int, source: str) -> Step:
         duration=duration,
         tools=tools,
         parts=parts,
+        op_code=code,
         line=line,
-        text=f"{number}. {body}",
+        text=f"{code[3:] if code else number}. {body}",
     )
     if "after" in fields:
         step.predecessors = [_int_ref(r, where) for r in parse_refs(fields["after"], where)]
     return step
+
+
+def _codes_to_steps(product: Product, pending: list, source: str) -> None:
+    """With operation codes, After names codes: map them to the steps' numbers (never a position)."""
+    by_code: dict[int, int] = {}
+    for step, (ln, n, _, _) in zip(product.steps, pending):
+        if n in by_code:
+            raise InputError(f"operation code {n} of {product.id} is given twice; each operation needs its own code",
+                             f"{source}:{ln}")
+        by_code[n] = step.index
+    for step in product.steps:
+        preds = []
+        for ref in step.predecessors or []:
+            if ref not in by_code:
+                codes = ", ".join(str(c) for c in list(by_code)[:12])
+                raise InputError(
+                    f"step {step.index} of {product.id} comes after operation {ref}, which does not exist "
+                    f"(After names operation codes; codes here: {codes})",
+                    f"{source}:{step.line}",
+                )
+            preds.append(by_code[ref])
+        if step.predecessors is not None:
+            step.predecessors = preds
 
 
 def _int_ref(ref: str, where: str) -> int:
