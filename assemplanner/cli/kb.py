@@ -62,7 +62,12 @@ def ingest(
             products = ", ".join(r.products[:6]) + (f" +{len(r.products) - 6}" if len(r.products) > 6 else "")
             table.add_row(r.name, f"[{style[r.status]}]{r.status}[/]", r.reader, products, str(r.steps or ""), str(r.triples or ""))
         console().print(table)
+        from rich.markup import escape
+
         err = console(stderr=True)
+        for r in results:
+            for w in r.warnings:
+                err.print(f"[yellow]warning:[/] {escape(w)}", markup=True, highlight=False)
         for r in failed:
             err.print(f"[red]error:[/] {r.error}", markup=True, highlight=False)
     if failed:

@@ -39,6 +39,8 @@ class IngestResult:
     steps: int = 0
     triples: int = 0
     error: Optional[str] = None
+    # What the readers noted (a column not read, a note line, a second reading of a name); kb validate shows them too.
+    warnings: list[str] = field(default_factory=list)
 
     def to_dict(self) -> dict[str, Any]:
         return {k: val for k, val in self.__dict__.items() if val not in (None, [], "")}
@@ -196,6 +198,7 @@ def _ingest(kb, paths, fmt, extractor, client, progress) -> list[IngestResult]:
             result.reader = doc.reader
             result.products = [p.id for p in doc.products]
             result.steps = sum(len(p.steps) for p in doc.products)
+            result.warnings = [f"{doc.name}: product {p.id}: {note}" for p in doc.products for note in p.notes]
             result.triples = sum(len(s) for s in graphs.values())
             before = known.get(doc.name)
             restored = [g for g in graphs if g != v.graph_iri(doc.name)]

@@ -146,7 +146,7 @@ def name_line(line: str, heading: bool = False) -> Optional[Name]:
         label = re.sub(r"[.#]", " ", m.group("label").lower())
         label = " ".join(label.split())
         value = m.group("value").strip()
-        if len(_strip_decoration(value).split()) > MAX_TITLE_WORDS or re.search(r"[.!?]\s+\S", value):
+        if len(_strip_decoration(value).split()) > MAX_TITLE_WORDS or re.search(r"[.!?]\s+\S", _strip_decoration(value)):
             return None  # a sentence after a colon: a step's description, not a name
         if value.endswith(".") and not re.search(r"\d", value.split()[-1]):
             return None

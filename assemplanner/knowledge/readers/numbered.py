@@ -162,6 +162,8 @@ def _next_is_step(lines: list[str], lineno: int) -> bool:
         if raw.strip():
             if _match(raw.strip()):
                 return True
+            if re.fullmatch(r"[\W_]{3,}", raw.strip()) or NOTE_LABEL.match(raw.strip()):
+                continue  # a separator or a labelled note line ('Revision: C') may come between
             name = name_line(raw)
             if name is None or not name.family:  # a 'Product family:' line may come between
                 return False

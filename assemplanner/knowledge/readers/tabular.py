@@ -373,7 +373,7 @@ def split_totals(rows: list[Row], source: str) -> tuple[list[Row], list[str]]:
     """(the step rows, notes): a Total row is no step; a total that is not the sum of the times is noted."""
     steps, totals = [], []
     for row in rows:
-        labels = [row.cells.get(k, "").strip() for k in ("step", "op", "operation", "description", "product")]
+        labels = [re.sub(r"[*_`]+", "", row.cells.get(k, "")).strip() for k in ("step", "op", "operation", "description", "product")]
         if any(_TOTAL.match(v) for v in labels if v):
             totals.append(row)
         else:
