@@ -198,6 +198,19 @@ def _bytes(path: Path, data: bytes) -> Path:
     return path
 
 
+@pytest.mark.parametrize("operation,op_type", [
+    ("Insert bimetal strip", "insertion"),  # a strip is a part here, not a stripping operation
+    ("Place sealing strip", "insertion"),
+    ("Strip wire ends", "separation"),
+    ("Stripping the insulation", "separation"),
+    ("Install O-ring", "oring_fitting"),
+])
+def test_operation_types_follow_what_is_done(operation, op_type):
+    from assemplanner.knowledge.optypes import classify
+
+    assert classify(operation) == op_type
+
+
 def test_knowledge_base_extends_the_operation_type_table(tmp_path):
     from assemplanner.knowledge.ingest import ingest_paths
     from assemplanner.knowledge.store import LocalKnowledgeBase
