@@ -120,6 +120,8 @@ CATALOGUE = [{"id": "prv1", "kind": "pressure reducing valve"}, {"id": "cn1", "k
     ("assemble cm3, cycle time 250 s", "cm3", 1, None, 250.0),
     ("three check valves cn2 with a takt time of 2 min", "cn2", 3, None, 120.0),
     ("a dozen prv1 on four stations", "prv1", 12, 4, None),
+    ("assemble cm3, takt 90 s", "cm3", 1, None, 90.0),
+    ("assemble a connector cm3 for a customer", "cm3", 1, None, None),
 ])
 def test_instruction_parsing(text, product, qty, stations, ct):
     inst = parse(text, CATALOGUE)
@@ -140,6 +142,26 @@ def test_ambiguous_and_unknown_products_are_refused_with_candidates(text, words)
         assert w in str(err.value)
 
 
+@pytest.mark.parametrize("text,words", [
+    ("assemble one prv1 in 100 s", ["'in 100 s' is a time", "cycle time"]),
+    ("assemble prv1 within 2 minutes", ["'within 2 minutes' is a time"]),
+    ("build pressure reducing valves in 100 s", ["'in 100 s' is a time"]),  # never 100 units
+    ("assemble 3 prv1 by 17", ["the number 17"]),
+])
+def test_numbers_the_planner_cannot_place_are_refused_not_ignored(text, words):
+    with pytest.raises(InputError) as err:
+        parse(text, CATALOGUE)
+    for w in words:
+        assert w in str(err.value)
+
+
+def test_a_blocked_plan_prints_why_and_no_empty_tables(home):
+    r = subprocess.run([CLI, "plan", "assemble one valve with a cycle time of 100 s"], capture_output=True, text=True)
+    assert r.returncode == 1 and "Traceback" not in r.stderr
+    assert "blocked, no cycle time" in r.stdout and "cycle time 0 s" not in r.stdout
+    assert "infeasible" in r.stdout and "nothing to execute" in r.stdout and "Station allocation" not in r.stdout
+
+
 def test_unknown_product_is_exit_2_with_candidates(home):
     r = subprocess.run([CLI, "plan", "assemble the gearbox GB9"], capture_output=True, text=True)
     assert r.returncode == 2 and "GB9" in r.stderr and "prv1" in r.stderr and "Traceback" not in r.stderr
@@ -154,6 +176,15 @@ def test_cycle_time_infeasible_backtracks_to_more_stations(kb):
     assert plan["status"] == "complete" and len(plan["stations"]) == 5 and plan["cycle_time"] <= 250
     assert any("backtracked" in c for c in plan["conflicts"])
     assert [e.arguments.get("max_stations") for e in out.trace if e.tool == "balance"] == [4, 5]
+
+
+def test_a_cycle_time_limit_gives_the_fewest_stations_then_the_shortest_cycle_time(kb):
+    """Under 300 s prv1 needs 5 stations (4 take 308 s); on 5 the proven optimum is 240 s, not
+    the first 5-station plan under the limit (295 s, one station full and the others idle)."""
+    plan = make_plan(Request("prv1, cycle time 300 s"), kb, load_scene()).plan
+    assert plan["status"] == "complete" and plan["check"]["valid"]
+    assert len(plan["stations"]) == 5 and plan["cycle_time"] == 240 and plan["lower_bound"] == 240 and plan["optimal"]
+    assert max(st["load"] for st in plan["stations"]) == 240
 
 
 def test_cycle_time_infeasible_on_the_whole_line_reports_the_bound(kb):
