@@ -368,3 +368,36 @@ def test_header_row_below_a_title_block_total_row_and_blank_rows(tmp_path):
 def test_a_successor_column_gives_the_same_precedence(tmp_path):
     p = one(write(tmp_path / "pm1.csv", "Op,Operation,Successors\n10,A,20; 30\n20,B,40\n30,C,40\n40,D,\n"))
     assert sorted(p.precedence()) == [(1, 2), (1, 3), (2, 4), (3, 4)]
+
+
+# ---------------------------------------------------------------------------- title rows and document numbers
+
+
+def test_a_long_decorated_title_row_names_the_product(tmp_path):
+    rows = [["Routing sheet - miniature circuit breaker MCB6 (line 3, rev. 2)"], [],
+            ["Op", "Operation", "Time (s)"], [10, "Fit contact", 12], [20, "Close case", 8]]
+    for name in ("mcb6_routing.xlsx", "line3_routing.xlsx", "routing.xlsx"):
+        p = one(write_xlsx(tmp_path / name, rows))
+        assert (p.id, p.kind) == ("MCB6", "miniature circuit breaker"), name
+
+
+@pytest.mark.parametrize(
+    "heading",
+    ["# Work instruction WI-114: espresso portafilter EX8 (rev. B)", "Work instruction WI-114 for espresso portafilter EX8",
+     "# SOP-0042 Espresso portafilter EX8"],
+)
+def test_a_document_number_is_not_the_product(tmp_path, heading):
+    for name in ("WI-114_portafilter.md", "work.md"):
+        p = one(write(tmp_path / name, f"{heading}\n\n| Operation | Time |\n|---|---|\n| Fit basket | 5 |\n"))
+        assert (p.id, p.kind, p.notes) == ("EX8", "espresso portafilter", []), (name, p.notes)
+
+
+def test_a_document_number_in_the_file_name_names_no_product(tmp_path):
+    path = write(tmp_path / "WI-114_portafilter.csv", "Operation,Time\nFit basket,5\n")
+    with pytest.raises(InputError, match="no product"):
+        read_document(path)
+
+
+def test_a_line_with_an_id_not_read_as_a_name_is_noted_when_the_file_name_names_the_product(tmp_path):
+    p = one(write(tmp_path / "hc2.csv", "Checked against HC3 drawings, lot 5.\nOperation,Time\nFit seal,5\n"))
+    assert p.id == "hc2" and len(p.notes) == 1 and "HC3" in p.notes[0] and "file name" in p.notes[0]

@@ -32,6 +32,10 @@ _MEASURE = re.compile(
     re.IGNORECASE,
 )
 _REVISION_TOKEN = re.compile(r"^(?:rev|revision|ver)\.?\d[\w.]*$", re.IGNORECASE)
+# A place or a part of a document written as one token ("line3", "station12", "step4"): no product ID.
+_PLACE_TOKEN = re.compile(r"^(?:line|station|cell|step|page|sheet|table|fig|figure|section|chapter)\d+$", re.IGNORECASE)
+# A document's own number ("WI-114", "SOP-0042", "DOC-7"): a product ID only when nothing else is one.
+_DOC_NUMBER = re.compile(r"^(?:wi|sop|doc|qp|ai|aa|pi|ws|ps|frm|form|dwg|drw|ecn|eco)-\d[\w.-]*$", re.IGNORECASE)
 # A word before a token that makes it something else than a product ID ("step 10", "ISO 9001", "page 2").
 _NOT_BEFORE = {
     "step", "op", "operation", "page", "section", "chapter", "figure", "fig", "table", "appendix", "annex", "rev",
@@ -113,6 +117,7 @@ def is_id_token(token: str) -> bool:
         and bool(_HAS_LETTER.search(token))
         and not _MEASURE.match(token)
         and not _REVISION_TOKEN.match(token)
+        and not _PLACE_TOKEN.match(token)
     )
 
 
@@ -170,7 +175,7 @@ def name_line(line: str, heading: bool = False) -> Optional[Name]:
     if m and len(s) > m.end():
         s, strong, allow_numeric = s[m.end():], True, True
     if not strong:
-        words = s.split()
+        words = _strip_decoration(s).split()  # "Circuit breaker MCB6 (line 3, rev. 2)": the parentheses are no words
         if (len(words) > MAX_TITLE_WORDS or re.search(r"[.,;!?]$", s) or re.search(r"[|\t:]", s)
                 or re.match(r"^\d+\s*[.)]\s", s)):
             return None
@@ -214,6 +219,8 @@ def name_from_label(text: str) -> Optional[tuple[Optional[str], str]]:
     text = text.strip()
     if not text or _DEFAULT_NAMES.match(text):
         return None
+    if _DOC_NUMBER.match(text):
+        return None  # 'WI-114.docx': the document's number
     if "_" not in text and _TOKEN.fullmatch(text) and (is_id_token(text) or text.isdigit()):
         pieces = text.split("-")
         ids = [p for p in pieces if is_id_token(p)]
@@ -222,6 +229,8 @@ def name_from_label(text: str) -> Optional[tuple[Optional[str], str]]:
         return None, text
     spaced = re.sub(r"[_\s]+", " ", text)
     parsed = _parse(spaced, allow_numeric=False)
+    if parsed is not None and _DOC_NUMBER.match(parsed[1]):
+        return None  # 'WI-114_portafilter.docx' is the document's number, not a product
     if parsed is None and "-" in spaced:
         parsed = _parse(re.sub(r"-", " ", spaced), allow_numeric=False)
     if parsed is None:
@@ -236,6 +245,8 @@ def clean_kind(text: str) -> Optional[str]:
     and so is a rating ('24 V DC', '230 V', 'IP65'): the kind is the first piece that is left.
     """
     t = _strip_decoration(text)
+    t = " ".join(w for w in t.split() if not _DOC_NUMBER.match(w.strip(",;:")))
+    t = _DOC_PREFIX.sub("", t)  # "Work instruction WI-114 for ball valve" once the number is out
     t = next((piece for piece in (_RATING.sub(" ", p) for p in re.split(r"[,;]", t)) if _HAS_LETTER.search(piece)), "")
     t = re.sub(r"[^\w\s/&'-]+", " ", t)
     t = " ".join(t.split())
@@ -329,7 +340,8 @@ def _parse_plain(text: str, allow_numeric: bool) -> Optional[tuple[Optional[str]
                 found.append((len(segments) - 1, tokens[-1]))
     if not found:
         return None
-    found.sort(key=lambda f: bool(_RATING.fullmatch(f[1].group(0))))  # 'IP65 relay RK2': RK2 (stable otherwise)
+    # 'IP65 relay RK2', 'SOP-0042 Ball valve bv40': the rating or the document number is not the product (stable otherwise).
+    found.sort(key=lambda f: bool(_RATING.fullmatch(f[1].group(0)) or _DOC_NUMBER.match(f[1].group(0))))
     k, m = found[0]
     pid = m.group(0)
     seg = segments[k]
@@ -345,7 +357,7 @@ def _parse_plain(text: str, allow_numeric: bool) -> Optional[tuple[Optional[str]
                     break
     notes = []
     others = list(dict.fromkeys(f.group(0) for _, f in found[1:] if product_key(f.group(0)) != product_key(pid)
-                                and not _RATING.fullmatch(f.group(0))))
+                                and not _RATING.fullmatch(f.group(0)) and not _DOC_NUMBER.match(f.group(0))))
     if others:
         notes.append(f"{text.strip()!r} names {pid} and {', '.join(others)}; read as product {pid}")
     return kind, pid, notes

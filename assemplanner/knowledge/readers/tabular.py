@@ -491,6 +491,7 @@ class Namer:
         name = name_line(text, heading=heading)
         if name is None:
             self.seen_text = True
+            self._unread_id(text, line, location)
             if self.weak is not None and not self.weak_opens:
                 self.weak = None
             return
@@ -518,6 +519,16 @@ class Namer:
         self.seen_text = True
 
     weak_opens = False
+    unread: Optional[tuple[str, str, str]] = None  # (line, where, ID token) of a line with an ID not read as a name
+
+    def _unread_id(self, text: str, line: Optional[int], location: Optional[str]) -> None:
+        from assemplanner.knowledge.readers.naming import _TOKEN, _strip_decoration, is_id_token
+
+        bare = _strip_decoration(re.sub(r"^#+\s*|[*`]+", "", text.strip()))
+        if self.unread is None and len(bare.split()) <= 12:
+            token = next((t.group(0) for t in _TOKEN.finditer(bare) if is_id_token(t.group(0))), None)
+            if token:
+                self.unread = (" ".join(text.split()), str(location or f"line {line}" if (location or line) else ""), token)
 
     def table(self) -> Optional[Context]:
         """The product context of the table that starts here."""
@@ -529,6 +540,13 @@ class Namer:
             ctx = self.strong
         else:
             ctx = self.fallback
+            if ctx is not None and self.unread is not None:
+                # Two readings: a line above the table holds an ID, but the file name named the product.
+                text, where, token = self.unread
+                ctx = Context(**{**ctx.__dict__, "notes": list(ctx.notes) + [
+                    f"{text!r} ({where}) holds {token} but was not read as the product's name; "
+                    f"the file name names product {ctx.id}"]})
+        self.unread = None
         if ctx is not None and self.family:
             ctx = Context(**{**ctx.__dict__, "kind": self.family, "notes": list(ctx.notes)})
         self.used = True
