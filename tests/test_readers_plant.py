@@ -401,3 +401,33 @@ def test_a_document_number_in_the_file_name_names_no_product(tmp_path):
 def test_a_line_with_an_id_not_read_as_a_name_is_noted_when_the_file_name_names_the_product(tmp_path):
     p = one(write(tmp_path / "hc2.csv", "Checked against HC3 drawings, lot 5.\nOperation,Time\nFit seal,5\n"))
     assert p.id == "hc2" and len(p.notes) == 1 and "HC3" in p.notes[0] and "file name" in p.notes[0]
+
+
+# ---------------------------------------------------------------------------- more layouts of each kind
+
+
+def test_a_markdown_table_without_outer_pipes(tmp_path):
+    p = one(write(tmp_path / "pm9.md", "# Pump PM9\n\nOp | Operation | Time [s] | After\n---|---|---|---\n"
+                                        "10 | Fit | 5 |\n20 | Wire | 6 | 10\n\nSome closing words.\n"))
+    assert graph(p) == ("pm9", [(1, "op 10", "Fit", 5, ()), (2, "op 20", "Wire", 6, ())], [(1, 2)])
+
+
+def test_numbered_steps_with_a_dash_and_a_total_line(tmp_path):
+    p = one(write(tmp_path / "pm11.txt", "Pump PM11\n\n1) Fit base – fit the base plate. Tool: hand. Time: 5 s.\n\n"
+                                          "2) Wire - connect the wires. Time: 6 s.\n\nTotal: 11 s\n"))
+    assert [(s.operation, s.description) for s in p.steps] == [("Fit base", "fit the base plate."), ("Wire", "connect the wires.")]
+    assert [s.duration for s in p.steps] == [5, 6] and p.notes == []
+    wrong = one(write(tmp_path / "pm12.txt", "Pump PM12\n\n1. Fit base: x. Time: 5 s\n2. Wire: y. Time: 6 s\nTotal time: 12 s\n"))
+    assert len(wrong.steps) == 2 and "12 s" in wrong.notes[0] and "11 s" in wrong.notes[0]
+
+
+def test_qty_and_part_name_columns_go_with_the_part_numbers(tmp_path):
+    p = one(write(tmp_path / "pm8.csv", "Product,Step,Operation,Part no.,Part description,Qty,Time\n"
+                                        "pm8,1,Fit,p12,O-ring,2,5\npm8,2,Wire,p13;4711-001,cable;plug,1;2,6\npm8,3,Test,,,,7\n"))
+    assert [[(u.name, u.part_number, u.quantity) for u in s.parts] for s in p.steps] == [
+        [("O-ring", "p12", 2)], [("cable", "p13", 1), ("plug", "4711-001", 2)], []]
+    assert p.notes == []
+    bad = write(tmp_path / "pm9.csv", "Operation,Part no.,Qty\nFit,p12;p13,2\n")
+    with pytest.raises(InputError, match="1 quantities for 2 parts") as err:
+        read_document(bad)
+    assert err.value.where == f"{bad}:2"

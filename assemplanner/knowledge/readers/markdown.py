@@ -29,10 +29,22 @@ _SEPARATOR = re.compile(r"^\s*\|?\s*:?-{2,}:?\s*(\|\s*:?-{2,}:?\s*)*\|?\s*$")
 _SETEXT = re.compile(r"^\s*(?:=+|-+)\s*$")
 
 
+def _table_start(line: str, next_line: str) -> bool:
+    """A header row over a separator row; the outer pipes are optional ('Op | Operation | Time' over '---|---|---')."""
+    if not _SEPARATOR.match(next_line) or "|" not in line:
+        return False
+    return line.strip().startswith("|") or "|" in next_line and len(_cells(line)) == len(_cells(next_line))
+
+
+def _is_row(line: str, width: int) -> bool:
+    s = line.strip()
+    return s.startswith("|") or (bool(s) and "|" in s and len(_cells(s)) >= min(2, width))
+
+
 def detect(text: str) -> float:
     lines = text.splitlines()
     for a, b in zip(lines, lines[1:]):
-        if a.strip().startswith("|") and _SEPARATOR.match(b):
+        if _table_start(a, b):
             return 0.9
     return 0.0
 
@@ -54,14 +66,14 @@ def read(text: str, source: str) -> list[Product]:
     i = 0
     while i < len(lines):
         line = lines[i]
-        if line.strip().startswith("|") and i + 1 < len(lines) and _SEPARATOR.match(lines[i + 1]):
+        if i + 1 < len(lines) and _table_start(line, lines[i + 1]):
             headers = _cells(line)
             header = read_header(headers, f"{source}:{i + 1}")
             header.where = f"line {i + 1}"
             rows: list[Row] = []
             records: list[list[str]] = []
             j = i + 2
-            while j < len(lines) and lines[j].strip().startswith("|"):
+            while j < len(lines) and _is_row(lines[j], len(headers)):
                 cells = _cells(lines[j])
                 if any(c for c in cells):
                     rows.append(Row(j + 1, header.cells(cells)))
@@ -72,7 +84,7 @@ def read(text: str, source: str) -> list[Product]:
             products += group_products(rows, source, namer.table(), f"{source}:{i + 1}", header.notes(records))
             i = j
             continue
-        if _SETEXT.match(line) and i > 0 and lines[i - 1].strip() and not lines[i - 1].strip().startswith("|"):
+        if _SETEXT.match(line) and i > 0 and lines[i - 1].strip() and "|" not in lines[i - 1]:
             i += 1  # the underline of a heading already read below
             continue
         setext = i + 1 < len(lines) and bool(lines[i + 1].strip()) and bool(_SETEXT.match(lines[i + 1]))

@@ -33,6 +33,9 @@ STEP = re.compile(r"^\s*(?:step\s+)?(\d+)\s*[.):]\s+(.*\S)\s*$", re.IGNORECASE)
 OP_STEP = re.compile(r"^\s*(?:op|operation)\.?\s*(\d+)\s*(?:[.):\-\u2013\u2014]\s*|\s+)(?=[^\W\d_])(.*\S)\s*$", re.IGNORECASE)
 # A line that starts like a step but is not written as one: "3)Fit", "3 - Fit", "Step 3 Fit", "#3 Fit".
 BROKEN_STEP = re.compile(r"^\s*(?:step\s*|#\s*)?\d+(?:\s*[.):\-\u2013\u2014]|\s)\s*\S|^\s*step\s*\d+", re.IGNORECASE)
+# "Total: 245 s", "Total time 4 min", "Sum: 245 s": the steps added up, no step.
+TOTAL = re.compile(r"^(?:grand\s+)?(?:total|sum)(?:\s+(?:time|work\s+content|cycle\s+time|duration))?\s*[:=]?\s*"
+                   r"(\d[\d.,:]*\s*(?:s|sec|secs|seconds?|min|mins|minutes?|h|hours?)?)\.?$", re.IGNORECASE)
 # Lines between a product's name and its first step that are plainly notes, not steps.
 NOTE_LABEL = re.compile(
     r"^(?:notes?|nb|n\.b|caution|warning|attention|important|hint|remarks?|comments?|safety|ppe|info(?:rmation)?|"
@@ -125,6 +128,10 @@ def read(text: str, source: str) -> list[Product]:
             continue  # a title or preamble before the first product
         if m:
             pending.append((lineno, m[0], m[1], m[2]))
+        elif TOTAL.match(line):
+            total = _total_note(line, lineno, pending, source)
+            if total:
+                current.notes.append(total)
         elif pending:
             if re.fullmatch(r"[\W_]{3,}", line):
                 continue  # a separator line between steps
@@ -181,6 +188,11 @@ def _step(number: int, body: str, line: int, source: str, code: str | None = Non
         key = {"duration": "time", "predecessor": "after"}.get(key, key)
         fields[key] = body[m.end():end].strip().rstrip(".").strip()
     operation, _, description = head.partition(":")
+    if not description:
+        # "Fit base – fit the base plate.": a dash between two words also ends the operation.
+        dash = re.search(r"\s+[-\u2013\u2014]+\s+", head)
+        if dash and dash.start() > 0:
+            operation, description = head[: dash.start()], head[dash.end():]
     operation = operation.strip().rstrip(".")
     description = description.strip()
     if not operation:
@@ -203,6 +215,20 @@ def _step(number: int, body: str, line: int, source: str, code: str | None = Non
     if "after" in fields:
         step.predecessors = [_int_ref(r, where) for r in parse_refs(fields["after"], where)]
     return step
+
+
+def _total_note(line: str, lineno: int, pending: list, source: str):
+    """A 'Total: 245 s' line is no step; a total that is not the sum of the steps' times is noted."""
+    m = TOTAL.match(line)
+    try:
+        total = parse_time(m.group(1), f"{source}:{lineno}")
+        steps = [_step(n, body, ln, source) for ln, n, body, _ in pending]
+    except InputError:
+        return f"line {lineno} is read as a total, not a step: {line!r}"
+    times = [st.duration for st in steps]
+    if total is not None and times and None not in times and abs(sum(times) - total) > 0.5:
+        return f"the total at line {lineno} says {total:g} s, but the steps' times add up to {sum(times):g} s"
+    return None
 
 
 def _codes_to_steps(product: Product, pending: list, source: str) -> None:

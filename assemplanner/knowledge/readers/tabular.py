@@ -70,6 +70,9 @@ ALIASES = {
               "requires", "required op", "precedence", "must follow", "follows op", "follows step"),
     "before": ("before", "successor", "successor op", "successor step", "next", "next op", "next step",
                "next operation", "followed by", "precede", "precedes", "before op", "before step"),
+    "qty": ("qty", "quantity", "pcs", "pc", "no of pcs", "no of part", "amount", "qty pc", "part qty", "qnty"),
+    "part_name": ("part name", "part description", "material description", "component name", "component description",
+                  "item description", "designation", "part designation"),
     "product": ("product", "product id", "model", "assembly", "article", "product no", "product code",
                 "product number", "product name", "model no", "article no", "assembly no"),
     "kind": ("type", "product type", "family", "kind", "product family", "product kind", "product group",
@@ -302,7 +305,7 @@ def rows_to_steps(rows: list[Row], source: str, product_id: str) -> list[Step]:
             op_type=classify(operation, description),
             duration=parse_time(c.get("time", ""), row.at(source, "time")),
             tools=split_list(c.get("tools", "")),
-            parts=[parse_part(item) for item in split_list(c.get("parts", ""))],
+            parts=_parts(c, row, source),
             line=row.line,
             location=row.location,
             text=" | ".join(v for v in c.values() if v),
@@ -350,6 +353,35 @@ def rows_to_steps(rows: list[Row], source: str, product_id: str) -> list[Step]:
         if step.index in preds:
             step.predecessors = list(dict.fromkeys(preds[step.index]))
     return steps
+
+
+def _parts(c: dict[str, str], row: Row, source: str) -> list:
+    """The step's parts; a Qty column and a Part name column beside a Part no. column go with its items."""
+    items = split_list(c.get("parts", ""))
+    parts = [parse_part(item) for item in items]
+    for key in ("qty", "part_name"):
+        values = split_list(c.get(key, "")) if c.get(key, "").strip() else []
+        if not values:
+            continue
+        if not parts and key == "part_name":
+            parts = [parse_part(v) for v in values]
+            continue
+        if len(values) != len(parts):
+            what = "quantities" if key == "qty" else "part names"
+            raise InputError(f"{len(values)} {what} for {len(parts)} parts (give one per part, separated by ';')",
+                             row.at(source, key))
+        for part, value in zip(parts, values):
+            if key == "qty":
+                m = re.fullmatch(r"(\d+(?:[.,]\d+)?)\s*(?:x|×|pcs?\.?)?", value.strip(), re.IGNORECASE)
+                if not m:
+                    raise InputError(f"cannot read the quantity {value!r} (expected a number such as '2')",
+                                     row.at(source, key))
+                part.quantity = part.quantity if part.quantity is not None else float(m.group(1).replace(",", "."))
+            elif part.part_number and part.name == part.part_number:
+                part.name = value
+            elif part.part_number is None and len(part.name.split()) == 1 and any(ch.isdigit() for ch in part.name):
+                part.part_number, part.name = part.name, value  # 'Part no.' 4711-001 beside 'Part name' housing
+    return parts
 
 
 def _code_key(code: str) -> str:
@@ -567,7 +599,7 @@ class Namer:
 # ---------------------------------------------------------------------------- grids (office tables)
 
 # Cells that list items: a line break inside such a cell separates items like ';' does.
-_LIST_KEYS = {"tools", "parts", "after", "before"}
+_LIST_KEYS = {"tools", "parts", "after", "before", "qty", "part_name"}
 # Columns a merged cell (or a cell left empty under a filled one in a PDF) spans down.
 _SPAN_KEYS = {"product", "kind"}
 
