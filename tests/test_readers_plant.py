@@ -431,3 +431,12 @@ def test_qty_and_part_name_columns_go_with_the_part_numbers(tmp_path):
     with pytest.raises(InputError, match="1 quantities for 2 parts") as err:
         read_document(bad)
     assert err.value.where == f"{bad}:2"
+
+
+def test_prose_keeps_labelled_note_lines_as_notes_not_steps(tmp_path):
+    path = write(tmp_path / "tc6.txt", "TC6 — horizontal toggle clamp, 230 V\nNote: wear gloves for all steps.\nRevision: C\n"
+                                      "Fit base: fit the base plate p12 onto the fixture.\nPress pin: press pin p13 into the arm p14.\n")
+    p = one(path, "prose")
+    assert (p.id, p.kind) == ("TC6", "horizontal toggle clamp")
+    assert [s.operation for s in p.steps] == ["Fit base", "Press pin"]
+    assert len(p.notes) == 2 and "wear gloves" in p.notes[0] and "Revision" in p.notes[1]

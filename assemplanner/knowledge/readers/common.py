@@ -11,6 +11,15 @@ from assemplanner.knowledge.model import ROLES, PartUsage
 # A part number: a token with a digit that is not just a quantity ("p44", "A-1234", "DP4SC0504").
 PART_NUMBER = re.compile(r"^(?=[^\s]*\d)(?=[^\s]*[A-Za-z])[A-Za-z0-9][\w./-]*$")
 
+# A labelled note line ('Note: wear gloves', 'Revision: C', 'Author: ...'): kept as a note, never a step.
+NOTE_LABEL = re.compile(
+    r"^(?:notes?|nb|n\.b|caution|warning|attention|important|hint|remarks?|comments?|safety|ppe|info(?:rmation)?|"
+    r"revision|rev|version|ver|author|written by|prepared by|checked by|approved(?: by)?|released(?: by)?|date|issued?|"
+    r"drawing(?: no)?|dwg(?: no)?|doc(?:ument)?(?: no)?|page|line|station|cell|department|dept|plant|valid from|"
+    r"scope|applies to|reference|ref|standard|product family|family|series|customer|order(?: no)?)\s*\.?\s*[:\-\u2013]\s*\S",
+    re.IGNORECASE,
+)
+
 ROLE_WORDS = {
     "base": "base",
     "reference": "base",

@@ -20,7 +20,7 @@ import re
 from assemplanner.errors import InputError
 from assemplanner.knowledge.model import Product, Step
 from assemplanner.knowledge.optypes import classify
-from assemplanner.knowledge.readers.common import numbers_are_codes, parse_part, parse_refs, parse_time, split_list
+from assemplanner.knowledge.readers.common import NOTE_LABEL, numbers_are_codes, parse_part, parse_refs, parse_time, split_list
 from assemplanner.knowledge.readers.naming import name_from_file, name_line
 from assemplanner.knowledge.readers.prose import _has_words
 
@@ -36,14 +36,6 @@ BROKEN_STEP = re.compile(r"^\s*(?:step\s*|#\s*)?\d+(?:\s*[.):\-\u2013\u2014]|\s)
 # "Total: 245 s", "Total time 4 min", "Sum: 245 s": the steps added up, no step.
 TOTAL = re.compile(r"^(?:grand\s+)?(?:total|sum)(?:\s+(?:time|work\s+content|cycle\s+time|duration))?\s*[:=]?\s*"
                    r"(\d[\d.,:]*\s*(?:s|sec|secs|seconds?|min|mins|minutes?|h|hours?)?)\.?$", re.IGNORECASE)
-# Lines between a product's name and its first step that are plainly notes, not steps.
-NOTE_LABEL = re.compile(
-    r"^(?:notes?|nb|n\.b|caution|warning|attention|important|hint|remarks?|comments?|safety|ppe|info(?:rmation)?|"
-    r"revision|rev|version|ver|author|written by|prepared by|checked by|approved(?: by)?|released(?: by)?|date|issued?|"
-    r"drawing(?: no)?|dwg(?: no)?|doc(?:ument)?(?: no)?|page|line|station|cell|department|dept|plant|valid from|"
-    r"scope|applies to|reference|ref|standard|product family|family|series|customer|order(?: no)?)\s*\.?\s*[:\-\u2013]\s*\S",
-    re.IGNORECASE,
-)
 FIELD = re.compile(r"(?:(?<=[.;:])|^)\s*(tools?|parts?|time|duration|after|predecessors?)\s*:\s*", re.IGNORECASE)
 
 

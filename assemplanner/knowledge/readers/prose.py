@@ -31,6 +31,7 @@ from typing import Optional
 from assemplanner.errors import InputError
 from assemplanner.knowledge.model import PartUsage, Product, Step
 from assemplanner.knowledge.optypes import classify
+from assemplanner.knowledge.readers.common import NOTE_LABEL
 from assemplanner.knowledge.readers.naming import name_line
 
 NAME = "prose"
@@ -142,6 +143,10 @@ def read(text: str, source: str) -> list[Product]:
         if current is None:
             continue  # a title or preamble before the first product heading
         if _SEPARATOR_LINE.match(line):
+            continue
+        if NOTE_LABEL.match(line):
+            shown = line if len(line) <= 80 else line[:77] + "..."
+            current.notes.append(f"line {lineno} is read as a note, not a step: {shown!r}")
             continue
         # A bulleted list ("- Install ...", "• Install ...") is the same list of steps.
         body = re.sub(r"^(?:[-*\u2022\u2013]\s+)", "", line)
