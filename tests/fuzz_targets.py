@@ -673,3 +673,41 @@ def _plan_setup(workdir: Path) -> Any:
 
 register(Target(name="plan.check", parse=_check_plan, seeds=_plan_seeds, setup=_plan_setup,
                 teardown=lambda ctx: ctx.store.close(), dump=lambda tree: json.dumps(tree), examples=150))
+
+
+# ---------------------------------------------------------------------------- the input reader of `replay`
+
+
+class _ReplayContext(_PlanContext):
+    """A plan of prv1 and its skills program: `replay` takes either."""
+
+    def __init__(self, workdir: Path) -> None:
+        from assemplanner.skills.program import map_plan
+
+        super().__init__(workdir)
+        self.program_seed = json.dumps(map_plan(json.loads(self.seed), self.scene), indent=1)
+        self.incoming = workdir / "replay-input.json"
+
+
+_REPLAY_CTX: list[Any] = []
+
+
+def _replay_setup(workdir: Path) -> Any:
+    ctx = _ReplayContext(workdir)
+    _REPLAY_CTX[:] = [ctx]
+    return ctx
+
+
+def _replay_input(ctx: Any, text: str) -> Any:
+    """Read a fuzzed plan or program the way `replay` does, up to the program it would run."""
+    from assemplanner.sim import load_input
+
+    ctx.incoming.write_bytes(text.encode("utf-8", "surrogateescape"))
+    return load_input(ctx.incoming, ctx.scene)
+
+
+register(Target(name="replay.input", parse=_replay_input,
+                seeds=lambda: [_REPLAY_CTX[0].seed, _REPLAY_CTX[0].program_seed] if _REPLAY_CTX else [],
+                setup=_replay_setup, teardown=lambda ctx: ctx.store.close(), dump=lambda tree: json.dumps(tree),
+                examples=120))
+TARGETS["replay.input"].found += ["\udc94\udcff{}"]  # not UTF-8: a UnicodeDecodeError traceback

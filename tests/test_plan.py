@@ -443,3 +443,30 @@ def test_a_kb_folder_keeps_its_scene_in_scenes_and_ingest_leaves_it_alone(tmp_pa
     assert r.returncode == 0, r.stderr
     plan = json.loads(r.stdout)
     assert plan["scene"]["source"].endswith("cell.ttl") and plan["cycle_time"] == 240
+
+
+# ---------------------------------------------------------------------------- the plan's structure for its readers
+
+
+@pytest.mark.parametrize("path,value,message", [
+    (("subtasks",), 0, "subtasks must be a list, not 0"),
+    (("subtasks", 2, "station"), "1", "subtasks[2].station must be an integer, not \"1\""),
+    (("stations", 0, "steps"), [1, "8"], "stations[0].steps[1] must be an integer"),
+    (("subtasks", 0, "action"), "fly", "subtasks[0].action is \"fly\"; expected one of"),
+    (("subtasks", 0, "to", "position"), [1, 2], "subtasks[0].to.position must hold 3 numbers"),
+    (("steps", 0, "index"), None, "steps[0].index must be an integer, not null"),
+])
+def test_a_plan_with_a_wrong_type_is_one_error_naming_the_field(valve_plan, path, value, message):
+    import copy
+
+    from assemplanner.plan.schema import validate_plan
+
+    validate_plan(valve_plan.plan, "plan.json")  # the planner's own plans fit the format
+    bad = copy.deepcopy(valve_plan.plan)
+    node = bad
+    for key in path[:-1]:
+        node = node[key]
+    node[path[-1]] = value
+    with pytest.raises(InputError) as err:
+        validate_plan(bad, "plan.json")
+    assert message in str(err.value) and err.value.where == "plan.json"

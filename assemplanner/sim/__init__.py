@@ -42,6 +42,9 @@ def load_input(path: Path, scene, mapping: str = "skills") -> tuple[Program, str
     """(program, input kind, mapping, planned loads) for a PROGRAM.json or a PLAN.json."""
     data = read_program_file(path)
     if is_plan(data):
+        from assemplanner.plan.schema import validate_plan
+
+        validate_plan(data, str(path))
         if data.get("status") == "blocked":
             raise InputError("the plan is blocked (see its 'missing' and 'conflicts'); nothing to replay", str(path))
         program, mapping = program_for_plan(data, scene, str(path), mapping)

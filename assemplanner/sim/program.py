@@ -210,6 +210,8 @@ def read_program_file(path: Path) -> dict[str, Any]:
         text = Path(path).read_text(encoding="utf-8")
     except OSError as exc:
         raise InputError(f"cannot read {path}: {exc.strerror}", str(path)) from exc
+    except UnicodeDecodeError as exc:
+        raise InputError(f"not UTF-8 text (byte {exc.start}); expected a plan or program JSON", str(path)) from None
     try:
         return json.loads(text)
     except json.JSONDecodeError as exc:

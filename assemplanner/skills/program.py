@@ -37,9 +37,12 @@ def read_json(path: Path, what: str) -> dict[str, Any]:
 
 def check_plan(plan: dict[str, Any], where: Optional[str] = None) -> None:
     """The fields mapping needs (docs/plan-format.md); `assemplanner check` validates the rest."""
-    fmt = plan.get("format")
+    from assemplanner.plan.schema import validate_plan
+
+    fmt = plan.get("format") if isinstance(plan, dict) else None
     if fmt is not None and fmt != PLAN_FORMAT:
         raise InputError(f"this is not a plan (format {fmt!r}; expected {PLAN_FORMAT!r})", where)
+    validate_plan(plan, where)
     for key in ("product", "steps", "stations", "subtasks"):
         if key not in plan:
             raise InputError(f"the plan has no {key!r} (see docs/plan-format.md)", where)
