@@ -70,6 +70,9 @@ ALIASES = {
               "requires", "required op", "precedence", "must follow", "follows op", "follows step"),
     "before": ("before", "successor", "successor op", "successor step", "next", "next op", "next step",
                "next operation", "followed by", "precede", "precedes", "before op", "before step"),
+    "qty": ("qty", "quantity", "pcs", "pc", "no of pcs", "no of part", "amount", "qty pc", "part qty", "qnty"),
+    "part_name": ("part name", "part description", "material description", "component name", "component description",
+                  "item description", "designation", "part designation"),
     "product": ("product", "product id", "model", "assembly", "article", "product no", "product code",
                 "product number", "product name", "model no", "article no", "assembly no"),
     "kind": ("type", "product type", "family", "kind", "product family", "product kind", "product group",
@@ -302,7 +305,7 @@ def rows_to_steps(rows: list[Row], source: str, product_id: str) -> list[Step]:
             op_type=classify(operation, description),
             duration=parse_time(c.get("time", ""), row.at(source, "time")),
             tools=split_list(c.get("tools", "")),
-            parts=[parse_part(item) for item in split_list(c.get("parts", ""))],
+            parts=_parts(c, row, source),
             line=row.line,
             location=row.location,
             text=" | ".join(v for v in c.values() if v),
@@ -350,6 +353,35 @@ def rows_to_steps(rows: list[Row], source: str, product_id: str) -> list[Step]:
         if step.index in preds:
             step.predecessors = list(dict.fromkeys(preds[step.index]))
     return steps
+
+
+def _parts(c: dict[str, str], row: Row, source: str) -> list:
+    """The step's parts; a Qty column and a Part name column beside a Part no. column go with its items."""
+    items = split_list(c.get("parts", ""))
+    parts = [parse_part(item) for item in items]
+    for key in ("qty", "part_name"):
+        values = split_list(c.get(key, "")) if c.get(key, "").strip() else []
+        if not values:
+            continue
+        if not parts and key == "part_name":
+            parts = [parse_part(v) for v in values]
+            continue
+        if len(values) != len(parts):
+            what = "quantities" if key == "qty" else "part names"
+            raise InputError(f"{len(values)} {what} for {len(parts)} parts (give one per part, separated by ';')",
+                             row.at(source, key))
+        for part, value in zip(parts, values):
+            if key == "qty":
+                m = re.fullmatch(r"(\d+(?:[.,]\d+)?)\s*(?:x|×|pcs?\.?)?", value.strip(), re.IGNORECASE)
+                if not m:
+                    raise InputError(f"cannot read the quantity {value!r} (expected a number such as '2')",
+                                     row.at(source, key))
+                part.quantity = part.quantity if part.quantity is not None else float(m.group(1).replace(",", "."))
+            elif part.part_number and part.name == part.part_number:
+                part.name = value
+            elif part.part_number is None and len(part.name.split()) == 1 and any(ch.isdigit() for ch in part.name):
+                part.part_number, part.name = part.name, value  # 'Part no.' 4711-001 beside 'Part name' housing
+    return parts
 
 
 def _code_key(code: str) -> str:
@@ -491,6 +523,7 @@ class Namer:
         name = name_line(text, heading=heading)
         if name is None:
             self.seen_text = True
+            self._unread_id(text, line, location)
             if self.weak is not None and not self.weak_opens:
                 self.weak = None
             return
@@ -518,6 +551,16 @@ class Namer:
         self.seen_text = True
 
     weak_opens = False
+    unread: Optional[tuple[str, str, str]] = None  # (line, where, ID token) of a line with an ID not read as a name
+
+    def _unread_id(self, text: str, line: Optional[int], location: Optional[str]) -> None:
+        from assemplanner.knowledge.readers.naming import _TOKEN, _strip_decoration, is_id_token
+
+        bare = _strip_decoration(re.sub(r"^#+\s*|[*`]+", "", text.strip()))
+        if self.unread is None and len(bare.split()) <= 12:
+            token = next((t.group(0) for t in _TOKEN.finditer(bare) if is_id_token(t.group(0))), None)
+            if token:
+                self.unread = (" ".join(text.split()), str(location or f"line {line}" if (location or line) else ""), token)
 
     def table(self) -> Optional[Context]:
         """The product context of the table that starts here."""
@@ -529,6 +572,13 @@ class Namer:
             ctx = self.strong
         else:
             ctx = self.fallback
+            if ctx is not None and self.unread is not None:
+                # Two readings: a line above the table holds an ID, but the file name named the product.
+                text, where, token = self.unread
+                ctx = Context(**{**ctx.__dict__, "notes": list(ctx.notes) + [
+                    f"{text!r} ({where}) holds {token} but was not read as the product's name; "
+                    f"the file name names product {ctx.id}"]})
+        self.unread = None
         if ctx is not None and self.family:
             ctx = Context(**{**ctx.__dict__, "kind": self.family, "notes": list(ctx.notes)})
         self.used = True
@@ -549,7 +599,7 @@ class Namer:
 # ---------------------------------------------------------------------------- grids (office tables)
 
 # Cells that list items: a line break inside such a cell separates items like ';' does.
-_LIST_KEYS = {"tools", "parts", "after", "before"}
+_LIST_KEYS = {"tools", "parts", "after", "before", "qty", "part_name"}
 # Columns a merged cell (or a cell left empty under a filled one in a PDF) spans down.
 _SPAN_KEYS = {"product", "kind"}
 
