@@ -440,3 +440,26 @@ def test_prose_keeps_labelled_note_lines_as_notes_not_steps(tmp_path):
     assert (p.id, p.kind) == ("TC6", "horizontal toggle clamp")
     assert [s.operation for s in p.steps] == ["Fit base", "Press pin"]
     assert len(p.notes) == 2 and "wear gloves" in p.notes[0] and "Revision" in p.notes[1]
+
+
+def test_a_workbook_with_a_merged_title_wrapped_headers_seq_of_tens_and_a_formula_total(tmp_path):
+    import openpyxl
+
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    ws.title = "KF3"
+    ws.append(["Kitchen faucet kf3, rev. 2"])
+    ws.merge_cells("A1:F1")
+    ws.append(["Seq", "Operation", "Work content", "Tool(s)", "Time\n[min]", "Preceding\nops", "Station"])
+    ws.append([10.0, "Fit cartridge", "Insert it.", "cartridge tool", 0.5, None, "S1"])
+    ws.append([20.0, "Screw nut", "Tighten.", "torque wrench", 1, 10, "S1"])
+    ws.append([None] * 7)
+    ws.append([30, "Leak test", "Pressurise.", "bench", 1.5, "10\n20", "S2"])
+    ws.append(["Total", None, None, None, "=SUM(E3:E6)", None, None])  # never calculated: no saved value
+    wb.save(tmp_path / "faucets.xlsx")
+    p = one(tmp_path / "faucets.xlsx")
+    assert (p.id, p.kind) == ("kf3", "kitchen faucet")
+    assert graph(p) == ("kf3", [(1, "op 10", "Fit cartridge", 30, ("cartridge tool",)), (2, "op 20", "Screw nut", 60, ("torque wrench",)),
+                                (3, "op 30", "Leak test", 90, ("bench",))], [(1, 2), (1, 3), (2, 3)])
+    assert [s.location for s in p.steps] == ["KF3!A3", "KF3!A4", "KF3!A6"]
+    assert len(p.notes) == 1 and "'Station'" in p.notes[0] and "KF3!A2" in p.notes[0]

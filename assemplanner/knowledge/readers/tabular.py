@@ -401,6 +401,12 @@ _TOTAL = re.compile(
 )
 
 
+def is_total_row(cells: list[str]) -> bool:
+    """A row of a grid whose first filled cell says 'Total' (or 'Sum', 'Σ')."""
+    first = next((c for c in cells if c and c.strip()), "")
+    return bool(_TOTAL.match(re.sub(r"[*_`]+", "", first).strip()))
+
+
 def split_totals(rows: list[Row], source: str) -> tuple[list[Row], list[str]]:
     """(the step rows, notes): a Total row is no step; a total that is not the sum of the times is noted."""
     steps, totals = [], []

@@ -20,7 +20,7 @@ import io
 from assemplanner.errors import InputError
 from assemplanner.knowledge.model import Product
 from assemplanner.knowledge.readers.naming import name_from_label
-from assemplanner.knowledge.readers.tabular import Context, Grid, Namer, grid_products, is_header
+from assemplanner.knowledge.readers.tabular import Context, Grid, Namer, grid_products, is_header, is_total_row
 
 NAME = "xlsx"
 MAX_CELLS = 2_000_000  # a sheet larger than this is no routing sheet (and would not fit in memory as text)
@@ -100,6 +100,8 @@ def _sheets(data: bytes, source: str):
                 formulas = _open(data, source, data_only=False)
             fws = formulas[ws.title]
             for r, row in enumerate(fws.iter_rows(values_only=True)):
+                if r < len(grid) and is_total_row(grid[r]):
+                    continue  # a Total row's sum is no step: an unsaved formula there does not matter
                 for c, v in enumerate(row):
                     if isinstance(v, str) and v.startswith("=") and r < len(grid) and c < len(grid[r]) and not grid[r][c]:
                         raise InputError(
