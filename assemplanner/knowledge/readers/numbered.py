@@ -11,6 +11,14 @@ named by a line that holds its ID (naming.py): "Assembly Process for check valve
 "# Ball valve bv40 (rev. C)", "Product: HC2", "HC2 — hydraulic cylinder", or a plain title line
 ("Hydraulic cylinder HC2") after a blank line and right above a step; a "Product family:" line
 gives the product its kind; steps before any name belong to the product the file name names.
+
+Steps numbered 10, 20, 30 (or written "Op 10: ...") carry operation codes: they are numbered
+by position and After names the codes, as in a routing sheet. Between a product's name and its
+first step, a plain note line ("Note: wear gloves.", "All torques per drawing 4711.",
+"Revision: C") is kept as a note of the product (a warning in `kb validate`); a line that starts
+like a step but is not one ("3)Fit", "3 - Fit") is an error with its line, and so is a line with
+nothing of a step in it (a blob of base64) there or among the steps. A "Total: 245 s" line is no
+step.
 """
 
 from __future__ import annotations

@@ -1,24 +1,24 @@
-"""Rows to steps, for the layouts that keep steps in a table (Markdown work instructions, CSV/TSV routing sheets).
+"""Rows to steps, for the layouts that keep steps in a table (Markdown, CSV/TSV, and the office readers' grids).
 
-Header names vary between factories; each column is recognised by the first alias it matches
-(case-insensitive, punctuation and units ignored):
+Header names vary between factories. A header is compared with the synonym table `ALIASES`
+after normalising it (lower case; a time unit such as "(min)", "[s]", "/s", ", min" or "in min"
+taken out and kept; "(s)" plurals, other parenthesised qualifiers and punctuation dropped; every
+word singular), so "Tool(s)", "TOOLS", "Preceding ops", "Std. time (min)" and "Cycle time/s"
+are found. Keys: step, op, operation, description, tools, parts, qty, part_name, time, after,
+before (successors), product, kind. A header that matches no alias but has a predecessor word
+(pred..., preced..., depend..., prereq..., previous, prior) is the After column, so a
+predecessor column is never dropped: its values are read, and an unreadable one is an error
+with its line. Every other column that is not read (unknown, or a second column of one key)
+becomes a warning on the table's products (Product.notes: `kb ingest` and `kb validate` show
+it). A time unit in the header applies to bare numbers ("Time (min)" 1.5 is 90 s).
 
-| column       | aliases                                                                          |
-|--------------|----------------------------------------------------------------------------------|
-| step         | step, no, nr, #, seq, sequence, index                                            |
-| op           | op, op code, op no, operation no, operation code, opcode                          |
-| operation    | operation, operation name, task, activity, name, work element                     |
-| description  | description, details, instruction(s), work instruction, remarks, notes            |
-| tools        | tool(s), equipment, tooling/tools, resource(s)                                    |
-| parts        | part(s), material(s), component(s), part list, bom                                |
-| time         | time, duration, time (s), duration (s), cycle time, process time, std time       |
-| after        | after, predecessor(s), preceded by, depends on, prerequisites, follows           |
-| product      | product, product id, model, assembly, article                                     |
-| kind         | type, product type, family, kind                                                  |
-
-A step's operation may be written as "Operation: description" in one cell. Predecessors refer
-to op codes when the table has an op column (a code given twice, or an After value that is no
-code, is an error: never a row position), else to step numbers.
+A step's operation may be written as "Operation: description" or "Op 10 Operation" in one
+cell. Whether a step column (Seq, No., Step) holds step numbers or operation codes is decided
+from the data (common.numbers_are_codes): 10, 20, 30 or 010, 020 are codes, and the steps are
+numbered by position, as in the numbered layout. Predecessors refer to op codes when the table
+has codes (a code given twice, or an After value that is no code, is an error: never a row
+position), else to step numbers. A Total/Sum row is no step (a total that disagrees with the
+steps' times is noted); blank rows are skipped.
 """
 
 from __future__ import annotations
