@@ -463,3 +463,16 @@ def test_a_workbook_with_a_merged_title_wrapped_headers_seq_of_tens_and_a_formul
                                 (3, "op 30", "Leak test", 90, ("bench",))], [(1, 2), (1, 3), (2, 3)])
     assert [s.location for s in p.steps] == ["KF3!A3", "KF3!A4", "KF3!A6"]
     assert len(p.notes) == 1 and "'Station'" in p.notes[0] and "KF3!A2" in p.notes[0]
+
+
+def test_markdown_revision_and_parts_tables_beside_the_step_table_are_skipped_with_a_note(tmp_path):
+    p = one(write(tmp_path / "bv50.md", "# Work instruction: ball valve BV50\n\n| Rev | Date | Description |\n|---|---|---|\n"
+                                        "| B | 2026-11-02 | new seat |\n\n## Parts list\n\n| Item | Part no. | Qty |\n|---|---|---|\n"
+                                        "| 1 | p501 | 1 |\n\n## Steps\n\n| Step | Operation | Time (s) |\n|---|---|---|\n"
+                                        "| 1 | Fit seat | 5 |\n| 2 | Fit ball | 6 |\n"))
+    assert (p.id, p.kind, [s.operation for s in p.steps]) == ("BV50", "ball valve", ["Fit seat", "Fit ball"])
+    assert len(p.notes) == 2 and "line 3" in p.notes[0] and "line 9" in p.notes[1]
+    only = write(tmp_path / "bv51.md", "# Ball valve BV51\n\n| Item | Part no. | Qty |\n|---|---|---|\n| 1 | p501 | 1 |\n")
+    with pytest.raises(InputError, match="no operation column") as err:
+        read_document(only)
+    assert err.value.where == f"{only}:3"

@@ -21,7 +21,7 @@ import re
 
 from assemplanner.errors import InputError
 from assemplanner.knowledge.model import Product
-from assemplanner.knowledge.readers.tabular import Namer, Row, group_products, read_header
+from assemplanner.knowledge.readers.tabular import Namer, Row, group_products, header_keys, read_header
 
 NAME = "markdown"
 
@@ -39,6 +39,12 @@ def _table_start(line: str, next_line: str) -> bool:
 def _is_row(line: str, width: int) -> bool:
     s = line.strip()
     return s.startswith("|") or (bool(s) and "|" in s and len(_cells(s)) >= min(2, width))
+
+
+def _steps_header(headers: list[str]) -> bool:
+    """An Operation column, or a Description column with another known one (not a revision table's Description)."""
+    keys = set(header_keys(headers).values())
+    return "operation" in keys or "description" in keys and len(keys) >= 2
 
 
 def detect(text: str) -> float:
@@ -63,16 +69,28 @@ def read(text: str, source: str) -> list[Product]:
     lines = text.splitlines()
     products: list[Product] = []
     namer = Namer(source)
+    # A document with a step table may hold other tables too (a revision history, a parts list):
+    # those are skipped with a note. With no step table at all, the first table's error stands.
+    starts = [k for k in range(len(lines) - 1) if _table_start(lines[k], lines[k + 1])]
+    any_steps = any(_steps_header(_cells(lines[k])) for k in starts)
+    skipped: list[str] = []
     i = 0
     while i < len(lines):
         line = lines[i]
         if i + 1 < len(lines) and _table_start(line, lines[i + 1]):
             headers = _cells(line)
+            j = i + 2
+            if any_steps and not _steps_header(headers):
+                while j < len(lines) and _is_row(lines[j], len(headers)):
+                    j += 1
+                shown = ", ".join(h for h in headers if h)[:80]
+                skipped.append(f"the table at line {i + 1} ({shown}) is no step table (no operation column); not read")
+                i = j
+                continue
             header = read_header(headers, f"{source}:{i + 1}")
             header.where = f"line {i + 1}"
             rows: list[Row] = []
             records: list[list[str]] = []
-            j = i + 2
             while j < len(lines) and _is_row(lines[j], len(headers)):
                 cells = _cells(lines[j])
                 if any(c for c in cells):
@@ -93,4 +111,6 @@ def read(text: str, source: str) -> list[Product]:
     namer.finish()
     if not products:
         raise InputError("no step table found (expected a Markdown table under a product heading)", f"{source}:1")
+    for product in products:
+        product.notes += skipped
     return products
