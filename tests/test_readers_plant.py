@@ -476,3 +476,10 @@ def test_markdown_revision_and_parts_tables_beside_the_step_table_are_skipped_wi
     with pytest.raises(InputError, match="no operation column") as err:
         read_document(only)
     assert err.value.where == f"{only}:3"
+
+
+def test_a_step_column_of_op_names_holds_codes(tmp_path):
+    p = one(write(tmp_path / "kf3.csv", "Step,Operation,Tools,Time,After\nOp 10,Fit cartridge,cartridge tool,35,\n"
+                                        "Op 20,Screw bonnet nut,torque wrench,25,10\nOP30,Mount spout,o-ring tool,40,op 10\n"
+                                        "Op. 40,Leak test,test bench,75,20; 30\n"))
+    assert graph(p) == FAUCET_GRAPH

@@ -269,7 +269,9 @@ def rows_to_steps(rows: list[Row], source: str, product_id: str) -> list[Step]:
             if m:
                 in_cell[position] = (m.group(1), m.group("rest"))
     numbers = [r.cells.get("step", "").strip().rstrip(".") for r in rows]
-    step_codes = not in_cell and not any(r.cells.get("op", "").strip() for r in rows) and numbers_are_codes(numbers)
+    named_codes = all(n and re.fullmatch(r"(?:op|operation)\.?\s*\d+", n, re.IGNORECASE) for n in numbers)  # "Op 10"
+    step_codes = (not in_cell and not any(r.cells.get("op", "").strip() for r in rows)
+                  and (numbers_are_codes(numbers) or named_codes))
     has_op = bool(in_cell) or step_codes or any(r.cells.get("op", "").strip() for r in rows)
     refs: list[tuple[Step, list[str], Row, str]] = []
     by_code: dict[str, Step] = {}
