@@ -483,3 +483,14 @@ def test_a_step_column_of_op_names_holds_codes(tmp_path):
                                         "Op 20,Screw bonnet nut,torque wrench,25,10\nOP30,Mount spout,o-ring tool,40,op 10\n"
                                         "Op. 40,Leak test,test bench,75,20; 30\n"))
     assert graph(p) == FAUCET_GRAPH
+
+
+def test_predecessors_named_by_their_operation(tmp_path):
+    p = one(write(tmp_path / "kf3.csv", "Op,Operation,Tools,Time,Preceding ops\n10,Fit cartridge,cartridge tool,35,\n"
+                                        "20,Screw bonnet nut,torque wrench,25,Fit cartridge\n30,Mount spout,o-ring tool,40,fit cartridge\n"
+                                        "40,Leak test,test bench,75,Screw bonnet nut; Mount spout\n"))
+    assert graph(p) == FAUCET_GRAPH
+    bad = write(tmp_path / "kf4.csv", "Op,Operation,Time,Preceding ops\n10,Fit cartridge,35,\n20,Screw nut,25,Fit the cartridge\n")
+    with pytest.raises(InputError, match="cannot read the predecessor") as err:
+        read_document(bad)
+    assert err.value.where == f"{bad}:3"

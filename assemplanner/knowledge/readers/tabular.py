@@ -326,10 +326,20 @@ def rows_to_steps(rows: list[Row], source: str, product_id: str) -> list[Step]:
         steps.append(step)
         for key in ("after", "before"):
             if c.get(key, "").strip():
-                refs.append((step, parse_refs(c[key], row.at(source, key)), row, key))
+                refs.append((step, c[key], row, key))
     by_index = {str(s.index): s for s in steps}
+    by_name: dict[str, list[Step]] = {}
+    for s_ in steps:
+        by_name.setdefault(" ".join(s_.operation.casefold().split()), []).append(s_)
     preds: dict[int, list[int]] = {}
-    for step, items, row, key in refs:
+    for step, cell, row, key in refs:
+        named = _refs_by_name(cell, by_name)
+        items = [] if named is not None else parse_refs(cell, row.at(source, key))
+        for target in named or []:
+            if key == "after":
+                preds.setdefault(step.index, []).append(target.index)
+            else:
+                preds.setdefault(target.index, []).append(step.index)
         for ref in items:
             if has_op:
                 # In a table with operation codes, After names codes: never a row position.
@@ -355,6 +365,16 @@ def rows_to_steps(rows: list[Row], source: str, product_id: str) -> list[Step]:
         if step.index in preds:
             step.predecessors = list(dict.fromkeys(preds[step.index]))
     return steps
+
+
+def _refs_by_name(cell: str, by_name: dict[str, list[Step]]) -> Optional[list[Step]]:
+    """Predecessors named by their operation ('Fit cartridge; Screw bonnet nut'), each naming one step; else None."""
+    items = [" ".join(i.casefold().split()).rstrip(".") for i in split_list(cell)]
+    if not items or not all(len(by_name.get(i, [])) == 1 for i in items):
+        return None
+    if all(re.fullmatch(r"(?:op|operation|step|no\.?|#)?\s*[\w.-]+", i) and any(ch.isdigit() for ch in i) for i in items):
+        return None  # '10', 'op 20': codes and numbers are read as such
+    return [by_name[i][0] for i in items]
 
 
 def _parts(c: dict[str, str], row: Row, source: str) -> list:
