@@ -440,3 +440,57 @@ def test_prose_keeps_labelled_note_lines_as_notes_not_steps(tmp_path):
     assert (p.id, p.kind) == ("TC6", "horizontal toggle clamp")
     assert [s.operation for s in p.steps] == ["Fit base", "Press pin"]
     assert len(p.notes) == 2 and "wear gloves" in p.notes[0] and "Revision" in p.notes[1]
+
+
+def test_a_workbook_with_a_merged_title_wrapped_headers_seq_of_tens_and_a_formula_total(tmp_path):
+    import openpyxl
+
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    ws.title = "KF3"
+    ws.append(["Kitchen faucet kf3, rev. 2"])
+    ws.merge_cells("A1:F1")
+    ws.append(["Seq", "Operation", "Work content", "Tool(s)", "Time\n[min]", "Preceding\nops", "Station"])
+    ws.append([10.0, "Fit cartridge", "Insert it.", "cartridge tool", 0.5, None, "S1"])
+    ws.append([20.0, "Screw nut", "Tighten.", "torque wrench", 1, 10, "S1"])
+    ws.append([None] * 7)
+    ws.append([30, "Leak test", "Pressurise.", "bench", 1.5, "10\n20", "S2"])
+    ws.append(["Total", None, None, None, "=SUM(E3:E6)", None, None])  # never calculated: no saved value
+    wb.save(tmp_path / "faucets.xlsx")
+    p = one(tmp_path / "faucets.xlsx")
+    assert (p.id, p.kind) == ("kf3", "kitchen faucet")
+    assert graph(p) == ("kf3", [(1, "op 10", "Fit cartridge", 30, ("cartridge tool",)), (2, "op 20", "Screw nut", 60, ("torque wrench",)),
+                                (3, "op 30", "Leak test", 90, ("bench",))], [(1, 2), (1, 3), (2, 3)])
+    assert [s.location for s in p.steps] == ["KF3!A3", "KF3!A4", "KF3!A6"]
+    assert len(p.notes) == 1 and "'Station'" in p.notes[0] and "KF3!A2" in p.notes[0]
+
+
+def test_markdown_revision_and_parts_tables_beside_the_step_table_are_skipped_with_a_note(tmp_path):
+    p = one(write(tmp_path / "bv50.md", "# Work instruction: ball valve BV50\n\n| Rev | Date | Description |\n|---|---|---|\n"
+                                        "| B | 2026-11-02 | new seat |\n\n## Parts list\n\n| Item | Part no. | Qty |\n|---|---|---|\n"
+                                        "| 1 | p501 | 1 |\n\n## Steps\n\n| Step | Operation | Time (s) |\n|---|---|---|\n"
+                                        "| 1 | Fit seat | 5 |\n| 2 | Fit ball | 6 |\n"))
+    assert (p.id, p.kind, [s.operation for s in p.steps]) == ("BV50", "ball valve", ["Fit seat", "Fit ball"])
+    assert len(p.notes) == 2 and "line 3" in p.notes[0] and "line 9" in p.notes[1]
+    only = write(tmp_path / "bv51.md", "# Ball valve BV51\n\n| Item | Part no. | Qty |\n|---|---|---|\n| 1 | p501 | 1 |\n")
+    with pytest.raises(InputError, match="no operation column") as err:
+        read_document(only)
+    assert err.value.where == f"{only}:3"
+
+
+def test_a_step_column_of_op_names_holds_codes(tmp_path):
+    p = one(write(tmp_path / "kf3.csv", "Step,Operation,Tools,Time,After\nOp 10,Fit cartridge,cartridge tool,35,\n"
+                                        "Op 20,Screw bonnet nut,torque wrench,25,10\nOP30,Mount spout,o-ring tool,40,op 10\n"
+                                        "Op. 40,Leak test,test bench,75,20; 30\n"))
+    assert graph(p) == FAUCET_GRAPH
+
+
+def test_predecessors_named_by_their_operation(tmp_path):
+    p = one(write(tmp_path / "kf3.csv", "Op,Operation,Tools,Time,Preceding ops\n10,Fit cartridge,cartridge tool,35,\n"
+                                        "20,Screw bonnet nut,torque wrench,25,Fit cartridge\n30,Mount spout,o-ring tool,40,fit cartridge\n"
+                                        "40,Leak test,test bench,75,Screw bonnet nut; Mount spout\n"))
+    assert graph(p) == FAUCET_GRAPH
+    bad = write(tmp_path / "kf4.csv", "Op,Operation,Time,Preceding ops\n10,Fit cartridge,35,\n20,Screw nut,25,Fit the cartridge\n")
+    with pytest.raises(InputError, match="cannot read the predecessor") as err:
+        read_document(bad)
+    assert err.value.where == f"{bad}:3"

@@ -1,24 +1,24 @@
-"""Rows to steps, for the layouts that keep steps in a table (Markdown work instructions, CSV/TSV routing sheets).
+"""Rows to steps, for the layouts that keep steps in a table (Markdown, CSV/TSV, and the office readers' grids).
 
-Header names vary between factories; each column is recognised by the first alias it matches
-(case-insensitive, punctuation and units ignored):
+Header names vary between factories. A header is compared with the synonym table `ALIASES`
+after normalising it (lower case; a time unit such as "(min)", "[s]", "/s", ", min" or "in min"
+taken out and kept; "(s)" plurals, other parenthesised qualifiers and punctuation dropped; every
+word singular), so "Tool(s)", "TOOLS", "Preceding ops", "Std. time (min)" and "Cycle time/s"
+are found. Keys: step, op, operation, description, tools, parts, qty, part_name, time, after,
+before (successors), product, kind. A header that matches no alias but has a predecessor word
+(pred..., preced..., depend..., prereq..., previous, prior) is the After column, so a
+predecessor column is never dropped: its values are read, and an unreadable one is an error
+with its line. Every other column that is not read (unknown, or a second column of one key)
+becomes a warning on the table's products (Product.notes: `kb ingest` and `kb validate` show
+it). A time unit in the header applies to bare numbers ("Time (min)" 1.5 is 90 s).
 
-| column       | aliases                                                                          |
-|--------------|----------------------------------------------------------------------------------|
-| step         | step, no, nr, #, seq, sequence, index                                            |
-| op           | op, op code, op no, operation no, operation code, opcode                          |
-| operation    | operation, operation name, task, activity, name, work element                     |
-| description  | description, details, instruction(s), work instruction, remarks, notes            |
-| tools        | tool(s), equipment, tooling/tools, resource(s)                                    |
-| parts        | part(s), material(s), component(s), part list, bom                                |
-| time         | time, duration, time (s), duration (s), cycle time, process time, std time       |
-| after        | after, predecessor(s), preceded by, depends on, prerequisites, follows           |
-| product      | product, product id, model, assembly, article                                     |
-| kind         | type, product type, family, kind                                                  |
-
-A step's operation may be written as "Operation: description" in one cell. Predecessors refer
-to op codes when the table has an op column (a code given twice, or an After value that is no
-code, is an error: never a row position), else to step numbers.
+A step's operation may be written as "Operation: description" or "Op 10 Operation" in one
+cell. Whether a step column (Seq, No., Step) holds step numbers or operation codes is decided
+from the data (common.numbers_are_codes): 10, 20, 30 or 010, 020 are codes, and the steps are
+numbered by position, as in the numbered layout. Predecessors refer to op codes when the table
+has codes (a code given twice, or an After value that is no code, is an error: never a row
+position), else to step numbers. A Total/Sum row is no step (a total that disagrees with the
+steps' times is noted); blank rows are skipped.
 """
 
 from __future__ import annotations
@@ -269,7 +269,9 @@ def rows_to_steps(rows: list[Row], source: str, product_id: str) -> list[Step]:
             if m:
                 in_cell[position] = (m.group(1), m.group("rest"))
     numbers = [r.cells.get("step", "").strip().rstrip(".") for r in rows]
-    step_codes = not in_cell and not any(r.cells.get("op", "").strip() for r in rows) and numbers_are_codes(numbers)
+    named_codes = all(n and re.fullmatch(r"(?:op|operation)\.?\s*\d+", n, re.IGNORECASE) for n in numbers)  # "Op 10"
+    step_codes = (not in_cell and not any(r.cells.get("op", "").strip() for r in rows)
+                  and (numbers_are_codes(numbers) or named_codes))
     has_op = bool(in_cell) or step_codes or any(r.cells.get("op", "").strip() for r in rows)
     refs: list[tuple[Step, list[str], Row, str]] = []
     by_code: dict[str, Step] = {}
@@ -324,10 +326,20 @@ def rows_to_steps(rows: list[Row], source: str, product_id: str) -> list[Step]:
         steps.append(step)
         for key in ("after", "before"):
             if c.get(key, "").strip():
-                refs.append((step, parse_refs(c[key], row.at(source, key)), row, key))
+                refs.append((step, c[key], row, key))
     by_index = {str(s.index): s for s in steps}
+    by_name: dict[str, list[Step]] = {}
+    for s_ in steps:
+        by_name.setdefault(" ".join(s_.operation.casefold().split()), []).append(s_)
     preds: dict[int, list[int]] = {}
-    for step, items, row, key in refs:
+    for step, cell, row, key in refs:
+        named = _refs_by_name(cell, by_name)
+        items = [] if named is not None else parse_refs(cell, row.at(source, key))
+        for target in named or []:
+            if key == "after":
+                preds.setdefault(step.index, []).append(target.index)
+            else:
+                preds.setdefault(target.index, []).append(step.index)
         for ref in items:
             if has_op:
                 # In a table with operation codes, After names codes: never a row position.
@@ -353,6 +365,16 @@ def rows_to_steps(rows: list[Row], source: str, product_id: str) -> list[Step]:
         if step.index in preds:
             step.predecessors = list(dict.fromkeys(preds[step.index]))
     return steps
+
+
+def _refs_by_name(cell: str, by_name: dict[str, list[Step]]) -> Optional[list[Step]]:
+    """Predecessors named by their operation ('Fit cartridge; Screw bonnet nut'), each naming one step; else None."""
+    items = [" ".join(i.casefold().split()).rstrip(".") for i in split_list(cell)]
+    if not items or not all(len(by_name.get(i, [])) == 1 for i in items):
+        return None
+    if all(re.fullmatch(r"(?:op|operation|step|no\.?|#)?\s*[\w.-]+", i) and any(ch.isdigit() for ch in i) for i in items):
+        return None  # '10', 'op 20': codes and numbers are read as such
+    return [by_name[i][0] for i in items]
 
 
 def _parts(c: dict[str, str], row: Row, source: str) -> list:
@@ -399,6 +421,12 @@ _TOTAL = re.compile(
     r"seconds?|s|min))?(?:\s*\([^()]*\))?\s*[:=]?$",
     re.IGNORECASE,
 )
+
+
+def is_total_row(cells: list[str]) -> bool:
+    """A row of a grid whose first filled cell says 'Total' (or 'Sum', 'Σ')."""
+    first = next((c for c in cells if c and c.strip()), "")
+    return bool(_TOTAL.match(re.sub(r"[*_`]+", "", first).strip()))
 
 
 def split_totals(rows: list[Row], source: str) -> tuple[list[Row], list[str]]:
