@@ -280,6 +280,11 @@ def _clash(low: str) -> Optional[str]:
         return "the question asks for both the first and the last step"
     if re.search(r"\b(?:before\s+and\s+after|after\s+and\s+before)\b", low):
         return "the question asks for the steps both before and after"
+    # Two steps by number ("step 1 operation 05" is one step, by its number and its code).
+    steps = {int(n) for n in re.findall(r"\b(?:step|task|stage)\s*(?:no\.?\s*|number\s+|#\s*)?(\d+)\b(?!\s*(?:s\b|sec|seconds|mm|%))", low)}
+    codes = {int(n) for n in re.findall(r"\b(?:operation|op)\s*(?:no\.?\s*|number\s+|#\s*)?(\d+)\b(?!\s*(?:s\b|sec|seconds|mm|%))", low)}
+    if len(steps) > 1 or len(codes) > 1:
+        return "the question names two steps"  # "can step 4 be done before step 2", "what comes between op 20 and op 50"
     return None
 
 
