@@ -29,6 +29,13 @@ from assemplanner.knowledge.store import KnowledgeBase, Term
 # step in the operation's own words.
 _STEP_INTENTS = {"parts", "tools", "duration", "step", "role"}
 
+# "the step using the nut runner", "the one with p2563": a step named by what it uses.
+_STEP_USING = re.compile(
+    r"\b(?:step|operation|one|task|stage)\s+(?:that|which|where|with|using|in\s+which)\s+.+?(?=\s+(?:take|takes|last|lasts|of|on|in|for|at|need|needs|require|requires|use|uses)\b|$)"
+)
+
+_ONE_STEP = re.compile(r"\b(?:the|this|that|a|one)\s+(?:[\w-]+\s+){0,3}?(?:step|operation|task|stage)\b(?!s)")
+
 HANDLERS: dict[str, Any] = {**refusals.HANDLERS, **steps.HANDLERS, **parts.HANDLERS, **times.HANDLERS, **features.HANDLERS}
 
 
@@ -148,8 +155,13 @@ class QAEngine:
         exclude = set(canon(product.kind).split()) | {product.id.lower()}
         outline = self.outline(product, answer)
         found, words = find_step(parsed.text, outline, exclude)
+        if not found and (m := _STEP_USING.search(parsed.text)):
+            found, words = self._step_using(m.group(0), product, answer), [m.group(0)]
         if not found:
             left = content_words(parsed.text, exclude)
+            if _ONE_STEP.search(parsed.text) and parsed.intent in ("parts", "tools", "role"):
+                # "the tools of the step with p2574" is not the tools of the whole product
+                raise Unanswerable(f"The question names a step of {product.label} that none of its steps matches; say which step (by number or operation).")
             if parsed.intent == "duration":
                 if left:
                     raise Unanswerable(f"No step of {product.label} is called or described as \"{' '.join(left)}\".")
@@ -207,6 +219,19 @@ class QAEngine:
             )
         answer.entities["product"] = {"id": product.id, "kind": product.kind, "iri": product.iri}
         return product
+
+    def _step_using(self, phrase: str, product: ProductRef, answer: Answer) -> list[OutlineStep]:
+        """"The step that uses p2563", "the one with the torque wrench": the one step of the product that names it."""
+        m = re.match(r"^(?:(?:the\s+)?(?:step|operation|one|task|stage)\s+)?(?:that|which|where|with|using|in\s+which)\s+"
+                     r"(?:(?:uses?|needs?|requires?|has|have|involves?|is\s+used|are\s+used|gets?|installs?|fits?)\s+)?(?:the\s+|a\s+|an\s+)?(.+)$", phrase)
+        if not m:
+            return []
+        hits = features.feature_matches(self, answer, m.group(1), product)
+        steps = {h["index"] for h in hits}
+        if len(steps) != 1:
+            return []
+        answer.notes.append(f"the step is the one of {product.id} that names {m.group(1)}")
+        return [s for s in self.outline(product, answer) if s.index in steps]
 
     def _part_owner(self, parsed: Parsed, answer: Answer) -> Optional[str]:
         """The one product whose steps use every part number the question names ("which step is p2574 needed for"), or None."""
@@ -305,7 +330,7 @@ class QAEngine:
             elif found is None:
                 raise Unanswerable(f"{cap(product.label)} has no operation {ref.value}.")
         elif ref.kind == "name":
-            matches = match_operation(ref.value, outline)
+            matches = match_operation(ref.value, outline) or self._step_using(ref.value, product, answer)
             if not matches:
                 raise Unanswerable(f"No step of {product.label} is called or described as \"{ref.value}\".")
             if len({canon(s.operation) for s in matches}) > 1:
