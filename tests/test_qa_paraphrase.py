@@ -179,6 +179,10 @@ def plant(tmp_path_factory):
     ("how many gear pins does km4 use", ["3 gear pins"], []),
     ("the first two steps of km4", ["Press motor bearings", "Insert rotor"], ["Fit gear train"]),
     ("how many products are there", ["2 products"], []),
+    # a step by what it uses, a unique verb alone
+    ("how long does the step using the riveting tool take on ek2", ["30 s"], ["180"]),
+    ("what comes after the step that uses p3003", ["Close shell"], []),
+    ("what tools are needed for the riveting on ek2", ["riveting tool"], ["leak tester"]),
 ])
 def test_new_forms_on_a_plants_documents(plant, question, must, must_not):
     a = plant.ask(question)
@@ -210,6 +214,10 @@ def test_yes_no_new_forms(plant, question, yes):
     "what is the rated power of the mixer km4",
     "who supplies the shell screws of km4",
     "what is step 9 of ek2",
+    "what parts does the painting of km4 need",  # no such step: not every part of km4
+    "which tools are needed for welding on ek2",
+    "why is the rotor inserted before the gear train on km4",
+    "can step 4 of km4 be done before step 2",
 ])
 def test_new_forms_refused(plant, question):
     a = plant.ask(question)

@@ -13,7 +13,7 @@ import time
 from typing import Any, Optional
 
 from assemplanner.knowledge import vocab as v
-from assemplanner.knowledge.qa import features, parts, refusals, steps, times
+from assemplanner.knowledge.qa import features, grammar, parts, refusals, steps, times
 from assemplanner.knowledge.qa.answer import Answer, Evidence, QueryRun
 from assemplanner.knowledge.qa.facts import NoSuchNeighbour, OutlineStep, ProductRef, StepData, Unanswerable, Usage
 from assemplanner.knowledge.qa.names import content_words, find_step, match_operation, names_all
@@ -22,7 +22,7 @@ from assemplanner.knowledge.qa.queries import (
     AFTER_ALL_QUERY, BEFORE_ALL_QUERY, CATALOG_QUERY, node, PART_ID, OUTLINE_QUERY, PART_OWNERS_QUERY, PRED_QUERY, STEP_QUERY, SUCC_QUERY,
 )
 from assemplanner.knowledge.qa.render import step_evidence
-from assemplanner.knowledge.qa.text import canon, cap, code_number, join, natural
+from assemplanner.knowledge.qa.text import canon, cap, code_number, join, natural, stem
 from assemplanner.knowledge.store import KnowledgeBase, Term
 
 # Intents about one step: when the question gives no step number, the engine looks for the
@@ -157,8 +157,19 @@ class QAEngine:
         found, words = find_step(parsed.text, outline, exclude)
         if not found and (m := _STEP_USING.search(parsed.text)):
             found, words = self._step_using(m.group(0), product, answer), [m.group(0)]
+        left = content_words(parsed.text, exclude)
+        scope = set(grammar.tables()["product_scope"])
+        specific = [w for w in left if w not in scope and stem(w) not in scope]
+        if not found and 0 < len(specific) <= 3:
+            # Words of one step's description, tool or parts ("the riveting" of "Attach lid hinge: rivet the ...").
+            hits = features.feature_matches(self, answer, " ".join(specific), product)
+            if len({h["index"] for h in hits}) == 1 and hits[0]["how"] != "operation type":
+                found, words = [s for s in outline if s.index == hits[0]["index"]], specific
+                answer.notes.append(f"the step is the one of {product.id} whose {hits[0]['how']} names {' '.join(specific)}")
         if not found:
-            left = content_words(parsed.text, exclude)
+            if parsed.intent in ("parts", "tools") and specific:
+                # "what parts does the painting of la2 need": not the parts of the whole product
+                raise Unanswerable(f"No step of {product.label} is called or described as \"{' '.join(left)}\".")
             if _ONE_STEP.search(parsed.text) and parsed.intent in ("parts", "tools", "role"):
                 # "the tools of the step with p2574" is not the tools of the whole product
                 raise Unanswerable(f"The question names a step of {product.label} that none of its steps matches; say which step (by number or operation).")

@@ -85,7 +85,12 @@ def find_step(text: str, outline: list[OutlineStep], exclude: set[str] = frozens
     if whole and len({canon(s.operation) for _, s, _ in whole}) == 1:
         top = whole  # the question names one operation completely ("fit the fan", not "Fit fan cover")
     if len({canon(s.operation) for _, s, _ in top}) == 1 and top[0][0][1] < 0.5:
-        return [], asked  # one word of a long name ("cylinder" of "Clean cylinder tube") names no step
+        # One word of a long name ("cylinder" of "Clean cylinder tube") names no step, unless it is
+        # the operation's own verb and no other step has that verb ("the calibration": "Calibrate idle stop").
+        verb = canon(top[0][1].operation).split()[0]
+        same = [s for s in outline if canon(s.operation).split()[:1] and word_match(verb, canon(s.operation).split()[0])]
+        if not (verb in top[0][2] and len({canon(s.operation) for s in same}) == 1 and len(verb) >= 4):
+            return [], asked
     return [s for _, s, _ in top], top[0][2]
 
 
