@@ -494,3 +494,9 @@ def test_predecessors_named_by_their_operation(tmp_path):
     with pytest.raises(InputError, match="cannot read the predecessor") as err:
         read_document(bad)
     assert err.value.where == f"{bad}:3"
+
+
+def test_short_wrapped_continuations_without_words_stay_part_of_their_step(tmp_path):
+    p = one(write(tmp_path / "pm1.txt", "Pump PM1\n\n1. Fit base: x. Time: 5 s.\n2. Fit bearing: press it. Part: 1 housing\n"
+                                        "A-4711. After:\n1.\n"))
+    assert p.steps[1].predecessors == [1] and p.steps[1].parts[0].part_number == "A-4711"

@@ -135,7 +135,8 @@ def read(text: str, source: str) -> list[Product]:
         elif pending:
             if re.fullmatch(r"[\W_]{3,}", line):
                 continue  # a separator line between steps
-            if not _has_words(line):
+            if not _has_words(line) and max(len(t) for t in line.split()) >= 16:
+                # a blob (base64, a hash dump); a short wrapped rest such as '1, 3.' or '4711-001' continues its step
                 shown = line if len(line) <= 40 else line[:37] + "..."
                 raise InputError(
                     f"this line has nothing of a step in it (no operation, part, tool or sentence): {shown!r}",
