@@ -215,7 +215,7 @@ STEPS = "1. Fit base: fit the base plate. Tool: hand press. Time: 5 s.\n2. Wire:
 @pytest.mark.parametrize(
     "note",
     ["Note: wear gloves for all steps.", "All torques per drawing 4711.", "Revision: C", "Author: J. Smith",
-     "Caution - the housing edges are sharp", "Wear gloves"],
+     "Caution - the housing edges are sharp", "Wear gloves", "24 V DC supply required.", "2 min per step allowed"],
 )
 def test_a_note_line_before_step_1_is_kept_as_a_note(tmp_path, note):
     path = write(tmp_path / "th4.txt", f"TH4 - room thermostat, wall mounted\n{note}\n{STEPS}")

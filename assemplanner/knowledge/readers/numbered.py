@@ -29,7 +29,7 @@ from assemplanner.errors import InputError
 from assemplanner.knowledge.model import Product, Step
 from assemplanner.knowledge.optypes import classify
 from assemplanner.knowledge.readers.common import NOTE_LABEL, numbers_are_codes, parse_part, parse_refs, parse_time, split_list
-from assemplanner.knowledge.readers.naming import name_from_file, name_line
+from assemplanner.knowledge.readers.naming import _MEASURE, name_from_file, name_line
 from assemplanner.knowledge.readers.prose import _has_words
 
 NAME_HINT = "name the product on a line above its steps, e.g. 'Assembly Process for check valve cn1', '# Ball valve bv40' or 'Product: bv40'"
@@ -69,11 +69,19 @@ def _match(line: str):
     return None
 
 
+def _broken_step(line: str) -> bool:
+    """'3)Fit', '3 - Fit', 'Step 3 Fit', '#3 Fit'; not a quantity such as '24 V DC supply required.'"""
+    if not BROKEN_STEP.match(line):
+        return False
+    m = re.match(r"^\s*(\d+(?:[.,]\d+)?)\s+(\S+)", line)
+    return not (m and _MEASURE.match(m.group(1) + m.group(2).rstrip(".,;:")))
+
+
 def _is_note(line: str) -> bool:
     """A plain note ('Note: wear gloves.', 'All torques per drawing 4711.', 'Revision: C'), not a step and no junk."""
     if NOTE_LABEL.match(line):
         return True
-    return len(line.split()) >= 2 and _has_words(line) and not BROKEN_STEP.match(line)
+    return len(line.split()) >= 2 and _has_words(line) and not _broken_step(line)
 
 
 def _strong(line: str):
@@ -146,7 +154,7 @@ def read(text: str, source: str) -> list[Product]:
             pending[-1] = (ln, n, body + " " + line, op)
         elif re.fullmatch(r"[\W_]{3,}", line):
             continue  # a separator line ('-----', '====')
-        elif BROKEN_STEP.match(line):
+        elif _broken_step(line):
             shown = line if len(line) <= 40 else line[:37] + "..."
             raise InputError(
                 f"this line starts like a step but is not written as one: {shown!r} "
