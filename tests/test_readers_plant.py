@@ -500,3 +500,12 @@ def test_short_wrapped_continuations_without_words_stay_part_of_their_step(tmp_p
     p = one(write(tmp_path / "pm1.txt", "Pump PM1\n\n1. Fit base: x. Time: 5 s.\n2. Fit bearing: press it. Part: 1 housing\n"
                                         "A-4711. After:\n1.\n"))
     assert p.steps[1].predecessors == [1] and p.steps[1].parts[0].part_number == "A-4711"
+
+
+def test_numbered_fields_on_lines_of_their_own_and_sub_steps(tmp_path):
+    p = one(write(tmp_path / "pm20.txt", "Pump PM20\n\n1. Fit base: fit it.\n   Tool: hand press\n   Part: 1 base p20\n   Time: 5 s\n"
+                                         "1.1 Fit screw: turn it in.\n2. Wire: connect it\n   - Tool: crimp tool\n   - Time: 6 s\n   - After: 1\n"))
+    s1, s2 = p.steps
+    assert (s1.tools, [u.part_number for u in s1.parts], s1.duration) == (["hand press"], ["p20"], 5)
+    assert (s2.operation, s2.tools, s2.duration, s2.predecessors) == ("Wire", ["crimp tool"], 6, [1])
+    assert len(p.notes) == 1 and "sub-step" in p.notes[0] and "line 7" in p.notes[0]

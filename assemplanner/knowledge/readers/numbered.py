@@ -151,6 +151,29 @@ def read(text: str, source: str) -> list[Product]:
                     f"{source}:{lineno}",
                 )
             ln, n, body, op = pending[-1]
+            if re.match(r"^\d+\.\d+(?:\.\d+)*[.)]?\s+\S", line):
+                shown = line if len(line) <= 60 else line[:57] + "..."
+                current.notes.append(f"line {lineno} is a sub-step, read as part of step {n}: {shown!r}")
+                # Its text joins the step's description (before the step's fields), its fields the step's fields.
+                sub = FIELD.search(line)
+                text, fields = (line[: sub.start()], line[sub.start():]) if sub else (line, "")
+                text = text.strip()
+                text = text if re.search(r"[.;:]$", text) else text + "."
+                mark = FIELD.search(body)
+                if mark:
+                    body = body[: mark.start()].rstrip() + " " + text + " " + body[mark.start():].lstrip()
+                else:
+                    body = (body if re.search(r"[.;:]$", body) else body + ".") + " " + text
+                if fields:
+                    body = body if re.search(r"[.;:]$", body.rstrip()) else body.rstrip() + "."
+                pending[-1] = (ln, n, (body + " " + fields).strip(), op)
+                continue
+            field = re.match(r"^(?:[-*\u2022\u2013]\s+)?(?=(?:tools?|parts?|time|duration|after|predecessors?)\s*:)", line,
+                             re.IGNORECASE)
+            if field:
+                # A field on a line of its own ('   Tool: hand press', '- Time: 5 s'): it ends what comes before.
+                line = line[field.end():]
+                body = body if re.search(r"[.;:]$", body) else body + "."
             pending[-1] = (ln, n, body + " " + line, op)
         elif re.fullmatch(r"[\W_]{3,}", line):
             continue  # a separator line ('-----', '====')
@@ -195,7 +218,12 @@ def _step(number: int, body: str, line: int, source: str, code: str | None = Non
         end = marks[i + 1].start() if i + 1 < len(marks) else len(body)
         key = m.group(1).lower().rstrip("s")
         key = {"duration": "time", "predecessor": "after"}.get(key, key)
-        fields[key] = body[m.end():end].strip().rstrip(".").strip()
+        value = body[m.end():end].strip().rstrip(".").strip()
+        if key in fields and key != "time":  # a sub-step's tools, parts and predecessors add to the step's
+            value = fields[key].rstrip(";, ") + "; " + value
+        elif key in fields:  # and its time too
+            value = f"{(parse_time(fields[key], where) or 0) + (parse_time(value, where) or 0):g} s"
+        fields[key] = value
     operation, _, description = head.partition(":")
     if not description:
         # "Fit base – fit the base plate.": a dash between two words also ends the operation.
