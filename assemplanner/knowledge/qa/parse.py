@@ -66,11 +66,13 @@ class Parsed:
     #              | attribute (resolved by the engine: a step's name, or unsupported) | extreme_time
     product: Optional[str] = None  # a catalog product ID
     unknown_product: Optional[str] = None  # as the question writes it ("connector cm99")
+    product_words: Optional[str] = None  # the kind that named the product when its ID is not written ("the hinge")
     step: Optional[StepRef] = None
     role: Optional[str] = None
     feature: Optional[str] = None
     kind_filter: Optional[str] = None  # "which valves need ...": the family asked about
     counted: Optional[str] = None  # what a count question counts: steps | tools | parts
+    span: Optional[tuple[str, int]] = None  # "the first three steps": ("first", 3), for the process intent
     text: str = ""  # the normalised question, lower case, for resolving operation words against a product's steps
     notes: list[str] = field(default_factory=list)
 
@@ -135,6 +137,16 @@ def parse(question: str, catalog: Catalog) -> Parsed:
         parsed.intent = "ambiguous"
         parsed.notes.append(clash)
         return parsed
+    m = re.search(rf"\b(first|last|final)\s+({_CARD}|\d+)\s+(?:process\s+|assembly\s+)?(?:steps|operations|tasks|stages|ops)\b", low)
+    if m and (_COUNT.search(low) or _DURATION.search(low)):
+        parsed.intent = "several_steps"  # "how long do the first two steps take": not one step, not the total
+        parsed.feature = m.group(0)
+        return parsed
+    if m:
+        n = CARDINALS.get(m.group(2)) or int(m.group(2))
+        parsed.intent = "process"  # "the first two steps of tb8": that part of the process
+        parsed.span = ("first" if m.group(1) == "first" else "last", n)
+        return parsed
     parsed.step = _step_ref(_without_product(low, parsed, catalog))
     # An operation named in words ("after the pin part installation") must not steer the
     # intent: its words ("part") say nothing about what is asked.
@@ -143,26 +155,31 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     parsed.role = _role(low)
 
     counted = _counted(low)
-    if _PRODUCTS_LIST.search(low) or _kind_list(low, catalog, parsed) or (
-        not parsed.product and not parsed.unknown_product and _WHERE.search(low)
+    if _CATALOG.search(low) and not parsed.product:
+        parsed.intent = "catalog"  # "how many products are there", "which products do you know"
+    elif _PRODUCTS_LIST.search(low) or _kind_list(low, catalog, parsed) or (
+        not parsed.product and not parsed.unknown_product and (_WHERE.search(low) or _WHAT_USES.search(low))
     ):
         parsed.intent = "products_requiring"
         parsed.feature = _feature_after_verb(low, parsed, catalog)
+    elif _YESNO.match(low) and parsed.role and parsed.step is not None and (who := _role_subject(low, parsed, catalog)):
+        parsed.intent = "part_role"  # "is p2540 the base part of step 1": the role the document gives it
+        parsed.feature = who
     elif _YESNO.match(low) and (feat := _yesno_feature(low, parsed, catalog)):
         parsed.intent = "requires"
         parsed.feature = feat
         if parsed.step is None and (subject := _yesno_subject(low, parsed, catalog)):
             # "does the installation of the gasket on wp6 use a nut runner": that step, not the whole product.
             parsed.step = StepRef("name", subject, subject)
-    elif (m := _QUANTITY.search(low)) and parsed.step is not None:
+    elif not counted and (m := _QUANTITY.search(low)) and (parsed.step is not None or parsed.product):
         parsed.intent = "quantity"
         parsed.feature = _clean_feature(m.group(1))
     elif _extreme(parsed, parsed.text):
         parsed.intent = "extreme_time"  # "which step takes longest", "the shortest step"
         parsed.step = None
         parsed.feature = "longest" if grammar.has("slots", "longest", parsed.text) else "shortest"
-    elif counted and parsed.step is None:
-        parsed.intent = "count"
+    elif counted and (parsed.step is None or not parsed.step.relation):
+        parsed.intent = "count"  # of a whole product, or of one step ("how many parts go into step 5")
         parsed.counted = counted
     elif _COUNT.search(low) and parsed.step is not None and parsed.step.relation:
         parsed.intent = "count"
@@ -248,7 +265,8 @@ def _extreme(parsed: Parsed, low: str) -> bool:
 def _counted(low: str) -> Optional[str]:
     """What "how many ..." counts, when it counts tools or part numbers of a whole product."""
     m = re.search(r"\b(?:how\s+many|number\s+of|count\s+of)\s+(?:different\s+|distinct\s+|unique\s+|kinds\s+of\s+|types\s+of\s+)?"
-                  r"(tools?|tooling|equipment|instruments?|part\s+numbers?|parts|components|part\s+types)\b", low)
+                  r"(?:(?:pieces|items|kinds|types|sorts)\s+of\s+)?"
+                  r"(tools?|tooling|equipment|instruments?|part\s+numbers?|parts|components|part\s+types|items)\b", low)
     if not m:
         return None
     return "tools" if m.group(1).startswith(("tool", "equip", "instr")) else "parts"
@@ -295,11 +313,18 @@ def _find_product(low: str, catalog: Catalog, parsed: Parsed) -> None:
         return
     # "the water pump", "the door latch": a kind that names one product of the catalog names
     # that product (two linear actuators: the question names none of them).
-    for kind in sorted(catalog.kinds - _GENERIC_KINDS, key=len, reverse=True):
-        if re.search(rf"(?<![\w-]){re.escape(kind)}(?![\w-])", low):
-            owners = [pid for pid, k in catalog.products.items() if k and k.lower() == kind]
+    # "The hinge" names the cabinet hinge the same way. A kind word followed by a word that is not
+    # grammar ("the hinge cup") names a part, not the product.
+    follow = r"(?![\w-])(?!\s+(?!(?:" + "|".join(sorted(grammar.generic(), key=len, reverse=True)) + r")\b)[a-z])"
+    kinds = sorted(catalog.kinds - _GENERIC_KINDS, key=len, reverse=True)
+    families = sorted({k.split()[-1] for k in kinds} - _GENERIC_KINDS - set(kinds), key=len, reverse=True)
+    for kind, whole in [(k, True) for k in kinds] + [(f, False) for f in families]:
+        if re.search(rf"(?<![\w-])(?<!which )(?<!what )(?<!any )(?<!every )(?<!each )(?<!all )(?<!no ){re.escape(kind)}{follow}", low):
+            owners = [pid for pid, k in catalog.products.items()
+                      if k and (k.lower() == kind if whole else k.lower().split()[-1] == kind)]
             if len(owners) == 1:
                 parsed.product = owners[0]
+                parsed.product_words = kind
                 parsed.notes.append(f"the product is read from its kind (\"{kind}\": only {owners[0]} is one)")
             return
 
@@ -320,6 +345,8 @@ def _without_product(low: str, parsed: "Parsed", catalog: "Catalog") -> str:
     """The question without its product mention ("before labelling ts3" names the step "labelling")."""
     if not parsed.product:
         return low
+    if parsed.product_words:
+        low = _strip_kind(low, parsed.product_words)
     kind = catalog.products.get(parsed.product, "")
     kinds = "|".join(re.escape(k) for k in {kind, "product"} if k)
     return re.sub(rf"(?:\b(?:the\s+)?(?:{kinds})\s+)?(?<![\w-]){re.escape(parsed.product.lower())}(?![\w-])(?:'s)?", " ", low)
@@ -363,6 +390,13 @@ def _step_ref(low: str) -> Optional[StepRef]:
     return StepRef(ref.kind, ref.value, ref.text, _transitive(rel, text))
 
 
+_ONCE = re.compile(
+    r"^(?:what|which)\b(?:\s+(?:steps?|operations?|tasks?|work|one|ones))?\s+(?:can|could|may|might|will|is\s+allowed\s+to|comes?|is)\s+"
+    r"(?:start|begin|be\s+started|be\s+done|follow|happen|proceed|go\s+ahead|next)\b.*?"
+    r"\b(?:once|as\s+soon\s+as|when)\s+(?:the\s+|a\s+|an\s+)?(.+?)\s+(?:is|are|has\s+been|have\s+been|gets?|got)\s+([a-z-]+)\b"
+)
+
+
 @dataclass
 class _Base:
     kind: str
@@ -379,9 +413,12 @@ def _base_ref(text: str) -> Optional[_Base]:
         (r"\b(?:step|process\s+step|stage|task)\s*(?:no\.?|number|#)?\s*(\d+)\b(?!\s*(?:s\b|sec|seconds|mm|%))", "index"),
         (rf"\b(\d+)\s*(?:st|nd|rd|th)\s+{_STEPWORD}\b", "index"),
         (rf"\b{_STEPWORD}\s+({_CARD})\b", "card"),
-        (rf"\b(?:second|2nd)[- ]to[- ]last\s+{_STEPWORD}\b|\bpenultimate\s+{_STEPWORD}\b|\bnext[- ]to[- ]last\s+{_STEPWORD}\b", "penultimate"),
+        (rf"\b(?:second|2nd)[- ]to[- ]last\s+{_STEPWORD}\b|\bpenultimate\s+{_STEPWORD}\b|\bnext[- ]to[- ]last\s+{_STEPWORD}\b"
+         rf"|\b(?:{_STEPWORD}|one)\s+(?:right\s+|just\s+)?before\s+(?:the\s+)?(?:last|final)(?:\s+{_STEPWORD}|\s+one)?\b|\b(?:second|2nd)[- ]to[- ]last\b|\bpenultimate\b", "penultimate"),
         (rf"\b(last|final|concluding|closing)\s+{_STEPWORD}\b|\b{_STEPWORD}\s+(last|at\s+the\s+end)\b", "last"),
         (rf"\b({_ORD})\s+{_STEPWORD}\b|\b{_STEPWORD}\s+({_ORD})\b", "ordinal"),
+        # "what comes second", "which task is third": an ordinal word as the predicate.
+        (rf"^(?:what|which)(?:\s+{_STEPWORD}|\s+one)?\s+(?:comes?|is|happens?|goes|is\s+done|gets\s+done|is\s+performed)\s+(?:in\s+)?({_ORD}|\d+(?:st|nd|rd|th))\b(?!\s+(?:{_STEPWORD}|of\s+all))", "ordinal"),
         (r"\b(?:start|begin)(?:s|ning)?\b.*\b(?:with|by)\b|\bfirst\s+thing\b|\bbegins?\s+with\b", "first"),
         (r"\b(?:ends?|finish(?:es)?)\s+(?:with|by)\b|\blast\s+thing\b", "last_word"),
     ]
@@ -394,8 +431,9 @@ def _base_ref(text: str) -> Optional[_Base]:
         if kind == "card":
             return _Base("index", CARDINALS[m.group(1)], m.group(0).strip(), m.span())
         if kind == "ordinal":
-            word = m.group(1) or m.group(2)
-            return _Base("index", ORDINALS[word], m.group(0).strip(), m.span())
+            word = next(g for g in m.groups() if g)
+            value = ORDINALS[word] if word in ORDINALS else int(re.match(r"\d+", word).group(0))
+            return _Base("index", value, m.group(0).strip(), m.span())
         if kind == "first":
             return _Base("index", 1, m.group(0).strip(), m.span())
         if kind in ("last", "last_word"):
@@ -407,23 +445,32 @@ def _base_ref(text: str) -> Optional[_Base]:
         return _Base("code", f"op {int(m.group(1))}", m.group(0).strip(), m.span())
     # The first or last operation in other words ("what do you do first", "how does it end",
     # "which operation finishes the valve"), unless the question is about steps around another one.
-    if not re.search(r"\b(?:before|after|prior\s+to|following|preceding)\b", text):
+    if not re.search(r"\b(?:before|after|prior\s+to|following|preceding|once|as\s+soon\s+as|until)\b", text):
         last = grammar.pattern("slots", "last").search(text)
         first = grammar.pattern("slots", "first").search(text)
         if last and not first:
             return _Base("last", None, last.group(0).strip(), last.span())
         if first and not last:
             return _Base("index", 1, first.group(0).strip(), first.span())
+    # "What can start once the motor is mounted": the steps after the one named in the clause.
+    m = _ONCE.search(text)
+    if m:
+        phrase = f"{m.group(1)} {m.group(2)}".strip()
+        return _Base("name", phrase, phrase, m.span(), "next")
     # An operation named in words ("the laser marking", "after press-fit"): resolved
     # against the product's outline by the engine.
     m = re.search(
-        r"\b(after|before|following|preceding|prior\s+to|follows?|precedes?|succeeds?)\s+(?:the\s+|a\s+|an\s+)?(.+?)"
+        r"\b(after|before|following|preceding|prior\s+to|follows?|precedes?|succeeds?|downstream\s+(?:of|from)|upstream\s+(?:of|from)"
+        r"|(?:depends?|depending|waits?|waiting|rel(?:y|ies|ying))\s+(?:on|upon|for))\s+(?:the\s+|a\s+|an\s+)?(.+?)"
         r"(?:\s+(?:step|operation|process))?(?:\s+(?:of|for|in|on)\s+.*)?$",
         text,
     )
-    if m and m.group(2).strip() and not re.fullmatch(r"(?:it|that|this|them|assembly|which)", m.group(2).strip()):
+    d = re.search(r"^(?:what|which(?:\s+steps?|\s+operations?)?)\s+(?:does|do|did|will)\s+(?:the\s+)?(.+?)\s+(?:depend|rely|wait)\s+(?:on|upon|for)\b", text)
+    if d and not re.fullmatch(r"(?:it|that|this|them|step|operation)", d.group(1).strip()):
+        return _Base("name", d.group(1).strip(), d.group(1).strip(), d.span(1), "previous")  # "what does the gasket install depend on"
+    if m and m.group(2).strip() and not re.fullmatch(r"(?:it|that|this|them|assembly|which|in|on|of|for|at|to)", m.group(2).strip()):
         phrase = m.group(2).strip()
-        rel = "next" if m.group(1) in ("after", "following", "follows", "follow", "succeed", "succeeds") else "previous"
+        rel = "next" if m.group(1) in ("after", "following", "follows", "follow", "succeed", "succeeds") or m.group(1).startswith(("downstream", "depend", "wait", "rel")) else "previous"
         return _Base("name", phrase, phrase, (m.start(), m.end(2)), rel)
     m = re.search(r"\b(?:the|in|during|for|of)\s+((?:[a-z][a-z-]*\s+){0,5}?[a-z][a-z-]*)\s+(?:step|operation)\b", text)
     if m:
@@ -441,13 +488,20 @@ def _base_ref(text: str) -> Optional[_Base]:
 
 
 _ROLE_PATTERNS = grammar.roles()
+# "what uses the spring hook" (no product named): the products and steps that use it.
+_WHAT_USES = re.compile(r"^(?:what|which)\s+(?:" + grammar.words("verbs", "use") + r")\b")
+_CATALOG = re.compile(
+    r"^(?:how\s+many|which|what)\s+(?:different\s+)?products\s+(?:are\s+there|do\s+(?:you|we)\s+(?:know|have)|are\s+(?:in|known|stored|described)|exist|does\s+the\s+knowledge\s+base)"
+    r"|^(?:list|name|show)\s+(?:me\s+)?(?:all\s+)?(?:the\s+)?products\s*(?:in\s+the\s+knowledge\s+base|you\s+know)?$"
+)
 _PART_NUMBER = re.compile(r"(?<![\w-])p-?\d{2,}(?![\w-])")
 
 _PRODUCTS_LIST = re.compile(
     r"\b(?:which|what|list|name|show|find|any)\b(?:\s+(?:all|the|of\s+the))*\s+products\b"
     r"|\b(?:which|what|list|name|show|find|any)\b(?:\s+(?:all|the|of\s+the))*\s+product\s+(?:" + grammar.words("verbs", "use") + r"|is|are|gets?)\b"
     r"|\bproducts?\s+(?:that|which|requiring|needing|using|with|involving)\b"
-    r"|\bhow\s+many\s+products\b"
+    r"|\bhow\s+many\s+products\b|\b(?:on|in|by|for)\s+any\s+(?:of\s+the\s+)?products?\b|^(?:do|does|is|are)\s+any\s+(?:of\s+the\s+)?products?\b"
+    r"|^(?:what|which)\s+(?:gets|get|is|are)\s+(?:assembled|built|made|put\s+together|produced|mounted|fitted)\s+(?:with|using|on|by)\b"
 )
 # "What is the role of the inspection plate in step 5?", "What role does p60 play in step 5?"
 _PART_ROLE = re.compile(
@@ -456,7 +510,7 @@ _PART_ROLE = re.compile(
 # "Which step uses the electric screwdriver in cm13?", "When is laser marking done in cm5?"
 _WHICH_STEP = grammar.cue("which_step")
 # "How many positioning springs are installed in step 2?"
-_QUANTITY = re.compile(r"\bhow\s+many\s+(?!steps\b|operations\b|stages\b|products\b|parts\b|tools\b)([a-z][a-z0-9 -]*?)\s+(?:are|is|get|do|does|will)\b")
+_QUANTITY = re.compile(r"\bhow\s+many\s+(?!(?:steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types)\b)([a-z][a-z0-9 -]*?)\s+(?:are|is|get|do|does|will)\b")
 # "Where is part p617 used in hc2?", "Where does the packing tool go?"
 _WHERE = grammar.cue("where")
 _YESNO = grammar.cue("yes_no")
@@ -489,10 +543,19 @@ def _kind_list(low: str, catalog: Catalog, parsed: Parsed) -> bool:
         if re.search(rf"\b(?:which|what|list|name|all|any)\s+(?:the\s+|of\s+the\s+)?{re.escape(plural)}\b", low) and re.search(rf"\b(?:{_VERBS}|are|get|is)\b", low):
             parsed.kind_filter = kind
             return True
+        if not parsed.product and re.search(rf"^(?:which|what)\s+{re.escape(kind)}\s+(?:{_VERBS}|is|gets)\b", low):
+            parsed.kind_filter = kind  # "which actuator uses a torque wrench"
+            return True
     return False
 
 
+def _strip_kind(text: str, words: str) -> str:
+    return re.sub(rf"(?:\b(?:of|for|in|by|on)\s+)?(?:\b(?:the|a|an|this|our)\s+)?(?<![\w-]){re.escape(words)}(?![\w-])(?:'s)?", " ", text)
+
+
 def _strip_mentions(text: str, parsed: Parsed, catalog: Catalog) -> str:
+    if parsed.product_words:
+        text = _strip_kind(text, parsed.product_words)
     if parsed.product:
         kind = catalog.products.get(parsed.product, "")
         pid = re.escape(parsed.product.lower())
@@ -513,6 +576,7 @@ def _clean_feature(text: str) -> Optional[str]:
     text = re.sub(r"\b(?:any|some|a|an|the|its|their|at\s+all|ever)\b", " ", text)
     text = re.sub(r"\b(?:step|steps|operation|operations|process|stage|station)\b", " ", text)
     text = re.sub(r"\b(?:to\s+be\s+)?(?:performed|done|carried\s+out|used|required|needed)\b\s*$", " ", text)
+    text = re.sub(r"\s+(?:in|on|for|inside|into|of)\s+(?:it|them|this|that|there)\s*$", " ", text)
     text = re.sub(r"\s+(?:in|for|of|to|on|by|during|with)\s*$", " ", text)
     text = re.sub(r"\s+", " ", text).strip(" ,;:-")
     if not text or len(text) > 80:
@@ -525,13 +589,20 @@ def _clean_feature(text: str) -> Optional[str]:
 
 def _feature_after_verb(low: str, parsed: Parsed, catalog: Catalog) -> Optional[str]:
     text = _strip_mentions(low, parsed, catalog)
+    text = re.sub(r"\s*\b(?:on|in|by|for|of)\s+any\s+(?:of\s+the\s+)?(?:products?|ones?)\b", " ", text).strip()
+    text = re.sub(r"^((?:do|does|is|are|will|can|has|have|did)\s+)(?:any|all|some)\s+(?:of\s+the\s+)?(?:products?|ones?)\s+", r"\1", text)
+    m = re.match(rf"^(?:is|are|was|were)\s+(?:there\s+)?(.+?)\s+{_VERBS}\s*$", text)
+    if m:
+        return _clean_feature(m.group(1))  # "is the torque screwdriver used on any product"
     # The passive: "which product is the hydraulic press needed for", "what products is the test rig used on".
     m = re.search(rf"\b(?:products?|ones?)\s+(?:is|are|was|were|do|does|will)\s+(.+?)\s+{_VERBS}(?:\s+(?:for|on|in|with|by|at|during|to))?\s*$", text)
     if m:
         return _clean_feature(m.group(1))
-    m = re.search(rf"\b{_VERBS}\b\s+(.*)$", text)
-    if m:
-        return _clean_feature(m.group(1))
+    for m in re.finditer(rf"\b{_VERBS}\b\s+", text):
+        rest = text[m.end():]
+        if re.match(rf"{_VERBS}\b", rest):
+            continue  # "what gets assembled with the pin press": the feature follows the last verb
+        return _clean_feature(rest)
     m = re.search(r"\bproducts?\s+(?:with|having)\s+(.*)$", text)
     if m:
         return _clean_feature(m.group(1))
@@ -544,7 +615,15 @@ def _which_step_feature(low: str, parsed: Parsed, catalog: Catalog) -> Optional[
     text = re.sub(r"^(?:(?:in|at|during|on)\s+)?(?:which|what)\s+(?:steps?|operations?|stages?)\s*(?:of\s*)?|^when\s+|^where\s+in\s+", " ", text.strip())
     text = re.sub(r"^where\s+", " ", text.strip())
     text = re.sub(r"\b(?:uses?|used|using|is|are|does|do|done|performed|carried\s+out|happens?|needed|required|needs?|involves?|included?|includes|takes?\s+place|applied|installed|mounted|fitted|inserted|placed|added|go|goes|gets?|put|there|contains?|appears?|occurs?|shows?\s+up|comes?\s+in|enters?|features?|mentioned|listed|consumed)\b", " ", text)
+    text = re.sub(rf"\b{_VERBS}\b", " ", text)  # "which operation consumes item p2168"
     return _clean_feature(text)
+
+
+def _role_subject(low: str, parsed: Parsed, catalog: Catalog) -> Optional[str]:
+    """The part a yes/no role question is about ("is p2540 the base part ...", "is the latch housing the reference")."""
+    text = _strip_mentions(low, parsed, catalog)
+    m = re.match(r"^(?:is|are|was)\s+(?:the\s+)?(.+?)\s+(?:the|a|an)\s+(?:base|reference|datum|carrier|host|assembly|tooling|product)\b", text)
+    return _clean_feature(m.group(1)) if m else None
 
 
 def _yesno_subject(low: str, parsed: Parsed, catalog: Catalog) -> Optional[str]:
