@@ -215,7 +215,7 @@ STEPS = "1. Fit base: fit the base plate. Tool: hand press. Time: 5 s.\n2. Wire:
 @pytest.mark.parametrize(
     "note",
     ["Note: wear gloves for all steps.", "All torques per drawing 4711.", "Revision: C", "Author: J. Smith",
-     "Caution - the housing edges are sharp", "Wear gloves"],
+     "Caution - the housing edges are sharp", "Wear gloves", "24 V DC supply required.", "2 min per step allowed"],
 )
 def test_a_note_line_before_step_1_is_kept_as_a_note(tmp_path, note):
     path = write(tmp_path / "th4.txt", f"TH4 - room thermostat, wall mounted\n{note}\n{STEPS}")
@@ -494,3 +494,18 @@ def test_predecessors_named_by_their_operation(tmp_path):
     with pytest.raises(InputError, match="cannot read the predecessor") as err:
         read_document(bad)
     assert err.value.where == f"{bad}:3"
+
+
+def test_short_wrapped_continuations_without_words_stay_part_of_their_step(tmp_path):
+    p = one(write(tmp_path / "pm1.txt", "Pump PM1\n\n1. Fit base: x. Time: 5 s.\n2. Fit bearing: press it. Part: 1 housing\n"
+                                        "A-4711. After:\n1.\n"))
+    assert p.steps[1].predecessors == [1] and p.steps[1].parts[0].part_number == "A-4711"
+
+
+def test_numbered_fields_on_lines_of_their_own_and_sub_steps(tmp_path):
+    p = one(write(tmp_path / "pm20.txt", "Pump PM20\n\n1. Fit base: fit it.\n   Tool: hand press\n   Part: 1 base p20\n   Time: 5 s\n"
+                                         "1.1 Fit screw: turn it in.\n2. Wire: connect it\n   - Tool: crimp tool\n   - Time: 6 s\n   - After: 1\n"))
+    s1, s2 = p.steps
+    assert (s1.tools, [u.part_number for u in s1.parts], s1.duration) == (["hand press"], ["p20"], 5)
+    assert (s2.operation, s2.tools, s2.duration, s2.predecessors) == ("Wire", ["crimp tool"], 6, [1])
+    assert len(p.notes) == 1 and "sub-step" in p.notes[0] and "line 7" in p.notes[0]

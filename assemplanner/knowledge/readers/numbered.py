@@ -29,7 +29,7 @@ from assemplanner.errors import InputError
 from assemplanner.knowledge.model import Product, Step
 from assemplanner.knowledge.optypes import classify
 from assemplanner.knowledge.readers.common import NOTE_LABEL, numbers_are_codes, parse_part, parse_refs, parse_time, split_list
-from assemplanner.knowledge.readers.naming import name_from_file, name_line
+from assemplanner.knowledge.readers.naming import _MEASURE, name_from_file, name_line
 from assemplanner.knowledge.readers.prose import _has_words
 
 NAME_HINT = "name the product on a line above its steps, e.g. 'Assembly Process for check valve cn1', '# Ball valve bv40' or 'Product: bv40'"
@@ -69,11 +69,19 @@ def _match(line: str):
     return None
 
 
+def _broken_step(line: str) -> bool:
+    """'3)Fit', '3 - Fit', 'Step 3 Fit', '#3 Fit'; not a quantity such as '24 V DC supply required.'"""
+    if not BROKEN_STEP.match(line):
+        return False
+    m = re.match(r"^\s*(\d+(?:[.,]\d+)?)\s+(\S+)", line)
+    return not (m and _MEASURE.match(m.group(1) + m.group(2).rstrip(".,;:")))
+
+
 def _is_note(line: str) -> bool:
     """A plain note ('Note: wear gloves.', 'All torques per drawing 4711.', 'Revision: C'), not a step and no junk."""
     if NOTE_LABEL.match(line):
         return True
-    return len(line.split()) >= 2 and _has_words(line) and not BROKEN_STEP.match(line)
+    return len(line.split()) >= 2 and _has_words(line) and not _broken_step(line)
 
 
 def _strong(line: str):
@@ -135,17 +143,41 @@ def read(text: str, source: str) -> list[Product]:
         elif pending:
             if re.fullmatch(r"[\W_]{3,}", line):
                 continue  # a separator line between steps
-            if not _has_words(line):
+            if not _has_words(line) and max(len(t) for t in line.split()) >= 16:
+                # a blob (base64, a hash dump); a short wrapped rest such as '1, 3.' or '4711-001' continues its step
                 shown = line if len(line) <= 40 else line[:37] + "..."
                 raise InputError(
                     f"this line has nothing of a step in it (no operation, part, tool or sentence): {shown!r}",
                     f"{source}:{lineno}",
                 )
             ln, n, body, op = pending[-1]
+            if re.match(r"^\d+\.\d+(?:\.\d+)*[.)]?\s+\S", line):
+                shown = line if len(line) <= 60 else line[:57] + "..."
+                current.notes.append(f"line {lineno} is a sub-step, read as part of step {n}: {shown!r}")
+                # Its text joins the step's description (before the step's fields), its fields the step's fields.
+                sub = FIELD.search(line)
+                text, fields = (line[: sub.start()], line[sub.start():]) if sub else (line, "")
+                text = text.strip()
+                text = text if re.search(r"[.;:]$", text) else text + "."
+                mark = FIELD.search(body)
+                if mark:
+                    body = body[: mark.start()].rstrip() + " " + text + " " + body[mark.start():].lstrip()
+                else:
+                    body = (body if re.search(r"[.;:]$", body) else body + ".") + " " + text
+                if fields:
+                    body = body if re.search(r"[.;:]$", body.rstrip()) else body.rstrip() + "."
+                pending[-1] = (ln, n, (body + " " + fields).strip(), op)
+                continue
+            field = re.match(r"^(?:[-*\u2022\u2013]\s+)?(?=(?:tools?|parts?|time|duration|after|predecessors?)\s*:)", line,
+                             re.IGNORECASE)
+            if field:
+                # A field on a line of its own ('   Tool: hand press', '- Time: 5 s'): it ends what comes before.
+                line = line[field.end():]
+                body = body if re.search(r"[.;:]$", body) else body + "."
             pending[-1] = (ln, n, body + " " + line, op)
         elif re.fullmatch(r"[\W_]{3,}", line):
             continue  # a separator line ('-----', '====')
-        elif BROKEN_STEP.match(line):
+        elif _broken_step(line):
             shown = line if len(line) <= 40 else line[:37] + "..."
             raise InputError(
                 f"this line starts like a step but is not written as one: {shown!r} "
@@ -186,7 +218,12 @@ def _step(number: int, body: str, line: int, source: str, code: str | None = Non
         end = marks[i + 1].start() if i + 1 < len(marks) else len(body)
         key = m.group(1).lower().rstrip("s")
         key = {"duration": "time", "predecessor": "after"}.get(key, key)
-        fields[key] = body[m.end():end].strip().rstrip(".").strip()
+        value = body[m.end():end].strip().rstrip(".").strip()
+        if key in fields and key != "time":  # a sub-step's tools, parts and predecessors add to the step's
+            value = fields[key].rstrip(";, ") + "; " + value
+        elif key in fields:  # and its time too
+            value = f"{(parse_time(fields[key], where) or 0) + (parse_time(value, where) or 0):g} s"
+        fields[key] = value
     operation, _, description = head.partition(":")
     if not description:
         # "Fit base – fit the base plate.": a dash between two words also ends the operation.
