@@ -183,6 +183,8 @@ def plant(tmp_path_factory):
     ("how long does the step using the riveting tool take on ek2", ["30 s"], ["180"]),
     ("what comes after the step that uses p3003", ["Close shell"], []),
     ("what tools are needed for the riveting on ek2", ["riveting tool"], ["leak tester"]),
+    ("is a riveting tool used on the kettle", ["yes"], []),
+    ("what comes after the rotor is inserted", ["Fit gear train"], []),
 ])
 def test_new_forms_on_a_plants_documents(plant, question, must, must_not):
     a = plant.ask(question)
@@ -218,6 +220,7 @@ def test_yes_no_new_forms(plant, question, yes):
     "which tools are needed for welding on ek2",
     "why is the rotor inserted before the gear train on km4",
     "can step 4 of km4 be done before step 2",
+    "does km4 have times",  # about the document, not a feature of a step
 ])
 def test_new_forms_refused(plant, question):
     a = plant.ask(question)

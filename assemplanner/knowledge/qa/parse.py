@@ -165,6 +165,8 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     elif _YESNO.match(low) and parsed.role and parsed.step is not None and (who := _role_subject(low, parsed, catalog)):
         parsed.intent = "part_role"  # "is p2540 the base part of step 1": the role the document gives it
         parsed.feature = who
+    elif _YESNO.match(low) and (feat := _yesno_feature(low, parsed, catalog)) and grammar.has("slots", "meta", feat):
+        parsed.intent = "unknown"  # "does hg3 have times": about the document, not a feature of its steps
     elif _YESNO.match(low) and (feat := _yesno_feature(low, parsed, catalog)):
         parsed.intent = "requires"
         parsed.feature = feat
@@ -322,11 +324,11 @@ def _find_product(low: str, catalog: Catalog, parsed: Parsed) -> None:
     # grammar ("the hinge cup") names a part, not the product.
     follow = r"(?![\w-])(?!\s+(?!(?:" + "|".join(sorted(grammar.generic(), key=len, reverse=True)) + r")\b)[a-z])"
     kinds = sorted(catalog.kinds - _GENERIC_KINDS, key=len, reverse=True)
-    families = sorted({k.split()[-1] for k in kinds} - _GENERIC_KINDS - set(kinds), key=len, reverse=True)
+    families = sorted({w for k in kinds for w in k.split() if len(w) >= 4} - _GENERIC_KINDS - set(kinds), key=len, reverse=True)
     for kind, whole in [(k, True) for k in kinds] + [(f, False) for f in families]:
         if re.search(rf"(?<![\w-])(?<!which )(?<!what )(?<!any )(?<!every )(?<!each )(?<!all )(?<!no ){re.escape(kind)}{follow}", low):
             owners = [pid for pid, k in catalog.products.items()
-                      if k and (k.lower() == kind if whole else k.lower().split()[-1] == kind)]
+                      if k and (k.lower() == kind if whole else kind in k.lower().split())]
             if len(owners) == 1:
                 parsed.product = owners[0]
                 parsed.product_words = kind
@@ -350,8 +352,7 @@ def _without_product(low: str, parsed: "Parsed", catalog: "Catalog") -> str:
     """The question without its product mention ("before labelling ts3" names the step "labelling")."""
     if not parsed.product:
         return low
-    if parsed.product_words:
-        low = _strip_kind(low, parsed.product_words)
+    # A kind word that named the product stays: it may name the step too ("after the wheel is mounted").
     kind = catalog.products.get(parsed.product, "")
     kinds = "|".join(re.escape(k) for k in {kind, "product"} if k)
     return re.sub(rf"(?:\b(?:the\s+)?(?:{kinds})\s+)?(?<![\w-]){re.escape(parsed.product.lower())}(?![\w-])(?:'s)?", " ", low)
