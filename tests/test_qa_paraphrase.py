@@ -153,6 +153,7 @@ def plant(tmp_path_factory):
     ("how is the kettle finished off", ["Leak test"], []),
     ("what comes second on km4", ["Insert rotor"], []),
     ("what's the step before last on km4", ["Close shell"], []),
+    ("what is the second last step of km4", ["Close shell"], ["Run test"]),
     ("how many ops does km4 have", ["6 steps"], []),
     ("how many secs does the run test take on km4", ["60 s"], ["210"]),
     # the product named by its kind alone, when one product has it
@@ -221,6 +222,9 @@ def test_yes_no_new_forms(plant, question, yes):
     "why is the rotor inserted before the gear train on km4",
     "can step 4 of km4 be done before step 2",
     "does km4 have times",  # about the document, not a feature of a step
+    "is the rotor inserted before the gear train is fitted on km4",  # order between two steps
+    "what step is the last one that uses a general tool on km4",
+    "how many steps take more than 30 s on km4",
 ])
 def test_new_forms_refused(plant, question):
     a = plant.ask(question)

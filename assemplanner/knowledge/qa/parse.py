@@ -279,9 +279,13 @@ def _clash(low: str) -> Optional[str]:
     if re.search(r"\bhow\s+many\b", low) and re.search(r"\bhow\s+long\b|\bhow\s+much\s+time\b|\bduration\b", low):
         return "the question asks both how many and how long"
     if re.search(r"\bfirst\b.*\b(?:and|or)\b.*\blast\b|\blast\b.*\b(?:and|or)\b.*\bfirst\b", low):
-        return "the question asks for both the first and the last step"
+        return "the question asks both for the first and the last step"
+    if re.search(r"\b(?:first|last|final)\s+(?:one|step|operation|task|stage)?\s*(?:that|which|where|with|using)\b", low):
+        return "the question asks for the first or last step that meets a condition"
+    if _YESNO.match(low) and re.search(r"\b(?:before|after|prior\s+to|earlier\s+than|later\s+than|ahead\s+of)\b", low):
+        return "the question asks whether one step comes before another"  # "is the impeller pressed before the gasket"
     if re.search(r"\b(?:before\s+and\s+after|after\s+and\s+before)\b", low):
-        return "the question asks for the steps both before and after"
+        return "the question asks both for the steps before and after"
     # Two steps by number ("step 1 operation 05" is one step, by its number and its code).
     steps = {int(n) for n in re.findall(r"\b(?:step|task|stage)\s*(?:no\.?\s*|number\s+|#\s*)?(\d+)\b(?!\s*(?:s\b|sec|seconds|mm|%))", low)}
     codes = {int(n) for n in re.findall(r"\b(?:operation|op)\s*(?:no\.?\s*|number\s+|#\s*)?(\d+)\b(?!\s*(?:s\b|sec|seconds|mm|%))", low)}
@@ -420,7 +424,8 @@ def _base_ref(text: str) -> Optional[_Base]:
         (rf"\b(\d+)\s*(?:st|nd|rd|th)\s+{_STEPWORD}\b", "index"),
         (rf"\b{_STEPWORD}\s+({_CARD})\b", "card"),
         (rf"\b(?:second|2nd)[- ]to[- ]last\s+{_STEPWORD}\b|\bpenultimate\s+{_STEPWORD}\b|\bnext[- ]to[- ]last\s+{_STEPWORD}\b"
-         rf"|\b(?:{_STEPWORD}|one)\s+(?:right\s+|just\s+)?before\s+(?:the\s+)?(?:last|final)(?:\s+{_STEPWORD}|\s+one)?\b|\b(?:second|2nd)[- ]to[- ]last\b|\bpenultimate\b", "penultimate"),
+         rf"|\b(?:{_STEPWORD}|one)\s+(?:right\s+|just\s+)?before\s+(?:the\s+)?(?:last|final)(?:\s+{_STEPWORD}|\s+one)?\b|\b(?:second|2nd)[- ]to[- ]last\b|\bpenultimate\b"
+         rf"|\b(?:second|2nd)[- ]?last\b|\blast\s+but\s+one\b", "penultimate"),
         (rf"\b(last|final|concluding|closing)\s+{_STEPWORD}\b|\b{_STEPWORD}\s+(last|at\s+the\s+end)\b", "last"),
         (rf"\b({_ORD})\s+{_STEPWORD}\b|\b{_STEPWORD}\s+({_ORD})\b", "ordinal"),
         # "what comes second", "which task is third": an ordinal word as the predicate.
