@@ -154,6 +154,8 @@ def plant(tmp_path_factory):
     ("what comes second on km4", ["Insert rotor"], []),
     ("what's the step before last on km4", ["Close shell"], []),
     ("what is the second last step of km4", ["Close shell"], ["Run test"]),
+    ("walk me through ek2", ["Fit heating plate", "Mount thermostat", "Attach lid hinge", "Leak test"], []),
+    ("give me the routing for km4", ["Press motor bearings", "Run test"], []),
     ("how many ops does km4 have", ["6 steps"], []),
     ("how many secs does the run test take on km4", ["60 s"], ["210"]),
     # the product named by its kind alone, when one product has it
