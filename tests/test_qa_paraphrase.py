@@ -227,6 +227,8 @@ def test_yes_no_new_forms(plant, question, yes):
     "is the rotor inserted before the gear train is fitted on km4",  # order between two steps
     "what step is the last one that uses a general tool on km4",
     "how many steps take more than 30 s on km4",
+    "what comes two steps after op 10 on km4",
+    "what is different between km4 and ek2",
 ])
 def test_new_forms_refused(plant, question):
     a = plant.ask(question)

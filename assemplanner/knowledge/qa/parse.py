@@ -132,7 +132,8 @@ def parse(question: str, catalog: Catalog) -> Parsed:
         parsed.intent = "unsupported"
         parsed.feature = asked
         return parsed
-    clash = _clash(low)
+    named = {catalog.find(t.rstrip(".,;:")) for t in re.findall(r"[a-z0-9][a-z0-9._/-]*", low)} - {None}
+    clash = _clash(low) or ("the question names two products" if len(named) > 1 else None)
     if clash:
         parsed.intent = "ambiguous"
         parsed.notes.append(clash)
@@ -282,6 +283,8 @@ def _clash(low: str) -> Optional[str]:
         return "the question asks both for the first and the last step"
     if re.search(r"\b(?:first|last|final)\s+(?:one|step|operation|task|stage)?\s*(?:that|which|where|with|using)\b", low):
         return "the question asks for the first or last step that meets a condition"
+    if re.search(rf"\b(?:{_CARD}|\d+)\s+(?:steps?|operations?|tasks?|ops?)\s+(?:after|before|later|earlier|on|back|ahead)\b", low):
+        return "the question counts steps away from another step"  # "two steps after op 10"
     if _YESNO.match(low) and re.search(r"\b(?:before|after|prior\s+to|earlier\s+than|later\s+than|ahead\s+of)\b", low):
         return "the question asks whether one step comes before another"  # "is the impeller pressed before the gasket"
     if re.search(r"\b(?:before\s+and\s+after|after\s+and\s+before)\b", low):

@@ -49,7 +49,7 @@ def ambiguous(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     what = parsed.notes[0] if parsed.notes else "the question asks two things"
     if what.startswith("the question asks both"):
         raise Unanswerable(f"This is two questions in one ({what}); ask them one at a time.")
-    raise Unanswerable(f"The embedded engine does not answer a question of this form ({what}); ask about one step at a time.")
+    raise Unanswerable(f"The embedded engine does not answer a question of this form ({what}); ask about one product and one step at a time.")
 
 
 def several_steps(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
