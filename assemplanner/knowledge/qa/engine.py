@@ -13,7 +13,7 @@ import time
 from typing import Any, Optional
 
 from assemplanner.knowledge import vocab as v
-from assemplanner.knowledge.qa import features, grammar, parts, refusals, steps, times
+from assemplanner.knowledge.qa import features, grammar, partinfo, parts, refusals, steps, times
 from assemplanner.knowledge.qa.answer import Answer, Evidence, QueryRun
 from assemplanner.knowledge.qa.facts import NoSuchNeighbour, OutlineStep, ProductRef, StepData, Unanswerable, Usage
 from assemplanner.knowledge.qa.names import content_words, find_step, match_operation, names_all
@@ -36,7 +36,8 @@ _STEP_USING = re.compile(
 
 _ONE_STEP = re.compile(r"\b(?:the|this|that|a|one)\s+(?:[\w-]+\s+){0,3}?(?:step|operation|task|stage)\b(?!s)")
 
-HANDLERS: dict[str, Any] = {**refusals.HANDLERS, **steps.HANDLERS, **parts.HANDLERS, **times.HANDLERS, **features.HANDLERS}
+HANDLERS: dict[str, Any] = {**refusals.HANDLERS, **steps.HANDLERS, **parts.HANDLERS, **times.HANDLERS, **features.HANDLERS,
+                            **partinfo.HANDLERS}
 
 
 class QAEngine:
@@ -129,6 +130,7 @@ class QAEngine:
         answer = Answer(question=question, text="", answerable=False, intent=parsed.intent, entities=parsed.to_dict())
         answer.notes.extend(parsed.notes)
         try:
+            self._part_question(parsed, answer)
             self._named_step(parsed, answer)
             answer.intent = parsed.intent
             HANDLERS[parsed.intent](self, parsed, answer)
@@ -137,6 +139,19 @@ class QAEngine:
             answer.text = exc.text if exc.answerable else PART_ID.sub("that part", exc.text)
             answer.answerable = exc.answerable
         return answer
+
+    def _part_question(self, parsed: Parsed, answer: Answer) -> None:
+        """A question about one part number and nothing else is about that part (partinfo.py)."""
+        if parsed.intent not in partinfo.TAKES_OVER or parsed.step is not None:
+            return
+        ids = {t for t in re.findall(r"(?<![\w-])([a-z]{1,3}-?\d{2,}[a-z0-9-]*)(?![\w-])", parsed.text.lower())
+               if not re.fullmatch(r"(?:op|no|nr|id)-?\d+", t)}
+        catalog = self.catalog()
+        product_words = {w for pid, p in catalog.items() for w in [pid.lower(), *canon(p.kind).split()]}
+        pn = partinfo.part_question(parsed.text, ids - {pid.lower() for pid in catalog}, product_words)
+        if pn is not None:
+            parsed.intent = "part_profile"
+            answer.entities["part_number"] = pn
 
     def _named_step(self, parsed: Parsed, answer: Answer) -> None:
         """A step the question names only by its operation's words ("the piston mounting"), found in the product's own steps.

@@ -1,0 +1,88 @@
+"""A question about one part number and nothing else: "part p2405?", "what is p2305", "where does p2407 go".
+
+Such a question is about that part: what it is, which products and steps use it, how many and in
+what role. Answering with every part of the product that uses it (or refusing it as not
+understood) answers a different question, so the engine routes it here when the question's
+other words are only the ones a part question is made of (PROFILE_WORDS); any other word (a
+torque, a supplier, a step) leaves the question to the family that understood it, or to a refusal.
+"""
+
+from __future__ import annotations
+
+import re
+from typing import TYPE_CHECKING, Optional
+
+from assemplanner.knowledge import vocab as v
+from assemplanner.knowledge.qa.answer import Answer, Evidence
+from assemplanner.knowledge.qa.facts import Unanswerable
+from assemplanner.knowledge.qa.parse import Parsed
+from assemplanner.knowledge.qa.text import join, natural
+
+if TYPE_CHECKING:
+    from assemplanner.knowledge.qa.engine import QAEngine
+
+# Intents a bare part question is misread as (a product-wide parts list, not understood, the
+# products only): the ones this family may take over. Every other intent keeps its question.
+TAKES_OVER = {"parts", "unknown", "products_requiring"}
+
+PROFILE_WORDS = set("""
+what whats what's is it its it's are was the a an this that part component item piece
+number no nr pn p/n id where wheres where's does do did go goes gone going used use uses using get gets got put
+which step steps operation operations op ops task stage product products in on into of for at to and or
+tell me about info information details detail describe show find look up please can could you i we
+installed install fitted fit mounted mount needed need needs required require requires belong belongs appear
+appears come comes when kind sort type name named called
+""".split())
+
+PROFILE_QUERY = v.SPARQL_PREFIXES + """SELECT ?pid ?g ?index ?op ?name ?qty ?role WHERE {
+  GRAPH ?g { ?prod ap:productId ?pid ; ap:hasStep ?s . ?s ap:stepIndex ?index ; ap:operationName ?op ;
+             ap:hasPartUsage ?u . ?u ap:part ?pt . ?pt ap:partNumber ?num .
+             OPTIONAL { ?u ap:partName ?name } OPTIONAL { ?u ap:quantity ?qty } OPTIONAL { ?u ap:role ?role } }
+  FILTER(LCASE(STR(?num)) = ?pn)
+} ORDER BY ?pid ?index"""
+
+_WORD = re.compile(r"[a-z0-9][a-z0-9'/-]*")
+
+
+def part_question(text: str, part_ids: set[str], product_words: set[str]) -> Optional[str]:
+    """The one part number a question is only about, or None."""
+    if len(part_ids) != 1:
+        return None
+    (pn,) = part_ids
+    rest = [w.strip("'") for w in _WORD.findall(text.lower()) if w != pn]
+    if all(w in PROFILE_WORDS or w in product_words for w in rest):
+        return pn
+    return None
+
+
+def part_profile(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
+    pn = answer.entities["part_number"]
+    catalog = eng.catalog()
+    rows = [r for r in eng.select(answer, PROFILE_QUERY, pn=pn)
+            if r["pid"].value in catalog and r["g"].value == catalog[r["pid"].value].graph]
+    if parsed.product:
+        rows = [r for r in rows if r["pid"].value == parsed.product]
+    if not rows:
+        where = f" in {catalog[parsed.product].label}" if parsed.product else ""
+        raise Unanswerable(f"The knowledge base does not mention that part number{where}.")
+    names = sorted({r["name"].value for r in rows if r.get("name")})
+    uses = []
+    for pid in sorted({r["pid"].value for r in rows}, key=natural):
+        product = catalog[pid]
+        steps = []
+        for r in (r for r in rows if r["pid"].value == pid):
+            extra = []
+            if r.get("qty"):
+                extra.append(f"{r['qty'].value} piece{'s' if r['qty'].value not in ('1', '1.0') else ''}")
+            if r.get("role"):
+                extra.append(f"{r['role'].value.rsplit('#', 1)[-1].rsplit('/', 1)[-1]} part")
+            steps.append(f"step {r['index'].value} ({r['op'].value}" + (f", {', '.join(extra)}" if extra else "") + ")")
+        uses.append(f"{product.label} in {join(steps)}")
+        for r in (r for r in rows if r["pid"].value == pid):
+            answer.evidence.append(Evidence(f"{pid} step {r['index'].value}", "uses part", pn))
+    what = f" ({' / '.join(names)})" if names else ""
+    answer.text = f"Part {pn}{what} is used by {join(uses)}."
+    answer.answerable = True
+
+
+HANDLERS = {"part_profile": part_profile}
