@@ -36,6 +36,11 @@ _STEP_USING = re.compile(
 
 _ONE_STEP = re.compile(r"\b(?:the|this|that|a|one)\s+(?:[\w-]+\s+){0,3}?(?:step|operation|task|stage)\b(?!s)")
 
+_PENULTIMATE = re.compile(r"\b(?:before|next\s+to)\s+(?:the\s+)?(?:last|final)\b")
+# Words about the order of steps: a question holding one is about predecessors or successors.
+_ORDER_WORDS = re.compile(r"\b(?:predecessors?|preceding|precedes?|successors?|follows?|following|feeds?|feeding|"
+                          r"depends?|depending|downstream|upstream|prerequisites?|before|after|next|previous|prior)\b")
+
 HANDLERS: dict[str, Any] = {**refusals.HANDLERS, **steps.HANDLERS, **parts.HANDLERS, **times.HANDLERS, **features.HANDLERS,
                             **partinfo.HANDLERS}
 
@@ -132,6 +137,7 @@ class QAEngine:
         try:
             self._part_question(parsed, answer)
             self._named_step(parsed, answer)
+            self._order_words_unread(parsed)
             answer.intent = parsed.intent
             HANDLERS[parsed.intent](self, parsed, answer)
         except Unanswerable as exc:
@@ -152,6 +158,17 @@ class QAEngine:
         if pn is not None:
             parsed.intent = "part_profile"
             answer.entities["part_number"] = pn
+
+    def _order_words_unread(self, parsed: Parsed) -> None:
+        """A question about the order of steps ("its direct predecessors", "which ops feed into X") that
+        the parser read as a plain step or step lookup would get the step itself as its answer: refused."""
+        if parsed.intent == "step" and parsed.step is not None and parsed.step.relation:
+            return
+        text = _PENULTIMATE.sub(" ", parsed.text)  # "the step before last" names a step
+        if parsed.intent in ("step", "which_step") and _ORDER_WORDS.search(text):
+            raise Unanswerable("The question asks about the order of the steps in words the engine does not read "
+                               "reliably; ask, e.g., \"what comes before step 8\" or \"which steps follow the "
+                               "pressing, up to the end\".")
 
     def _named_step(self, parsed: Parsed, answer: Answer) -> None:
         """A step the question names only by its operation's words ("the piston mounting"), found in the product's own steps.

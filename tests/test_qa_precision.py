@@ -1,7 +1,9 @@
-"""A question about one part number and nothing else is answered about that part (qa/partinfo.py).
+"""Questions the engine answered with another question's answer (issue 12 §3: precision first).
 
-Issue 12 §3: "a part asked as 'part p17'" was "not mentioned", and "what is part p2305" listed
-every part of the product: an answer to another question. Documents written here.
+A question about one part number and nothing else is answered about that part (qa/partinfo.py):
+"part p17" was "not mentioned", and "what is part p2305" listed every part of the product. A
+question about the order of steps that the parser read as a plain step lookup is refused, not
+answered with the step itself. Documents written here.
 """
 
 from __future__ import annotations
@@ -66,3 +68,17 @@ def test_what_the_documents_do_not_say_about_a_part_is_refused(engine, question)
 def test_other_part_questions_keep_their_family(engine):
     assert engine.ask("which step of gs9 uses p9003").intent == "which_step"
     assert engine.ask("does sd4 need p9003").intent == "requires"
+
+
+@pytest.mark.parametrize("question", [
+    "gs9 step 3 - its direct predecessors?",
+    "which ops feed directly into attach handle on gs9",
+])
+def test_order_questions_read_as_a_plain_step_are_refused(engine, question):
+    a = engine.ask(question)
+    assert not a.answerable and "Attach handle" not in a.text
+
+
+def test_order_questions_the_parser_reads_are_still_answered(engine):
+    a = engine.ask("what comes before step 3 of gs9")
+    assert a.answerable and "Insert plunger" in a.text
