@@ -971,9 +971,9 @@ def _raise_local_syntax_error(sparql: str, prefixes: Optional[dict[str, str]]) -
     A query with SERVICE is left to the server (evaluating it here could reach the network)."""
     import pyoxigraph as ox
 
-    from assemplanner.knowledge.userquery import tokens
+    from assemplanner.knowledge.userquery import service_clause
 
-    if any(t.kind == "word" and t.text.upper() == "SERVICE" for t in tokens(sparql)):
+    if service_clause(sparql) is not None:
         return
     try:
         ox.Store().query(sparql, prefixes=prefixes)  # an empty in-memory store: parsed, nothing to evaluate

@@ -81,14 +81,19 @@ def refuse_update(text: str) -> None:
         )
 
 
+def service_clause(text: str) -> Token | None:
+    """The first SERVICE keyword of a query (not inside a string, IRI or comment), or None."""
+    return next((t for t in tokens(text) if t.kind == "word" and t.text.upper() == "SERVICE"), None)
+
+
 def refuse_service(text: str) -> None:
-    for t in tokens(text):
-        if t.kind == "word" and t.text.upper() == "SERVICE":
-            raise InputError(
-                f"SERVICE at {position(text, t.offset)} would send a request to another server; "
-                "the embedded store does not reach the network unless you pass --allow-service",
-                "kb query",
-            )
+    t = service_clause(text)
+    if t is not None:
+        raise InputError(
+            f"SERVICE at {position(text, t.offset)} would send a request to another server; "
+            "the embedded store does not reach the network unless you pass --allow-service",
+            "kb query",
+        )
 
 
 def undeclared_prefix(text: str, known: dict[str, str]) -> str | None:

@@ -42,15 +42,12 @@ def check_plan(plan: dict[str, Any], where: Optional[str] = None) -> None:
     fmt = plan.get("format") if isinstance(plan, dict) else None
     if fmt is not None and fmt != PLAN_FORMAT:
         raise InputError(f"this is not a plan (format {fmt!r}; expected {PLAN_FORMAT!r})", where)
-    validate_plan(plan, where)
-    for key in ("product", "steps", "stations", "subtasks"):
-        if key not in plan:
-            raise InputError(f"the plan has no {key!r} (see docs/plan-format.md)", where)
+    validate_plan(plan, where)  # the fields' presence and types; below, what a schema cannot say
     if plan.get("status") == "blocked":
         raise InputError("the plan is blocked (its scene lacks resources; see its \"missing\"): there is nothing to map", where)
     stations = {s.get("index") for s in plan["stations"]}
     for k, sub in enumerate(plan["subtasks"], 1):
-        if not isinstance(sub, dict) or not sub.get("id") or sub.get("action") not in ("pick", "place", "process", "transfer"):
+        if not sub["id"]:
             raise InputError(f"subtask {k} needs an \"id\" and an \"action\" (pick, place, process, transfer)", where)
         if sub.get("station") not in stations:
             raise InputError(f"subtask {sub['id']} is at station {sub.get('station')!r}, which the plan's stations do not hold", where)

@@ -36,6 +36,12 @@ _STEP_USING = re.compile(
 
 _ONE_STEP = re.compile(r"\b(?:the|this|that|a|one)\s+(?:[\w-]+\s+){0,3}?(?:step|operation|task|stage)\b(?!s)")
 
+def _part_numbers(text: str) -> set[str]:
+    """Tokens of a (lower-case) question that may be part numbers: p17, ab-204; not op 10 or no 3."""
+    return {t for t in re.findall(r"(?<![\w-])([a-z]{1,3}-?\d{2,}[a-z0-9-]*)(?![\w-])", text)
+            if not re.fullmatch(r"(?:op|no|nr|id)-?\d+", t)}
+
+
 _PENULTIMATE = re.compile(r"\b(?:before|next\s+to)\s+(?:the\s+)?(?:last|final)\b")
 # Words about the order of steps: a question holding one is about predecessors or successors.
 _ORDER_WORDS = re.compile(r"\b(?:predecessors?|preceding|precedes?|successors?|follows?|following|feeds?|feeding|"
@@ -150,8 +156,7 @@ class QAEngine:
         """A question about one part number and nothing else is about that part (partinfo.py)."""
         if parsed.intent not in partinfo.TAKES_OVER or parsed.step is not None:
             return
-        ids = {t for t in re.findall(r"(?<![\w-])([a-z]{1,3}-?\d{2,}[a-z0-9-]*)(?![\w-])", parsed.text.lower())
-               if not re.fullmatch(r"(?:op|no|nr|id)-?\d+", t)}
+        ids = _part_numbers(parsed.text)
         catalog = self.catalog()
         product_words = {w for pid, p in catalog.items() for w in [pid.lower(), *canon(p.kind).split()]}
         pn = partinfo.part_question(parsed.text, ids - {pid.lower() for pid in catalog}, product_words)
@@ -278,8 +283,7 @@ class QAEngine:
 
     def _part_owner(self, parsed: Parsed, answer: Answer) -> Optional[str]:
         """The one product whose steps use every part number the question names ("which step is p2574 needed for"), or None."""
-        tokens = {t for t in re.findall(r"(?<![\w-])([a-z]{1,3}-?\d{2,}[a-z0-9-]*)(?![\w-])", parsed.text)
-                  if not re.fullmatch(r"(?:op|no|nr|id)-?\d+", t)}
+        tokens = _part_numbers(parsed.text)
         if not tokens:
             return None
         owners: Optional[set[str]] = None

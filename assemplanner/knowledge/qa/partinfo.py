@@ -12,10 +12,10 @@ from __future__ import annotations
 import re
 from typing import TYPE_CHECKING, Optional
 
-from assemplanner.knowledge import vocab as v
 from assemplanner.knowledge.qa.answer import Answer, Evidence
 from assemplanner.knowledge.qa.facts import Unanswerable
 from assemplanner.knowledge.qa.parse import Parsed
+from assemplanner.knowledge.qa.queries import PROFILE_QUERY
 from assemplanner.knowledge.qa.text import join, natural
 
 if TYPE_CHECKING:
@@ -34,12 +34,6 @@ installed install fitted fit mounted mount needed need needs required require re
 appears come comes when kind sort type name named called
 """.split())
 
-PROFILE_QUERY = v.SPARQL_PREFIXES + """SELECT ?pid ?g ?index ?op ?name ?qty ?role WHERE {
-  GRAPH ?g { ?prod ap:productId ?pid ; ap:hasStep ?s . ?s ap:stepIndex ?index ; ap:operationName ?op ;
-             ap:hasPartUsage ?u . ?u ap:part ?pt . ?pt ap:partNumber ?num .
-             OPTIONAL { ?u ap:partName ?name } OPTIONAL { ?u ap:quantity ?qty } OPTIONAL { ?u ap:role ?role } }
-  FILTER(LCASE(STR(?num)) = ?pn)
-} ORDER BY ?pid ?index"""
 
 _WORD = re.compile(r"[a-z0-9][a-z0-9'/-]*")
 
