@@ -52,6 +52,11 @@ def test_a_question_about_one_part_is_answered_about_that_part(engine, question)
     assert "p9001" not in a.text and "p9002" not in a.text  # not the product's other parts
 
 
+def test_a_parts_role_is_named_as_the_other_answers_name_it(engine):
+    a = engine.ask("what is part p9001")
+    assert a.answerable and "step 1 (Fit tank base, 1 piece, base part)" in a.text
+
+
 def test_a_part_two_products_use_names_both(engine):
     a = engine.ask("what is part p9009")
     assert a.answerable and "GS9 in step 3 (Attach handle, 2 pieces)" in a.text and "SD4 in step 2 (Close cover, 3 pieces)" in a.text

@@ -12,10 +12,12 @@ from __future__ import annotations
 import re
 from typing import TYPE_CHECKING, Optional
 
+from assemplanner.knowledge import vocab as v
 from assemplanner.knowledge.qa.answer import Answer, Evidence
 from assemplanner.knowledge.qa.facts import Unanswerable
 from assemplanner.knowledge.qa.parse import Parsed
 from assemplanner.knowledge.qa.queries import PROFILE_QUERY
+from assemplanner.knowledge.qa.render import ROLE_SHORT
 from assemplanner.knowledge.qa.text import join, natural
 
 if TYPE_CHECKING:
@@ -68,8 +70,9 @@ def part_profile(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
             extra = []
             if r.get("qty"):
                 extra.append(f"{r['qty'].value} piece{'s' if r['qty'].value not in ('1', '1.0') else ''}")
-            if r.get("role"):
-                extra.append(f"{r['role'].value.rsplit('#', 1)[-1].rsplit('/', 1)[-1]} part")
+            role = v.ROLE_FROM_IRI.get(r["role"].value) if r.get("role") else None
+            if role:
+                extra.append(ROLE_SHORT[role])
             steps.append(f"step {r['index'].value} ({r['op'].value}" + (f", {', '.join(extra)}" if extra else "") + ")")
         uses.append(f"{product.label} in {join(steps)}")
         for r in (r for r in rows if r["pid"].value == pid):
