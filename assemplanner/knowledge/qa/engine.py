@@ -13,13 +13,14 @@ import time
 from typing import Any, Optional
 
 from assemplanner.knowledge import vocab as v
-from assemplanner.knowledge.qa import features, grammar, partinfo, parts, refusals, steps, times
+from assemplanner.knowledge.qa import features, grammar, locate, partinfo, parts, refusals, steps, times
 from assemplanner.knowledge.qa.answer import Answer, Evidence, QueryRun
 from assemplanner.knowledge.qa.facts import NoSuchNeighbour, OutlineStep, ProductRef, StepData, Unanswerable, Usage
 from assemplanner.knowledge.qa.names import content_words, find_step, match_operation, names_all
 from assemplanner.knowledge.qa.parse import Catalog, parse, Parsed, StepRef
 from assemplanner.knowledge.qa.queries import (
-    AFTER_ALL_QUERY, BEFORE_ALL_QUERY, CATALOG_QUERY, node, PART_ID, OUTLINE_QUERY, PART_OWNERS_QUERY, PRED_QUERY, STEP_QUERY, SUCC_QUERY,
+    AFTER_ALL_QUERY, BEFORE_ALL_QUERY, CATALOG_QUERY, node, PART_ID, OUTLINE_QUERY, PART_OWNERS_QUERY, PRED_QUERY,
+    PRODUCT_STEPS_QUERY, STEP_QUERY, SUCC_QUERY,
 )
 from assemplanner.knowledge.qa.render import step_evidence
 from assemplanner.knowledge.qa.text import canon, cap, code_number, join, natural, stem
@@ -48,7 +49,7 @@ _ORDER_WORDS = re.compile(r"\b(?:predecessors?|preceding|precedes?|successors?|f
                           r"depends?|depending|downstream|upstream|prerequisites?|before|after|next|previous|prior)\b")
 
 HANDLERS: dict[str, Any] = {**refusals.HANDLERS, **steps.HANDLERS, **parts.HANDLERS, **times.HANDLERS, **features.HANDLERS,
-                            **partinfo.HANDLERS}
+                            **partinfo.HANDLERS, **locate.HANDLERS}
 
 
 class QAEngine:
@@ -76,6 +77,7 @@ class QAEngine:
         self._index_dir = index_dir
         self._catalog: Optional[dict[str, ProductRef]] = None
         self._outlines: dict[str, list[OutlineStep]] = {}
+        self._profiles: dict[str, list[StepData]] = {}
         self._retriever = None
 
     # -- public
@@ -100,6 +102,7 @@ class QAEngine:
         """Forget the cached catalog, outlines and index (after documents were ingested or removed)."""
         self._catalog = None
         self._outlines.clear()
+        self._profiles.clear()
         self._retriever = None
 
     def catalog(self) -> dict[str, ProductRef]:
@@ -142,6 +145,7 @@ class QAEngine:
         answer.notes.extend(parsed.notes)
         try:
             self._part_question(parsed, answer)
+            self._step_asked(parsed)
             self._named_step(parsed, answer)
             self._order_words_unread(parsed)
             answer.intent = parsed.intent
@@ -163,6 +167,38 @@ class QAEngine:
         if pn is not None:
             parsed.intent = "part_profile"
             answer.entities["part_number"] = pn
+
+    def _step_asked(self, parsed: Parsed) -> None:
+        """A question the grammar did not read that asks which step ("which step puts the nozzle on",
+        "where do the bearings get pressed in") is a step to find by its loose words (locate.py)."""
+        if parsed.intent == "unknown" and parsed.step is None and grammar.cue("asks_step").search(parsed.text):
+            parsed.intent = "locate"
+
+    def located(self, words: list[str], product: ProductRef, answer: Answer) -> Optional[StepData]:
+        """The one step of the product the loose words name (locate.py), None; two alike are refused."""
+        try:
+            found = locate.locate(words, self.step_profiles(product, answer))
+        except locate.Tie as tie:
+            listed = join([f"step {s.index} ({s.operation})" for s in tie.steps])
+            raise Unanswerable(f"\"{' '.join(words)}\" could mean {listed} of {product.label}; say which step.") from None
+        if found is not None:
+            answer.notes.append(f"the step is the one of {product.id} whose words fit \"{' '.join(words)}\" best "
+                                f"(named by {' '.join(found.words)})")
+            answer.entities["step_words"] = words
+        return found.step if found else None
+
+    def loose_words(self, text: str, product: ProductRef) -> list[str]:
+        """The question's words that may name a step: not grammar, not the product's, not scope words."""
+        exclude = set(canon(product.kind).split()) | {product.id.lower()}
+        ignore = set(grammar.tables()["product_scope"]) | set(grammar.tables()["locate_ignore"]["words"])
+        return [w for w in content_words(text, exclude) if w not in ignore and stem(w) not in ignore]
+
+    def step_profiles(self, product: ProductRef, answer: Answer) -> list[StepData]:
+        """Every step of the product with its parts, tools and description (one query, cached)."""
+        if product.id not in self._profiles:
+            steps = self.subgraphs(answer, PRODUCT_STEPS_QUERY, prod=node(product.iri), graph=product.graph)
+            self._profiles[product.id] = steps
+        return self._profiles[product.id]
 
     def _order_words_unread(self, parsed: Parsed) -> None:
         """A question about the order of steps ("its direct predecessors", "which ops feed into X") that
@@ -203,6 +239,8 @@ class QAEngine:
             if len({h["index"] for h in hits}) == 1 and hits[0]["how"] != "operation type":
                 found, words = [s for s in outline if s.index == hits[0]["index"]], specific
                 answer.notes.append(f"the step is the one of {product.id} whose {hits[0]['how']} names {' '.join(specific)}")
+        if not found and specific and (st := self.located(self.loose_words(parsed.text, product), product, answer)):
+            found, words = [s for s in outline if s.index == st.index], specific
         if not found:
             if parsed.intent in ("parts", "tools") and specific:
                 # "what parts does the painting of la2 need": not the parts of the whole product
@@ -428,8 +466,10 @@ class QAEngine:
             answer.evidence.extend(step_evidence(s))
         return steps
 
-    def subgraphs(self, answer: Answer, sparql: str, **bindings: Any) -> list[StepData]:
+    def subgraphs(self, answer: Answer, sparql: str, graph: Optional[str] = None, **bindings: Any) -> list[StepData]:
         rows = self.select(answer, sparql, **bindings)
+        if graph is not None:
+            rows = [r for r in rows if r["g"].value == graph]
         steps: dict[str, StepData] = {}
         usages: dict[str, dict[str, Usage]] = {}
         part_numbers: dict[str, dict[str, str]] = {}

@@ -15,6 +15,7 @@ from assemplanner.knowledge.qa.answer import Answer, Evidence
 from assemplanner.knowledge.qa.facts import ProductRef, Unanswerable
 from assemplanner.knowledge.qa.parse import Parsed
 from assemplanner.knowledge.qa.queries import feature_query, node
+from assemplanner.knowledge.qa.render import describe
 from assemplanner.knowledge.qa.text import cap, feature_words, join, natural, phrase_pattern, word_pattern
 
 if TYPE_CHECKING:
@@ -186,6 +187,11 @@ def which_step(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         raise Unanswerable(f"The question does not say which operation, part or tool of {product.label} to look for.")
     answer.entities["feature"] = feature
     hits = feature_matches(eng, answer, feature, product)
+    if not hits and (st := eng.located(eng.loose_words(feature, product), product, answer)):
+        answer.entities["step"] = {"index": st.index, "iri": st.iri, "operation": st.operation}
+        answer.text = describe(st, product)
+        answer.answerable = True
+        return
     if not hits:
         if not feature_known(eng, answer, feature):
             raise Unanswerable(f"The knowledge base does not mention \"{feature}\" in any process.")

@@ -1,0 +1,124 @@
+"""A step found by loose words ("which step puts the nozzle on", "where do the bearings get pressed in").
+
+The grammar names a step by its operation's own words; engineers also name it by what it
+does to what ("lubricates the spindle" for "Grease spindle", "the battery goes in" for
+"Insert battery"). Here every step of the product is scored against the question's content
+words over the step's whole vocabulary: its operation name, its parts' names, its tools and
+its description (weights in `WEIGHTS`, a word counts once, by its best field). A verb the
+documents do not use counts for a step of its operation type ("lubricates" for a grease
+step, operation_types.json), and a plain joining verb ("put", "fit", "insert") for any step.
+
+Precision first: a step is named only when every content word is accounted for by that
+step (a word that fits nothing, "which step paints the housing", names no step), at least
+one word is an operation or part word of it, and it scores clearly above every other step.
+Two steps alike are refused, never guessed.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Optional
+
+from assemplanner.knowledge.qa.facts import StepData
+from assemplanner.knowledge.qa.text import canon, word_match
+
+if TYPE_CHECKING:
+    from assemplanner.knowledge.qa.answer import Answer
+    from assemplanner.knowledge.qa.engine import QAEngine
+    from assemplanner.knowledge.qa.parse import Parsed
+
+WEIGHTS = {"operation": 3.0, "part": 2.0, "tool": 1.5, "description": 1.0}
+TYPE_WEIGHT = 1.5  # a verb of the step's operation type the documents do not use
+MARGIN = 1.0  # the best step must beat the second by this much
+JOINING = "insertion"  # the operation type of plain joining verbs: they fit any step
+
+
+@dataclass
+class Located:
+    step: StepData
+    words: list[str]  # the question's words that named it
+    score: float
+
+
+class Tie(Exception):
+    """The words fit several steps alike."""
+
+    def __init__(self, steps: list[StepData], words: list[str]):
+        super().__init__("several steps fit")
+        self.steps = steps
+        self.words = words
+
+
+def _fields(st: StepData) -> list[tuple[float, list[str]]]:
+    out = [(WEIGHTS["operation"], canon(st.operation).split())]
+    out += [(WEIGHTS["part"], canon(u.name).split()) for u in st.usages if u.name and not u.previous]
+    out += [(WEIGHTS["tool"], canon(t).split()) for t in st.tools]
+    if st.description:
+        out.append((WEIGHTS["description"], canon(st.description).split()))
+    return out
+
+
+def _word_type(word: str) -> str:
+    from assemplanner.knowledge.optypes import classify
+
+    return classify(word)
+
+
+def _score(words: list[str], st: StepData, types: dict[str, str]) -> Optional[tuple[float, list[str]]]:
+    """(score, the words it matched by name) when every word is accounted for by the step, else None."""
+    fields = _fields(st)
+    total, named, strong = 0.0, [], False
+    for w in words:
+        best = max((weight for weight, fw in fields if any(word_match(w, f) for f in fw)), default=0.0)
+        if best:
+            total += best
+            named.append(w)
+            strong = strong or best >= WEIGHTS["part"]
+            continue
+        t = types[w]
+        if t not in ("other", JOINING) and st.op_type == t:
+            total += TYPE_WEIGHT
+        elif t != JOINING:
+            return None  # a word this step does not account for
+    return (total, named) if strong else None
+
+
+def locate(words: list[str], steps: list[StepData]) -> Optional[Located]:
+    """The one step the words name, None when none does; raises Tie when several fit alike."""
+    if not words or not steps:
+        return None
+    types = {w: _word_type(w) for w in words}
+    scored = []
+    for st in steps:
+        s = _score(words, st, types)
+        if s is not None:
+            scored.append((s[0], st, s[1]))
+    if not scored:
+        return None
+    scored.sort(key=lambda x: -x[0])
+    best = scored[0]
+    close = [x for x in scored if best[0] - x[0] < MARGIN]
+    if len({canon(x[1].operation) for x in close}) > 1:
+        raise Tie([x[1] for x in close], best[2])
+    return Located(best[1], best[2], best[0])
+
+
+def located_step(eng: "QAEngine", parsed: "Parsed", answer: "Answer") -> None:
+    """"Which step puts the nozzle on": the one step the loose words name, described."""
+    from assemplanner.knowledge.qa.facts import Unanswerable
+    from assemplanner.knowledge.qa.render import describe, step_evidence
+
+    product = eng.product(parsed, answer)
+    words = eng.loose_words(parsed.text, product)
+    if not words:
+        raise Unanswerable(f"The question does not say which step of {product.label} it means.")
+    st = eng.located(words, product, answer)
+    if st is None:
+        raise Unanswerable(f"No step of {product.label} is called or described as \"{' '.join(words)}\".")
+    answer.entities["step"] = {"index": st.index, "iri": st.iri, "operation": st.operation}
+    answer.evidence.extend(step_evidence(st))
+    answer.text = describe(st, product)
+    answer.answerable = True
+
+
+HANDLERS = {"locate": located_step}
