@@ -19,7 +19,7 @@ from assemplanner.knowledge.qa.facts import NoSuchNeighbour, OutlineStep, Produc
 from assemplanner.knowledge.qa.names import content_words, find_step, match_operation, names_all
 from assemplanner.knowledge.qa.parse import Catalog, parse, Parsed, StepRef
 from assemplanner.knowledge.qa.queries import (
-    AFTER_ALL_QUERY, BEFORE_ALL_QUERY, CATALOG_QUERY, node, PART_ID, OUTLINE_QUERY, PART_OWNERS_QUERY, PRED_QUERY,
+    AFTER_ALL_QUERY, BEFORE_ALL_QUERY, CATALOG_QUERY, node, PART_ID, OUTLINE_QUERY, PART_OWNERS_QUERY, NAMES_QUERY, PRED_QUERY,
     PRODUCT_STEPS_QUERY, STEP_QUERY, SUCC_QUERY,
 )
 from assemplanner.knowledge.qa.render import step_evidence
@@ -78,6 +78,7 @@ class QAEngine:
         self._catalog: Optional[dict[str, ProductRef]] = None
         self._outlines: dict[str, list[OutlineStep]] = {}
         self._profiles: dict[str, list[StepData]] = {}
+        self._names: Optional[frozenset[str]] = None
         self._retriever = None
 
     # -- public
@@ -103,6 +104,7 @@ class QAEngine:
         self._catalog = None
         self._outlines.clear()
         self._profiles.clear()
+        self._names = None
         self._retriever = None
 
     def catalog(self) -> dict[str, ProductRef]:
@@ -116,6 +118,12 @@ class QAEngine:
                 products[pid] = ProductRef(pid, kind, row["p"].value, row["g"].value)
             self._catalog = products
         return self._catalog
+
+    def names(self) -> frozenset[str]:
+        """Every operation, part and tool name of the knowledge base, canonical (cached)."""
+        if self._names is None:
+            self._names = frozenset(canon(r["name"].value) for r in self.kb.select(NAMES_QUERY))
+        return self._names
 
     def retriever(self):
         if self._retriever is None:
@@ -140,7 +148,7 @@ class QAEngine:
 
     def _embedded(self, question: str) -> Answer:
         catalog = self.catalog()
-        parsed = parse(question, Catalog({pid: p.kind for pid, p in catalog.items()}))
+        parsed = parse(question, Catalog({pid: p.kind for pid, p in catalog.items()}, self.names()))
         answer = Answer(question=question, text="", answerable=False, intent=parsed.intent, entities=parsed.to_dict())
         answer.notes.extend(parsed.notes)
         try:

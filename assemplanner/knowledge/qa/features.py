@@ -183,15 +183,15 @@ def feature_known(eng: "QAEngine", answer: Answer, feature: str) -> bool:
 def which_step(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     product = eng.product(parsed, answer)
     feature = parsed.feature or ""
-    if not feature:
-        raise Unanswerable(f"The question does not say which operation, part or tool of {product.label} to look for.")
-    answer.entities["feature"] = feature
-    hits = feature_matches(eng, answer, feature, product)
-    if not hits and (st := eng.located(eng.loose_words(feature, product), product, answer)):
+    hits = feature_matches(eng, answer, feature, product) if feature else []
+    if not hits and (st := eng.located(eng.loose_words(feature or parsed.text, product), product, answer)):
         answer.entities["step"] = {"index": st.index, "iri": st.iri, "operation": st.operation}
         answer.text = describe(st, product)
         answer.answerable = True
         return
+    if not feature:
+        raise Unanswerable(f"The question does not say which operation, part or tool of {product.label} to look for.")
+    answer.entities["feature"] = feature
     if not hits:
         if not feature_known(eng, answer, feature):
             raise Unanswerable(f"The knowledge base does not mention \"{feature}\" in any process.")

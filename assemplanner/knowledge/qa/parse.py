@@ -91,6 +91,7 @@ class Catalog:
     """What the parser may know: product IDs (exact spelling) and their kinds."""
 
     products: dict[str, str]  # id -> kind
+    names: Optional[frozenset[str]] = None  # every operation, part and tool name of the knowledge base (canonical)
     _lower: dict[str, str] = field(default_factory=dict)
     _prefixes: set[str] = field(default_factory=set)
     _kinds: set[str] = field(default_factory=set)
@@ -110,6 +111,21 @@ class Catalog:
     @property
     def kinds(self) -> set[str]:
         return self._kinds
+
+    def names_part(self, kind: str, rest: str) -> bool:
+        """Whether a kind word and the word after it name a part, not the product ("the hinge cup").
+
+        With the knowledge base's names: when the two words stand in one of its names. Without: when
+        the next word is not a grammar word.
+        """
+        m = re.match(r"\s+([a-z][\w-]*)", rest)
+        if not m or m.group(1) in grammar.generic():
+            return False
+        if self.names is None:
+            return True
+        phrase = f"{kind} {m.group(1)}".replace("-", " ")
+        singular = phrase[:-1] if phrase.endswith("s") else phrase
+        return any(f" {phrase} " in f" {n} " or f" {singular} " in f" {n} " for n in self.names)
 
 
 def normalise(question: str) -> str:
@@ -325,15 +341,22 @@ def _find_product(low: str, catalog: Catalog, parsed: Parsed) -> None:
     if m and not re.fullmatch(r"(?:p|op|m|step|no|hole|line)-?\d+[a-z0-9-]*", m.group(1)):
         parsed.unknown_product = m.group(1)
         return
+    # "the garden hose reel ghr3": an identifier shaped like a product ID that the catalog does not know
+    # (not a part number, an operation code, a screw size or a rating) names a product it does not have.
+    for tok in tokens:
+        tok = tok.rstrip(".,;:")
+        if re.fullmatch(r"[a-z]{2,5}\d{1,4}[a-z]?", tok) and not re.match(r"(?:p|op|no|nr|id|step|rev|iso|din|ip|m|pn|st)\d", tok):
+            parsed.unknown_product = tok
+            return
     # "the water pump", "the door latch": a kind that names one product of the catalog names
     # that product (two linear actuators: the question names none of them).
     # "The hinge" names the cabinet hinge the same way. A kind word followed by a word that is not
     # grammar ("the hinge cup") names a part, not the product.
-    follow = r"(?![\w-])(?!\s+(?!(?:" + "|".join(sorted(grammar.generic(), key=len, reverse=True)) + r")\b)[a-z])"
     kinds = sorted(catalog.kinds - _GENERIC_KINDS, key=len, reverse=True)
     families = sorted({w for k in kinds for w in k.split() if len(w) >= 4} - _GENERIC_KINDS - set(kinds), key=len, reverse=True)
     for kind, whole in [(k, True) for k in kinds] + [(f, False) for f in families]:
-        if re.search(rf"(?<![\w-])(?<!which )(?<!what )(?<!any )(?<!every )(?<!each )(?<!all )(?<!no ){re.escape(kind)}{follow}", low):
+        mentions = re.finditer(rf"(?<![\w-])(?<!which )(?<!what )(?<!any )(?<!every )(?<!each )(?<!all )(?<!no ){re.escape(kind)}(?![\w-])", low)
+        if any(not catalog.names_part(kind, low[m.end():]) for m in mentions):
             owners = [pid for pid, k in catalog.products.items()
                       if k and (k.lower() == kind if whole else kind in k.lower().split())]
             if len(owners) == 1:

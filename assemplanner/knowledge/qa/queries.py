@@ -76,6 +76,11 @@ PROFILE_QUERY = P + """SELECT ?pid ?g ?index ?op ?name ?qty ?role WHERE {
   FILTER(LCASE(STR(?num)) = ?pn)
 } ORDER BY ?pid ?index"""
 
+# Every operation, part and tool name: a kind word that stands in one is a part, not the product ("the hinge cup").
+NAMES_QUERY = P + """SELECT DISTINCT ?name WHERE {
+  GRAPH ?g { { ?s ap:operationName ?name } UNION { ?u ap:partName ?name } UNION { ?s ap:usesTool ?t . ?t rdfs:label ?name } }
+}"""
+
 COUNT_QUERY = P + """SELECT (COUNT(DISTINCT ?s) AS ?n) WHERE { GRAPH ?g { ?prod ap:hasStep ?s } }"""
 
 TIMES_QUERY = P + """SELECT ?s ?index ?op ?dur WHERE {
