@@ -13,11 +13,11 @@ import time
 from typing import Any, Optional
 
 from assemplanner.knowledge import vocab as v
-from assemplanner.knowledge.qa import features, grammar, locate, partinfo, parts, refusals, steps, times
+from assemplanner.knowledge.qa import features, grammar, locate, order, partinfo, parts, refusals, steps, times
 from assemplanner.knowledge.qa.answer import Answer, Evidence, QueryRun
 from assemplanner.knowledge.qa.facts import NoSuchNeighbour, OutlineStep, ProductRef, StepData, Unanswerable, Usage
 from assemplanner.knowledge.qa.names import content_words, find_step, match_operation, names_all
-from assemplanner.knowledge.qa.parse import Catalog, parse, Parsed, StepRef
+from assemplanner.knowledge.qa.parse import Catalog, parse, Parsed, StepRef, transitive
 from assemplanner.knowledge.qa.queries import (
     AFTER_ALL_QUERY, BEFORE_ALL_QUERY, CATALOG_QUERY, node, PART_ID, OUTLINE_QUERY, PART_OWNERS_QUERY, NAMES_QUERY, PRED_QUERY,
     PRODUCT_STEPS_QUERY, STEP_QUERY, SUCC_QUERY,
@@ -153,9 +153,9 @@ class QAEngine:
         answer.notes.extend(parsed.notes)
         try:
             self._part_question(parsed, answer)
+            self._order_question(parsed, answer)
             self._step_asked(parsed)
             self._named_step(parsed, answer)
-            self._order_words_unread(parsed)
             answer.intent = parsed.intent
             HANDLERS[parsed.intent](self, parsed, answer)
         except Unanswerable as exc:
@@ -208,16 +208,41 @@ class QAEngine:
             self._profiles[product.id] = steps
         return self._profiles[product.id]
 
-    def _order_words_unread(self, parsed: Parsed) -> None:
-        """A question about the order of steps ("its direct predecessors", "which ops feed into X") that
-        the parser read as a plain step or step lookup would get the step itself as its answer: refused."""
+    def _order_question(self, parsed: Parsed, answer: Answer) -> None:
+        """A question about the order of steps the grammar did not read as one ("which ops feed directly into
+        bolt blade", "immediate predecessors of route wiring", "op 80 - its direct predecessors"): its
+        direction from the order words (order.py), its step by number, code or loose words (locate.py).
+        Either unclear: refused, since answering with the step itself would answer another question."""
         if parsed.intent == "step" and parsed.step is not None and parsed.step.relation:
             return
         text = _PENULTIMATE.sub(" ", parsed.text)  # "the step before last" names a step
-        if parsed.intent in ("step", "which_step") and _ORDER_WORDS.search(text):
-            raise Unanswerable("The question asks about the order of the steps in words the engine does not read "
-                               "reliably; ask, e.g., \"what comes before step 8\" or \"which steps follow the "
-                               "pressing, up to the end\".")
+        if parsed.intent not in ("step", "which_step", "unknown") or not _ORDER_WORDS.search(text):
+            return
+        unread = Unanswerable("The question asks about the order of the steps in words the engine does not read "
+                              "reliably; ask, e.g., \"what comes before step 8\" or \"which steps follow the "
+                              "pressing, up to the end\".")
+        anchor = parsed.step
+        if anchor is not None and anchor.kind != "name":
+            at = text.find(anchor.text)
+        else:
+            product = self.product(parsed, answer)
+            words = self.loose_words(order.words_pattern().sub(" ", text), product)
+            exclude = set(canon(product.kind).split()) | {product.id.lower()}
+            found, named = find_step(" ".join(words), self.outline(product, answer), exclude)
+            if found and len({canon(s.operation) for s in found}) == 1:
+                index = found[0].index
+            elif words and (st := self.located(words, product, answer)):
+                index, named = st.index, words
+            else:
+                raise unread
+            at = min((m.start() for w in named if (m := re.search(rf"\b{re.escape(w)}", text))), default=-1)
+            anchor = StepRef("index", index, " ".join(named))
+        direction = order.direction(text, at if at >= 0 else None)
+        if direction is None:
+            raise unread
+        parsed.step = StepRef(anchor.kind, anchor.value, anchor.text, transitive(direction, text))
+        parsed.intent = "step"
+        answer.notes.append(f"read as the steps {'before' if direction == 'previous' else 'after'} {anchor.text}")
 
     def _named_step(self, parsed: Parsed, answer: Answer) -> None:
         """A step the question names only by its operation's words ("the piston mounting"), found in the product's own steps.

@@ -24,7 +24,8 @@ def tables() -> dict:
         return json.load(fh)
 
 
-def _alternation(phrases: list[str]) -> str:
+def alternation(phrases: list[str]) -> str:
+    """The phrases as one regex alternation, longest first (plain words as whole words, 're:' entries as written)."""
     out = []
     for p in sorted(phrases, key=len, reverse=True):
         if p.startswith("re:"):
@@ -40,7 +41,7 @@ def pattern(section: str, name: str) -> "re.Pattern[str]":
     phrases = tables()[section][name]
     if isinstance(phrases, dict):
         phrases = phrases["words"]
-    return re.compile(_alternation(phrases), re.IGNORECASE)
+    return re.compile(alternation(phrases), re.IGNORECASE)
 
 
 @lru_cache(maxsize=None)
@@ -61,7 +62,7 @@ def has(section: str, name: str, text: str) -> bool:
 
 def words(section: str, name: str) -> str:
     """The table as a regex fragment (an alternation) to embed in a larger pattern."""
-    return _alternation(tables()[section][name])
+    return alternation(tables()[section][name])
 
 
 @lru_cache(maxsize=1)
@@ -72,7 +73,7 @@ def generic() -> frozenset[str]:
 @lru_cache(maxsize=1)
 def _unsupported() -> tuple["re.Pattern[str]", "re.Pattern[str]"]:
     t = tables()["unsupported"]
-    return re.compile(_alternation(t["words"]), re.IGNORECASE), re.compile(_alternation(t["asks"]), re.IGNORECASE)
+    return re.compile(alternation(t["words"]), re.IGNORECASE), re.compile(alternation(t["asks"]), re.IGNORECASE)
 
 
 _WH_OBJECT = re.compile(

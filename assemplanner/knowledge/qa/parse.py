@@ -388,7 +388,7 @@ def _without_product(low: str, parsed: "Parsed", catalog: "Catalog") -> str:
     return re.sub(rf"(?:\b(?:the\s+)?(?:{kinds})\s+)?(?<![\w-]){re.escape(parsed.product.lower())}(?![\w-])(?:'s)?", " ", low)
 
 
-def _transitive(rel: Optional[str], low: str) -> Optional[str]:
+def transitive(rel: Optional[str], low: str) -> Optional[str]:
     """"What must be finished before step 12": everything before it, not only the direct predecessors."""
     direct = grammar.has("slots", "direct", re.sub(r"\bdirectly\s+or\s+(?:indirectly|not)\b", " ", low))
     if rel in ("next", "previous") and grammar.has("slots", "transitive", low) and not direct:
@@ -403,7 +403,7 @@ def _step_ref(low: str) -> Optional[StepRef]:
     if ref is None:
         return None
     if ref.relation:
-        return StepRef(ref.kind, ref.value, ref.text, _transitive(ref.relation, text))
+        return StepRef(ref.kind, ref.value, ref.text, transitive(ref.relation, text))
     # A relation word outside the base mention turns "step 3" into "the step after step 3".
     before, after = text[: ref.span[0]], text[ref.span[1]:]
     rel = None
@@ -423,7 +423,7 @@ def _step_ref(low: str) -> Optional[StepRef]:
         rel = "next"
     elif re.search(r"^\s*(?:is|are)?\s*(?:preceded|before)\b", after):
         rel = "previous"
-    return StepRef(ref.kind, ref.value, ref.text, _transitive(rel, text))
+    return StepRef(ref.kind, ref.value, ref.text, transitive(rel, text))
 
 
 _ONCE = re.compile(

@@ -1,0 +1,43 @@
+"""The direction of a question about the order of steps, read from its order words around the step it names.
+
+"Which ops feed directly into bolt blade", "immediate predecessors of route wiring", "what does
+mount blade adapter depend on": the grammar reads the common forms of "before / after step X";
+these read the rest as slots. Each order word votes for a direction (grammar.json `order`):
+some always ("predecessors" asks for what comes before), some by where they stand against the
+step ("depends on X" asks for what comes after X, "X depends on" for what X waits for). One
+direction or none: two directions ("before and after", "precedes ... follows") are refused.
+"""
+
+from __future__ import annotations
+
+import re
+from functools import lru_cache
+from typing import Optional
+
+from assemplanner.knowledge.qa import grammar
+
+
+@lru_cache(maxsize=1)
+def _tables() -> tuple[dict[str, "re.Pattern[str]"], list[tuple["re.Pattern[str]", str, str]]]:
+    t = grammar.tables()["order"]
+    fixed = {d: re.compile(grammar.alternation(t[d])) for d in ("previous", "next")}
+    relative = [(re.compile(grammar.alternation(e["words"])), e["before_step"], e["after_step"]) for e in t["relative"]]
+    return fixed, relative
+
+
+def words_pattern() -> "re.Pattern[str]":
+    """Every order word, to take out of the words that name the step."""
+    fixed, relative = _tables()
+    return re.compile("|".join([p.pattern for p in fixed.values()] + [p.pattern for p, _, _ in relative]))
+
+
+def direction(text: str, step_at: Optional[int]) -> Optional[str]:
+    """'previous' or 'next' as the order words of `text` say around the step mention at `step_at`; None if none or both."""
+    fixed, relative = _tables()
+    votes = {d for d, pat in fixed.items() if pat.search(text)}
+    for pat, before_step, after_step in relative:
+        for m in pat.finditer(text):
+            if step_at is None:
+                return None  # "depends on" says nothing without knowing which side the step is on
+            votes.add(before_step if m.start() < step_at else after_step)
+    return votes.pop() if len(votes) == 1 else None
