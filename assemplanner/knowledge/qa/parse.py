@@ -14,7 +14,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
-from assemplanner.knowledge.qa import grammar
+from assemplanner.knowledge.qa import focus, grammar
 
 ORDINALS = {
     "first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7, "eighth": 8,
@@ -135,14 +135,19 @@ def normalise(question: str) -> str:
 
 def parse(question: str, catalog: Catalog) -> Parsed:
     q = normalise(question)
-    low = grammar.rewrite(q.lower().rstrip(" ?.!")).rstrip(" ?.!,")
+    asked = focus.focus(q.lower(), catalog.names or ())
+    low = grammar.rewrite(asked.rstrip(" ?.!")).rstrip(" ?.!,")
     if not low:
         return Parsed(question, "unknown", notes=["empty question"])
     if _INJECTION.search(q):
         return Parsed(question, "rejected", notes=["the text looks like a SPARQL query or update, not a question"])
 
     parsed = Parsed(question, "unknown", text=low)
+    if asked != q.lower():
+        parsed.notes.append(f"read as: {low}")
     _find_product(low, catalog, parsed)
+    if not (parsed.product or parsed.unknown_product) and asked != q.lower():
+        _find_product(grammar.rewrite(q.lower().rstrip(" ?.!")), catalog, parsed)  # named in the context
     asked = grammar.unsupported(low)
     if asked:
         parsed.intent = "unsupported"

@@ -1,0 +1,66 @@
+"""The question inside what an engineer writes around it.
+
+"Could you pull together the part numbers of the fuel injector? I need it for the kitting sheet."
+"We've only got the one feeler gauge - which products actually need it?" A message holds context
+sentences and clauses beside the question; the grammar reads the question. `focus` keeps the
+question sentence (the first that asks), drops a leading context clause ("..., so", "..., but",
+" - "), and puts back what a pronoun of the question stands for when the dropped context names
+exactly one thing of the knowledge base (a part number, or an operation, part or tool name).
+The product may be named anywhere: the parser looks for it in the whole message too.
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Iterable
+
+# A sentence ends at ? or !, or at a full stop after a word that is not an abbreviation ("no.", "op.").
+_SENTENCE_END = re.compile(r"(?<=[?!])\s+|(?<!\bno)(?<!\bop)(?<!\bnr)(?<!\be\.g)(?<!\bi\.e)(?<!\bapprox)(?<!\bvs)(?<=[a-z0-9)]\.)\s+(?=[a-z])")
+_ASKS = re.compile(
+    r"\?\s*$|^(?:what|which|where|when|how|who|is|are|does|do|did|can|could|would|will|should|list|give|tell|show|name|"
+    r"i'd\s+like|i\s+would\s+like|i\s+need\s+to\s+know|i\s+want\s+to\s+know|any\s+idea)\b"
+)
+# A context clause before the question: "I'm setting up a bench for X, so which tools ...", "... - which products ...".
+_CLAUSE = re.compile(r"(?:,\s*(?:so|but|and\s+so|then)\s+|\s+-+\s+|\s*;\s+|:\s+(?=(?:what|which|where|when|how|is|are|does|do|could|can)\b))")
+_QUESTION_START = re.compile(r"^(?:(?:so|but|then|and)\s+)?(?:what|which|where|when|how|is|are|does|do|did|can|could|would|will|list|give|tell|show|"
+                             r"name|i'd\s+like|i\s+would\s+like|any)\b")
+_PRONOUN = re.compile(r"\b(?:it|them|they|those|these)\b")
+
+
+def sentences(text: str) -> list[str]:
+    return [s.strip() for s in _SENTENCE_END.split(text) if s and s.strip()]
+
+
+def focus(low: str, names: Iterable[str] = ()) -> str:
+    """The question part of a lower-case message, with a pronoun resolved from the dropped context."""
+    parts = sentences(low)
+    asking = [s for s in parts if _ASKS.search(s)]
+    if not asking:
+        return low
+    question = asking[0]
+    context = [s for s in parts if s is not question]
+    pieces = _CLAUSE.split(question)
+    if len(pieces) > 1:
+        # The last clause that starts like a question is the question; what stands before it is context.
+        starts = [i for i, p in enumerate(pieces) if _QUESTION_START.match(p.strip())]
+        if starts and starts[-1] > 0:
+            k = starts[-1]
+            context = [" ".join(pieces[:k])] + context
+            question = " ".join(pieces[k:])
+    if context and _PRONOUN.search(question):
+        named = _named_things(" ".join(context), names)
+        if len(named) == 1:
+            question = _PRONOUN.sub(named[0], question, count=1)
+    return question.strip()
+
+
+def _named_things(text: str, names: Iterable[str]) -> list[str]:
+    """What a context clause names: its part numbers, else the knowledge base's names it contains (longest)."""
+    numbers = list(dict.fromkeys(re.findall(r"(?<![\w-])p-?\d{2,}(?![\w-])", text)))
+    if numbers:
+        return numbers
+    canon = " " + " ".join(re.sub(r"[^a-z0-9]+", " ", text.replace("-", " ")).split()) + " "
+    found = [n for n in names if n and len(n) > 3 and f" {n} " in canon]
+    # Keep the longest names only: "hex flange bolts" names "bolts" too.
+    found = [n for n in found if not any(n != m and f" {n} " in f" {m} " for m in found)]
+    return sorted(set(found))
