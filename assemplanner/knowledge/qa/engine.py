@@ -213,9 +213,15 @@ class QAEngine:
         bolt blade", "immediate predecessors of route wiring", "op 80 - its direct predecessors"): its
         direction from the order words (order.py), its step by number, code or loose words (locate.py).
         Either unclear: refused, since answering with the step itself would answer another question."""
-        if parsed.intent == "step" and parsed.step is not None and parsed.step.relation:
-            return
         text = _PENULTIMATE.sub(" ", parsed.text)  # "the step before last" names a step
+        if parsed.step is not None and parsed.step.relation:
+            # The grammar read a direction; order words that say only the other one make it unsure.
+            said = order.votes(text, text.find(parsed.step.text))
+            want = "previous" if parsed.step.relation in ("previous", "before_all") else "next"
+            if said and want not in said:
+                raise Unanswerable("The question's words point both before and after the step; ask, e.g., "
+                                   "\"what comes before step 8\" or \"which steps follow step 8\".")
+            return
         if parsed.intent not in ("step", "which_step", "unknown") or not _ORDER_WORDS.search(text):
             return
         unread = Unanswerable("The question asks about the order of the steps in words the engine does not read "

@@ -28,13 +28,16 @@ TOOLISH = {
 }
 
 
+PRONOUNS = {"it", "them", "they", "this", "that", "these", "those", "one", "ones", "its"}
+
+
 def feature_type(feature: str) -> Optional[str]:
     """The operation type a feature names, unless it names a tool ('electric screwdriver' is not screwing)."""
     from assemplanner.knowledge.optypes import classify
 
     words = feature.lower().split()
-    if not words or words[-1] in TOOLISH:
-        return None
+    if not words or words[-1] in TOOLISH or len(words) > 2:
+        return None  # a longer feature is a name ("pressure relief valve" is no press-fit)
     t = classify(feature)
     return None if t in ("other", "insertion") else t
 
@@ -42,6 +45,8 @@ def feature_type(feature: str) -> Optional[str]:
 def requires(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     product = eng.product(parsed, answer)
     feature = parsed.feature or ""
+    if feature in PRONOUNS:
+        raise Unanswerable(f"The question does not say what {product.label} should require.")
     answer.entities["feature"] = feature
     scope = None
     if parsed.step is not None:
@@ -72,7 +77,8 @@ def requires(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
 
 def products_requiring(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     feature = parsed.feature or ""
-    if not feature:
+    if not feature or feature in PRONOUNS:
+        # "which products need it": what "it" is was said elsewhere, if at all
         raise Unanswerable("The question does not say which operation or tool the products should require.")
     answer.entities["feature"] = feature
     hits = feature_matches(eng, answer, feature, None)

@@ -15,10 +15,16 @@ import re
 from typing import Iterable
 
 # A sentence ends at ? or !, or at a full stop after a word that is not an abbreviation ("no.", "op.").
-_SENTENCE_END = re.compile(r"(?<=[?!])\s+|(?<!\bno)(?<!\bop)(?<!\bnr)(?<!\be\.g)(?<!\bi\.e)(?<!\bapprox)(?<!\bvs)(?<=[a-z0-9)]\.)\s+(?=[a-z])")
+_SENTENCE_END = re.compile(r"(?<=[?!])\s+|(?<!\bno\.)(?<!\bop\.)(?<!\bnr\.)(?<!e\.g\.)(?<!i\.e\.)(?<!approx\.)(?<!\bvs\.)"
+                           r"(?<!\bqty\.)(?<!\bpcs\.)(?<!\bpt\.)(?<!\bref\.)(?<!\bstd\.)(?<=[a-z0-9)]\.)\s+(?=[a-z])")
+# A clause, not a topic: a leading piece with a subject or a finite verb ("i'm setting up ...", "the bolts are on
+# back-order") is context; a bare topic ("electric screwdriver - which products") is part of the question.
+_CONTEXT = re.compile(r"\b(?:i|i'm|i've|i'd|we|we're|we've|we'd|you|sorry|if|since|because|as|is|are|was|were|am|have|has|had|got|"
+                      r"need|needs|want|wants|think|setting|trying|working)\b")
 _ASKS = re.compile(
     r"\?\s*$|^(?:what|which|where|when|how|who|is|are|does|do|did|can|could|would|will|should|list|give|tell|show|name|"
     r"i'd\s+like|i\s+would\s+like|i\s+need\s+to\s+know|i\s+want\s+to\s+know|any\s+idea)\b"
+    r"|\b(?:i'd\s+like\s+to\s+know|i\s+would\s+like\s+to\s+know|tell\s+me|which|what|how\s+(?:many|long|much))\b"
 )
 # A context clause before the question: "I'm setting up a bench for X, so which tools ...", "... - which products ...".
 _CLAUSE = re.compile(r"(?:,\s*(?:so|but|and\s+so|then)\s+|\s+-+\s+|\s*;\s+|:\s+(?=(?:what|which|where|when|how|is|are|does|do|could|can)\b))")
@@ -43,7 +49,7 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
     if len(pieces) > 1:
         # The last clause that starts like a question is the question; what stands before it is context.
         starts = [i for i, p in enumerate(pieces) if _QUESTION_START.match(p.strip())]
-        if starts and starts[-1] > 0:
+        if starts and starts[-1] > 0 and _CONTEXT.search(" ".join(pieces[:starts[-1]])):
             k = starts[-1]
             context = [" ".join(pieces[:k])] + context
             question = " ".join(pieces[k:])

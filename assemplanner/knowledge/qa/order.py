@@ -31,13 +31,23 @@ def words_pattern() -> "re.Pattern[str]":
     return re.compile("|".join([p.pattern for p in fixed.values()] + [p.pattern for p, _, _ in relative]))
 
 
-def direction(text: str, step_at: Optional[int]) -> Optional[str]:
-    """'previous' or 'next' as the order words of `text` say around the step mention at `step_at`; None if none or both."""
+def votes(text: str, step_at: Optional[int]) -> Optional[set[str]]:
+    """The directions the order words of `text` say around the step mention at `step_at`; None when a
+    relative word cannot be placed ("depends on" with no step position)."""
     fixed, relative = _tables()
-    votes = {d for d, pat in fixed.items() if pat.search(text)}
+    said = {d for d, pat in fixed.items() if pat.search(text)}
     for pat, before_step, after_step in relative:
         for m in pat.finditer(text):
-            if step_at is None:
-                return None  # "depends on" says nothing without knowing which side the step is on
-            votes.add(before_step if m.start() < step_at else after_step)
-    return votes.pop() if len(votes) == 1 else None
+            if re.match(r"\s+(?:it|them|that|this)\b", text[m.end():]):
+                said.add(before_step)  # "waiting on it": the pronoun is the step
+            elif step_at is None:
+                return None
+            else:
+                said.add(before_step if m.start() < step_at else after_step)
+    return said
+
+
+def direction(text: str, step_at: Optional[int]) -> Optional[str]:
+    """'previous' or 'next' as the order words say; None if none or both."""
+    said = votes(text, step_at)
+    return said.pop() if said and len(said) == 1 else None

@@ -112,6 +112,14 @@ class Catalog:
     def kinds(self) -> set[str]:
         return self._kinds
 
+    def in_names(self, word: str, low: str) -> bool:
+        """Whether the word stands in the question inside one of the knowledge base's names ("the torque wrench")."""
+        if not self.names:
+            return False
+        text = " " + " ".join(re.sub(r"[^a-z0-9]+", " ", low.replace("-", " ")).split()) + " "
+        w = word.lower()
+        return any(w in n.split() and f" {n} " in text for n in self.names)
+
     def names_part(self, kind: str, rest: str) -> bool:
         """Whether a kind word and the word after it name a part, not the product ("the hinge cup").
 
@@ -149,7 +157,7 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     if not (parsed.product or parsed.unknown_product) and asked != q.lower():
         _find_product(grammar.rewrite(q.lower().rstrip(" ?.!")), catalog, parsed)  # named in the context
     asked = grammar.unsupported(low)
-    if asked:
+    if asked and not catalog.in_names(asked, low):  # "torque wrench" is a tool, not a torque value
         parsed.intent = "unsupported"
         parsed.feature = asked
         return parsed
@@ -395,7 +403,7 @@ def _without_product(low: str, parsed: "Parsed", catalog: "Catalog") -> str:
 
 def transitive(rel: Optional[str], low: str) -> Optional[str]:
     """"What must be finished before step 12": everything before it, not only the direct predecessors."""
-    direct = grammar.has("slots", "direct", re.sub(r"\bdirectly\s+or\s+(?:indirectly|not)\b", " ", low))
+    direct = grammar.has("slots", "direct", re.sub(r"\bdirectly\s+or\s+(?:indirectly|not|further|through|via|transitively|otherwise)\b", " ", low))
     if rel in ("next", "previous") and grammar.has("slots", "transitive", low) and not direct:
         return "after_all" if rel == "next" else "before_all"
     return rel
