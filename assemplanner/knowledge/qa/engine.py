@@ -182,10 +182,10 @@ class QAEngine:
         if parsed.intent == "unknown" and parsed.step is None and grammar.cue("asks_step").search(parsed.text):
             parsed.intent = "locate"
 
-    def located(self, words: list[str], product: ProductRef, answer: Answer) -> Optional[StepData]:
+    def located(self, words: list[str], product: ProductRef, answer: Answer, text: str = "") -> Optional[StepData]:
         """The one step of the product the loose words name (locate.py), None; two alike are refused."""
         try:
-            found = locate.locate(words, self.step_profiles(product, answer))
+            found = locate.locate(words, self.step_profiles(product, answer), text)
         except locate.Tie as tie:
             listed = join([f"step {s.index} ({s.operation})" for s in tie.steps])
             raise Unanswerable(f"\"{' '.join(words)}\" could mean {listed} of {product.label}; say which step.") from None
@@ -237,7 +237,7 @@ class QAEngine:
             found, named = find_step(" ".join(words), self.outline(product, answer), exclude)
             if found and len({canon(s.operation) for s in found}) == 1:
                 index = found[0].index
-            elif words and (st := self.located(words, product, answer)):
+            elif words and (st := self.located(words, product, answer, text)):
                 index, named = st.index, words
             else:
                 raise unread
@@ -278,7 +278,7 @@ class QAEngine:
             if len({h["index"] for h in hits}) == 1 and hits[0]["how"] != "operation type":
                 found, words = [s for s in outline if s.index == hits[0]["index"]], specific
                 answer.notes.append(f"the step is the one of {product.id} whose {hits[0]['how']} names {' '.join(specific)}")
-        if not found and specific and (st := self.located(self.loose_words(parsed.text, product), product, answer)):
+        if not found and specific and (st := self.located(self.loose_words(parsed.text, product), product, answer, parsed.text)):
             found, words = [s for s in outline if s.index == st.index], specific
         if not found:
             if parsed.intent in ("parts", "tools") and specific:

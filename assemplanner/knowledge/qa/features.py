@@ -11,6 +11,7 @@ import re
 from typing import TYPE_CHECKING, Any, Optional
 
 from assemplanner.knowledge import vocab as v
+from assemplanner.knowledge.qa import focus
 from assemplanner.knowledge.qa.answer import Answer, Evidence
 from assemplanner.knowledge.qa.facts import ProductRef, Unanswerable
 from assemplanner.knowledge.qa.parse import Parsed
@@ -77,11 +78,16 @@ def requires(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
 
 def products_requiring(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     feature = parsed.feature or ""
+    hits = feature_matches(eng, answer, feature, None) if feature and feature not in PRONOUNS else []
+    if not hits and len(named := focus.named_things(parsed.text, eng.names())) == 1:
+        # The feature as read holds other words ("arbor press at some point in their build", "it"): the one
+        # part number or knowledge-base name the question holds is what the products should use.
+        feature = named[0]
+        hits = feature_matches(eng, answer, feature, None)
     if not feature or feature in PRONOUNS:
         # "which products need it": what "it" is was said elsewhere, if at all
         raise Unanswerable("The question does not say which operation or tool the products should require.")
     answer.entities["feature"] = feature
-    hits = feature_matches(eng, answer, feature, None)
     by_product: dict[str, list[int]] = {}
     kinds: dict[str, str] = {}
     for h in hits:
@@ -190,7 +196,7 @@ def which_step(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     product = eng.product(parsed, answer)
     feature = parsed.feature or ""
     hits = feature_matches(eng, answer, feature, product) if feature else []
-    if not hits and (st := eng.located(eng.loose_words(feature or parsed.text, product), product, answer)):
+    if not hits and (st := eng.located(eng.loose_words(feature or parsed.text, product), product, answer, parsed.text)):
         answer.entities["step"] = {"index": st.index, "iri": st.iri, "operation": st.operation}
         answer.text = describe(st, product)
         answer.answerable = True

@@ -54,13 +54,13 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
             context = [" ".join(pieces[:k])] + context
             question = " ".join(pieces[k:])
     if context and _PRONOUN.search(question):
-        named = _named_things(" ".join(context), names)
+        named = named_things(" ".join(context), names)
         if len(named) == 1:
             question = _PRONOUN.sub(named[0], question, count=1)
     return question.strip()
 
 
-def _named_things(text: str, names: Iterable[str]) -> list[str]:
+def named_things(text: str, names: Iterable[str]) -> list[str]:
     """What a context clause names: its part numbers, else the knowledge base's names it contains (longest)."""
     numbers = list(dict.fromkeys(re.findall(r"(?<![\w-])p-?\d{2,}(?![\w-])", text)))
     if numbers:

@@ -16,6 +16,7 @@ Two steps alike are refused, never guessed.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Optional
 
@@ -64,11 +65,18 @@ def _word_type(word: str) -> str:
     return classify(word)
 
 
-def _score(words: list[str], st: StepData, types: dict[str, str]) -> Optional[tuple[float, list[str]]]:
+def _modifier(word: str, following: str, text: str) -> bool:
+    """A word that stands right before the next one as its modifier ("pressure relief"), not a verb ("paints the")."""
+    if re.search(r"(?:[^s]s|ed|ing)$", word):
+        return False
+    return re.search(rf"\b{re.escape(word)}[\s-]+{re.escape(following)}\b", text) is not None
+
+
+def _score(words: list[str], st: StepData, types: dict[str, str], text: str) -> Optional[tuple[float, list[str]]]:
     """(score, the words it matched by name) when every word is accounted for by the step, else None."""
     fields = _fields(st)
-    total, named, strong = 0.0, [], False
-    for w in words:
+    total, named, strong, loose = 0.0, [], False, []
+    for i, w in enumerate(words):
         best = max((weight for weight, fw in fields if any(word_match(w, f) for f in fw)), default=0.0)
         if best:
             total += best
@@ -79,18 +87,24 @@ def _score(words: list[str], st: StepData, types: dict[str, str]) -> Optional[tu
         if t not in ("other", JOINING) and st.op_type == t:
             total += TYPE_WEIGHT
         elif t != JOINING:
-            return None  # a word this step does not account for
+            loose.append(i)
+    # One unaccounted word may modify the name that follows it ("pressure relief valve" for the relief valve),
+    # when the step is named strongly without it; any other unaccounted word ("paints the jaw plates") names no step.
+    if loose and not (len(loose) == 1 and loose[0] + 1 < len(words) and words[loose[0] + 1] in named
+                      and total >= 2 * WEIGHTS["operation"] and _modifier(words[loose[0]], words[loose[0] + 1], text)):
+        return None
+    strong = strong or (len(named) >= 3 and total >= 3 * WEIGHTS["description"])  # "checking the spray pattern"
     return (total, named) if strong else None
 
 
-def locate(words: list[str], steps: list[StepData]) -> Optional[Located]:
-    """The one step the words name, None when none does; raises Tie when several fit alike."""
+def locate(words: list[str], steps: list[StepData], text: str = "") -> Optional[Located]:
+    """The one step the words (in the order of `text`, the question) name, None when none does; raises Tie when several fit alike."""
     if not words or not steps:
         return None
     types = {w: _word_type(w) for w in words}
     scored = []
     for st in steps:
-        s = _score(words, st, types)
+        s = _score(words, st, types, text)
         if s is not None:
             scored.append((s[0], st, s[1]))
     if not scored:
@@ -112,7 +126,7 @@ def located_step(eng: "QAEngine", parsed: "Parsed", answer: "Answer") -> None:
     words = eng.loose_words(parsed.text, product)
     if not words:
         raise Unanswerable(f"The question does not say which step of {product.label} it means.")
-    st = eng.located(words, product, answer)
+    st = eng.located(words, product, answer, parsed.text)
     if st is None:
         raise Unanswerable(f"No step of {product.label} is called or described as \"{' '.join(words)}\".")
     answer.entities["step"] = {"index": st.index, "iri": st.iri, "operation": st.operation}
