@@ -216,11 +216,16 @@ class QAEngine:
         text = _PENULTIMATE.sub(" ", parsed.text)  # "the step before last" names a step
         if parsed.step is not None and parsed.step.relation:
             # The grammar read a direction; order words that say only the other one make it unsure.
-            said = order.votes(text, text.find(parsed.step.text))
+            said = order.votes(text, order.mention_at(text, parsed.step.text))
             want = "previous" if parsed.step.relation in ("previous", "before_all") else "next"
-            if said and want not in said:
+            if said and len(said) > 1:
                 raise Unanswerable("The question's words point both before and after the step; ask, e.g., "
                                    "\"what comes before step 8\" or \"which steps follow step 8\".")
+            if said and want not in said:
+                # "which later operations end up waiting on it": every order word says after, whatever cue the grammar took
+                direction = said.pop()
+                parsed.step.relation = transitive(direction, text)
+                answer.notes.append(f"read as the steps {'before' if direction == 'previous' else 'after'} {parsed.step.text}")
             return
         if parsed.intent not in ("step", "which_step", "unknown") or not _ORDER_WORDS.search(text):
             return

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Optional
 
 from assemplanner.knowledge.qa.facts import StepData
-from assemplanner.knowledge.qa.text import canon, word_match
+from assemplanner.knowledge.qa.text import canon, stem, word_match
 
 if TYPE_CHECKING:
     from assemplanner.knowledge.qa.answer import Answer
@@ -62,7 +62,8 @@ def _fields(st: StepData) -> list[tuple[float, list[str]]]:
 def _word_type(word: str) -> str:
     from assemplanner.knowledge.optypes import classify
 
-    return classify(word)
+    t = classify(word)
+    return classify(stem(word)) if t == "other" else t  # "fits" is "fit"
 
 
 def _modifier(word: str, following: str, text: str) -> bool:

@@ -51,3 +51,14 @@ def direction(text: str, step_at: Optional[int]) -> Optional[str]:
     """'previous' or 'next' as the order words say; None if none or both."""
     said = votes(text, step_at)
     return said.pop() if said and len(said) == 1 else None
+
+
+def mention_at(text: str, mention: str) -> int:
+    """Where a step mention starts in the question, past order and joining words the grammar took into it
+    ("and follow grease spindle" starts at "grease"); -1 when it is not there."""
+    at = text.find(mention)
+    if at < 0:
+        return at
+    blank = words_pattern().sub(lambda m: " " * len(m.group(0)), mention)
+    m = re.search(r"\b(?!(?:and|or|the|a|an|to|of|then)\b)[a-z0-9]", blank)
+    return at + (m.start() if m else 0)
