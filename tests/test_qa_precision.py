@@ -79,7 +79,17 @@ def test_other_part_questions_keep_their_family(engine):
     "gs9 step 3 - its direct predecessors?",
     "which ops feed directly into attach handle on gs9",
 ])
-def test_order_questions_read_as_a_plain_step_are_refused(engine, question):
+def test_order_questions_read_as_a_plain_step_are_answered_as_order_questions(engine, question):
+    # Refused at first (the step itself was the answer); qa/order.py now reads their direction and step.
+    a = engine.ask(question)
+    assert a.answerable and "Insert plunger" in a.text and "Fit tank base" not in a.text
+
+
+@pytest.mark.parametrize("question", [
+    "gs9 which steps precede and follow attach handle",
+    "which ops feed into and follow attach handle on gs9",
+])
+def test_order_questions_with_both_directions_are_refused(engine, question):
     a = engine.ask(question)
     assert not a.answerable and "Attach handle" not in a.text
 

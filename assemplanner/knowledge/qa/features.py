@@ -196,7 +196,13 @@ def which_step(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     product = eng.product(parsed, answer)
     feature = parsed.feature or ""
     hits = feature_matches(eng, answer, feature, product) if feature else []
-    if not hits and (st := eng.located(eng.loose_words(feature or parsed.text, product), product, answer, parsed.text)):
+    st = None
+    if not hits:
+        try:
+            st = eng.located(eng.loose_words(feature or parsed.text, product), product, answer, parsed.text)
+        except Unanswerable:
+            pass  # several steps fit the loose words alike: say what is not mentioned, below
+    if st is not None:
         answer.entities["step"] = {"index": st.index, "iri": st.iri, "operation": st.operation}
         answer.text = describe(st, product)
         answer.answerable = True

@@ -30,6 +30,8 @@ _ASKS = re.compile(
 _CLAUSE = re.compile(r"(?:,\s*(?:so|but|and\s+so|then)\s+|\s+-+\s+|\s*;\s+|:\s+(?=(?:what|which|where|when|how|is|are|does|do|could|can)\b))")
 _QUESTION_START = re.compile(r"^(?:(?:so|but|then|and)\s+)?(?:what|which|where|when|how|is|are|does|do|did|can|could|would|will|list|give|tell|show|"
                              r"name|i'd\s+like|i\s+would\s+like|any)\b")
+# A topic, then the question about it: "arbor press, what products is it used on".
+_TOPIC = re.compile(r"^(.{3,80}?)\s*(?:\s-+\s|[:,])\s*((?:what|which|where|when|how|is|are|does|do|can|could|list)\b.*)$")
 _PRONOUN = re.compile(r"\b(?:it|them|they|those|these)\b")
 
 
@@ -57,6 +59,9 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
         named = named_things(" ".join(context), names)
         if len(named) == 1:
             question = _PRONOUN.sub(named[0], question, count=1)
+    elif (m := _TOPIC.match(question)) and not _CONTEXT.search(m.group(1)) and _PRONOUN.search(m.group(2)):
+        # "join seat to base on och4 - which ops come before it": the pronoun stands for the topic
+        question = _PRONOUN.sub(m.group(1).strip(), m.group(2), count=1)
     return question.strip()
 
 

@@ -59,6 +59,22 @@ def _fields(st: StepData) -> list[tuple[float, list[str]]]:
     return out
 
 
+SYNONYM_WEIGHT = 2.0  # a verb of the operation's synonym group ("hook up" for "Connect hose")
+
+
+def _groups() -> list[list[str]]:
+    from assemplanner.knowledge.qa.grammar import tables
+
+    return tables()["verb_synonyms"]["groups"]
+
+
+def _synonyms(word: str) -> tuple[bool, list[str]]:
+    """(whether the word is a plain joining verb, the other verbs of its groups)."""
+    groups = [g for g in _groups() if any(word_match(word, v) or stem(word) == v for v in g)]
+    joining = bool(groups) and groups[0] is _groups()[0]
+    return joining, [v for g in groups for v in g if not word_match(word, v)]
+
+
 def _word_type(word: str) -> str:
     from assemplanner.knowledge.optypes import classify
 
@@ -85,16 +101,21 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str) -> 
             strong = strong or best >= WEIGHTS["part"]
             continue
         t = types[w]
+        joining, synonyms = _synonyms(w)
+        op_words = canon(st.operation).split()
         if t not in ("other", JOINING) and st.op_type == t:
             total += TYPE_WEIGHT
-        elif t != JOINING:
+        elif synonyms and any(word_match(v, o) for v in synonyms for o in op_words):
+            total += SYNONYM_WEIGHT
+        elif t != JOINING and not joining:
             loose.append(i)
     # One unaccounted word may modify the name that follows it ("pressure relief valve" for the relief valve),
     # when the step is named strongly without it; any other unaccounted word ("paints the jaw plates") names no step.
     if loose and not (len(loose) == 1 and loose[0] + 1 < len(words) and words[loose[0] + 1] in named
                       and total >= 2 * WEIGHTS["operation"] and _modifier(words[loose[0]], words[loose[0] + 1], text)):
         return None
-    strong = strong or (len(named) >= 3 and total >= 3 * WEIGHTS["description"])  # "checking the spray pattern"
+    # Named by description words alone: three of them ("checking the spray pattern"), or every word of the question ("the ptfe tape").
+    strong = strong or (len(named) >= 3 and total >= 3 * WEIGHTS["description"]) or (len(named) >= 2 and not loose and len(named) == len(words))
     return (total, named) if strong else None
 
 

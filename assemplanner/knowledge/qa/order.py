@@ -35,7 +35,7 @@ def votes(text: str, step_at: Optional[int]) -> Optional[set[str]]:
     """The directions the order words of `text` say around the step mention at `step_at`; None when a
     relative word cannot be placed ("depends on" with no step position)."""
     fixed, relative = _tables()
-    said = {d for d, pat in fixed.items() if pat.search(text)}
+    said: set[str] = set()
     for pat, before_step, after_step in relative:
         for m in pat.finditer(text):
             if re.match(r"\s+(?:it|them|that|this)\b", text[m.end():]):
@@ -44,6 +44,8 @@ def votes(text: str, step_at: Optional[int]) -> Optional[set[str]]:
                 return None
             else:
                 said.add(before_step if m.start() < step_at else after_step)
+        text = pat.sub(lambda m: " " * len(m.group(0)), text)  # a relative phrase's words vote once
+    said |= {d for d, pat in fixed.items() if pat.search(text)}
     return said
 
 
