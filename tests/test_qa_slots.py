@@ -33,7 +33,8 @@ VICE = """# Routing: bench vice BV7
 SPRAYER = """Work instruction: garden sprayer GS5
 1. Mount tank: place the tank in the holding fixture. Tool: tank fixture. Part: 1 tank p8901. Time: 20 s.
 2. Fit lance: screw the lance and the nozzle onto the hose. Tool: torque wrench. Part: 1 lance p8902, 1 nozzle p8903. Time: 50 s.
-3. Leak test: pressurise the tank and check for leaks. Tool: leak tester. Time: 60 s.
+3. Close lid: close the tank lid. Part: 1 lid p8904. Time: 15 s.
+4. Leak test: pressurise the tank and check for leaks. Tool: leak tester. Time: 60 s.
 """
 
 
@@ -127,7 +128,7 @@ def test_focus_keeps_the_asking_sentence_and_resolves_a_pronoun():
 def test_products_using_a_thing_named_in_a_message(engine, question, want):
     a = engine.ask(question)
     assert a.answerable, a.text
-    assert a.intent == "products_requiring"
+    assert a.intent in ("products_requiring", "part_profile")  # a part number alone: its profile names its products
     assert all(w in a.text for w in want), a.text
 
 
@@ -157,3 +158,36 @@ def test_an_unknown_product_id_is_not_read_as_a_kind_match(engine):
 def test_a_word_of_a_tool_name_is_not_an_unsupported_attribute(engine):
     assert engine.ask("which products use the torque wrench").answerable
     assert not engine.ask("what torque is applied in step 6 of bv7").answerable
+
+
+@pytest.mark.parametrize("question, want", [
+    ("how many of p8805 the bv7 needs?", "4 pieces"),
+    ("I'd like to know how many p8805 screws go into a single vice.", "4 pieces"),
+    ("role of p8801 in bv7?", "base part"),
+    ("p8802 at bv7 is used on which steps?", "Press bushing"),
+])
+def test_a_part_number_with_its_product_quantity_or_role(engine, question, want):
+    a = engine.ask(question)
+    assert a.answerable, a.text
+    assert want in a.text, a.text
+    assert "p8803" not in a.text  # not every part of the product
+
+
+def test_a_closing_verb_that_names_an_operation_is_that_step(engine):
+    a = engine.ask("How much time is allowed for closing the tank lid on the sprayer?")
+    assert a.answerable and "15 s" in a.text and "60 s" not in a.text, a.text
+    a = engine.ask("Which part numbers are used when they close up the tank lid on the sprayer?")
+    assert a.answerable and "p8904" in a.text, a.text
+    a = engine.ask("how does the sprayer finish")  # the end of the process is still the last step
+    assert a.answerable and "Leak test" in a.text, a.text
+
+
+@pytest.mark.parametrize("question, want, not_want", [
+    ("what comes b4 step 3 on the sprayer?", "Fit lance", "Leak test"),
+    ("install relief valve on bv7 - which ops have to be done before it, directly or indirectly?", "Load body", "Final check"),
+    ("bv7: op 30 must be done before which operations? all of them, not only next", "Final check", "Load body"),
+])
+def test_shorthand_topics_and_inverted_order(engine, question, want, not_want):
+    a = engine.ask(question)
+    assert a.answerable, a.text
+    assert want in a.text and not_want not in a.text, a.text

@@ -19,11 +19,11 @@ from assemplanner.knowledge.qa.facts import NoSuchNeighbour, OutlineStep, Produc
 from assemplanner.knowledge.qa.names import content_words, find_step, match_operation, names_all
 from assemplanner.knowledge.qa.parse import Catalog, parse, Parsed, StepRef, transitive
 from assemplanner.knowledge.qa.queries import (
-    AFTER_ALL_QUERY, BEFORE_ALL_QUERY, CATALOG_QUERY, node, PART_ID, OUTLINE_QUERY, PART_OWNERS_QUERY, NAMES_QUERY, PRED_QUERY,
+    AFTER_ALL_QUERY, BEFORE_ALL_QUERY, CATALOG_QUERY, node, PART_ID, OUTLINE_QUERY, PART_OWNERS_QUERY, NAMES_QUERY, PRED_QUERY, PROFILE_QUERY,
     PRODUCT_STEPS_QUERY, STEP_QUERY, SUCC_QUERY,
 )
 from assemplanner.knowledge.qa.render import step_evidence
-from assemplanner.knowledge.qa.text import canon, cap, code_number, join, natural, stem
+from assemplanner.knowledge.qa.text import canon, cap, code_number, join, natural, stem, word_match
 from assemplanner.knowledge.store import KnowledgeBase, Term
 
 # Intents about one step: when the question gives no step number, the engine looks for the
@@ -153,6 +153,7 @@ class QAEngine:
         answer.notes.extend(parsed.notes)
         try:
             self._part_question(parsed, answer)
+            self._end_verb_names_step(parsed, answer)
             self._order_question(parsed, answer)
             self._step_asked(parsed)
             self._named_step(parsed, answer)
@@ -171,10 +172,35 @@ class QAEngine:
         ids = _part_numbers(parsed.text)
         catalog = self.catalog()
         product_words = {w for pid, p in catalog.items() for w in [pid.lower(), *canon(p.kind).split()]}
-        pn = partinfo.part_question(parsed.text, ids - {pid.lower() for pid in catalog}, product_words)
+        ids -= {pid.lower() for pid in catalog}
+        name_words: set[str] = set()
+        if len(ids) == 1:
+            rows = self.select(answer, PROFILE_QUERY, pn=next(iter(ids)))
+            name_words = {w for r in rows if r.get("name") for w in canon(r["name"].value).split()}
+        pn = partinfo.part_question(parsed.text, ids, product_words, name_words)
         if pn is not None:
             parsed.intent = "part_profile"
             answer.entities["part_number"] = pn
+
+    def _end_verb_names_step(self, parsed: Parsed, answer: Answer) -> None:
+        """"When they close up the gear cover", "closing the gear cover": a verb the grammar reads as the
+        end of the process names the step whose operation it starts ("Close gear cover") when the rest names it too."""
+        ref = parsed.step
+        if ref is None or ref.kind not in ("last", "index") or ref.relation or not re.fullmatch(r"[a-z]+(?:\s+(?:up|out|off))?", ref.text):
+            return
+        if re.search(r"\b(?:last|final|first|finally|lastly|initially)\b", ref.text):
+            return
+        try:
+            product = self.product(parsed, answer)
+        except Unanswerable:
+            return
+        exclude = set(canon(product.kind).split()) | {product.id.lower()}
+        found, words = find_step(parsed.text, self.outline(product, answer), exclude)
+        verb = ref.text.split()[0]
+        if (found and len({canon(s.operation) for s in found}) == 1 and names_all(words, found[0])
+                and len(words) >= 2 and word_match(verb, canon(found[0].operation).split()[0])):
+            parsed.step = StepRef("index", found[0].index, " ".join(words))
+            answer.notes.append(f"\"{ref.text}\" names step {found[0].index} ({found[0].operation}), not the end of the process")
 
     def _step_asked(self, parsed: Parsed) -> None:
         """A question the grammar did not read that asks which step ("which step puts the nozzle on",

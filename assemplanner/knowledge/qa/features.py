@@ -29,6 +29,7 @@ TOOLISH = {
 }
 
 
+PART_NUMBER = re.compile(r"(?<![\w-])p-?\d{2,}(?![\w-])")
 PRONOUNS = {"it", "them", "they", "this", "that", "these", "those", "one", "ones", "its"}
 
 
@@ -196,6 +197,9 @@ def which_step(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     product = eng.product(parsed, answer)
     feature = parsed.feature or ""
     hits = feature_matches(eng, answer, feature, product) if feature else []
+    if not hits and len(numbers := set(PART_NUMBER.findall(feature))) == 1:
+        feature = numbers.pop()  # "p2963 at" (of "p2963 at nbz3 is used on which steps"): the part number
+        hits = feature_matches(eng, answer, feature, product)
     st = None
     if not hits:
         try:

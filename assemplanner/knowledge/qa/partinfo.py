@@ -18,14 +18,14 @@ from assemplanner.knowledge.qa.facts import Unanswerable
 from assemplanner.knowledge.qa.parse import Parsed
 from assemplanner.knowledge.qa.queries import PROFILE_QUERY
 from assemplanner.knowledge.qa.render import ROLE_SHORT
-from assemplanner.knowledge.qa.text import join, natural
+from assemplanner.knowledge.qa.text import join, natural, num
 
 if TYPE_CHECKING:
     from assemplanner.knowledge.qa.engine import QAEngine
 
 # Intents a bare part question is misread as (a product-wide parts list, not understood, the
 # products only): the ones this family may take over. Every other intent keeps its question.
-TAKES_OVER = {"parts", "unknown", "products_requiring"}
+TAKES_OVER = {"parts", "unknown", "products_requiring", "count", "quantity"}
 
 PROFILE_WORDS = set("""
 what whats what's is it its it's are was the a an this that part component item piece
@@ -34,19 +34,21 @@ which step steps operation operations op ops task stage product products in on i
 tell me about info information details detail describe show find look up please can could you i we
 installed install fitted fit mounted mount needed need needs required require requires belong belongs appear
 appears come comes when kind sort type name named called
+how many much pieces piece pcs quantity qty per single one each unit units total altogether
+role roles base assembly tooling reference carrier play plays take takes taken actually built
 """.split())
 
 
 _WORD = re.compile(r"[a-z0-9][a-z0-9'/-]*")
 
 
-def part_question(text: str, part_ids: set[str], product_words: set[str]) -> Optional[str]:
-    """The one part number a question is only about, or None."""
+def part_question(text: str, part_ids: set[str], product_words: set[str], name_words: set[str] = frozenset()) -> Optional[str]:
+    """The one part number a question is only about (its own name's words allowed: "p2850 bolts"), or None."""
     if len(part_ids) != 1:
         return None
     (pn,) = part_ids
     rest = [w.strip("'") for w in _WORD.findall(text.lower()) if w != pn]
-    if all(w in PROFILE_WORDS or w in product_words for w in rest):
+    if all(w in PROFILE_WORDS or w in product_words or w in name_words or w.rstrip("s") in name_words for w in rest):
         return pn
     return None
 
@@ -74,7 +76,9 @@ def part_profile(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
             if role:
                 extra.append(ROLE_SHORT[role])
             steps.append(f"step {r['index'].value} ({r['op'].value}" + (f", {', '.join(extra)}" if extra else "") + ")")
-        uses.append(f"{product.label} in {join(steps)}")
+        pieces = [float(r["qty"].value) for r in rows if r["pid"].value == pid and r.get("qty")]
+        total = f", {num(sum(pieces))} pieces in total" if len(pieces) > 1 and len(pieces) == len(steps) else ""
+        uses.append(f"{product.label} in {join(steps)}{total}")
         for r in (r for r in rows if r["pid"].value == pid):
             answer.evidence.append(Evidence(f"{pid} step {r['index'].value}", "uses part", pn))
     what = f" ({' / '.join(names)})" if names else ""
