@@ -19,7 +19,7 @@ from assemplanner.knowledge.qa.facts import NoSuchNeighbour, OutlineStep, Produc
 from assemplanner.knowledge.qa.names import content_words, find_step, match_operation, names_all
 from assemplanner.knowledge.qa.parse import Catalog, parse, Parsed, StepRef, transitive
 from assemplanner.knowledge.qa.queries import (
-    AFTER_ALL_QUERY, BEFORE_ALL_QUERY, CATALOG_QUERY, node, PART_ID, OUTLINE_QUERY, PART_OWNERS_QUERY, NAMES_QUERY, PRED_QUERY, PROFILE_QUERY,
+    AFTER_ALL_QUERY, BEFORE_ALL_QUERY, CATALOG_QUERY, node, PART_ID, OUTLINE_QUERY, PART_OWNERS_QUERY, NAMES_QUERY, PRED_QUERY, PROFILE_QUERY, DESCRIPTIONS_QUERY,
     PRODUCT_STEPS_QUERY, STEP_QUERY, SUCC_QUERY,
 )
 from assemplanner.knowledge.qa.render import step_evidence
@@ -45,7 +45,7 @@ def _part_numbers(text: str) -> set[str]:
 
 _PENULTIMATE = re.compile(r"\b(?:before|next\s+to)\s+(?:the\s+)?(?:last|final)\b")
 # Words about the order of steps: a question holding one is about predecessors or successors.
-_ORDER_WORDS = re.compile(r"\b(?:predecessors?|preceding|precedes?|successors?|follows?|following|feeds?|feeding|"
+_ORDER_WORDS = re.compile(r"\b(?:predecessors?|preceding|precedes?|successors?|follows?|following|feeds?|feeding|blocks?|blocked|held|"
                           r"depends?|depending|downstream|upstream|prerequisites?|before|after|next|previous|prior)\b")
 
 HANDLERS: dict[str, Any] = {**refusals.HANDLERS, **steps.HANDLERS, **parts.HANDLERS, **times.HANDLERS, **features.HANDLERS,
@@ -79,6 +79,7 @@ class QAEngine:
         self._outlines: dict[str, list[OutlineStep]] = {}
         self._profiles: dict[str, list[StepData]] = {}
         self._names: Optional[frozenset[str]] = None
+        self._words: Optional[frozenset[str]] = None
         self._retriever = None
 
     # -- public
@@ -105,6 +106,7 @@ class QAEngine:
         self._outlines.clear()
         self._profiles.clear()
         self._names = None
+        self._words = None
         self._retriever = None
 
     def catalog(self) -> dict[str, ProductRef]:
@@ -124,6 +126,13 @@ class QAEngine:
         if self._names is None:
             self._names = frozenset(canon(r["name"].value) for r in self.kb.select(NAMES_QUERY))
         return self._names
+
+    def words(self) -> frozenset[str]:
+        """Every word of the knowledge base's names and step descriptions (cached)."""
+        if self._words is None:
+            texts = [r["text"].value for r in self.kb.select(DESCRIPTIONS_QUERY)]
+            self._words = frozenset(w for t in [*texts, *self.names()] for w in canon(t).split())
+        return self._words
 
     def retriever(self):
         if self._retriever is None:
@@ -148,7 +157,7 @@ class QAEngine:
 
     def _embedded(self, question: str) -> Answer:
         catalog = self.catalog()
-        parsed = parse(question, Catalog({pid: p.kind for pid, p in catalog.items()}, self.names()))
+        parsed = parse(question, Catalog({pid: p.kind for pid, p in catalog.items()}, self.names(), self.words()))
         answer = Answer(question=question, text="", answerable=False, intent=parsed.intent, entities=parsed.to_dict())
         answer.notes.extend(parsed.notes)
         try:
@@ -311,6 +320,12 @@ class QAEngine:
                 answer.notes.append(f"the step is the one of {product.id} whose {hits[0]['how']} names {' '.join(specific)}")
         if not found and specific and (st := self.located(self.loose_words(parsed.text, product), product, answer, parsed.text)):
             found, words = [s for s in outline if s.index == st.index], specific
+        if not found and specific and self._filler(specific, parsed.text, product, answer):
+            # "which tooling is specified in the work instruction for spd7": words no step of the product
+            # uses, none of them naming work ("painting", "the X step"), say nothing about a step.
+            answer.notes.append(f"not read as a step: {' '.join(specific)} (no step of {product.id} uses these words)")
+            left = [w for w in left if w not in specific]
+            specific = []
         if not found:
             if parsed.intent in ("parts", "tools") and specific:
                 # "what parts does the painting of la2 need": not the parts of the whole product
@@ -336,6 +351,19 @@ class QAEngine:
             answer.notes.append(f'"{" ".join(words)}" matches steps {found[0].index}, {others}; the first is used')
         parsed.step = StepRef("index", found[0].index, " ".join(words))
         answer.entities["step_words"] = words
+
+    def _filler(self, words: list[str], text: str, product: ProductRef, answer: Answer) -> bool:
+        """Whether the words are context, not a step: none is in the product's vocabulary, none names work
+        (a gerund or action noun: "the painting", "calibration"), and the question names no step ("the X step")."""
+        if _ONE_STEP.search(text) or re.search(r"\b(?:during|while|when)\b", text):
+            return False
+        vocab = {w for st in self.step_profiles(product, answer)
+                 for field in [st.operation, st.description or "", *st.tools, *(u.name for u in st.usages)]
+                 for w in canon(field).split()}
+        for w in words:
+            if re.search(r"(?:ing|ion|ions|ment|ments|age)$", w) or any(word_match(w, v) for v in vocab):
+                return False
+        return True
 
     def _attribute(self, parsed: Parsed, answer: Answer) -> None:
         """"What is the X of P": X names one of P's steps (then it is that step), or something no document states."""

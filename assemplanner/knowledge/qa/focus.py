@@ -46,7 +46,11 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
     if not asking:
         return low
     question = asking[0]
-    context = [s for s in parts if s is not question]
+    # "... what does that block? I mean all the steps after it, to the end.": a clarification belongs to the question
+    clarify = [s for s in parts[parts.index(question) + 1:] if re.match(r"(?:i\s+mean|that\s+is|i\.e\.|meaning)\b", s)]
+    context = [s for s in parts if s is not question and s not in clarify]
+    if clarify:
+        question = question.rstrip("?. ") + ", " + " ".join(re.sub(r"^(?:i\s+mean|that\s+is|i\.e\.|meaning)\b[,:]?\s*", "", c) for c in clarify)
     pieces = _CLAUSE.split(question)
     if len(pieces) > 1:
         # The last clause that starts like a question is the question; what stands before it is context.

@@ -14,7 +14,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
-from assemplanner.knowledge.qa import focus, grammar
+from assemplanner.knowledge.qa import focus, grammar, spelling
 
 ORDINALS = {
     "first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7, "eighth": 8,
@@ -92,6 +92,7 @@ class Catalog:
 
     products: dict[str, str]  # id -> kind
     names: Optional[frozenset[str]] = None  # every operation, part and tool name of the knowledge base (canonical)
+    words: frozenset[str] = frozenset()  # every word of its names and descriptions
     _lower: dict[str, str] = field(default_factory=dict)
     _prefixes: set[str] = field(default_factory=set)
     _kinds: set[str] = field(default_factory=set)
@@ -111,6 +112,11 @@ class Catalog:
     @property
     def kinds(self) -> set[str]:
         return self._kinds
+
+    def vocabulary(self) -> set[str]:
+        """The knowledge base's own words: of its names, kinds and product IDs (a typo is corrected to one of these)."""
+        words = {w for n in (self.names or ()) for w in n.split()} | set(self.words)
+        return words | {w for k in self._kinds for w in k.split()} | set(self._lower)
 
     def in_names(self, word: str, low: str) -> bool:
         """Whether the word stands in the question inside one of the knowledge base's names ("the torque wrench")."""
@@ -137,13 +143,15 @@ class Catalog:
 
 
 def normalise(question: str) -> str:
-    q = question.replace("\u2019", "'").replace("\u2013", "-").replace("\u2014", "-")
+    q = question.replace("\u2019", "'").replace("\u2018", "'").replace("\u201c", '"').replace("\u201d", '"')
+    q = q.replace("\u2013", "-").replace("\u2014", "-")
+    q = re.sub(r"(?<![\w'])['\"]([^'\"]{2,80}?)['\"](?![\w'])", r"\1", q)  # "the operation 'Close cartridge'": the name, unquoted
     return re.sub(r"\s+", " ", q).strip()
 
 
 def parse(question: str, catalog: Catalog) -> Parsed:
     q = normalise(question)
-    asked = focus.focus(q.lower(), catalog.names or ())
+    asked = spelling.correct(focus.focus(q.lower(), catalog.names or ()), catalog.vocabulary())
     low = grammar.rewrite(asked.rstrip(" ?.!")).rstrip(" ?.!,")
     if not low:
         return Parsed(question, "unknown", notes=["empty question"])
@@ -154,8 +162,8 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     if asked != q.lower():
         parsed.notes.append(f"read as: {low}")
     _find_product(low, catalog, parsed)
-    if not (parsed.product or parsed.unknown_product) and asked != q.lower():
-        _find_product(grammar.rewrite(q.lower().rstrip(" ?.!")), catalog, parsed)  # named in the context
+    if not (parsed.product or parsed.unknown_product):
+        _find_product(q.lower().rstrip(" ?.!"), catalog, parsed)  # named in the context, or in words a rewrite took
     asked = grammar.unsupported(low)
     if asked and not catalog.in_names(asked, low):  # "torque wrench" is a tool, not a torque value
         parsed.intent = "unsupported"
@@ -341,24 +349,25 @@ def _find_product(low: str, catalog: Catalog, parsed: Parsed) -> None:
                    key=len, reverse=True)
     kind_re = "|".join(re.escape(k) for k in kinds)
     m = re.search(rf"\b({kind_re})\s+(?:no\.?\s*|number\s+|id\s+)?([a-z][a-z0-9._-]*\d[a-z0-9._-]*|\d[a-z0-9._-]*)\b", low)
-    if m and not re.fullmatch(r"p\d+", m.group(2)):
+    if m and not re.fullmatch(r"p\d+", m.group(2)) and not catalog.in_names(m.group(2), low):
         parsed.unknown_product = f"{m.group(1)} {m.group(2)}"
         return
     for tok in tokens:
-        if catalog.looks_like_product(tok.rstrip(".,;:")) and not re.fullmatch(r"p\d+", tok):
+        if catalog.looks_like_product(tok.rstrip(".,;:")) and not re.fullmatch(r"p\d+", tok) and not catalog.in_names(tok.rstrip(".,;:"), low):
             parsed.unknown_product = tok.rstrip(".,;:")
             return
     # "of prv1", "does xy12 ...": an identifier where a product belongs (not a part number,
     # an operation code or a screw size).
     m = re.search(r"\b(?:of|for|in|does|do|on|about)\s+(?:the\s+)?(?:product\s+)?([a-z]{1,8}-?\d+[a-z0-9-]*)\b", low)
-    if m and not re.fullmatch(r"(?:p|op|m|step|no|hole|line)-?\d+[a-z0-9-]*", m.group(1)):
+    if m and not re.fullmatch(r"(?:p|op|m|step|no|hole|line)-?\d+[a-z0-9-]*", m.group(1)) and not catalog.in_names(m.group(1), low):
         parsed.unknown_product = m.group(1)
         return
     # "the garden hose reel ghr3": an identifier shaped like a product ID that the catalog does not know
     # (not a part number, an operation code, a screw size or a rating) names a product it does not have.
     for tok in tokens:
         tok = tok.rstrip(".,;:")
-        if re.fullmatch(r"[a-z]{2,5}\d{1,4}[a-z]?", tok) and not re.match(r"(?:p|op|no|nr|id|step|rev|iso|din|ip|m|pn|st)\d", tok):
+        if (re.fullmatch(r"[a-z]{2,5}\d{1,4}[a-z]?", tok) and not re.match(r"(?:p|op|no|nr|id|step|rev|iso|din|ip|m|pn|st)\d", tok)
+                and not catalog.in_names(tok, low)):
             parsed.unknown_product = tok
             return
     # "the water pump", "the door latch": a kind that names one product of the catalog names
@@ -368,6 +377,12 @@ def _find_product(low: str, catalog: Catalog, parsed: Parsed) -> None:
     kinds = sorted(catalog.kinds - _GENERIC_KINDS, key=len, reverse=True)
     families = sorted({w for k in kinds for w in k.split() if len(w) >= 4} - _GENERIC_KINDS - set(kinds), key=len, reverse=True)
     for kind, whole in [(k, True) for k in kinds] + [(f, False) for f in families]:
+        if re.search(rf"\b(?:which|what)\s+{re.escape(kind)}\s+(?:steps?|ops?|operations?|tasks?|stages?|tools?|parts?|components?)\b", low):
+            owners = [pid for pid, k in catalog.products.items() if k and (k.lower() == kind if whole else kind in k.lower().split())]
+            if len(owners) == 1:
+                parsed.product, parsed.product_words = owners[0], kind
+                parsed.notes.append(f"the product is read from its kind (\"{kind}\": only {owners[0]} is one)")
+                return
         mentions = re.finditer(rf"(?<![\w-])(?<!which )(?<!what )(?<!any )(?<!every )(?<!each )(?<!all )(?<!no ){re.escape(kind)}(?![\w-])", low)
         if any(not catalog.names_part(kind, low[m.end():]) for m in mentions):
             owners = [pid for pid, k in catalog.products.items()
@@ -403,7 +418,7 @@ def _without_product(low: str, parsed: "Parsed", catalog: "Catalog") -> str:
 
 def transitive(rel: Optional[str], low: str) -> Optional[str]:
     """"What must be finished before step 12": everything before it, not only the direct predecessors."""
-    direct = grammar.has("slots", "direct", re.sub(r"\bdirectly\s+or\s+(?:indirectly|not|further|through|via|transitively|otherwise)\b", " ", low))
+    direct = grammar.has("slots", "direct", re.sub(r"\bdirect(?:ly)?\s*,?\s*(?:and|or|&|\+|as\s+well\s+as)\s+(?:indirect(?:ly)?|not|further|through|via|transitively|otherwise|later|earlier)\b|\bnot\s+(?:just|only)\s+(?:the\s+)?(?:direct|next|immediate)\b", " ", low))
     if rel in ("next", "previous") and grammar.has("slots", "transitive", low) and not direct:
         return "after_all" if rel == "next" else "before_all"
     return rel

@@ -36,6 +36,7 @@ installed install fitted fit mounted mount needed need needs required require re
 appears come comes when kind sort type name named called
 how many much pieces piece pcs quantity qty per single one each unit units total altogether
 role roles base assembly tooling reference carrier play plays take takes taken actually built
+again exactly denote denotes designated designation assigned call calls quantity quantities component components
 """.split())
 
 

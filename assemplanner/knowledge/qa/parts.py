@@ -71,6 +71,11 @@ def tools(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     answer.answerable = any_tool
 
 
+def _asks_parts(text: str) -> bool:
+    """"Which parts / components are fitted": a question for the parts (plural), not for the one assembly part."""
+    return re.search(r"\b(?:which|what)\s+(?:parts|components|part\s+numbers|items|pieces)\b", text) is not None
+
+
 def role(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     product = eng.product(parsed, answer)
     role = parsed.role or "base"
@@ -104,6 +109,11 @@ def role(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         elif role == "tooling" and st.tools:
             stated = True
             sentences.append(f"The document names no tooling part for {head}; the step uses {join(st.tools)}.")
+        elif role == "assembly" and not any(u.role for u in st.usages) and any(u.number for u in st.usages) and _asks_parts(parsed.text):
+            # "which parts are fitted in step 4": with no roles stated, the parts the step fits are its parts
+            stated = True
+            sentences.append(f"{cap(head)} fits {join([u.label() for u in st.usages if not u.previous])} "
+                             "(the document states no part roles for this step).")
         else:
             roles = sorted({ROLE_NAMES[u.role] for u in st.usages if u.role})
             also = f" It states only the {join(roles)}." if roles else " It states no part roles for this step."

@@ -81,6 +81,9 @@ NAMES_QUERY = P + """SELECT DISTINCT ?name WHERE {
   GRAPH ?g { { ?s ap:operationName ?name } UNION { ?u ap:partName ?name } UNION { ?s ap:usesTool ?t . ?t rdfs:label ?name } }
 }"""
 
+# Every step description: its words are the knowledge base's own (a typo is corrected to one of them).
+DESCRIPTIONS_QUERY = P + """SELECT DISTINCT ?text WHERE { GRAPH ?g { ?s ap:hasPartUsage|ap:stepIndex ?x ; dcterms:description ?text } }"""
+
 COUNT_QUERY = P + """SELECT (COUNT(DISTINCT ?s) AS ?n) WHERE { GRAPH ?g { ?prod ap:hasStep ?s } }"""
 
 TIMES_QUERY = P + """SELECT ?s ?index ?op ?dur WHERE {

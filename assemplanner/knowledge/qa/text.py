@@ -40,7 +40,7 @@ def stem(word: str) -> str:
 def word_match(asked: str, word: str) -> bool:
     """'installation' names 'install', 'marking' names 'mark': shared stems of four letters or more."""
     a, w = stem(asked), stem(word)
-    if a == w:
+    if a == w or a + "e" == w or w + "e" == a:  # "wiring" names "wire"
         return True
     return min(len(a), len(w)) >= 4 and (a.startswith(w) or w.startswith(a))
 

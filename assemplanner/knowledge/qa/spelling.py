@@ -1,0 +1,58 @@
+"""Typos in a question ("wich step", "what do we finsh with", "direct succesors"), corrected against known words.
+
+The known words are the grammar's own (every word of grammar.json) and the knowledge base's (its
+operation, part and tool names, kinds and product IDs). A word that is neither, one edit away
+(a letter wrong, missing, added or two swapped) from exactly one known word, is read as that word.
+Short words (four letters) are corrected only to a question's core words ("wich" -> "which"),
+since a short real word is often one edit from another ("seal", "sell"). Words with digits (IDs)
+are never touched.
+"""
+
+from __future__ import annotations
+
+import re
+from functools import lru_cache
+from typing import Iterable
+
+from assemplanner.knowledge.qa.text import stem
+
+_LETTERS = "abcdefghijklmnopqrstuvwxyz"
+CORE = frozenset("which what when where first last next step steps tool tools part parts time long many".split())
+
+
+@lru_cache(maxsize=1)
+def grammar_words() -> frozenset[str]:
+    from assemplanner.knowledge.qa.grammar import _FILE
+
+    text = _FILE.read_text(encoding="utf-8").lower()
+    text = re.sub(r"\\\\[a-z]", " ", text)  # regex escapes (\\b, \\s) are not words
+    return frozenset(re.findall(r"[a-z]{3,}", text))
+
+
+def _edits(word: str) -> set[str]:
+    splits = [(word[:i], word[i:]) for i in range(len(word) + 1)]
+    deletes = {a + b[1:] for a, b in splits if b}
+    swaps = {a + b[1] + b[0] + b[2:] for a, b in splits if len(b) > 1}
+    replaces = {a + c + b[1:] for a, b in splits if b for c in _LETTERS}
+    inserts = {a + c + b for a, b in splits for c in _LETTERS}
+    return deletes | swaps | replaces | inserts
+
+
+def correct(low: str, known: Iterable[str] = ()) -> str:
+    """The lower-case question with each typo replaced by the one known word it is one edit from."""
+    vocab = set(known)
+    lexicon = grammar_words() | vocab
+    stems = {stem(x) for x in lexicon}
+
+    def fix(m: "re.Match[str]") -> str:
+        w = m.group(0)
+        if len(w) < 4 or w in lexicon or stem(w) in stems:  # "fitting" is "fit", no typo of "kitting"
+            return w
+        near = _edits(w) & lexicon
+        if len(w) == 4:
+            near &= CORE
+        if len(near) > 1:
+            near &= CORE | vocab  # prefer a core or knowledge-base word
+        return near.pop() if len(near) == 1 else w
+
+    return re.sub(r"(?<![\w-])[a-z]+(?![\w-])", fix, low)
