@@ -191,3 +191,36 @@ def test_shorthand_topics_and_inverted_order(engine, question, want, not_want):
     a = engine.ask(question)
     assert a.answerable, a.text
     assert want in a.text and not_want not in a.text, a.text
+
+
+def test_typos_are_corrected_against_known_words_only():
+    from assemplanner.knowledge.qa.spelling import correct
+
+    assert correct("in wich step is the lnace fitted on gs5", {"lance", "fitted"}) == "in which step is the lance fitted on gs5"
+    assert correct("what are the direct succesors of op 10", set()) == "what are the direct successors of op 10"
+    # never an ID, a known word, a word whose stem is known, a number word, or a word made shorter
+    assert correct("p8802 gs5 fitting three around", set()) == "p8802 gs5 fitting three around"
+    assert correct("the pad retaining pin", {"retaining"}) == "the pad retaining pin"
+
+
+@pytest.mark.parametrize("question, want, not_want", [
+    ("on bv7, wich step comes rigth after fit spindle?", "Grease spindle", "Load body"),
+    ("bv7: what all comes after the grease spindle?", "Final check", "Load body"),
+    ("On bv7, which jobs are done ahead of step 3?", "Press bushing", "Grease spindle"),
+    ("What has to be done before install relief valve on bv7? Only the steps right before it, please.", "Grease spindle", "Fit spindle"),
+    ("What has to be done before op 40 on bv7? All of them, not only the previous one.", "Load body", "Final check"),
+])
+def test_typos_shorthand_and_clarifying_sentences(engine, question, want, not_want):
+    a = engine.ask(question)
+    assert a.answerable, a.text
+    assert want in a.text and not_want not in a.text, a.text
+
+
+def test_tooling_included_is_still_the_parts_list(engine):
+    a = engine.ask("All the part numbers mentioned for bv7, fixtures included?")
+    assert a.answerable and a.intent == "parts" and "p8806" in a.text, a.text
+
+
+def test_an_end_word_as_an_adjective_is_no_step(engine):
+    a = engine.ask("at which step is the relief plunger brought to its final torque on bv7?")
+    assert "Final check" not in a.text, a.text  # not the last step

@@ -32,6 +32,7 @@ _QUESTION_START = re.compile(r"^(?:(?:so|but|then|and)\s+)?(?:what|which|where|w
                              r"name|i'd\s+like|i\s+would\s+like|any)\b")
 # A topic, then the question about it: "arbor press, what products is it used on".
 _TOPIC = re.compile(r"^(.{3,80}?)\s*(?:\s-+\s|[:,])\s*((?:what|which|where|when|how|is|are|does|do|can|could|list)\b.*)$")
+_THING = re.compile(r"\b(?:it|them)\b")
 _PRONOUN = re.compile(r"\b(?:it|them|they|those|these)\b")
 
 
@@ -47,10 +48,19 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
         return low
     question = asking[0]
     # "... what does that block? I mean all the steps after it, to the end.": a clarification belongs to the question
-    clarify = [s for s in parts[parts.index(question) + 1:] if re.match(r"(?:i\s+mean|that\s+is|i\.e\.|meaning)\b", s)]
+    clarify = [s for s in parts[parts.index(question) + 1:]
+               if re.match(r"(?:i\s+mean|that\s+is|i\.e\.|meaning|only|just|not|all|every|including|excluding|directly|transitively)\b", s)]
     context = [s for s in parts if s is not question and s not in clarify]
     if clarify:
-        question = question.rstrip("?. ") + ", " + " ".join(re.sub(r"^(?:i\s+mean|that\s+is|i\.e\.|meaning)\b[,:]?\s*", "", c) for c in clarify)
+        # Only what a clarification says about the reach of the question is kept: directly, or all the way.
+        said = " ".join(clarify)
+        widened = re.search(r"\bnot\s+(?:only|just)\b", said)
+        said = re.sub(r"\bnot\s+(?:only|just)\b.*$", " ", said)
+        # Appended as a trailing "for ..." phrase, which no step name takes in.
+        if not widened and re.search(r"\b(?:only|just|direct|directly|immediate|immediately|right\s+(?:before|after))\b", said):
+            question = question.rstrip("?. ") + " for the direct ones"
+        elif widened or re.search(r"\b(?:all|every|everything|to\s+the\s+end|indirect|indirectly|transitively|whole)\b", said):
+            question = question.rstrip("?. ") + " for all steps"
     pieces = _CLAUSE.split(question)
     if len(pieces) > 1:
         # The last clause that starts like a question is the question; what stands before it is context.
@@ -63,9 +73,11 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
         named = named_things(" ".join(context), names)
         if len(named) == 1:
             question = _PRONOUN.sub(named[0], question, count=1)
-    elif (m := _TOPIC.match(question)) and not _CONTEXT.search(m.group(1)) and _PRONOUN.search(m.group(2)):
-        # "join seat to base on och4 - which ops come before it": the pronoun stands for the topic
-        question = _PRONOUN.sub(m.group(1).strip(), m.group(2), count=1)
+    elif ((m := _TOPIC.match(question)) and not _CONTEXT.search(m.group(1)) and _THING.search(m.group(2))
+          and not re.match(r"(?:on|in|at|for|with|from|to|by|of|during)\b", m.group(1))):
+        # "join seat to base on och4 - which ops come before it": "it" stands for the topic ("on the wiper motor, ...
+        # before they mount": a place is no topic, and "they" are the people)
+        question = _THING.sub(m.group(1).strip(), m.group(2), count=1)
     return question.strip()
 
 

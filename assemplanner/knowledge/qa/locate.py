@@ -98,7 +98,8 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str) -> 
         if best:
             total += best
             named.append(w)
-            strong = strong or best >= WEIGHTS["part"]
+            # a plain joining verb ("fits" of "Snap-fit") names no step by itself
+            strong = strong or (best >= WEIGHTS["part"] and not _synonyms(w)[0])
             continue
         t = types[w]
         joining, synonyms = _synonyms(w)

@@ -186,6 +186,12 @@ def parse(question: str, catalog: Catalog) -> Parsed:
         parsed.span = ("first" if m.group(1) == "first" else "last", n)
         return parsed
     parsed.step = _step_ref(_without_product(low, parsed, catalog))
+    if parsed.step is not None and parsed.step.kind in ("last", "index") and not parsed.step.relation and (
+        m := re.search(rf"\b{re.escape(parsed.step.text)}\s+([a-z][\w-]*)", low)
+    ) and re.fullmatch(r"(?:final|last|first|initial|closing|opening|starting|ending|finishing)", parsed.step.text) and (
+        m.group(1) not in grammar.generic() and not re.fullmatch(r"(?:steps?|ops?|operations?|tasks?|stages?|jobs?|one|ones|thing|things|work|action|station|process|routing|activity|activities|item|position)", m.group(1))
+    ):
+        parsed.step = None  # "its final torque", "the first coat": an adjective of another noun, not the end of the process
     # An operation named in words ("after the pin part installation") must not steer the
     # intent: its words ("part") say nothing about what is asked.
     if parsed.step is not None and parsed.step.kind == "name":

@@ -1,8 +1,9 @@
 """Typos in a question ("wich step", "what do we finsh with", "direct succesors"), corrected against known words.
 
 The known words are the grammar's own (every word of grammar.json) and the knowledge base's (its
-operation, part and tool names, kinds and product IDs). A word that is neither, one edit away
-(a letter wrong, missing, added or two swapped) from exactly one known word, is read as that word.
+operation, part and tool names, descriptions, kinds and product IDs). A word that is neither, one
+edit away (a letter wrong or missing, or two swapped; not the first letter, and never a known word
+made shorter) from exactly one known word, is read as that word.
 Short words (four letters) are corrected only to a question's core words ("wich" -> "which"),
 since a short real word is often one edit from another ("seal", "sell"). Words with digits (IDs)
 are never touched.
@@ -17,6 +18,12 @@ from typing import Iterable
 from assemplanner.knowledge.qa.text import stem
 
 _LETTERS = "abcdefghijklmnopqrstuvwxyz"
+# Ordinary words a question holds that the grammar table need not list: never corrected ("three" is no "there").
+ENGLISH = frozenset("""
+one two three four five six seven eight nine ten eleven twelve thirteen fourteen fifteen sixteen seventeen eighteen
+nineteen twenty first second third fourth fifth sixth seventh eighth ninth tenth eleventh twelfth around about
+above below under over their there these those then than them they this that with without within while whole
+""".split())
 CORE = frozenset("which what when where first last next step steps tool tools part parts time long many".split())
 
 
@@ -41,14 +48,15 @@ def _edits(word: str) -> set[str]:
 def correct(low: str, known: Iterable[str] = ()) -> str:
     """The lower-case question with each typo replaced by the one known word it is one edit from."""
     vocab = set(known)
-    lexicon = grammar_words() | vocab
+    lexicon = grammar_words() | vocab | ENGLISH
     stems = {stem(x) for x in lexicon}
 
     def fix(m: "re.Match[str]") -> str:
         w = m.group(0)
         if len(w) < 4 or w in lexicon or stem(w) in stems:  # "fitting" is "fit", no typo of "kitting"
             return w
-        near = _edits(w) & lexicon
+        # A typo drops, swaps or mistypes a letter, and rarely the first: "around" is no typo of "round".
+        near = {x for x in _edits(w) & lexicon if len(x) >= len(w) and x[0] == w[0]}
         if len(w) == 4:
             near &= CORE
         if len(near) > 1:
