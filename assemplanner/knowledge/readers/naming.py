@@ -42,6 +42,14 @@ _NOT_BEFORE = {
     "revision", "version", "ver", "issue", "edition", "drawing", "dwg", "iso", "din", "en", "station", "line",
     "cell", "workstation", "sheet", "doc", "document", "form", "no", "nr", "release",
 }
+# Words after which such a word still opens a reference ("see table 3", "work step 4a", "per drawing D12");
+# after any other word it ends a kind instead ("Bedside table NST2", "Load cell LC5", "Docking station DS3").
+_REFERENCE_LEAD = {
+    "see", "cf", "per", "acc", "according", "refer", "in", "on", "at", "to", "of", "the", "a", "an", "and", "or",
+    "for", "from", "with", "by", "as", "under", "into", "onto", "via", "vs", "this", "next", "previous", "each",
+    "assembly", "work", "process", "production", "manufacturing", "routing", "procedure", "instruction",
+    "instructions", "operation", "sub", "main", "final",
+}
 # Decoration around a name: "(rev. C)", "[draft]", "rev. C", "version 2.1", "2026-03-01", "page 1 of 3".
 _DECORATION = [
     re.compile(r"\([^()]*\)|\[[^\[\]]*\]|\{[^{}]*\}"),
@@ -318,6 +326,22 @@ _ROLE_WORDS = {"base", "base part", "reference", "assembly", "assembly part", "t
                "lh", "rh", "left-hand", "right-hand", "left hand", "right hand", "spare", "kit", "new", "old"}
 
 
+def _is_reference(before: list[str]) -> bool:
+    """Whether the words before a token make it a reference, not a product ID ('step 10', 'see table T1', 'ISO 9001').
+
+    A word such as 'table', 'line', 'cell' or 'station' opens a reference where it opens the
+    name or follows a word that leads one ('see', 'per', 'work'); after a word of a kind it is
+    the kind's last word and the token is the product's ID ('Bedside table NST2').
+    """
+    if not before or before[-1].lower().rstrip(".") not in _NOT_BEFORE:
+        return False
+    if len(before) == 1:
+        return True
+    lead = before[-2].lower().rstrip(".")
+    is_word = bool(re.fullmatch(r"[^\W\d_]{2,}(?:-[^\W\d_]+)*", lead))
+    return not is_word or lead in _REFERENCE_LEAD or lead in _NOT_BEFORE
+
+
 def _parse_plain(text: str, allow_numeric: bool) -> Optional[tuple[Optional[str], str, list[str]]]:
     s = _strip_decoration(text)
     if not s:
@@ -325,18 +349,17 @@ def _parse_plain(text: str, allow_numeric: bool) -> Optional[tuple[Optional[str]
     segments = [seg.strip() for seg in _SEGMENTS.split(s) if seg and seg.strip()]
     found: list[tuple[int, re.Match]] = []
     for k, seg in enumerate(segments):
-        prev_word = ""
+        before: list[str] = []
         for m in _TOKEN.finditer(seg):
             token = m.group(0)
-            if is_id_token(token) and prev_word.lower().rstrip(".") not in _NOT_BEFORE:
+            if is_id_token(token) and not _is_reference(before):
                 found.append((k, m))
-            prev_word = token
+            before.append(token)
     if not found and allow_numeric and segments:  # a name of separators only has no segment (found by fuzzing)
         last = segments[-1]
         tokens = list(_TOKEN.finditer(last))
         if tokens and tokens[-1].group(0)[0].isdigit() and tokens[-1].end() == len(last.rstrip(" .:")):
-            prev = tokens[-2].group(0).lower() if len(tokens) > 1 else ""
-            if prev not in _NOT_BEFORE:
+            if not _is_reference([t.group(0) for t in tokens[:-1]]):
                 found.append((len(segments) - 1, tokens[-1]))
     if not found:
         return None

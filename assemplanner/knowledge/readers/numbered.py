@@ -53,9 +53,21 @@ def detect(text: str) -> float:
         return 0.0
     steps = sum(1 for ln in lines if _match(ln))
     headings = sum(1 for ln in lines if not _match(ln) and _strong(ln))
+    if not headings:  # a plain title line ('Bedside table NST2') after a blank line, right above a step
+        raw = text.splitlines()
+        headings = sum(1 for i, ln in enumerate(raw) if _title(raw, i))
     if not headings:
         return 0.1 if steps else 0.0
     return min(1.0, steps / max(1, len(lines) - headings))
+
+
+def _title(lines: list[str], i: int) -> bool:
+    """Whether line i is a plain title line that read() takes as a product: after a blank line, above a step."""
+    line = lines[i].strip()
+    if not line or (i > 0 and lines[i - 1].strip()) or _match(line):
+        return False
+    name = name_line(line)
+    return name is not None and not name.family and _next_is_step(lines, i + 1)
 
 
 def _match(line: str):

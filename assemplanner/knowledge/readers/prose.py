@@ -104,9 +104,27 @@ def detect(text: str) -> float:
     lines = [ln for ln in text.splitlines() if ln.strip()]
     heads = [_heading(ln, False) for ln in lines]
     headings = [ln for ln, h in zip(lines, heads) if h is not None and not h.family]
+    weak = False
     if not headings:
-        return 0.0
-    steps = [ln for ln, h in zip(lines, heads) if h is None]
+        # A plain title line ('Bedside cabinet NST2') names the product when nothing stronger does, as
+        # read() takes it: a title opens the document (a line or two of letterhead may come first), and
+        # the lines below it must look like steps (an operation and a colon, a part ID).
+        first = None
+        for k, ln in enumerate(lines[:_TITLE_WITHIN]):
+            h = _heading(ln, True)
+            if h is not None and not h.family:
+                first = k
+                break
+            if _prose_step_like(ln):
+                break
+        if first is None:
+            return 0.0
+        steps = [ln for ln, h in zip(lines[first + 1:], heads[first + 1:]) if h is None and not NOTE_LABEL.match(ln.strip())]
+        if not steps or sum(1 for ln in steps if _prose_step_like(ln)) * 2 < len(steps):
+            return 0.0
+        weak = True
+    else:
+        steps = [ln for ln, h in zip(lines, heads) if h is None]
     if not steps:
         return 0.2
     numbered = sum(1 for ln in steps if NUMBERED.match(ln))
@@ -119,7 +137,21 @@ def detect(text: str) -> float:
         score = 0.95
     if fielded > len(steps) / 2:
         score -= 0.4
+    if weak:
+        score -= 0.1  # below a step table's layouts: a title line over a table is theirs
     return round(score, 2)
+
+
+_TITLE_WITHIN = 3  # a plain title line is one of the document's first three lines
+_FIELD_LINE = re.compile(r"^\s*(?:[-*\u2022\u2013]\s+)?(?:tools?|parts?|time|duration|after|predecessors?)\s*:", re.IGNORECASE)
+_OPERATION_COLON = re.compile(r"^\s*(?:[-*\u2022\u2013]\s+)?[^:\uff1a]{1,60}[:\uff1a]\s*\S")
+
+
+def _prose_step_like(line: str) -> bool:
+    """An unnumbered 'Operation: description' line, or one that names a part ID; no field line ('Tool: ...')."""
+    if NUMBERED.match(line) or _FIELD_LINE.match(line):
+        return False
+    return bool(_OPERATION_COLON.match(line) or PART_ID.search(line))
 
 
 def read(text: str, source: str) -> list[Product]:
@@ -404,15 +436,54 @@ def _idless_usage(name: str) -> PartUsage:
 
 
 def _items(body: str) -> list[str]:
+    """The items of a list after "using", "on a", "with a": "a hex key and a mallet" -> ['hex key', 'mallet'].
+
+    The list ends at a comma, at a word that ends a noun phrase (_ITEM_END) and where a new clause
+    begins: "using a hex key and slide the drawer onto the runners" names one tool.
+    """
     body = _PAREN.sub("", body).strip()
     body = re.split(r",", body)[0]
     out = []
-    for piece in re.split(r"\s+and\s+", body):
+    for k, piece in enumerate(re.split(r"\s+and\s+", body)):
+        if k and _opens_clause(piece):
+            break
         piece = _ITEM_END.sub("", " " + piece.strip() + " ").strip()
         piece = re.sub(r"^(?:an?|the)\s+", "", piece, flags=re.IGNORECASE).strip()
         if piece:
             out.append(piece)
     return out
+
+
+_CLAUSE_PLACE = {"into", "onto", "to", "in", "on", "until", "from", "through", "against", "over", "under", "at", "inside"}
+_CLAUSE_OBJECT = {"the", "a", "an", "it", "them", "its", "their", "each", "all", "both", "this", "that", "these", "those",
+                  "in", "on", "into", "onto", "up", "down", "off", "out", "over", "back", "home", "until", "to"}
+
+
+def _verb(word: str) -> bool:
+    """An instruction verb, also in its -ing form ('slide', 'tightening', 'fitting', 'placing')."""
+    w = word.lower()
+    if w in _VERBS:
+        return True
+    if len(w) > 5 and w.endswith("ing"):
+        stem = w[:-3]
+        return stem in _VERBS or stem + "e" in _VERBS or (len(stem) > 2 and stem[-1] == stem[-2] and stem[:-1] in _VERBS)
+    return False
+
+
+def _opens_clause(piece: str) -> bool:
+    """Whether a piece after "and" in a list is a new clause ("slide the drawer onto the runners"), not an item.
+
+    It opens with an instruction verb that an object or a particle follows ("slide the drawer",
+    "press it in"), or that a part ID or a place follows ("fit cover p15", "slide drawer onto
+    runners"); a verb before a bare noun is a tool's or a material's name ("solder wire",
+    "press fit tool", "crimping pliers").
+    """
+    words = piece.split()
+    if len(words) < 2 or not _verb(words[0]):
+        return False
+    if words[1].lower() in _CLAUSE_OBJECT:
+        return True
+    return bool(PART_ID.search(piece)) or any(w.lower() in _CLAUSE_PLACE for w in words[2:])
 
 
 def _add_tool(tools: list[str], item: str) -> None:
