@@ -20,7 +20,8 @@ named by the noun phrase the step gives it; role sentences ("X is the base part,
 the assembly part", "The inspection plate is the tooling", "The connector is the product")
 set roles, also for parts named without an ID; parts introduced by "using ..." with an ID
 are tooling unless a role sentence says otherwise; ID-less tools after "using" or "on a"
-become the step's tools. Nothing is invented: a role the text does not state stays None.
+become the step's tools (a list after "using" ends where a new clause begins: "using a hex key
+and slide the drawer onto the runners" names one tool). Nothing is invented: a role the text does not state stays None.
 """
 
 from __future__ import annotations
