@@ -176,7 +176,9 @@ class QAEngine:
 
     def _part_question(self, parsed: Parsed, answer: Answer) -> None:
         """A question about one part number and nothing else is about that part (partinfo.py)."""
-        if parsed.intent not in partinfo.TAKES_OVER or parsed.step is not None:
+        takes = parsed.intent in partinfo.TAKES_OVER or (
+            parsed.intent in ("which_step", "step") and partinfo.ALSO_ABOUT_PART.search(parsed.text))
+        if not takes or parsed.step is not None:
             return
         ids = _part_numbers(parsed.text)
         catalog = self.catalog()

@@ -80,7 +80,8 @@ def requires(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
 def products_requiring(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     feature = parsed.feature or ""
     hits = feature_matches(eng, answer, feature, None) if feature and feature not in PRONOUNS else []
-    if not hits and len(named := focus.named_things(parsed.text, eng.names())) == 1:
+    if not hits and (len(named := focus.named_things(parsed.text, eng.names())) == 1
+                     or (not named and len(named := focus.named_things(parsed.message, eng.names())) == 1)):
         # The feature as read holds other words ("arbor press at some point in their build", "it"): the one
         # part number or knowledge-base name the question holds is what the products should use.
         feature = named[0]

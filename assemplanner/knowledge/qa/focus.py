@@ -33,6 +33,10 @@ _QUESTION_START = re.compile(r"^(?:(?:so|but|then|and)\s+)?(?:what|which|where|w
 # A topic, then the question about it: "arbor press, what products is it used on".
 _TOPIC = re.compile(r"^(.{3,80}?)\s*(?:\s-+\s|[:,])\s*((?:what|which|where|when|how|is|are|does|do|can|could|list)\b.*)$")
 _THING = re.compile(r"\b(?:it|them)\b")
+# Words an ask holds without saying what it asks about ("give me the full list", "list it", "which one is it").
+_FILLER = re.compile(r"\b(?:give|me|the|a|an|full|whole|complete|list|it|them|this|that|please|which|what|one|is|are|"
+                     r"show|tell|name|all|of|step|steps|for|us|can|you|could|would|i|need|want|get|just)\b|[?.!,]")
+_CONTENT = re.compile(r"[a-z0-9]{3,}")
 _PRONOUN = re.compile(r"\b(?:it|them|they|those|these)\b")
 
 
@@ -47,6 +51,10 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
     if not asking:
         return low
     question = asking[0]
+    if len(parts) > 1 and not _CONTENT.search(re.sub(_FILLER, " ", question)):
+        # "I need the tooling for LGS4 at the cell. Give me the full list.": the ask holds nothing; the message is the question
+        others = [s for s in parts if s is not question]
+        return " ".join([question.rstrip("?.! ")] + [s.rstrip("?.! ") for s in others]).strip()
     # "... what does that block? I mean all the steps after it, to the end.": a clarification belongs to the question
     clarify = [s for s in parts[parts.index(question) + 1:]
                if re.match(r"(?:i\s+mean|that\s+is|i\.e\.|meaning|only|just|not|all|every|including|excluding|directly|transitively)\b", s)]
@@ -70,7 +78,7 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
             context = [" ".join(pieces[:k])] + context
             question = " ".join(pieces[k:])
     if context and _PRONOUN.search(question):
-        named = named_things(" ".join(context), names)
+        named = named_things(" ".join(context), names) or _step_mentions(" ".join(context))
         if len(named) == 1:
             question = _PRONOUN.sub(named[0], question, count=1)
     elif ((m := _TOPIC.match(question)) and not _CONTEXT.search(m.group(1)) and _THING.search(m.group(2))
@@ -79,6 +87,12 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
         # before they mount": a place is no topic, and "they" are the people)
         question = _THING.sub(m.group(1).strip(), m.group(2), count=1)
     return question.strip()
+
+
+def _step_mentions(text: str) -> list[str]:
+    """"step 4", "op 70" of a context sentence (what "it" may stand for): only when there is exactly one."""
+    found = list(dict.fromkeys(m.group(0) for m in re.finditer(r"\b(?:step|op|operation)\s*\d+\b", text)))
+    return found if len(found) == 1 else []
 
 
 def named_things(text: str, names: Iterable[str]) -> list[str]:

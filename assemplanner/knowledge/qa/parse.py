@@ -74,6 +74,7 @@ class Parsed:
     counted: Optional[str] = None  # what a count question counts: steps | tools | parts
     span: Optional[tuple[str, int]] = None  # "the first three steps": ("first", 3), for the process intent
     text: str = ""  # the normalised question, lower case, for resolving operation words against a product's steps
+    message: str = ""  # the whole message, lower case, when the question was read out of a longer one (focus.py)
     notes: list[str] = field(default_factory=list)
 
     def to_dict(self) -> dict[str, Any]:
@@ -126,6 +127,14 @@ class Catalog:
         w = word.lower()
         return any(w in n.split() and f" {n} " in text for n in self.names)
 
+    def names_part_before(self, kind: str, before: str) -> bool:
+        """Whether the word before a kind word makes a name of the knowledge base with it ("the flight controller")."""
+        m = re.search(r"([a-z][\w-]*)\s+$", before)
+        if not m or self.names is None or m.group(1) in grammar.generic():
+            return False
+        phrase = f"{m.group(1)} {kind}".replace("-", " ")
+        return any(f" {phrase} " in f" {n} " for n in self.names)
+
     def names_part(self, kind: str, rest: str) -> bool:
         """Whether a kind word and the word after it name a part, not the product ("the hinge cup").
 
@@ -158,14 +167,15 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     if _INJECTION.search(q):
         return Parsed(question, "rejected", notes=["the text looks like a SPARQL query or update, not a question"])
 
-    parsed = Parsed(question, "unknown", text=low)
+    parsed = Parsed(question, "unknown", text=low, message=q.lower())
     if asked != q.lower():
         parsed.notes.append(f"read as: {low}")
     _find_product(low, catalog, parsed)
     if not (parsed.product or parsed.unknown_product):
         _find_product(q.lower().rstrip(" ?.!"), catalog, parsed)  # named in the context, or in words a rewrite took
     asked = grammar.unsupported(low)
-    if asked and not catalog.in_names(asked, low):  # "torque wrench" is a tool, not a torque value
+    if asked and not catalog.in_names(asked, low) and not any(asked in k.split() for k in catalog.kinds):
+        # "torque wrench" is a tool, not a torque value; "which speaker steps" asks about the speaker
         parsed.intent = "unsupported"
         parsed.feature = asked
         return parsed
@@ -390,7 +400,7 @@ def _find_product(low: str, catalog: Catalog, parsed: Parsed) -> None:
                 parsed.notes.append(f"the product is read from its kind (\"{kind}\": only {owners[0]} is one)")
                 return
         mentions = re.finditer(rf"(?<![\w-])(?<!which )(?<!what )(?<!any )(?<!every )(?<!each )(?<!all )(?<!no ){re.escape(kind)}(?![\w-])", low)
-        if any(not catalog.names_part(kind, low[m.end():]) for m in mentions):
+        if any(not catalog.names_part(kind, low[m.end():]) and not catalog.names_part_before(kind, low[:m.start()]) for m in mentions):
             owners = [pid for pid, k in catalog.products.items()
                       if k and (k.lower() == kind if whole else kind in k.lower().split())]
             if len(owners) == 1:
@@ -422,10 +432,16 @@ def _without_product(low: str, parsed: "Parsed", catalog: "Catalog") -> str:
     return re.sub(rf"(?:\b(?:the\s+)?(?:{kinds})\s+)?(?<![\w-]){re.escape(parsed.product.lower())}(?![\w-])(?:'s)?", " ", low)
 
 
+_BOTH_REACH = re.compile(
+    r"\bdirect(?:ly)?\s*,?\s*(?:and|or|&|\+|as\s+well\s+as)\s+(?:indirect(?:ly)?|not|further|through|via|transitively|otherwise|later|earlier)\b"
+    r"|\bnot\s+(?:just|only)\s+(?:the\s+)?(?:direct|next|immediate)\b")
+
+
 def transitive(rel: Optional[str], low: str) -> Optional[str]:
     """"What must be finished before step 12": everything before it, not only the direct predecessors."""
-    direct = grammar.has("slots", "direct", re.sub(r"\bdirect(?:ly)?\s*,?\s*(?:and|or|&|\+|as\s+well\s+as)\s+(?:indirect(?:ly)?|not|further|through|via|transitively|otherwise|later|earlier)\b|\bnot\s+(?:just|only)\s+(?:the\s+)?(?:direct|next|immediate)\b", " ", low))
-    if rel in ("next", "previous") and grammar.has("slots", "transitive", low) and not direct:
+    both = _BOTH_REACH.search(low)  # "directly or indirectly", "direct and indirect", "not just the direct ones"
+    direct = grammar.has("slots", "direct", _BOTH_REACH.sub(" ", low))
+    if rel in ("next", "previous") and (both or grammar.has("slots", "transitive", low)) and not direct:
         return "after_all" if rel == "next" else "before_all"
     return rel
 
@@ -712,7 +728,7 @@ def _yesno_subject(low: str, parsed: Parsed, catalog: Catalog) -> Optional[str]:
 
 def _yesno_feature(low: str, parsed: Parsed, catalog: Catalog) -> Optional[str]:
     text = _strip_mentions(low, parsed, catalog)
-    m = re.match(r"^(?:is|are|was|will)\s+(?:there\s+)?(.*?)\s+(?:required|needed|necessary|used|involved|included|performed|done|part\s+of|carried\s+out|applied)\b", text)
+    m = re.match(r"^(?:is|are|was|will)\s+(?:there\s+)?(.*?)\s+(?:required|needed|necessary|used|involved|included|performed|done|part\s+of|carried\s+out|applied|fitted|installed|mounted|assembled|inserted|placed|put\s+in)\b", text)
     if m and m.group(1).strip():
         return _clean_feature(m.group(1))
     m = re.match(r"^(?:is|are)\s+there\s+(.*)$", text)
