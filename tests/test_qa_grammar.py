@@ -99,7 +99,7 @@ def test_every_part_of_a_product(engine):
     _, text = ask(engine, "Which parts go into wd3?")
     assert ids(text) == {f"p{i}" for i in range(1100, 1106)}
     _, text = ask(engine, "How many distinct part numbers does hp8 use?")
-    assert re.search(r"\b6 different part numbers\b", text), text
+    assert re.search(r"\b6 different part numbers\b", text) and re.search(r"\b6 different parts\b", text), text
 
 
 def test_before_directly_and_transitively(engine):

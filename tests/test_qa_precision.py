@@ -59,7 +59,7 @@ def test_a_parts_role_is_named_as_the_other_answers_name_it(engine):
 
 def test_a_part_two_products_use_names_both(engine):
     a = engine.ask("what is part p9009")
-    assert a.answerable and "GS9 in step 3 (Attach handle, 2 pieces)" in a.text and "SD4 in step 2 (Close cover, 3 pieces)" in a.text
+    assert a.answerable and "GS9 in step 3 (Attach handle, 2 pieces (2 self-tapping screws))" in a.text and "SD4 in step 2 (Close cover, 3 pieces (3 self-tapping screws))" in a.text
 
 
 @pytest.mark.parametrize("question", [

@@ -178,7 +178,7 @@ class QAEngine:
         """A question about one part number and nothing else is about that part (partinfo.py)."""
         takes = parsed.intent in partinfo.TAKES_OVER or (
             parsed.intent in ("which_step", "step") and partinfo.ALSO_ABOUT_PART.search(parsed.text))
-        if not takes or parsed.step is not None:
+        if not takes or (parsed.step is not None and parsed.step.kind != "name"):
             return
         ids = _part_numbers(parsed.text)
         catalog = self.catalog()
@@ -191,6 +191,7 @@ class QAEngine:
         pn = partinfo.part_question(parsed.text, ids, product_words, name_words)
         if pn is not None:
             parsed.intent = "part_profile"
+            parsed.step = None
             answer.entities["part_number"] = pn
 
     def _end_verb_names_step(self, parsed: Parsed, answer: Answer) -> None:
@@ -446,8 +447,8 @@ class QAEngine:
         text = parsed.step.text if parsed.step is not None and parsed.step.kind == "name" else parsed.text
         owners: dict[str, str] = {}
         for pid, ref in self.catalog().items():
-            exclude = set(canon(ref.kind).split()) | {pid.lower()}
-            found, words = find_step(text, self.outline(ref, answer), exclude)
+            # no product was named, so its kind words are the operation's ("the injector body's been loaded")
+            found, words = find_step(text, self.outline(ref, answer), {pid.lower()})
             if found and len({canon(s.operation) for s in found}) == 1 and names_all(words, found[0]):
                 owners[pid] = found[0].operation
         if len(owners) == 1:

@@ -37,6 +37,9 @@ _THING = re.compile(r"\b(?:it|them)\b")
 _FILLER = re.compile(r"\b(?:give|me|the|a|an|full|whole|complete|list|it|them|this|that|please|which|what|one|is|are|"
                      r"show|tell|name|all|of|step|steps|for|us|can|you|could|would|i|need|want|get|just)\b|[?.!,]")
 _CONTENT = re.compile(r"[a-z0-9]{3,}")
+_ASK_START = r"(?:could|can|would|what|which|how|where|when|is|are|do|does|tell|list|give|name)\b"
+_LEAD = re.compile(r"^(?:for|at|on|in)\s+(?:the|our|a|this|that)\s+[^,]{1,40}?(?:station|trolley|cell|line|bench|card|sheet|list|audit|kit)\s*,\s*(?=" + _ASK_START + ")")
+_IF = re.compile(r"^if\s+([^,]+),\s*(" + _ASK_START + ".*)$")
 _PRONOUN = re.compile(r"\b(?:it|them|they|those|these)\b")
 
 
@@ -69,6 +72,9 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
             question = question.rstrip("?. ") + " for the direct ones"
         elif widened or re.search(r"\b(?:all|every|everything|to\s+the\s+end|indirect|indirectly|transitively|whole)\b", said):
             question = question.rstrip("?. ") + " for all steps"
+    question = _LEAD.sub("", question)
+    if (m := _IF.match(question)) and not re.search(r"\d", m.group(1)) and not named_things(m.group(1), names):
+        question = m.group(2)  # "if one person builds a whole speaker, how many seconds ...": the condition says nothing
     pieces = _CLAUSE.split(question)
     if len(pieces) > 1:
         # The last clause that starts like a question is the question; what stands before it is context.
@@ -100,8 +106,10 @@ def named_things(text: str, names: Iterable[str]) -> list[str]:
     numbers = list(dict.fromkeys(re.findall(r"(?<![\w-])p-?\d{2,}(?![\w-])", text)))
     if numbers:
         return numbers
-    canon = " " + " ".join(re.sub(r"[^a-z0-9]+", " ", text.replace("-", " ")).split()) + " "
-    found = [n for n in names if n and len(n) > 3 and f" {n} " in canon]
+    words = re.sub(r"[^a-z0-9]+", " ", text.replace("-", " ")).split()
+    canon = " " + " ".join(words) + " "
+    singular = " " + " ".join(w[:-1] if len(w) > 3 and w.endswith("s") and not w.endswith("ss") else w for w in words) + " "
+    found = [n for n in names if n and len(n) > 3 and (f" {n} " in canon or f" {n} " in singular)]  # "the clock springs"
     # Keep the longest names only: "hex flange bolts" names "bolts" too.
     found = [n for n in found if not any(n != m and f" {n} " in f" {m} " for m in found)]
     return sorted(set(found))

@@ -174,6 +174,8 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     if not (parsed.product or parsed.unknown_product):
         _find_product(q.lower().rstrip(" ?.!"), catalog, parsed)  # named in the context, or in words a rewrite took
     asked = grammar.unsupported(low)
+    if asked and asked.startswith("how many") and _PART_NUMBER.search(low):
+        asked = None  # "p3423 ... how many per unit": the quantity of a part, not a throughput
     if asked and not catalog.in_names(asked, low) and not any(asked in k.split() for k in catalog.kinds):
         # "torque wrench" is a tool, not a torque value; "which speaker steps" asks about the speaker
         parsed.intent = "unsupported"

@@ -37,7 +37,7 @@ appears come comes when kind sort type name named called
 how many much pieces piece pcs quantity qty per single one each unit units total altogether
 role roles base assembly tooling reference carrier play plays take takes taken actually built
 again exactly denote denotes designated designation assigned call calls quantity quantities component components
-fits fitting per
+fits fitting per have has build builds unit units
 """.split())
 # A step question about a part that also asks what the part is, how many or its role: the profile answers all of it.
 ALSO_ABOUT_PART = re.compile(r"\bwhat\s+(?:is|part|component)\b|\bhow\s+many\b|\brole\b|\bwhich\s+products?\b")
@@ -75,7 +75,10 @@ def part_profile(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         for r in (r for r in rows if r["pid"].value == pid):
             extra = []
             if r.get("qty"):
-                extra.append(f"{r['qty'].value} piece{'s' if r['qty'].value not in ('1', '1.0') else ''}")
+                qty = num(float(r["qty"].value))
+                # "2 O-rings": the count with the part's own name, as the document writes it
+                pieces = f"{qty} piece{'s' if qty != '1' else ''}"
+                extra.append(f"{pieces} ({qty} {r['name'].value})" if r.get("name") and qty != "1" else pieces)
             role = v.ROLE_FROM_IRI.get(r["role"].value) if r.get("role") else None
             if role:
                 extra.append(ROLE_SHORT[role])

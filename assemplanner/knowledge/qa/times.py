@@ -85,7 +85,8 @@ def _count_parts(eng: "QAEngine", product: ProductRef, answer: Answer) -> None:
     if not numbers:
         raise Unanswerable(f"The document of {product.label} gives no part numbers.")
     n = len(numbers)
-    answer.text = f"{cap(product.label)} uses {n} different part number{'s' if n != 1 else ''}: {join(numbers)}."
+    answer.text = (f"{cap(product.label)} uses {n} different part number{'s' if n != 1 else ''} "
+                   f"({n} different part{'s' if n != 1 else ''}): {join(numbers)}.")
     answer.answerable = True
 
 
