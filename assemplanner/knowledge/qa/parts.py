@@ -44,8 +44,14 @@ def product_parts(eng: "QAEngine", product: ProductRef, answer: Answer) -> None:
             numbers.setdefault(row["pn"].value, []).append(int(row["index"].value))
     if not numbers:
         raise Unanswerable(f"The document of {product.label} gives no part numbers.")
+    # each number with the name its first step gives it ("p2407 sensor chamber (step 5)")
+    names = {}
+    for st in eng.step_profiles(product, answer):
+        for u in st.usages:
+            if u.number and u.name and u.name.lower() != u.number.lower():
+                names.setdefault(u.number, u.name)
     listed = [
-        f"{pn} (step{'s' if len(set(idx)) > 1 else ''} {', '.join(str(i) for i in sorted(set(idx)))})"
+        f"{pn}{' ' + names[pn] if pn in names else ''} (step{'s' if len(set(idx)) > 1 else ''} {', '.join(str(i) for i in sorted(set(idx)))})"
         for pn, idx in sorted(numbers.items(), key=lambda kv: natural(kv[0]))
     ]
     answer.text = f"{cap(product.label)} uses {len(numbers)} numbered parts: {join(listed)}."
