@@ -92,7 +92,7 @@ def _modifier(word: str, following: str, text: str) -> bool:
 def _score(words: list[str], st: StepData, types: dict[str, str], text: str) -> Optional[tuple[float, list[str]]]:
     """(score, the words it matched by name) when every word is accounted for by the step, else None."""
     fields = _fields(st)
-    total, named, strong, loose = 0.0, [], False, []
+    total, named, strong, loose, by_synonym = 0.0, [], False, [], False
     for i, w in enumerate(words):
         best = max((weight for weight, fw in fields if any(word_match(w, f) for f in fw)), default=0.0)
         if best:
@@ -108,6 +108,7 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str) -> 
             total += TYPE_WEIGHT
         elif synonyms and any(word_match(v, o) for v in synonyms for o in op_words):
             total += SYNONYM_WEIGHT
+            by_synonym = True
         elif t != JOINING and not joining:
             loose.append(i)
     # One unaccounted word may modify the name that follows it ("pressure relief valve" for the relief valve),
@@ -117,6 +118,9 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str) -> 
         return None
     # Named by description words alone: three of them ("checking the spray pattern"), or every word of the question ("the ptfe tape").
     strong = strong or (len(named) >= 3 and total >= 3 * WEIGHTS["description"]) or (len(named) >= 2 and not loose and len(named) == len(words))
+    # "which step does the pressure check" for "Leak and stroke test: pressurise the valve": the operation's verb
+    # by a synonym, and what it works on by the step's words
+    strong = strong or (by_synonym and bool(named) and not loose)
     return (total, named) if strong else None
 
 

@@ -287,7 +287,7 @@ def parse(question: str, catalog: Catalog) -> Parsed:
             parsed.feature = asked
     elif parsed.product and grammar.has("intents", "describe", low):
         parsed.intent = "step"  # "what happens during the relief valve installation": the engine finds the step
-    if parsed.intent == "step" and (asked := _asks_other_noun(low)):
+    if parsed.intent == "step" and (asked := _asks_other_noun(low)) and not any(asked in k.split() for k in catalog.kinds):
         parsed.intent = "unsupported"  # "which station does step 2 run on": not a question about the step itself
         parsed.feature = asked
     return parsed
@@ -599,7 +599,7 @@ _PART_ROLE = re.compile(
 # "Which step uses the electric screwdriver in cm13?", "When is laser marking done in cm5?"
 _WHICH_STEP = grammar.cue("which_step")
 # "How many positioning springs are installed in step 2?"
-_QUANTITY = re.compile(r"\bhow\s+many\s+(?!(?:steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types)\b)([a-z][a-z0-9 -]*?)\s+(?:are|is|get|do|does|will|go|goes|fit|come)\b")
+_QUANTITY = re.compile(r"\bhow\s+many\s+(?!(?:work\s+steps|process\s+steps|assembly\s+steps|steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types)\b)([a-z][a-z0-9 -]*?)\s+(?:are|is|get|do|does|will|go|goes|fit|come)\b")
 # "Where is part p617 used in hc2?", "Where does the packing tool go?"
 _WHERE = grammar.cue("where")
 _YESNO = grammar.cue("yes_no")
