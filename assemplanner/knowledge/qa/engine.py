@@ -162,6 +162,7 @@ class QAEngine:
         answer.notes.extend(parsed.notes)
         try:
             self._part_question(parsed, answer)
+            self._boundary_question(parsed)
             self._end_verb_names_step(parsed, answer)
             self._order_question(parsed, answer)
             self._step_asked(parsed)
@@ -193,6 +194,15 @@ class QAEngine:
             parsed.intent = "part_profile"
             parsed.step = None
             answer.entities["part_number"] = pn
+
+    def _boundary_question(self, parsed: Parsed) -> None:
+        """"Which operations have no predecessor", "what can start straight away": the steps that wait for nothing."""
+        if parsed.intent in ("unsupported", "rejected", "ambiguous", "part_profile", "catalog", "count"):
+            return
+        for intent in ("start_steps", "end_steps"):
+            if grammar.cue(intent).search(parsed.text):
+                parsed.intent, parsed.step = intent, None
+                return
 
     def _end_verb_names_step(self, parsed: Parsed, answer: Answer) -> None:
         """"When they close up the gear cover", "closing the gear cover": a verb the grammar reads as the
@@ -517,6 +527,8 @@ class QAEngine:
                 raise Unanswerable(f"{cap(product.label)} has no operation {ref.value}.")
         elif ref.kind == "name":
             matches = match_operation(ref.value, outline) or self._step_using(ref.value, product, answer)
+            if not matches and (st := self.located(self.loose_words(ref.value, product), product, answer, parsed.text)):
+                matches = [s for s in outline if s.index == st.index]  # "after the thrust washer is seated"
             if not matches:
                 raise Unanswerable(f"No step of {product.label} is called or described as \"{ref.value}\".")
             if len({canon(s.operation) for s in matches}) > 1:

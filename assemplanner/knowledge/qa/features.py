@@ -17,7 +17,7 @@ from assemplanner.knowledge.qa.facts import ProductRef, Unanswerable
 from assemplanner.knowledge.qa.parse import Parsed
 from assemplanner.knowledge.qa.queries import feature_query, node
 from assemplanner.knowledge.qa.render import describe
-from assemplanner.knowledge.qa.text import cap, feature_words, join, natural, phrase_pattern, word_pattern
+from assemplanner.knowledge.qa.text import canon, cap, feature_words, join, natural, phrase_pattern, word_pattern
 
 if TYPE_CHECKING:
     from assemplanner.knowledge.qa.engine import QAEngine
@@ -79,6 +79,8 @@ def requires(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
 
 def products_requiring(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     feature = parsed.feature or ""
+    if len(numbers := set(PART_NUMBER.findall(feature))) == 1:
+        feature = numbers.pop()  # "the p84 screws": the part number says which
     hits = feature_matches(eng, answer, feature, None) if feature and feature not in PRONOUNS else []
     if not hits and (len(named := focus.named_things(parsed.text, eng.names())) == 1
                      or (not named and len(named := focus.named_things(parsed.message, eng.names())) == 1)):
@@ -176,7 +178,9 @@ def feature_matches(eng: "QAEngine", answer: Answer, feature: str, product: Opti
     phrase = phrase_pattern(feature_words(feature))
     exact = [h for h in lexical if phrase and phrase.search(h["text"])]
     if exact and len(feature_words(feature)) > 1:
-        return exact
+        # "thread tool" is the thread tool, not the thread tightening tool, where a document names it so
+        named = [h for h in exact if canon(h["text"]) == canon(feature)]
+        return named or exact
     if lexical:
         return lexical
     typed = [h for h in hits if h["how"] == "operation type"]

@@ -367,6 +367,15 @@ def _find_product(low: str, catalog: Catalog, parsed: Parsed) -> None:
                    key=len, reverse=True)
     kind_re = "|".join(re.escape(k) for k in kinds)
     m = re.search(rf"\b({kind_re})\s+(?:no\.?\s*|number\s+|id\s+)?([a-z][a-z0-9._-]*\d[a-z0-9._-]*|\d[a-z0-9._-]*)\b", low)
+    if m and re.fullmatch(r"\d+", m.group(2)):
+        # "connector 19": the one product of that kind whose ID ends in the number (cm19)
+        owners = [pid for pid, k in catalog.products.items()
+                  if k and (k.lower() == m.group(1) or k.lower().endswith(" " + m.group(1)))
+                  and re.fullmatch(rf"[a-z]+-?0*{int(m.group(2))}", pid.lower())]
+        if len(owners) == 1:
+            parsed.product = owners[0]
+            parsed.notes.append(f"\"{m.group(0)}\" is read as {owners[0]}")
+            return
     if m and not re.fullmatch(r"p\d+", m.group(2)) and not catalog.in_names(m.group(2), low):
         parsed.unknown_product = f"{m.group(1)} {m.group(2)}"
         return
@@ -662,7 +671,7 @@ def _clean_feature(text: str) -> Optional[str]:
     text = re.sub(r"\b(?:the\s+)?(?:part|parts|component|item|article)\s+(?:number\s+|no\.?\s*|#\s*|id\s+)?(?=[a-z]{0,3}-?\d)", " ", text)
     text = re.sub(r"\b(?:the\s+)?(?:assembly|assembling|production|manufacturing)(?:\s+process)?\s+(?:of|for)\b", " ", text)
     text = re.sub(r"\b(?:during|in|for|as\s+part\s+of)\s+(?:its|the)\s+(?:assembly|process|production)\b", " ", text)
-    text = re.sub(r"\b(?:any|some|a|an|the|its|their|at\s+all|ever)\b", " ", text)
+    text = re.sub(r"\b(?:any|some|a|an|the|its|their|at\s+all|ever|anywhere|somewhere|at\s+any\s+point)\b", " ", text)
     text = re.sub(r"\b(?:step|steps|operation|operations|process|stage|station)\b", " ", text)
     text = re.sub(r"\b(?:to\s+be\s+)?(?:performed|done|carried\s+out|used|required|needed)\b\s*$", " ", text)
     text = re.sub(r"\s+(?:in|on|for|inside|into|of)\s+(?:it|them|this|that|there)\s*$", " ", text)

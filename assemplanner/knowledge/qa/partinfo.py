@@ -25,7 +25,7 @@ if TYPE_CHECKING:
 
 # Intents a bare part question is misread as (a product-wide parts list, not understood, the
 # products only): the ones this family may take over. Every other intent keeps its question.
-TAKES_OVER = {"parts", "unknown", "products_requiring", "count", "quantity"}
+TAKES_OVER = {"parts", "unknown", "products_requiring", "count", "quantity", "process", "tools"}
 
 PROFILE_WORDS = set("""
 what whats what's is it its it's are was the a an this that part component item piece

@@ -84,6 +84,14 @@ NAMES_QUERY = P + """SELECT DISTINCT ?name WHERE {
 # Every step description: its words are the knowledge base's own (a typo is corrected to one of them).
 DESCRIPTIONS_QUERY = P + """SELECT DISTINCT ?text WHERE { GRAPH ?g { ?s ap:hasPartUsage|ap:stepIndex ?x ; dcterms:description ?text } }"""
 
+# The steps that wait for nothing (they can start at once) and the steps nothing waits for (?prod bound).
+START_STEPS_QUERY = P + """SELECT ?s ?index ?op ?g WHERE {
+  GRAPH ?g { ?prod ap:hasStep ?s . ?s ap:stepIndex ?index ; ap:operationName ?op . FILTER NOT EXISTS { ?s ap:predecessor ?x } }
+} ORDER BY ?index"""
+END_STEPS_QUERY = P + """SELECT ?s ?index ?op ?g WHERE {
+  GRAPH ?g { ?prod ap:hasStep ?s . ?s ap:stepIndex ?index ; ap:operationName ?op . FILTER NOT EXISTS { ?y ap:predecessor ?s } }
+} ORDER BY ?index"""
+
 COUNT_QUERY = P + """SELECT (COUNT(DISTINCT ?s) AS ?n) WHERE { GRAPH ?g { ?prod ap:hasStep ?s } }"""
 
 TIMES_QUERY = P + """SELECT ?s ?index ?op ?dur WHERE {

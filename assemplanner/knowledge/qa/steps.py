@@ -83,4 +83,27 @@ def process(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     answer.answerable = True
 
 
-HANDLERS = {"step": step, "process": process}
+def boundary_steps(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
+    """"Which operations have no predecessor / can start straight away" (or nothing waits for): every such step,
+    not the first in document order (a precedence graph can have several)."""
+    from assemplanner.knowledge.qa.queries import END_STEPS_QUERY, START_STEPS_QUERY
+
+    product = eng.product(parsed, answer)
+    start = parsed.intent == "start_steps"
+    rows = [r for r in eng.select(answer, START_STEPS_QUERY if start else END_STEPS_QUERY, prod=node(product.iri))
+            if r["g"].value == product.graph]
+    if not rows:
+        raise Unanswerable(f"The document of {product.label} gives no steps.")
+    listed = join([f'step {r["index"].value} "{r["op"].value}"' for r in rows])
+    n = len(rows)
+    if start:
+        answer.text = (f"{n} step{'s' if n != 1 else ''} of {product.label} wait{'s' if n == 1 else ''} for no other step "
+                       f"(can start at once): {listed}.")
+    else:
+        answer.text = f"{n} step{'s' if n != 1 else ''} of {product.label} {'have' if n != 1 else 'has'} no step waiting for {'them' if n != 1 else 'it'}: {listed}."
+    for r in rows:
+        answer.evidence.append(Evidence(r["s"].value, "ap:operationName", r["op"].value, v.document_name_from_graph(product.graph)))
+    answer.answerable = True
+
+
+HANDLERS = {"step": step, "process": process, "start_steps": boundary_steps, "end_steps": boundary_steps}

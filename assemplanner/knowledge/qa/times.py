@@ -10,7 +10,7 @@ from assemplanner.knowledge.qa.facts import ProductRef, Unanswerable
 from assemplanner.knowledge.qa.parse import Parsed, StepRef
 from assemplanner.knowledge.qa.queries import COUNT_QUERY, node, PROCESS_QUERY, TIMES_QUERY
 from assemplanner.knowledge.qa.render import step_head
-from assemplanner.knowledge.qa.text import cap, join, natural, num
+from assemplanner.knowledge.qa.text import canon, cap, join, natural, num
 
 if TYPE_CHECKING:
     from assemplanner.knowledge.qa.engine import QAEngine
@@ -26,10 +26,32 @@ def count(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         return _count_parts(eng, product, answer)
     if parsed.step is not None and parsed.step.relation:
         return _count_related(eng, parsed, product, answer)
+    if parsed.step is None and len(named := _tool_or_part_named(eng, parsed, product, answer)) == 1:
+        return _count_using(eng, named[0], product, answer)  # "in how many steps is the thread tightening tool used"
     rows = eng.select(answer, COUNT_QUERY, prod=node(product.iri))
     n = int(rows[0]["n"].value) if rows else 0
     answer.evidence.append(Evidence(product.iri, "ap:hasStep", f"{n} steps", v.document_name_from_graph(product.graph)))
     answer.text = f"{cap(product.label)} has {n} step{'s' if n != 1 else ''}."
+    answer.answerable = True
+
+
+def _tool_or_part_named(eng: "QAEngine", parsed: Parsed, product: ProductRef, answer: Answer) -> list[str]:
+    """The tool or part names of the product the question names (not its kind)."""
+    from assemplanner.knowledge.qa.focus import named_things
+
+    own = {canon(n) for st in eng.step_profiles(product, answer) for n in [*st.tools, *(u.name for u in st.usages if u.name)]}
+    return [n for n in named_things(parsed.text, own) if n not in canon(product.kind)]
+
+
+def _count_using(eng: "QAEngine", name: str, product: ProductRef, answer: Answer) -> None:
+    from assemplanner.knowledge.qa.features import feature_matches
+
+    steps = sorted({(h["index"], h["op"]) for h in feature_matches(eng, answer, name, product) if h["how"] in ("tool", "part")})
+    if not steps:
+        raise Unanswerable(f"No step of {product.label} names {name}.")
+    n = len(steps)
+    answer.text = (f"{n} step{'s' if n != 1 else ''} of {product.label} use{'s' if n == 1 else ''} the {name}: "
+                   + join([f"step {i} ({op})" for i, op in steps]) + ".")
     answer.answerable = True
 
 
