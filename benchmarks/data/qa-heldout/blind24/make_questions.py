@@ -47,7 +47,7 @@ Q = [
     ("first_last", "what wraps up the OPH3 routing", {"all": ["Balance check"]}),
     # product_tools
     ("product_tools", "what tooling do I need at the station for OPH3", {"all": OPH3_TOOLS}),
-    ("product_tools", "list the kit the bilge pump operators need", {"all": BPX5_TOOLS}),
+    ("product_tools", "what tools and fixtures do the bilge pump operators need", {"all": BPX5_TOOLS}),
     ("product_tools", "which tools does the winch build call for", {"all": AWN7_TOOLS}),
     ("product_tools", "nav light, what tools have to be at the bench", {"all": NVL4_TOOLS}),
     ("product_tools", "do we need a soldering iron anywhere on the bilge pump", {"yes": False}),
@@ -88,7 +88,7 @@ Q = [
     ("times", "AWN7, how many seconds is op 100", {"pattern": r"\b240\b"}),
     ("times", "how long does it take to put the clutch cone on the winch", {"pattern": r"\b60\b"}),
     ("times", "bilge pump step 5 duration?", {"pattern": r"\b70\b"}),
-    ("times", "how long do we run the bilge pump in the tank", {"pattern": r"\b90\b"}),
+    ("times", "how much time is booked for the tank test on the pump", {"pattern": r"\b90\b"}),
     ("times", "total build time for one propeller hub", {"pattern": r"\b490\b"}),
     ("times", "what's the total work content on a BPX5", {"pattern": r"\b425\b"}),
     ("times", "add up all the op times on the anchor winch - what do you get", {"pattern": r"\b1,?140\b"}),
