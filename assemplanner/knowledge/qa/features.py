@@ -235,9 +235,16 @@ def catalog(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     products = sorted(eng.catalog().values(), key=lambda p: natural(p.id))
     if not products:
         raise Unanswerable("The knowledge base is empty: ingest process documents first (assemplanner kb ingest).")
+    kinds = {p.kind.lower() for p in products if p.kind}
+    asked = [k for k in sorted(kinds | {k.split()[-1] for k in kinds}, key=len, reverse=True)
+             if re.search(rf"\b{re.escape(k)}(?:s|es)\b", parsed.text)]
+    if asked:  # "how many relief valves": the products of that kind ("valve" covers "check valve")
+        products = [p for p in products if p.kind and (p.kind.lower() == asked[0] or p.kind.lower().endswith(" " + asked[0]))]
     n = len(products)
     answer.entities["products"] = [p.id for p in products]
-    answer.text = f"The knowledge base holds {n} product{'s' if n != 1 else ''}: {join([p.label for p in products])}."
+    of = f" {asked[0]}{'es' if asked[0].endswith(('s', 'x', 'ch', 'sh')) else 's'}" if asked else ""
+    answer.text = (f"The knowledge base holds {n}{of or ' product' + ('s' if n != 1 else '')}: "
+                   f"{join([p.label for p in products])}.")
     answer.answerable = True
 
 

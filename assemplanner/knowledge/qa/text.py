@@ -37,9 +37,13 @@ def stem(word: str) -> str:
     return w
 
 
+# Short forms engineers write for the documents' words ("hex nuts" for "hexagon nuts").
+ABBREVIATIONS = {"hex": "hexagon", "assy": "assembly", "conn": "connector", "ctrl": "control", "temp": "temperature"}
+
+
 def word_match(asked: str, word: str) -> bool:
     """'installation' names 'install', 'marking' names 'mark': shared stems of four letters or more."""
-    a, w = stem(asked), stem(word)
+    a, w = stem(ABBREVIATIONS.get(asked, asked)), stem(ABBREVIATIONS.get(word, word))
     if a == w or a + "e" == w or w + "e" == a:  # "wiring" names "wire"
         return True
     return min(len(a), len(w)) >= 4 and (a.startswith(w) or w.startswith(a))
