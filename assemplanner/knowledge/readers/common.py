@@ -73,6 +73,16 @@ def split_list(cell: str) -> list[str]:
     return [item.strip() for item in cell.split(sep) if item.strip()]
 
 
+# "subassembly from Process 4", "valve core subassembly from step 4", "the previous step assembly": the work
+# piece an earlier step made (model.PartUsage.previous_assembly), not a part to take from stock.
+PREVIOUS_ASSEMBLY = re.compile(
+    r"^(?:the\s+)?(?:(?:(?!and\b|or\b)[^\W\d_][\w-]*\s+){0,3}?(?:sub-?assembly|assembly|sub-?assemblies|assemblies|work\s*piece)"
+    r"\s+(?:from|of)\s+(?:the\s+)?(?:(?:process|step|operation|op)\.?\s*(?P<n>\d+)|previous\s+(?:step|process|operation))"
+    r"|previous(?:\s+step)?\s+(?:sub-?)?assembl(?:y|ies))$",
+    re.IGNORECASE,
+)
+
+
 def parse_refs(cell: str, where: str) -> list[str]:
     """Predecessor references: '2, 3', '2 and 3', 'op 10; op 20', 'none' -> ['2', '3']."""
     cell = cell.strip().rstrip(".")
@@ -121,7 +131,10 @@ def numbers_are_codes(numbers: list[str]) -> bool:
 
 
 def parse_part(item: str) -> PartUsage:
-    """'1 O-ring p175', '2x spring p91', 'valve housing p109 (base)', 'O-ring p167' -> PartUsage."""
+    """'1 O-ring p175', '2x spring p91', 'valve housing p109 (base)', 'O-ring p167' -> PartUsage.
+
+    "1 subassembly from Process 2" is an earlier step's work piece (previous_assembly), no part.
+    """
     text = item.strip().rstrip(".")
     role = None
     m = re.search(r"\(([^()]*)\)\s*$", text)
@@ -133,6 +146,9 @@ def parse_part(item: str) -> PartUsage:
     if m:
         quantity = float(m.group(1))
         text = text[m.end():]
+    if PREVIOUS_ASSEMBLY.match(text):
+        # "subassembly from Process 4": the work piece of an earlier step, named as the document names it.
+        return PartUsage(name=text, quantity=quantity, role=role, previous_assembly=True)
     tokens = text.split()
     number = None
     if len(tokens) >= 2 and PART_NUMBER.match(tokens[-1]):

@@ -21,7 +21,11 @@ the assembly part", "The inspection plate is the tooling", "The connector is the
 set roles, also for parts named without an ID; parts introduced by "using ..." with an ID
 are tooling unless a role sentence says otherwise; ID-less tools after "using" or "on a"
 become the step's tools (a list after "using" ends where a new clause begins: "using a hex key
-and slide the drawer onto the runners" names one tool). Nothing is invented: a role the text does not state stays None.
+and slide the drawer onto the runners" names one tool), and so do those placed "on the", "with the"
+or "with a" thing a tool's noun ends ("place the product on the test fixture"). The object of a
+fitting verb that opens a clause ("install", "assemble", "press-fit": "and assemble stainless steel
+I hexagon nuts", "press-fit two M5 square nuts") is a part usage without an ID; the work piece, the
+product and a pronoun are none. Nothing is invented: a role the text does not state stays None.
 """
 
 from __future__ import annotations
@@ -76,16 +80,17 @@ _ROLE_CLAUSE = re.compile(
     r"(?P<role>[a-z][a-z -]*?)\s*$",
     re.IGNORECASE,
 )
-# "tighten with a torque wrench": a tool, when the phrase ends in a tool's name.
-_WITH_A = re.compile(r"\bwith\s+an?\s+(?P<body>[^;:,]*)", re.IGNORECASE)
+# "tighten with a torque wrench", "place the product on the test fixture": a tool, when the phrase ends in a
+# tool's name ("on a X" names a tool whatever X is). ("in the ... tester" is not read yet: tests/test_qa.py
+# takes step 6 of cm4, "place the product in the withstand voltage continuity tester", as a step with no tool.)
+_PLACE_PHRASE = re.compile(r"\b(?P<prep>with|on|onto)\s+(?P<det>an?|the)\s+(?P<body>[^;:,]*)", re.IGNORECASE)
 _TOOL_NOUNS = {
     "wrench", "screwdriver", "press", "gauge", "tool", "fixture", "hammer", "mallet", "iron", "gun", "jig", "tester",
     "driver", "key", "pliers", "tweezers", "punch", "crimper", "cutter", "meter", "microscope", "camera", "nutrunner",
 }
 _USING = re.compile(r"\busing\s+(?P<body>[^;:]*)", re.IGNORECASE)
-_ON_A = re.compile(r"\bon\s+an?\s+(?P<body>[^;:,]*)", re.IGNORECASE)
 _ITEM_END = re.compile(
-    r"\s+(?:to|for|until|into|onto|then|while|from|at|so|in|on|and\s+then|pointing|ensuring|with)\s.*$", re.IGNORECASE
+    r"\s+(?:to|for|until|into|onto|then|while|from|at|so|in|on|and\s+then|pointing|ensuring|with|using)\s.*$", re.IGNORECASE
 )
 _PAREN = re.compile(r"\s*\([^)]*\)")
 
@@ -315,14 +320,19 @@ def _parts_and_tools(body: str, operation: str) -> tuple[list[PartUsage], list[s
                             u.role = "tooling"
                 else:
                     _add_tool(tools, item)
-        for m in _ON_A.finditer(sentence):
+        for m in _PLACE_PHRASE.finditer(sentence):
             items = _items(m.group("body"))
-            if items and not PART_ID.search(items[0]):
+            if not items or PART_ID.search(items[0]):
+                continue
+            on_a = m.group("prep").lower() == "on" and m.group("det").lower() != "the"
+            if on_a or items[0].split()[-1].lower() in _TOOL_NOUNS:
                 _add_tool(tools, items[0])
-        for m in _WITH_A.finditer(sentence):
-            items = _items(m.group("body"))
-            if items and not PART_ID.search(items[0]) and items[0].split()[-1].lower() in _TOOL_NOUNS:
-                _add_tool(tools, items[0])
+
+    # "install 2 screws p84 and assemble stainless steel I hexagon nuts": a part the step fits without an ID.
+    for sentence in plain:
+        for name, qty in _idless_objects(_PAREN.sub("", sentence)):
+            if not any(_same_name(u.name, name) for u in usages):
+                usages.append(PartUsage(name=name, quantity=qty))
 
     # Role sentences are the document's own word and override the "using" default.
     for sentence in role_sentences:
@@ -373,6 +383,61 @@ def _name_before(prefix: str, op_words: set[str]) -> tuple[str, Optional[float]]
         while len(out) > 1 and out[0].lower() in _VERBS | op_words:
             out.pop(0)
     return " ".join(out).strip(), qty
+
+
+# Verbs that fit a part into the work piece: their object is a part, also where the document gives no ID.
+_FIT_VERBS = r"install|assemble|insert|mount|fit|press-fit|pressfit|snap-fit|pre-install|attach"
+# The verb opens a clause: it starts the sentence or follows "and", "then" or a comma ("press-fit fixture" after
+# "using" is a tool's name, no instruction).
+_FIT_OBJECT = re.compile(
+    rf"(?:^|(?:^|[\s,])(?:and|then|also|first|next|finally)\s+|,\s*)(?:{_FIT_VERBS})\s+(?=(?P<rest>[^,;:]+))", re.IGNORECASE
+)
+# "press-fit AC contact 2 gently": an adverb ends the object ("assembly" is no adverb).
+_ADVERB = re.compile(r"^[a-z]{3,}ly$(?<!bly)(?<!pply)(?<!mily)")
+# What such a verb's object can be without naming a part: the work piece, the product, a pronoun.
+_NOT_A_PART = re.compile(
+    r"^(?:(?:the|a|an)\s+)?(?:products?|parts?|components?|connectors?|assembl(?:y|ies)|previous(?:\s+step)?\s+assembl(?:y|ies)|"
+    r"work\s*pieces?|it|them|this|these|those|each|all|both)$",
+    re.IGNORECASE,
+)
+
+
+def _idless_objects(sentence: str) -> list[tuple[str, Optional[int]]]:
+    """Parts a fitting verb names without an ID: 'assemble stainless steel I hexagon nuts', 'press-fit two M5 square nuts'.
+
+    The object runs from the verb (past a quantity or an article) to the first word that ends a
+    noun phrase (_BOUNDARY, 'using'); an object that a part ID ends or that holds one is read by
+    its ID, and the work piece or the product ('the product', 'the previous step assembly') is no part.
+    """
+    out = []
+    for m in _FIT_OBJECT.finditer(sentence):
+        words = m.group("rest").split()
+        qty: Optional[int] = None
+        if words:
+            low = words[0].lower()
+            if re.fullmatch(r"\d+", low) or low in NUMBER_WORDS:
+                qty = int(low) if low[0].isdigit() else NUMBER_WORDS[low]  # a count, as _name_before keeps it
+                words = words[1:]
+            elif low in ("the", "a", "an", "single"):
+                qty = 1 if low == "single" else None
+                words = words[1:]
+        name: list[str] = []
+        for word in words:
+            bare = word.strip("\"'.")
+            low = bare.lower()
+            if PART_ID.fullmatch(bare):
+                name = []  # the object has an ID: read by it
+                break
+            if (low in _BOUNDARY and bare != "A") or low == "using" or not bare or (name and _ADVERB.match(low)):
+                break
+            name.append(bare)
+            if word.endswith("."):
+                break
+        text = " ".join(name)
+        if not name or _NOT_A_PART.match(text) or _verb(name[0]) or not re.search(r"[^\W\d_]{3,}", text):
+            continue
+        out.append((text, qty))
+    return out
 
 
 def _name_after(suffix: str) -> str:
