@@ -59,7 +59,8 @@ def _fields(st: StepData) -> list[tuple[float, list[str]]]:
     return out
 
 
-SYNONYM_WEIGHT = 2.0  # a verb of the operation's synonym group ("hook up" for "Connect hose")
+SYNONYM_WEIGHT = 2.0
+HEAD_BONUS = 0.5  # the operation's last word is what it works on  # a verb of the operation's synonym group ("hook up" for "Connect hose")
 
 
 def _groups() -> list[list[str]]:
@@ -93,8 +94,13 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str) -> 
     """(score, the words it matched by name) when every word is accounted for by the step, else None."""
     fields = _fields(st)
     total, named, strong, loose, by_synonym = 0.0, [], False, [], False
+    op_head = canon(st.operation).split()[-1:] 
     for i, w in enumerate(words):
-        best = max((weight for weight, fw in fields if any(word_match(w, f) for f in fw)), default=0.0)
+        verbish = types[w] not in ("other", JOINING)  # "the greasing": a grease step, not the grease nipple
+        best = max(((weight / 2 if verbish and weight == WEIGHTS["part"] else weight) for weight, fw in fields
+                    if any(word_match(w, f) for f in fw)), default=0.0)
+        if best and op_head and word_match(w, op_head[0]):
+            best += HEAD_BONUS  # "the motor is put in": "Install drive motor", not "Press motor bearing"
         if best:
             total += best
             named.append(w)

@@ -444,7 +444,7 @@ def _without_product(low: str, parsed: "Parsed", catalog: "Catalog") -> str:
 
 
 _BOTH_REACH = re.compile(
-    r"\bdirect(?:ly)?\s*,?\s*(?:and|or|&|\+|as\s+well\s+as)\s+(?:indirect(?:ly)?|not|further|through|via|transitively|otherwise|later|earlier)\b"
+    r"\bdirect(?:ly)?\s*,?\s*(?:and|or|&|\+|as\s+well\s+as)\s+(?:indirect(?:ly)?|not|further|through|via|transitively|otherwise|later|earlier|all\s+the\s+way)\b"
     r"|\bnot\s+(?:just|only)\s+(?:the\s+)?(?:direct|next|immediate)\b")
 
 
@@ -452,7 +452,10 @@ def transitive(rel: Optional[str], low: str) -> Optional[str]:
     """"What must be finished before step 12": everything before it, not only the direct predecessors."""
     both = _BOTH_REACH.search(low)  # "directly or indirectly", "direct and indirect", "not just the direct ones"
     direct = grammar.has("slots", "direct", _BOTH_REACH.sub(" ", low))
-    if rel in ("next", "previous") and (both or grammar.has("slots", "transitive", low)) and not direct:
+    # "which steps come after step 2": plural steps with no "next"/"directly" ask for all of them
+    plural = re.search(r"\b(?:which|what|list|all|name)\s+(?:the\s+)?(?:steps|operations|ops|tasks|jobs)\s+(?:come|are|happen|precede|must|have|can|get)\b", low) \
+        and not re.search(r"\b(?:next|previous|following|preceding|follow|follows|depend|depends|wait|waits|feed|feeds|straight|right)\b", low)
+    if rel in ("next", "previous") and (both or plural or grammar.has("slots", "transitive", low)) and not direct:
         return "after_all" if rel == "next" else "before_all"
     return rel
 
@@ -673,7 +676,7 @@ def _clean_feature(text: str) -> Optional[str]:
     text = re.sub(r"\b(?:during|in|for|as\s+part\s+of)\s+(?:its|the)\s+(?:assembly|process|production)\b", " ", text)
     text = re.sub(r"\b(?:any|some|a|an|the|its|their|at\s+all|ever|anywhere|somewhere|at\s+any\s+point)\b", " ", text)
     text = re.sub(r"\b(?:step|steps|operation|operations|process|stage|station)\b", " ", text)
-    text = re.sub(r"\b(?:to\s+be\s+)?(?:performed|done|carried\s+out|used|required|needed)\b\s*$", " ", text)
+    text = re.sub(r"\b(?:to\s+be\s+)?(?:performed|done|carried\s+out|used|required|needed|fitted|installed|mounted|inserted|assembled|added|put\s+in)\b\s*$", " ", text)
     text = re.sub(r"\s+(?:in|on|for|inside|into|of)\s+(?:it|them|this|that|there)\s*$", " ", text)
     text = re.sub(r"\s+(?:in|for|of|to|on|by|during|with)\s*$", " ", text)
     text = re.sub(r"\s+", " ", text).strip(" ,;:-")

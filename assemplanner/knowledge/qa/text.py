@@ -38,7 +38,10 @@ def stem(word: str) -> str:
 
 
 # Short forms engineers write for the documents' words ("hex nuts" for "hexagon nuts").
-ABBREVIATIONS = {"hex": "hexagon", "assy": "assembly", "conn": "connector", "ctrl": "control", "temp": "temperature"}
+ABBREVIATIONS = {"hex": "hexagon", "assy": "assembly", "conn": "connector", "ctrl": "control", "temp": "temperature",
+                 # irregular past forms: "the brake is bled" names "Bleed brake"
+                 "bled": "bleed", "fed": "feed", "held": "hold", "wound": "wind", "bent": "bend", "bound": "bind",
+                 "spun": "spin", "laid": "lay", "stuck": "stick", "hung": "hang", "ground": "grind", "struck": "strike"}
 
 
 def word_match(asked: str, word: str) -> bool:
