@@ -1,7 +1,9 @@
 """The paper's own documents read as they are written (issue 12 §1/§2: a document read wrongly is answered
 and planned wrongly).
 
-data_valve.txt (numbered): the work piece of an earlier step ("1 subassembly from Process 2" in cn9).
+data_valve.txt (numbered): part lists that join two items with "and" ("1 conical spring p143 and
+subassembly from Process 5") and the work piece of an earlier step ("subassembly from Process N").
+The paper's data errors stay as they are: cn10 gives p145 to two parts, which kb validate reports.
 data_connector.txt (prose): ID-less parts a fitting verb names ("assemble stainless steel I hexagon
 nuts") and tools the product is placed on ("place the product on the test fixture").
 """
@@ -33,6 +35,58 @@ def _parts(step):
 
 
 # ---------------------------------------------------------------------------- data_valve.txt
+
+
+def test_cn10_stores_every_part_number_the_document_names(valve):
+    numbers = {u.part_number for s in valve["cn10"].steps for u in s.parts if u.part_number}
+    assert numbers == {"p176", "p138", "p166", "p145", "p181", "p140", "p142", "p139", "p141", "p143", "p144",
+                       "p162", "p157"}
+
+
+def test_cn10_part_lists_split_at_and_into_a_part_and_the_earlier_work_piece(valve):
+    steps = valve["cn10"].steps
+    assert _parts(steps[4]) == [("spring seat", None, 1, False), ("subassembly from Process 4", None, None, True)]
+    assert _parts(steps[5]) == [("conical spring", "p143", 1, False), ("subassembly from Process 5", None, None, True)]
+    assert _parts(steps[6]) == [("connecting rod", "p144", 1, False),
+                                ("valve core subassembly from Process 4", None, None, True)]
+    assert _parts(steps[8]) == [("adjusting pin", "p145", 1, False), ("subassembly from Process 8", None, None, True)]
+    assert _parts(steps[9]) == [("pin", "p162", 1, False), ("subassembly from Process 9", None, None, True)]
+    assert _parts(steps[11]) == [("set screws", "p157", 2, False)]
+
+
+def test_split_parts_and_only_between_items():
+    from assemplanner.knowledge.readers.common import split_parts
+
+    assert split_parts("1 conical spring p143 and subassembly from Process 5") == [
+        "1 conical spring p143", "subassembly from Process 5"]
+    assert split_parts("1 spring seat and subassembly from Process 4") == ["1 spring seat", "subassembly from Process 4"]
+    assert split_parts("1 nut p5 and 2 washers p6, 1 cover p7") == ["1 nut p5", "2 washers p6", "1 cover p7"]
+    assert split_parts("1 nut and washer set p12") == ["1 nut and washer set p12"]  # one part with "and" in its name
+    assert split_parts("1 tongue and groove plate p3; 1 pin p4") == ["1 tongue and groove plate p3", "1 pin p4"]
+
+
+def test_kb_shows_the_cn10_part_numbers_and_flags_the_papers_p145(tmp_path, paper_dir):
+    kb = str(tmp_path / "kb")
+    res = cli("kb", "ingest", str(paper_dir / "QA" / "data_valve.txt"), "--kb", kb)
+    assert res.returncode == 0, res.stderr
+    cn10 = cli_json("kb", "show", "cn10", "--kb", kb)
+    numbers = {p["part_number"] for s in cn10["steps"] for p in s.get("parts", []) if p.get("part_number")}
+    assert len(numbers) == 13 and {"p143", "p144", "p162"} <= numbers
+    prev = [p for p in cn10["steps"][5]["parts"] if p.get("previous_assembly")]
+    assert [p["name"] for p in prev] == ["subassembly from Process 5"]
+    # The paper's own error (p145 is the adjusting screw and the adjusting pin) is reported, not repaired.
+    report = cli("kb", "validate", "--kb", kb).stdout
+    assert "p145 has 2 names" in report
+
+
+def test_the_papers_scene_finds_the_connecting_rod_of_cn10(tmp_path, paper_dir):
+    kb = str(tmp_path / "kb")
+    res = cli("kb", "ingest", str(paper_dir / "QA" / "data_valve.txt"), "--kb", kb)
+    assert res.returncode == 0, res.stderr
+    report = cli_json("scene", "import", str(paper_dir / "React" / "scene_graph.json"), "--kb", kb)
+    assert {e["name"]: e["item"] for e in report["mapped"]}["Connecting Rod"] == "p144"
+    pins = {e["name"]: e for e in report["ambiguous"]}["Pin"]
+    assert {c["item"] for c in pins["candidates"]} == {"p160", "p162"}  # cn14's pin and cn10's pin
 
 
 def test_cn9_subassemblies_are_earlier_work_pieces_not_parts(valve):

@@ -83,6 +83,32 @@ PREVIOUS_ASSEMBLY = re.compile(
 )
 
 
+def split_parts(cell: str) -> list[str]:
+    """The items of a part list: split_list, and an item joined to the next by "and".
+
+    "1 conical spring p143 and subassembly from Process 5" is two items: "and" parts two items
+    where the one before it ends in a part number or the one after it opens with a quantity or
+    is an earlier step's work piece ("1 spring seat and subassembly from Process 4"). Elsewhere
+    "and" belongs to a name ("nut and washer set p12").
+    """
+    out: list[str] = []
+    for item in split_list(cell):
+        pieces = re.split(r"\s+and\s+", item)
+        current = pieces[0]
+        for piece in pieces[1:]:
+            before = current.split()
+            ends_in_number = len(before) >= 2 and bool(PART_NUMBER.match(before[-1].rstrip(".,")))
+            after = piece.strip().rstrip(".")
+            if after and (ends_in_number or re.match(r"^\d+(?:\.\d+)?\s*(?:x|×|pcs\.?|pc\.?)?\s+\S", after, re.IGNORECASE)
+                          or PREVIOUS_ASSEMBLY.match(after)):
+                out.append(current.strip())
+                current = piece
+            else:
+                current = f"{current} and {piece}"
+        out.append(current.strip())
+    return [item for item in out if item]
+
+
 def parse_refs(cell: str, where: str) -> list[str]:
     """Predecessor references: '2, 3', '2 and 3', 'op 10; op 20', 'none' -> ['2', '3']."""
     cell = cell.strip().rstrip(".")

@@ -6,6 +6,9 @@
     2. Install valve core: ... Tool: general tool. Part: 1 valve core p113. Time: 31 s. After: 1.
 
 Fields after the description: Tool(s), Part(s), Time/Duration, After/Predecessors (any order).
+A part list splits at ',' or ';', and at an 'and' between two items ("1 conical spring p143 and
+subassembly from Process 5"); "subassembly from Process N" is step N's work piece (previous_assembly).
+It gives no predecessor: the model's precedence is either the document's After fields or its order.
 A line that starts neither a step nor a product continues the step above it. A product is
 named by a line that holds its ID (naming.py): "Assembly Process for check valve cn1",
 "# Ball valve bv40 (rev. C)", "Product: HC2", "HC2 — hydraulic cylinder", or a plain title line
@@ -28,7 +31,8 @@ import re
 from assemplanner.errors import InputError
 from assemplanner.knowledge.model import Product, Step
 from assemplanner.knowledge.optypes import classify
-from assemplanner.knowledge.readers.common import NOTE_LABEL, numbers_are_codes, parse_part, parse_refs, parse_time, split_list
+from assemplanner.knowledge.readers.common import (NOTE_LABEL, numbers_are_codes, parse_part, parse_refs, parse_time,
+                                                   split_parts)
 from assemplanner.knowledge.readers.naming import _MEASURE, name_from_file, name_line
 from assemplanner.knowledge.readers.prose import _has_words
 
@@ -247,7 +251,7 @@ def _step(number: int, body: str, line: int, source: str, code: str | None = Non
     if not operation:
         raise InputError(f"step {number} has no operation", where)
     tools = [t for t in (x.strip().rstrip(".") for x in re.split(r"\s*(?:[,;]|\band\b)\s*", fields.get("tool", ""))) if t]
-    parts = [parse_part(item) for item in split_list(fields.get("part", ""))]
+    parts = [parse_part(item) for item in split_parts(fields.get("part", ""))]
     duration = parse_time(fields["time"], where) if "time" in fields else None
     step = Step(
         index=number,
