@@ -124,3 +124,8 @@ def test_ingested_connector_answers_the_nuts(tmp_path):
     assert res.returncode == 0, res.stderr
     shown = cli_json("kb", "show", "cx1", "--kb", str(kb))
     assert [p["name"] for p in shown["steps"][0]["parts"]] == ["screws", "hexagon nuts"]
+
+
+def test_the_tester_the_product_is_placed_in_is_a_tool(connector):
+    assert connector["cm4"].steps[5].tools == ["withstand voltage continuity tester"]
+    assert connector["cm18"].steps[4].tools == []  # "into the corresponding insulator hole": no tool

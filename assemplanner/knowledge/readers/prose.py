@@ -22,7 +22,8 @@ set roles, also for parts named without an ID; parts introduced by "using ..." w
 are tooling unless a role sentence says otherwise; ID-less tools after "using" or "on a"
 become the step's tools (a list after "using" ends where a new clause begins: "using a hex key
 and slide the drawer onto the runners" names one tool), and so do those placed "on the", "with the"
-or "with a" thing a tool's noun ends ("place the product on the test fixture"). The object of a
+or "with a" thing, and the one "in"/"into the", that a tool's noun ends ("place the product on the test
+fixture", "in the withstand voltage continuity tester"). The object of a
 fitting verb that opens a clause ("install", "assemble", "press-fit": "and assemble stainless steel
 I hexagon nuts", "press-fit two M5 square nuts") is a part usage without an ID; the work piece, the
 product and a pronoun are none. Nothing is invented: a role the text does not state stays None.
@@ -80,10 +81,9 @@ _ROLE_CLAUSE = re.compile(
     r"(?P<role>[a-z][a-z -]*?)\s*$",
     re.IGNORECASE,
 )
-# "tighten with a torque wrench", "place the product on the test fixture": a tool, when the phrase ends in a
-# tool's name ("on a X" names a tool whatever X is). ("in the ... tester" is not read yet: tests/test_qa.py
-# takes step 6 of cm4, "place the product in the withstand voltage continuity tester", as a step with no tool.)
-_PLACE_PHRASE = re.compile(r"\b(?P<prep>with|on|onto)\s+(?P<det>an?|the)\s+(?P<body>[^;:,]*)", re.IGNORECASE)
+# "tighten with a torque wrench", "place the product on the test fixture", "in the continuity tester": a tool,
+# when the phrase ends in a tool's name ("on a X" names a tool whatever X is).
+_PLACE_PHRASE = re.compile(r"\b(?P<prep>with|in|into|inside|on|onto)\s+(?P<det>an?|the)\s+(?P<body>[^;:,]*)", re.IGNORECASE)
 _TOOL_NOUNS = {
     "wrench", "screwdriver", "press", "gauge", "tool", "fixture", "hammer", "mallet", "iron", "gun", "jig", "tester",
     "driver", "key", "pliers", "tweezers", "punch", "crimper", "cutter", "meter", "microscope", "camera", "nutrunner",
