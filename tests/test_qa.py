@@ -150,7 +150,7 @@ def test_which_tool_a_step_uses(engine):
     assert "torque wrench" in b.text
     c = ask(engine, "Which tool is used in step 4 of gv2?")
     assert "thread tightening tool" in c.text
-    none = ask(engine, "Which tool does step 6 of cm4 use?")
+    none = ask(engine, "Which tool does step 7 of cm4 use?")  # step 6 uses the continuity tester
     assert not none.answerable and "names no tool" in none.text
 
 

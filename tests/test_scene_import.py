@@ -94,7 +94,8 @@ def test_import_against_the_papers_38_products(paper_kb, tmp_path):
     assert len(ambiguous["O-ring"]["candidates"]) > 10  # the paper's "O-ring" is a dozen part numbers
     assert all(c["products"] for c in ambiguous["O-ring"]["candidates"])
     assert {"Valve Core", "Valve Seat", "Spring", "Steel Ball"} <= set(ambiguous)
-    assert {e["name"] for e in report["unmapped"]} == {"Connecting Rod"}
+    # cn10's "connecting rod p144 and ..." is split at "and" (readers), so every scene part is mapped
+    assert report["unmapped"] == [] and mapped["Connecting Rod"] == "p144"
     # A part named once in the 38 products is mapped ("Set Screw" = "set screws": plural folded).
     assert mapped["Set Screw"].startswith("p")
     scene = read(out)
@@ -190,7 +191,7 @@ def test_generate_is_deterministic_and_complete_for_the_38_products(paper_kb, tm
     info = cli_json("scene", "generate", "--kb", str(paper_kb), "--stations", "6", "-o", str(a))
     cli_json("scene", "generate", "--kb", str(paper_kb), "--stations", "6", "-o", str(b))
     assert a.read_bytes() == b.read_bytes()
-    assert len(info["products"]) == 38 and info["tools"] == 25
+    assert len(info["products"]) == 38 and info["tools"] == 26  # cm4's "withstand voltage continuity tester" is read as a tool
     res = cli("scene", "validate", "--kb", str(paper_kb), "--scene", str(a), "--json")
     assert res.returncode == 0, res.stdout[-2000:]
     data = json.loads(res.stdout)
