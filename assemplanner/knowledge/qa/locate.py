@@ -71,9 +71,10 @@ def _groups() -> list[list[str]]:
 
 def _synonyms(word: str) -> tuple[bool, list[str]]:
     """(whether the word is a plain joining verb, the other verbs of its groups)."""
-    groups = [g for g in _groups() if any(word_match(word, v) or stem(word) == v for v in g)]
+    # the verb itself in its forms ("pulled" is "pull"), not a longer word it begins ("pulley")
+    groups = [g for g in _groups() if any(stem(word) == stem(v) or word == v for v in g)]
     joining = bool(groups) and groups[0] is _groups()[0]
-    return joining, [v for g in groups for v in g if not word_match(word, v)]
+    return joining, [v for g in groups for v in g if stem(v) != stem(word)]
 
 
 def _word_type(word: str) -> str:

@@ -570,7 +570,7 @@ def _base_ref(text: str) -> Optional[_Base]:
     if d and not re.fullmatch(r"(?:it|that|this|them|step|operation)", d.group(1).strip()):
         return _Base("name", d.group(1).strip(), d.group(1).strip(), d.span(1), "previous")  # "what does the gasket install depend on"
     if m and m.group(2).strip() and not re.fullmatch(r"(?:it|that|this|them|assembly|which|in|on|of|for|at|to)", m.group(2).strip()):
-        phrase = m.group(2).strip()
+        phrase = re.sub(r"^(?:(?:right|directly|immediately|just|straight)\s+)?(?:after|before)\s+(?:the\s+)?", "", m.group(2).strip())
         rel = "next" if m.group(1) in ("after", "following", "follows", "follow", "succeed", "succeeds") or m.group(1).startswith(("downstream", "depend", "wait", "rel")) else "previous"
         return _Base("name", phrase, phrase, (m.start(), m.end(2)), rel)
     m = re.search(r"\b(?:the|in|during|for|of)\s+((?:[a-z][a-z-]*\s+){0,5}?[a-z][a-z-]*)\s+(?:step|operation)\b", text)

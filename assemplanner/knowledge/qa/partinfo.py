@@ -37,10 +37,10 @@ appears come comes when kind sort type name named called
 how many much pieces piece pcs quantity qty per single one each unit units total altogether
 role roles base assembly tooling reference carrier play plays take takes taken actually built
 again exactly denote denotes designated designation assigned call calls quantity quantities component components
-fits fitting per have has build builds unit units
+fits fitting per have has build builds unit units process routing line else
 """.split())
 # A step question about a part that also asks what the part is, how many or its role: the profile answers all of it.
-ALSO_ABOUT_PART = re.compile(r"\bwhat\s+(?:is|part|component)\b|\bhow\s+many\b|\brole\b|\bwhich\s+products?\b")
+ALSO_ABOUT_PART = re.compile(r"\bwhat\s+(?:is|part|component|products?)\b|\bhow\s+many\b|\brole\b|\bwhich\s+products?\b")
 
 
 _WORD = re.compile(r"[a-z0-9][a-z0-9'/-]*")
