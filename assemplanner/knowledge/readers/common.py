@@ -130,6 +130,75 @@ def numbers_are_codes(numbers: list[str]) -> bool:
     return all(v % 10 == 0 for v in values) or (len(values) >= 2 and all(v % 5 == 0 for v in values))
 
 
+NUMBER_WORDS = {
+    "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8,
+    "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "fourteen": 14, "sixteen": 16, "twenty": 20,
+}
+# A unit after a number makes it a measure that belongs to the part's name ("100 mm cutting blade", "24 V motor").
+_UNITS = {
+    "mm", "cm", "dm", "m", "km", "um", "µm", "μm", "in", "inch", "inches", "ft", "mil",
+    "v", "mv", "kv", "vac", "vdc", "a", "ma", "w", "kw", "n", "nm", "n·m", "n-m", "kn", "kg", "g", "mg",
+    "bar", "mbar", "psi", "pa", "kpa", "mpa", "hz", "khz", "l", "ml", "ohm", "ohms", "kohm", "Ω", "°", "°c",
+    "deg", "awg", "mm²", "mm2", "ah", "mah",
+}
+_SIZE_SIGNS = {"x", "×", "*"}
+# A word before a number that makes it a measure: "dia 2.5", "size 4".
+_MEASURE_WORDS = {"dia", "dia.", "diameter", "ø", "size", "length", "width", "thickness"}
+_NUMBER = re.compile(r"^\d+(?:\.\d+)?$")
+_TIMES = re.compile(r"^(\d+)[x×]$", re.IGNORECASE)  # "2x spring p91"
+_COUNT_WORDS = {"x", "×", "pcs", "pcs.", "pc", "pc.", "off"}
+
+
+def number_value(token: str) -> Optional[float]:
+    """The value of a number token ('4', '0.5', 'two', '2x'), or None."""
+    low = token.strip("\"'").lower()
+    if _NUMBER.match(low):
+        return float(low)
+    m = _TIMES.match(low)
+    if m:
+        return float(m.group(1))
+    return float(NUMBER_WORDS[low]) if low in NUMBER_WORDS else None
+
+
+def is_count(words: list[str], k: int) -> bool:
+    """Whether words[k], a number, counts the parts the phrase names, or belongs to their name.
+
+    A number that a unit follows is a measure ("100 mm cutting blade", "24 V motor"), and a number in
+    a size is part of it ("M4 x 12", "4 x 12", "dia 2.5"): both belong to the name. A count is a
+    leading number before the rest of the name ("4 M4 x 12 Torx screws": 4 of "M4 x 12 Torx screws").
+    """
+    token = words[k].strip("\"'")
+    if number_value(token) is None:
+        return False
+    if _TIMES.match(token):
+        return True  # "2x": a count as written
+    nxt = words[k + 1].strip("\"'.,;:") if k + 1 < len(words) else ""
+    if nxt.lower() in _UNITS and nxt != "a":  # a lower-case "a" is the article
+        return False
+    if nxt.lower() in _SIZE_SIGNS and k + 2 < len(words) and words[k + 2][:1].isdigit():
+        return False  # "4 x 12"
+    if k >= 1 and words[k - 1].lower() in _MEASURE_WORDS:
+        return False  # "dia 2.5"
+    if k >= 2 and words[k - 1].lower() in _SIZE_SIGNS and re.search(r"\d", words[k - 2]):
+        return False  # the 12 of "M4 x 12"
+    return True
+
+
+def split_count(text: str) -> tuple[Optional[float], str]:
+    """A leading count and the rest of the name: '4 M4 x 12 Torx screws' -> (4, 'M4 x 12 Torx screws').
+
+    '2x spring', '2 x spring', '3 pcs washer' are counts too; '100 mm cutting blade', '24 V motor'
+    and '4 x 12 screws' have none (the number belongs to the name). The one rule of all readers.
+    """
+    words = text.split()
+    if len(words) < 2 or not is_count(words, 0):
+        return None, text
+    rest = words[1:]
+    if len(rest) > 1 and rest[0].lower() in _COUNT_WORDS and not _TIMES.match(words[0]):
+        rest = rest[1:]
+    return number_value(words[0]), " ".join(rest)
+
+
 def parse_part(item: str) -> PartUsage:
     """'1 O-ring p175', '2x spring p91', 'valve housing p109 (base)', 'O-ring p167' -> PartUsage.
 
@@ -141,11 +210,7 @@ def parse_part(item: str) -> PartUsage:
     if m and m.group(1).strip().lower() in ROLE_WORDS:
         role = ROLE_WORDS[m.group(1).strip().lower()]
         text = text[: m.start()].strip()
-    quantity = None
-    m = re.match(r"^(\d+(?:\.\d+)?)\s*(?:x|×|pcs\.?|pc\.?)?\s+(?=\S)", text, re.IGNORECASE)
-    if m:
-        quantity = float(m.group(1))
-        text = text[m.end():]
+    quantity, text = split_count(text)
     if PREVIOUS_ASSEMBLY.match(text):
         # "subassembly from Process 4": the work piece of an earlier step, named as the document names it.
         return PartUsage(name=text, quantity=quantity, role=role, previous_assembly=True)

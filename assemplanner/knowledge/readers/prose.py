@@ -36,7 +36,7 @@ from typing import Optional
 from assemplanner.errors import InputError
 from assemplanner.knowledge.model import PartUsage, Product, Step
 from assemplanner.knowledge.optypes import classify
-from assemplanner.knowledge.readers.common import NOTE_LABEL
+from assemplanner.knowledge.readers.common import NOTE_LABEL, NUMBER_WORDS, _COUNT_WORDS, is_count, number_value, split_count
 from assemplanner.knowledge.readers.naming import name_line
 
 NAME = "prose"
@@ -46,10 +46,6 @@ NUMBERED = re.compile(r"^\s*(?:step\s+)?\d+\s*[.)]\s+\S", re.IGNORECASE)
 # Sentence ends: a period, ! or ? followed by space or end; never the point of "0.5 mm".
 SENTENCE_END = re.compile(r"(?<=[.!?])\s+(?=\S)")
 
-NUMBER_WORDS = {
-    "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8,
-    "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "fourteen": 14, "sixteen": 16, "twenty": 20,
-}
 # Words that end a part's noun phrase when walking back from its ID: prepositions,
 # conjunctions, determiners and the verbs that open an instruction.
 _BOUNDARY = {
@@ -358,13 +354,16 @@ def _name_before(prefix: str, op_words: set[str]) -> tuple[str, Optional[float]]
     out: list[str] = []
     qty: Optional[float] = None
     at_clause_start = True
-    for word in reversed(words):
-        bare = word.strip("\"'")
+    for k in range(len(words) - 1, -1, -1):
+        bare = words[k].strip("\"'")
         low = bare.lower()
-        if re.fullmatch(r"\d+(?:\.\d+)?", low) or low in NUMBER_WORDS:
-            number = float(low) if low[0].isdigit() else float(NUMBER_WORDS[low])
+        if number_value(low) is not None and is_count(words, k):
+            # A count ("6 springs", "4 M4 x 12 Torx screws"); a measure or a size ("100 mm", "M4 x 12") is of the name.
+            number = number_value(low)
             qty = int(number) if number.is_integer() else number  # "6 springs" stays 6 in JSON, not 6.0
             at_clause_start = False
+            while len(out) > 1 and out[-1].lower() in _COUNT_WORDS:
+                out.pop()  # "4 x M4 screws", "3 pcs washers"
             break
         if low == "single":  # "single locking plate p30": one, as the document says
             qty = 1
@@ -415,9 +414,10 @@ def _idless_objects(sentence: str) -> list[tuple[str, Optional[int]]]:
         qty: Optional[int] = None
         if words:
             low = words[0].lower()
-            if re.fullmatch(r"\d+", low) or low in NUMBER_WORDS:
-                qty = int(low) if low[0].isdigit() else NUMBER_WORDS[low]  # a count, as _name_before keeps it
-                words = words[1:]
+            count, rest = split_count(" ".join(words))
+            if count is not None:
+                qty = int(count) if count.is_integer() else count  # a count, as _name_before keeps it
+                words = rest.split()
             elif low in ("the", "a", "an", "single"):
                 qty = 1 if low == "single" else None
                 words = words[1:]
