@@ -6,6 +6,8 @@
     2. Install valve core: ... Tool: general tool. Part: 1 valve core p113. Time: 31 s. After: 1.
 
 Fields after the description: Tool(s), Part(s), Time/Duration, After/Predecessors (any order).
+A step without a Part field has the parts its description names by ID ("push O-ring p169 into the
+groove"), read as the prose reader reads them; with a Part field, that list is the step's parts.
 A line that starts neither a step nor a product continues the step above it. A product is
 named by a line that holds its ID (naming.py): "Assembly Process for check valve cn1",
 "# Ball valve bv40 (rev. C)", "Product: HC2", "HC2 — hydraulic cylinder", or a plain title line
@@ -30,7 +32,7 @@ from assemplanner.knowledge.model import Product, Step
 from assemplanner.knowledge.optypes import classify
 from assemplanner.knowledge.readers.common import NOTE_LABEL, numbers_are_codes, parse_part, parse_refs, parse_time, split_list
 from assemplanner.knowledge.readers.naming import _MEASURE, name_from_file, name_line
-from assemplanner.knowledge.readers.prose import _has_words
+from assemplanner.knowledge.readers.prose import _has_words, _parts_and_tools
 
 NAME_HINT = "name the product on a line above its steps, e.g. 'Assembly Process for check valve cn1', '# Ball valve bv40' or 'Product: bv40'"
 
@@ -248,6 +250,11 @@ def _step(number: int, body: str, line: int, source: str, code: str | None = Non
         raise InputError(f"step {number} has no operation", where)
     tools = [t for t in (x.strip().rstrip(".") for x in re.split(r"\s*(?:[,;]|\band\b)\s*", fields.get("tool", ""))) if t]
     parts = [parse_part(item) for item in split_list(fields.get("part", ""))]
+    if "part" not in fields:
+        # No Part field: the part IDs the description names are the step's parts ("push O-ring p169 along the
+        # guide sleeve ...", cn11 step 7 of data_valve.txt), read as the prose reader reads them (name, count, role).
+        # A Part field is the step's own list: an ID only its description names there is the work piece.
+        parts = [u for u in _parts_and_tools(description, operation)[0] if u.part_number]
     duration = parse_time(fields["time"], where) if "time" in fields else None
     step = Step(
         index=number,

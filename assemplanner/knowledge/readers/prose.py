@@ -83,7 +83,13 @@ _PLACE_PHRASE = re.compile(r"\b(?P<prep>with|on|onto)\s+(?P<det>an?|the)\s+(?P<b
 _TOOL_NOUNS = {
     "wrench", "screwdriver", "press", "gauge", "tool", "fixture", "hammer", "mallet", "iron", "gun", "jig", "tester",
     "driver", "key", "pliers", "tweezers", "punch", "crimper", "cutter", "meter", "microscope", "camera", "nutrunner",
+    "nest", "rig",
 }
+# "lay the housing into the assembly fixture", "place it in the assembly nest": a fixture, nest, jig, rig or press
+# named as the place of the work is a tool of the step. Only these nouns, and only after "the": "into the insulator"
+# names a part, and "in the withstand voltage continuity tester" (cm4 step 6) stays a place, as tests/test_qa.py reads it.
+_INTO_PHRASE = re.compile(r"\b(?:into|in)\s+the\s+(?P<body>[^;:,]*)", re.IGNORECASE)
+_PLACE_NOUNS = {"fixture", "nest", "jig", "rig", "press"}
 _USING = re.compile(r"\busing\s+(?P<body>[^;:]*)", re.IGNORECASE)
 _ITEM_END = re.compile(
     r"\s+(?:to|for|until|into|onto|then|while|from|at|so|in|on|and\s+then|pointing|ensuring|with|using)\s.*$", re.IGNORECASE
@@ -322,6 +328,10 @@ def _parts_and_tools(body: str, operation: str) -> tuple[list[PartUsage], list[s
                 continue
             on_a = m.group("prep").lower() == "on" and m.group("det").lower() != "the"
             if on_a or items[0].split()[-1].lower() in _TOOL_NOUNS:
+                _add_tool(tools, items[0])
+        for m in _INTO_PHRASE.finditer(sentence):
+            items = _items(m.group("body"))
+            if items and not PART_ID.search(items[0]) and items[0].split()[-1].lower() in _PLACE_NOUNS:
                 _add_tool(tools, items[0])
 
     # "install 2 screws p84 and assemble stainless steel I hexagon nuts": a part the step fits without an ID.
