@@ -22,7 +22,10 @@ set roles, also for parts named without an ID; parts introduced by "using ..." w
 are tooling unless a role sentence says otherwise; ID-less tools after "using" or "on a"
 become the step's tools (a list after "using" ends where a new clause begins: "using a hex key
 and slide the drawer onto the runners" names one tool), and so do those placed "on the", "with the"
-or "with a" thing a tool's noun ends ("place the product on the test fixture"). The object of a
+or "with a" thing a tool's noun ends ("place the product on the test fixture"), and the fixture, nest,
+jig, rig or press a step puts the work "into the" or "in the" ("lay the housing into the assembly fixture";
+not a tester, not a part with an ID). A quantity is a leading count (common.split_count, the rule of every
+reader): "4 M4 x 12 Torx screws p3709" is 4 of "M4 x 12 Torx screws", "100 mm cutting blade p3766" has none. The object of a
 fitting verb that opens a clause ("install", "assemble", "press-fit": "and assemble stainless steel
 I hexagon nuts", "press-fit two M5 square nuts") is a part usage without an ID; the work piece, the
 product and a pronoun are none. Nothing is invented: a role the text does not state stays None.
