@@ -137,11 +137,12 @@ def test_a_fixture_or_nest_as_the_place_is_a_tool(cutter):
     assert cutter.steps[13].tools == ["calibration rig"]
 
 
-def test_places_that_are_parts_or_testers_give_no_tool(cutter):
+def test_places_that_are_parts_give_no_tool_and_a_tester_is_one(cutter):
     assert cutter.steps[10].tools == []  # into the insulator p3712: a part
     assert cutter.steps[11].tools == []  # into screw tooling p3790: a part with an ID
     assert [u.part_number for u in cutter.steps[11].parts] == ["p3710", "p3790"]
-    assert cutter.steps[12].tools == []  # "in the ... tester": a place, as tests/test_qa.py reads cm4 step 6
+    # "in the withstand voltage continuity tester": the tester is the step's tool (cm4 step 6 reads the same)
+    assert cutter.steps[12].tools == ["withstand voltage continuity tester"]
 
 
 VALVE = """Assembly Process for check valve cv9
