@@ -45,7 +45,7 @@ def _part_numbers(text: str) -> set[str]:
 
 _PENULTIMATE = re.compile(r"\b(?:before|next\s+to)\s+(?:the\s+)?(?:last|final)\b")
 # Words about the order of steps: a question holding one is about predecessors or successors.
-_ORDER_WORDS = re.compile(r"\b(?:predecessors?|preceding|precedes?|successors?|follows?|following|feeds?|feeding|blocks?|blocked|held|"
+_ORDER_WORDS = re.compile(r"\b(?:predecessors?|preceding|precedes?|successors?|follows?|following|feeds?|feeding|blocks?|blocked|held|(?:leads?|leading)(?=\s+(?:up\s+)?(?:to|into))|"
                           r"depends?|depending|downstream|upstream|prerequisites?|before|after|next|previous|prior)\b")
 
 HANDLERS: dict[str, Any] = {**refusals.HANDLERS, **steps.HANDLERS, **parts.HANDLERS, **times.HANDLERS, **features.HANDLERS,
@@ -208,7 +208,7 @@ class QAEngine:
         """"When they close up the gear cover", "closing the gear cover": a verb the grammar reads as the
         end of the process names the step whose operation it starts ("Close gear cover") when the rest names it too."""
         ref = parsed.step
-        if ref is None or ref.kind not in ("last", "index") or ref.relation or not re.fullmatch(r"[a-z]+(?:\s+(?:up|out|off))?", ref.text):
+        if ref is None or ref.kind not in ("last", "index") or not re.fullmatch(r"[a-z]+(?:\s+(?:up|out|off))?", ref.text):
             return
         if re.search(r"\b(?:last|final|first|finally|lastly|initially)\b", ref.text):
             return
@@ -221,7 +221,7 @@ class QAEngine:
         verb = ref.text.split()[0]
         if (found and len({canon(s.operation) for s in found}) == 1 and names_all(words, found[0])
                 and len(words) >= 2 and word_match(verb, canon(found[0].operation).split()[0])):
-            parsed.step = StepRef("index", found[0].index, " ".join(words))
+            parsed.step = StepRef("index", found[0].index, " ".join(words), ref.relation)
             answer.notes.append(f"\"{ref.text}\" names step {found[0].index} ({found[0].operation}), not the end of the process")
 
     def _step_asked(self, parsed: Parsed) -> None:

@@ -14,6 +14,8 @@ from __future__ import annotations
 import re
 from typing import Iterable
 
+from assemplanner.knowledge.qa.text import canon
+
 # A sentence ends at ? or !, or at a full stop after a word that is not an abbreviation ("no.", "op.").
 _SENTENCE_END = re.compile(r"(?<=[?!])\s+|(?<!\bno\.)(?<!\bop\.)(?<!\bnr\.)(?<!e\.g\.)(?<!i\.e\.)(?<!approx\.)(?<!\bvs\.)"
                            r"(?<!\bqty\.)(?<!\bpcs\.)(?<!\bpt\.)(?<!\bref\.)(?<!\bstd\.)(?<=[a-z0-9)]\.)\s+(?=[a-z])")
@@ -87,7 +89,11 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
         named = named_things(" ".join(context), names) or _step_mentions(" ".join(context))
         if len(named) == 1:
             question = _PRONOUN.sub(named[0], question, count=1)
+    elif (m := _TOPIC.match(question)) and re.match(r"(?:everything|all|every|which|what)\b", m.group(1)) and re.fullmatch(
+            r"(?:what|which)\s+(?:is|are)\s+(?:it|they|them|that|those)\s*[?.!]*", m.group(2).strip()):
+        question = m.group(1)  # "everything that has to be finished before X - what is it?": the topic is the question
     elif ((m := _TOPIC.match(question)) and not _CONTEXT.search(m.group(1)) and _THING.search(m.group(2))
+          and not re.fullmatch(r"[a-z]+-?\d+[a-z0-9]*", m.group(1).strip())  # "bsd7: ... before them": them are no product
           and not re.match(r"(?:on|in|at|for|with|from|to|by|of|during)\b", m.group(1))):
         # "join seat to base on och4 - which ops come before it": "it" stands for the topic ("on the wiper motor, ...
         # before they mount": a place is no topic, and "they" are the people)
@@ -106,10 +112,10 @@ def named_things(text: str, names: Iterable[str]) -> list[str]:
     numbers = list(dict.fromkeys(re.findall(r"(?<![\w-])p-?\d{2,}(?![\w-])", text)))
     if numbers:
         return numbers
-    words = re.sub(r"[^a-z0-9]+", " ", text.replace("-", " ")).split()
-    canon = " " + " ".join(words) + " "
+    words = canon(text).split()  # canonical, as the names are
+    joined = " " + " ".join(words) + " "
     singular = " " + " ".join(w[:-1] if len(w) > 3 and w.endswith("s") and not w.endswith("ss") else w for w in words) + " "
-    found = [n for n in names if n and len(n) > 3 and (f" {n} " in canon or f" {n} " in singular)]  # "the clock springs"
+    found = [n for n in names if n and len(n) > 3 and (f" {n} " in joined or f" {n} " in singular)]  # "the clock springs"
     # Keep the longest names only: "hex flange bolts" names "bolts" too.
     found = [n for n in found if not any(n != m and f" {n} " in f" {m} " for m in found)]
     return sorted(set(found))

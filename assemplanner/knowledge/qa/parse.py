@@ -304,7 +304,7 @@ def _asks_other_attribute(low: str) -> Optional[str]:
 
 
 def _asks_other_noun(low: str) -> Optional[str]:
-    m = re.match(r"^(?:(?:in|at|on|for|during)\s+)?(?:what|which)\s+([a-z'-]+)", low)
+    m = re.match(r"^(?:(?:in|at|on|for|during)\s+)?(?:what|which)\s+([a-z'-]+)(?![\w])", low)  # not "which prv1"
     if not m:
         return None
     word = m.group(1)
