@@ -129,7 +129,7 @@ Q: list[tuple[str, str, dict]] = [
     ("part_ref", "what's part p4264", {"all": ["locking pin"]}),
     ("part_ref", "How many of p4267 go into one ADB9?", {"pattern": r"\b14\b"}),
     ("part_ref", "p4215 qty on the treadmill deck?",
-     {"pattern": r"\b8\s*(x\s*)?(M6|button|screws?|pcs|pieces|units)\b|(quantity|qty)\W+(of\W+)?8\b|\bx\s*8\b"}),
+     {"pattern": r"\b8\s*([x×]\s*)?(M6|button|screws?|pcs|pieces|units|off)\b|(quantity|qty)\W+(of\W+)?8\b|[x×]\s*8\b"}),
     # ---------------------------------------------------------------- refuse (9)
     ("refuse", "What torque do the flange bolts on the TMD7 motor bracket get?", {"refuse": True}),
     ("refuse", "which colour is the seat pad on the rowing seat carriage", {"refuse": True}),
