@@ -59,16 +59,16 @@ Q: list[tuple[str, str, dict]] = [
     ("products_using", "What products call for tweezers?", {"all": ["LDM4", "KLM2", "FCL7", "OIS5"]}),
     ("products_using", "Which product is the hex key used on?", {"all": ["KLM2"], "none": ["LDM4", "FCL7", "OIS5"]}),
     # loose_step
-    ("loose_step", "Where does the thermoelectric cooler get fitted on the laser module?", {"pattern": r"(step\s*4|Mount TEC)"}),
-    ("loose_step", "Which step on KLM2 puts the lens in?", {"pattern": r"(step\s*6|op\s*60|Insert lens)"}),
-    ("loose_step", "When do the springs go on the kinematic mount?", {"pattern": r"(step\s*5|op\s*50|Hook extension springs)"}),
-    ("loose_step", "Which step handles the crimping on the fibre connector?", {"pattern": r"(step\s*6|Crimp sleeve)"}),
-    ("loose_step", "Where does the outer housing go on, on the isolator?", {"pattern": r"(step\s*5|Slide on housing)"}),
-    ("loose_step", "At which point is the ferrule filled with glue on FCL7?", {"pattern": r"(step\s*3|Fill ferrule)"}),
+    ("loose_step", "Where does the thermoelectric cooler get fitted on the laser module?", {"pattern": r"(step\s*4\b|Mount TEC)"}),
+    ("loose_step", "Which step on KLM2 puts the lens in?", {"pattern": r"(step\s*6\b|op\s*60\b|Insert lens)"}),
+    ("loose_step", "When do the springs go on the kinematic mount?", {"pattern": r"(step\s*5\b|op\s*50\b|Hook extension springs)"}),
+    ("loose_step", "Which step handles the crimping on the fibre connector?", {"pattern": r"(step\s*6\b|(?<!and )Crimp sleeve)"}),
+    ("loose_step", "Where does the outer housing go on, on the isolator?", {"pattern": r"(step\s*5\b|Slide on housing)"}),
+    ("loose_step", "At which point is the ferrule filled with glue on FCL7?", {"pattern": r"(step\s*3\b|Fill ferrule)"}),
     # part_ref
     ("part_ref", "What is part p4505?", {"all": ["thermoelectric cooler"]}),
     ("part_ref", "What's p4527 and which product is it in?", {"all": ["retaining ring", "KLM2"]}),
-    ("part_ref", "Which step uses p4544?", {"pattern": r"(step\s*6|Crimp sleeve)"}),
+    ("part_ref", "Which step uses p4544?", {"pattern": r"(step\s*6\b|(?<!and )Crimp sleeve)"}),
     ("part_ref", "How many of p4521 go into the lens mount?", {"pattern": r"(\b3\b|three)"}),
     ("part_ref", "What is p4560 used for?", {"all": ["Faraday rotator"]}),
     # refuse
