@@ -82,8 +82,10 @@ def products_requiring(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     if len(numbers := set(PART_NUMBER.findall(feature))) == 1:
         feature = numbers.pop()  # "the p84 screws": the part number says which
     hits = feature_matches(eng, answer, feature, None) if feature and feature not in PRONOUNS else []
-    if not hits and (len(named := focus.named_things(parsed.text, eng.names())) == 1
-                     or (not named and len(named := focus.named_things(parsed.message, eng.names())) == 1)):
+    kinds = {p.kind.lower() for p in eng.catalog().values() if p.kind}
+    names = eng.names() - kinds  # "which connectors ...": the kind is what is asked for, not what they use
+    if not hits and (len(named := focus.named_things(parsed.text, names)) == 1
+                     or (not named and len(named := focus.named_things(parsed.message, names)) == 1)):
         # The feature as read holds other words ("arbor press at some point in their build", "it"): the one
         # part number or knowledge-base name the question holds is what the products should use.
         feature = named[0]
@@ -237,7 +239,7 @@ def catalog(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         raise Unanswerable("The knowledge base is empty: ingest process documents first (assemplanner kb ingest).")
     kinds = {p.kind.lower() for p in products if p.kind}
     asked = [k for k in sorted(kinds | {k.split()[-1] for k in kinds}, key=len, reverse=True)
-             if re.search(rf"\b{re.escape(k)}(?:s|es)\b", parsed.text)]
+             if re.search(rf"\b{re.escape(k)}(?:s|es|\s+(?:variants|types|models|products))\b", parsed.text)]
     if asked:  # "how many relief valves": the products of that kind ("valve" covers "check valve")
         products = [p for p in products if p.kind and (p.kind.lower() == asked[0] or p.kind.lower().endswith(" " + asked[0]))]
     n = len(products)

@@ -84,6 +84,13 @@ def find_step(text: str, outline: list[OutlineStep], exclude: set[str] = frozens
     whole = [(k, s, h) for k, s, h in top if k[1] == 1.0]
     if whole and len({canon(s.operation) for _, s, _ in whole}) == 1:
         top = whole  # the question names one operation completely ("fit the fan", not "Fit fan cover")
+    elif len({canon(s.operation) for _, s, _ in top}) > 1:
+        # Grammar words count here: "install the spring assembly" names "Install spring assembly", not "Install spring seat".
+        said = canon(text).split()
+        full = [(k, s, h) for k, s, h in top
+                if all(any(word_match(q, o) for q in said) for o in canon(s.operation).split() if o not in STOP)]
+        if len({canon(s.operation) for _, s, _ in full}) == 1:
+            top = full
     if len({canon(s.operation) for _, s, _ in top}) == 1 and top[0][0][1] < 0.5:
         # One word of a long name ("cylinder" of "Clean cylinder tube") names no step, unless it is
         # the operation's own verb and no other step has that verb ("the calibration": "Calibrate idle stop").
