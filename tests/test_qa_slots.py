@@ -224,3 +224,15 @@ def test_tooling_included_is_still_the_parts_list(engine):
 def test_an_end_word_as_an_adjective_is_no_step(engine):
     a = engine.ask("at which step is the relief plunger brought to its final torque on bv7?")
     assert "Final check" not in a.text, a.text  # not the last step
+
+
+def test_a_yes_no_role_question_says_yes_or_no(engine):
+    a = engine.ask("In the load body step on bv7, is p8801 the base part?")
+    assert a.answerable and a.text.startswith("Yes"), a.text
+    a = engine.ask("In the load body step on bv7, is p8802 the base part?")  # p8801 is
+    assert a.answerable and a.text.startswith("No"), a.text
+
+
+def test_which_products_after_a_context_clause_take_the_thing_from_it(engine):
+    a = engine.ask("Where on the line do we need the hex key - which products?")
+    assert a.answerable and "BV7" in a.text and "GS5" not in a.text, a.text

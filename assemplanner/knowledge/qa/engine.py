@@ -287,7 +287,8 @@ class QAEngine:
             product = self.product(parsed, answer)
             words = self.loose_words(order.words_pattern().sub(" ", text), product)
             exclude = set(canon(product.kind).split()) | {product.id.lower()}
-            found, named = find_step(" ".join(words), self.outline(product, answer), exclude)
+            # the question's own words, grammar words too: "into Install spring assembly" is not "Install spring seat"
+            found, named = find_step(order.words_pattern().sub(" ", text), self.outline(product, answer), exclude)
             if found and len({canon(s.operation) for s in found}) == 1:
                 index = found[0].index
             elif words and (st := self.located(words, product, answer, text)):

@@ -126,6 +126,12 @@ def role(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
             sentences.append(f"The document does not state the {name} of {head}.{also}")
     answer.text = " ".join(sentences)
     answer.answerable = stated
+    asked = re.findall(r"(?<![\w-])p-?\d{2,}(?![\w-])", parsed.text)
+    if stated and len(set(asked)) == 1 and re.match(r"(?:is|are|was)\b", parsed.text):
+        # "is p58 the base part of the snap-fit": the answer says yes or no before it names the part
+        holds = any(u.number and u.number.lower() == asked[0] for st in eng.targets(parsed, product, answer)
+                    for u in st.usages if u.role == role)
+        answer.text = ("Yes. " if holds else "No. ") + answer.text
 
 
 def part_role(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
