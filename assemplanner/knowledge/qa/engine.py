@@ -48,6 +48,11 @@ _PENULTIMATE = re.compile(r"\b(?:before|next\s+to)\s+(?:the\s+)?(?:last|final)\b
 _ORDER_WORDS = re.compile(r"\b(?:predecessors?|preceding|precedes?|successors?|follows?|following|feeds?|feeding|blocks?|blocked|held|(?:leads?|leading)(?=\s+(?:up\s+)?(?:to|into))|"
                           r"depends?|depending|downstream|upstream|prerequisites?|before|after|next|previous|prior)\b")
 
+def _own_words(product: ProductRef) -> set[str]:
+    """The words that name the product itself (its ID and kind): they name none of its steps."""
+    return set(canon(product.kind).split()) | {product.id.lower()}
+
+
 HANDLERS: dict[str, Any] = {**refusals.HANDLERS, **steps.HANDLERS, **parts.HANDLERS, **times.HANDLERS, **features.HANDLERS,
                             **partinfo.HANDLERS, **locate.HANDLERS}
 
@@ -80,6 +85,7 @@ class QAEngine:
         self._profiles: dict[str, list[StepData]] = {}
         self._names: Optional[frozenset[str]] = None
         self._words: Optional[frozenset[str]] = None
+        self._parse_catalog: Optional[Catalog] = None
         self._retriever = None
 
     # -- public
@@ -107,6 +113,7 @@ class QAEngine:
         self._profiles.clear()
         self._names = None
         self._words = None
+        self._parse_catalog = None
         self._retriever = None
 
     def catalog(self) -> dict[str, ProductRef]:
@@ -157,7 +164,9 @@ class QAEngine:
 
     def _embedded(self, question: str) -> Answer:
         catalog = self.catalog()
-        parsed = parse(question, Catalog({pid: p.kind for pid, p in catalog.items()}, self.names(), self.words()))
+        if self._parse_catalog is None:
+            self._parse_catalog = Catalog({pid: p.kind for pid, p in catalog.items()}, self.names(), self.words())
+        parsed = parse(question, self._parse_catalog)
         answer = Answer(question=question, text="", answerable=False, intent=parsed.intent, entities=parsed.to_dict())
         answer.notes.extend(parsed.notes)
         try:
@@ -216,7 +225,7 @@ class QAEngine:
             product = self.product(parsed, answer)
         except Unanswerable:
             return
-        exclude = set(canon(product.kind).split()) | {product.id.lower()}
+        exclude = _own_words(product)
         found, words = find_step(parsed.text, self.outline(product, answer), exclude)
         verb = ref.text.split()[0]
         if (found and len({canon(s.operation) for s in found}) == 1 and names_all(words, found[0])
@@ -245,7 +254,7 @@ class QAEngine:
 
     def loose_words(self, text: str, product: ProductRef) -> list[str]:
         """The question's words that may name a step: not grammar, not the product's, not scope words."""
-        exclude = set(canon(product.kind).split()) | {product.id.lower()}
+        exclude = _own_words(product)
         ignore = set(grammar.tables()["product_scope"]) | set(grammar.tables()["locate_ignore"]["words"])
         return [w for w in content_words(text, exclude) if w not in ignore and stem(w) not in ignore]
 
@@ -285,10 +294,10 @@ class QAEngine:
             at = text.find(anchor.text)
         else:
             product = self.product(parsed, answer)
-            words = self.loose_words(order.words_pattern().sub(" ", text), product)
-            exclude = set(canon(product.kind).split()) | {product.id.lower()}
+            unordered = order.words_pattern().sub(" ", text)
+            words = self.loose_words(unordered, product)
             # the question's own words, grammar words too: "into Install spring assembly" is not "Install spring seat"
-            found, named = find_step(order.words_pattern().sub(" ", text), self.outline(product, answer), exclude)
+            found, named = find_step(unordered, self.outline(product, answer), _own_words(product))
             if found and len({canon(s.operation) for s in found}) == 1:
                 index = found[0].index
             elif words and (st := self.located(words, product, answer, text)):
@@ -318,7 +327,7 @@ class QAEngine:
             product = self.product(parsed, answer)
         except Unanswerable:
             return  # the handler says what is missing
-        exclude = set(canon(product.kind).split()) | {product.id.lower()}
+        exclude = _own_words(product)
         outline = self.outline(product, answer)
         found, words = find_step(parsed.text, outline, exclude)
         if not found and (m := _STEP_USING.search(parsed.text)):
@@ -386,7 +395,7 @@ class QAEngine:
             product = self.product(parsed, answer)
         except Unanswerable:
             return
-        exclude = set(canon(product.kind).split()) | {product.id.lower()}
+        exclude = _own_words(product)
         found, words = find_step(parsed.feature or "", self.outline(product, answer), exclude)
         if found and len({canon(s.operation) for s in found}) == 1:
             parsed.intent = "step"
@@ -534,7 +543,7 @@ class QAEngine:
                 raise Unanswerable(f"No step of {product.label} is called or described as \"{ref.value}\".")
             if len({canon(s.operation) for s in matches}) > 1:
                 # The rest of the question may tell them apart ("the press-in step of the valve seat").
-                exclude = set(canon(product.kind).split()) | {product.id.lower()}
+                exclude = _own_words(product)
                 best, _ = find_step(parsed.text, outline, exclude)
                 narrowed = [s for s in matches if s in best]
                 if narrowed and len({canon(s.operation) for s in narrowed}) == 1:

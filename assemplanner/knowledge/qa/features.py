@@ -17,7 +17,7 @@ from assemplanner.knowledge.qa.facts import ProductRef, Unanswerable
 from assemplanner.knowledge.qa.parse import Parsed
 from assemplanner.knowledge.qa.queries import feature_query, node
 from assemplanner.knowledge.qa.render import describe
-from assemplanner.knowledge.qa.text import canon, cap, feature_words, join, natural, phrase_pattern, word_pattern
+from assemplanner.knowledge.qa.text import PART_NUMBER, canon, cap, feature_words, join, natural, phrase_pattern, word_pattern
 
 if TYPE_CHECKING:
     from assemplanner.knowledge.qa.engine import QAEngine
@@ -29,7 +29,6 @@ TOOLISH = {
 }
 
 
-PART_NUMBER = re.compile(r"(?<![\w-])p-?\d{2,}(?![\w-])")
 PRONOUNS = {"it", "them", "they", "this", "that", "these", "those", "one", "ones", "its"}
 
 
@@ -82,8 +81,8 @@ def products_requiring(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     if len(numbers := set(PART_NUMBER.findall(feature))) == 1:
         feature = numbers.pop()  # "the p84 screws": the part number says which
     hits = feature_matches(eng, answer, feature, None) if feature and feature not in PRONOUNS else []
-    kinds = {p.kind.lower() for p in eng.catalog().values() if p.kind}
-    names = eng.names() - kinds  # "which connectors ...": the kind is what is asked for, not what they use
+    product_kinds = {p.kind.lower() for p in eng.catalog().values() if p.kind}
+    names = eng.names() - product_kinds  # "which connectors ...": the kind is what is asked for, not what they use
     if not hits and (len(named := focus.named_things(parsed.text, names)) == 1
                      or (not named and len(named := focus.named_things(parsed.message, names)) == 1)):
         # The feature as read holds other words ("arbor press at some point in their build", "it"): the one

@@ -14,7 +14,7 @@ from __future__ import annotations
 import re
 from typing import Iterable
 
-from assemplanner.knowledge.qa.text import canon
+from assemplanner.knowledge.qa.text import PART_NUMBER, canon
 
 # A sentence ends at ? or !, or at a full stop after a word that is not an abbreviation ("no.", "op.").
 _SENTENCE_END = re.compile(r"(?<=[?!])\s+|(?<!\bno\.)(?<!\bop\.)(?<!\bnr\.)(?<!e\.g\.)(?<!i\.e\.)(?<!approx\.)(?<!\bvs\.)"
@@ -109,7 +109,7 @@ def _step_mentions(text: str) -> list[str]:
 
 def named_things(text: str, names: Iterable[str]) -> list[str]:
     """What a context clause names: its part numbers, else the knowledge base's names it contains (longest)."""
-    numbers = list(dict.fromkeys(re.findall(r"(?<![\w-])p-?\d{2,}(?![\w-])", text)))
+    numbers = list(dict.fromkeys(PART_NUMBER.findall(text)))
     if numbers:
         return numbers
     words = canon(text).split()  # canonical, as the names are

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import TYPE_CHECKING, Optional
 
 from assemplanner.knowledge.qa.facts import StepData
@@ -59,8 +60,8 @@ def _fields(st: StepData) -> list[tuple[float, list[str]]]:
     return out
 
 
-SYNONYM_WEIGHT = 2.0
-HEAD_BONUS = 0.5  # the operation's last word is what it works on  # a verb of the operation's synonym group ("hook up" for "Connect hose")
+SYNONYM_WEIGHT = 2.0  # a verb of the operation's synonym group ("hook up" for "Connect hose")
+HEAD_BONUS = 0.5  # the operation's last word is what it works on
 
 
 def _groups() -> list[list[str]]:
@@ -69,12 +70,13 @@ def _groups() -> list[list[str]]:
     return tables()["verb_synonyms"]["groups"]
 
 
-def _synonyms(word: str) -> tuple[bool, list[str]]:
+@lru_cache(maxsize=4096)
+def _synonyms(word: str) -> tuple[bool, tuple[str, ...]]:
     """(whether the word is a plain joining verb, the other verbs of its groups)."""
     # the verb itself in its forms ("pulled" is "pull"), not a longer word it begins ("pulley")
     groups = [g for g in _groups() if any(stem(word) == stem(v) or word == v for v in g)]
     joining = bool(groups) and groups[0] is _groups()[0]
-    return joining, [v for g in groups for v in g if stem(v) != stem(word)]
+    return joining, tuple(v for g in groups for v in g if stem(v) != stem(word))
 
 
 def _word_type(word: str) -> str:
@@ -95,7 +97,8 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str) -> 
     """(score, the words it matched by name) when every word is accounted for by the step, else None."""
     fields = _fields(st)
     total, named, strong, loose, by_synonym = 0.0, [], False, [], False
-    op_head = canon(st.operation).split()[-1:] 
+    op_words = fields[0][1]  # the operation's words (_fields puts them first)
+    op_head = op_words[-1:]
     for i, w in enumerate(words):
         verbish = types[w] not in ("other", JOINING)  # "the greasing": a grease step, not the grease nipple
         best = max(((weight / 2 if verbish and weight == WEIGHTS["part"] else weight) for weight, fw in fields
@@ -110,7 +113,6 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str) -> 
             continue
         t = types[w]
         joining, synonyms = _synonyms(w)
-        op_words = canon(st.operation).split()
         if t not in ("other", JOINING) and st.op_type == t:
             total += TYPE_WEIGHT
         elif synonyms and any(word_match(v, o) for v in synonyms for o in op_words):

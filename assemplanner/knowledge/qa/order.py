@@ -25,6 +25,7 @@ def _tables() -> tuple[dict[str, "re.Pattern[str]"], list[tuple["re.Pattern[str]
     return fixed, relative
 
 
+@lru_cache(maxsize=1)
 def words_pattern() -> "re.Pattern[str]":
     """Every order word, to take out of the words that name the step."""
     fixed, relative = _tables()

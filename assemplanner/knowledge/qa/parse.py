@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from typing import Any, Optional
 
 from assemplanner.knowledge.qa import focus, grammar, spelling
+from assemplanner.knowledge.qa.text import PART_NUMBER, canon
 
 ORDINALS = {
     "first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7, "eighth": 8,
@@ -97,6 +98,7 @@ class Catalog:
     _lower: dict[str, str] = field(default_factory=dict)
     _prefixes: set[str] = field(default_factory=set)
     _kinds: set[str] = field(default_factory=set)
+    _vocabulary: Optional[frozenset[str]] = None
 
     def __post_init__(self) -> None:
         self._lower = {pid.lower(): pid for pid in self.products}
@@ -114,26 +116,30 @@ class Catalog:
     def kinds(self) -> set[str]:
         return self._kinds
 
-    def vocabulary(self) -> set[str]:
+    def vocabulary(self) -> frozenset[str]:
         """The knowledge base's own words: of its names, kinds and product IDs (a typo is corrected to one of these)."""
-        words = {w for n in (self.names or ()) for w in n.split()} | set(self.words)
-        return words | {w for k in self._kinds for w in k.split()} | set(self._lower)
+        if self._vocabulary is None:
+            words = {w for n in (self.names or ()) for w in n.split()} | set(self.words)
+            self._vocabulary = frozenset(words | {w for k in self._kinds for w in k.split()} | set(self._lower))
+        return self._vocabulary
 
     def in_names(self, word: str, low: str) -> bool:
         """Whether the word stands in the question inside one of the knowledge base's names ("the torque wrench")."""
         if not self.names:
             return False
-        text = " " + " ".join(re.sub(r"[^a-z0-9]+", " ", low.replace("-", " ")).split()) + " "
+        text = f" {canon(low)} "
         w = word.lower()
         return any(w in n.split() and f" {n} " in text for n in self.names)
+
+    def _in_a_name(self, phrase: str) -> bool:
+        return any(f" {phrase} " in f" {n} " for n in self.names or ())
 
     def names_part_before(self, kind: str, before: str) -> bool:
         """Whether the word before a kind word makes a name of the knowledge base with it ("the flight controller")."""
         m = re.search(r"([a-z][\w-]*)\s+$", before)
         if not m or self.names is None or m.group(1) in grammar.generic():
             return False
-        phrase = f"{m.group(1)} {kind}".replace("-", " ")
-        return any(f" {phrase} " in f" {n} " for n in self.names)
+        return self._in_a_name(f"{m.group(1)} {kind}".replace("-", " "))
 
     def names_part(self, kind: str, rest: str) -> bool:
         """Whether a kind word and the word after it name a part, not the product ("the hinge cup").
@@ -147,8 +153,7 @@ class Catalog:
         if self.names is None:
             return True
         phrase = f"{kind} {m.group(1)}".replace("-", " ")
-        singular = phrase[:-1] if phrase.endswith("s") else phrase
-        return any(f" {phrase} " in f" {n} " or f" {singular} " in f" {n} " for n in self.names)
+        return self._in_a_name(phrase) or (phrase.endswith("s") and self._in_a_name(phrase[:-1]))
 
 
 def normalise(question: str) -> str:
@@ -174,7 +179,7 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     if not (parsed.product or parsed.unknown_product):
         _find_product(q.lower().rstrip(" ?.!"), catalog, parsed)  # named in the context, or in words a rewrite took
     asked = grammar.unsupported(low)
-    if asked and asked.startswith("how many") and _PART_NUMBER.search(low):
+    if asked and asked.startswith("how many") and PART_NUMBER.search(low):
         asked = None  # "p3423 ... how many per unit": the quantity of a part, not a throughput
     if asked and not catalog.in_names(asked, low) and not any(asked in k.split() for k in catalog.kinds):
         # "torque wrench" is a tool, not a torque value; "which speaker steps" asks about the speaker
@@ -245,7 +250,7 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     elif _COUNT.search(low):
         parsed.intent = "count"
         parsed.counted = "steps"
-    elif parsed.step is None and (parsed.product or _PART_NUMBER.search(low)) and (_WHICH_STEP.search(low) or _WHERE.search(low)):
+    elif parsed.step is None and (parsed.product or PART_NUMBER.search(low)) and (_WHICH_STEP.search(low) or _WHERE.search(low)):
         # Without a product, a part number names it when only one product uses that part (the engine checks).
         parsed.intent = "which_step"
         parsed.feature = _which_step_feature(low, parsed, catalog)
@@ -595,7 +600,6 @@ _CATALOG = re.compile(
     r"^(?:how\s+many|which|what)\s+(?:different\s+)?products\s+(?:are\s+there|do\s+(?:you|we)\s+(?:know|have)|are\s+(?:in|known|stored|described)|exist|does\s+the\s+knowledge\s+base)"
     r"|^(?:list|name|show)\s+(?:me\s+)?(?:all\s+)?(?:the\s+)?products\s*(?:in\s+the\s+knowledge\s+base|you\s+know)?$"
 )
-_PART_NUMBER = re.compile(r"(?<![\w-])p-?\d{2,}(?![\w-])")
 
 _PRODUCTS_LIST = re.compile(
     r"\b(?:which|what|list|name|show|find|any)\b(?:\s+(?:all|the|of\s+the))*\s+products\b"

@@ -12,7 +12,7 @@ from assemplanner.knowledge.qa.facts import ProductRef, Unanswerable
 from assemplanner.knowledge.qa.parse import Parsed, ROLE_NAMES
 from assemplanner.knowledge.qa.queries import node, PROCESS_QUERY, ROLES_QUERY, TOOLS_QUERY
 from assemplanner.knowledge.qa.render import step_head, with_role
-from assemplanner.knowledge.qa.text import canon, cap, join, natural, num, stem
+from assemplanner.knowledge.qa.text import PART_NUMBER, canon, cap, join, natural, num, stem
 
 if TYPE_CHECKING:
     from assemplanner.knowledge.qa.engine import QAEngine
@@ -90,8 +90,10 @@ def role(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         raise Unanswerable(f"The question does not say which step of {product.label} it means.")
     sentences = []
     stated = False
+    holding: set[str] = set()  # the part numbers that have the role, for a yes/no question
     for st in eng.targets(parsed, product, answer):
         holders = [u for u in st.usages if u.role == role]
+        holding |= {u.number.lower() for u in holders if u.number}
         head = step_head(st, product)
         name = ROLE_NAMES[role]
         if holders:
@@ -126,12 +128,10 @@ def role(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
             sentences.append(f"The document does not state the {name} of {head}.{also}")
     answer.text = " ".join(sentences)
     answer.answerable = stated
-    asked = re.findall(r"(?<![\w-])p-?\d{2,}(?![\w-])", parsed.text)
-    if stated and len(set(asked)) == 1 and re.match(r"(?:is|are|was)\b", parsed.text):
+    asked = set(PART_NUMBER.findall(parsed.text))
+    if stated and len(asked) == 1 and re.match(r"(?:is|are|was)\b", parsed.text):
         # "is p58 the base part of the snap-fit": the answer says yes or no before it names the part
-        holds = any(u.number and u.number.lower() == asked[0] for st in eng.targets(parsed, product, answer)
-                    for u in st.usages if u.role == role)
-        answer.text = ("Yes. " if holds else "No. ") + answer.text
+        answer.text = ("Yes. " if asked <= holding else "No. ") + answer.text
 
 
 def part_role(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:

@@ -45,11 +45,17 @@ def _edits(word: str) -> set[str]:
     return deletes | swaps | replaces | inserts
 
 
+@lru_cache(maxsize=4)
+def _lexicon(vocab: frozenset[str]) -> tuple[frozenset[str], frozenset[str]]:
+    """Every known word and every known stem, for one knowledge base's vocabulary (built once, not per question)."""
+    lexicon = grammar_words() | vocab | ENGLISH
+    return lexicon, frozenset(stem(x) for x in lexicon)
+
+
 def correct(low: str, known: Iterable[str] = ()) -> str:
     """The lower-case question with each typo replaced by the one known word it is one edit from."""
-    vocab = set(known)
-    lexicon = grammar_words() | vocab | ENGLISH
-    stems = {stem(x) for x in lexicon}
+    vocab = known if isinstance(known, frozenset) else frozenset(known)
+    lexicon, stems = _lexicon(vocab)
 
     def fix(m: "re.Match[str]") -> str:
         w = m.group(0)

@@ -8,7 +8,7 @@ from assemplanner.knowledge import vocab as v
 from assemplanner.knowledge.qa.answer import Answer, Evidence
 from assemplanner.knowledge.qa.facts import Unanswerable
 from assemplanner.knowledge.qa.parse import Parsed
-from assemplanner.knowledge.qa.queries import node, PROCESS_QUERY
+from assemplanner.knowledge.qa.queries import END_STEPS_QUERY, node, PROCESS_QUERY, START_STEPS_QUERY
 from assemplanner.knowledge.qa.render import describe
 from assemplanner.knowledge.qa.text import cap, join
 
@@ -86,8 +86,6 @@ def process(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
 def boundary_steps(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     """"Which operations have no predecessor / can start straight away" (or nothing waits for): every such step,
     not the first in document order (a precedence graph can have several)."""
-    from assemplanner.knowledge.qa.queries import END_STEPS_QUERY, START_STEPS_QUERY
-
     product = eng.product(parsed, answer)
     start = parsed.intent == "start_steps"
     rows = [r for r in eng.select(answer, START_STEPS_QUERY if start else END_STEPS_QUERY, prod=node(product.iri))

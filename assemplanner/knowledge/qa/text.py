@@ -6,6 +6,9 @@ import re
 from typing import Optional
 
 
+# A part number as the documents write it ("p17", "p-204"), as a whole token.
+PART_NUMBER = re.compile(r"(?<![\w-])p-?\d{2,}(?![\w-])")
+
 STOP = {"the", "a", "an", "of", "for", "in", "on", "step", "operation", "process", "is", "done", "performed", "that", "which"}
 
 
