@@ -222,9 +222,7 @@ def test_yes_no_new_forms(plant, question, yes):
     "what parts does the painting of km4 need",  # no such step: not every part of km4
     "which tools are needed for welding on ek2",
     "why is the rotor inserted before the gear train on km4",
-    "can step 4 of km4 be done before step 2",
     "does km4 have times",  # about the document, not a feature of a step
-    "is the rotor inserted before the gear train is fitted on km4",  # order between two steps
     "what step is the last one that uses a general tool on km4",
     "how many steps take more than 30 s on km4",
     "what comes two steps after op 10 on km4",

@@ -13,7 +13,7 @@ import time
 from typing import Any, Optional
 
 from assemplanner.knowledge import vocab as v
-from assemplanner.knowledge.qa import features, grammar, locate, order, partinfo, parts, refusals, steps, times
+from assemplanner.knowledge.qa import features, grammar, locate, order, partinfo, parts, refusals, sequence, steps, times
 from assemplanner.knowledge.qa.answer import Answer, Evidence, QueryRun
 from assemplanner.knowledge.qa.facts import NoSuchNeighbour, OutlineStep, ProductRef, StepData, Unanswerable, Usage
 from assemplanner.knowledge.qa.names import content_words, find_step, match_operation, names_all
@@ -54,7 +54,7 @@ def _own_words(product: ProductRef) -> set[str]:
 
 
 HANDLERS: dict[str, Any] = {**refusals.HANDLERS, **steps.HANDLERS, **parts.HANDLERS, **times.HANDLERS, **features.HANDLERS,
-                            **partinfo.HANDLERS, **locate.HANDLERS}
+                            **partinfo.HANDLERS, **locate.HANDLERS, **sequence.HANDLERS}
 
 
 class QAEngine:
@@ -206,7 +206,7 @@ class QAEngine:
 
     def _boundary_question(self, parsed: Parsed) -> None:
         """"Which operations have no predecessor", "what can start straight away": the steps that wait for nothing."""
-        if parsed.intent in ("unsupported", "rejected", "ambiguous", "part_profile", "catalog", "count"):
+        if parsed.intent in ("unsupported", "rejected", "ambiguous", "part_profile", "catalog", "count", "order_check", "end_check"):
             return
         for intent in ("start_steps", "end_steps"):
             if grammar.cue(intent).search(parsed.text):

@@ -65,3 +65,53 @@ def mention_at(text: str, mention: str) -> int:
     blank = words_pattern().sub(lambda m: " " * len(m.group(0)), mention)
     m = re.search(r"\b(?!(?:and|or|the|a|an|to|of|then)\b)[a-z0-9]", blank)
     return at + (m.start() if m else 0)
+
+
+# ---------------------------------------------------------------------------- yes/no: two steps (qa/sequence.py)
+
+@lru_cache(maxsize=1)
+def check_tables() -> dict[str, "re.Pattern[str]"]:
+    t = grammar.tables()["sequence"]
+    return {k: re.compile(grammar.alternation(t[k])) for k in ("before", "after", "either", "possible", "direct", "confirm")}
+
+
+def check_word(low: str) -> Optional[re.Match]:
+    """The first order word of a yes/no question about two steps, or None."""
+    t = check_tables()
+    hits = [m for k in ("either", "before", "after") if (m := t[k].search(low))]
+    return min(hits, key=lambda m: m.start()) if hits else None
+
+
+def _yes_no_body(low: str) -> Optional[str]:
+    """The question after a confirm phrase ("is it correct that", "can you confirm") or a leading product
+    phrase ("on spa7, does ..."), when it asks yes or no; else None."""
+    t = check_tables()
+    if t["confirm"].match(low):
+        return t["confirm"].sub(" ", low, count=1).strip()
+    lead = r"^(?:on|for|in|at|with)\s+(?:the\s+)?[\w-]+{}\s*[,:-]?\s+"
+    second = r"\s+(?!(?:what|which|how|when|where|who|why)\b)[\w-]+"
+    for text in (low, re.sub(lead.format(""), "", low, count=1), re.sub(lead.format(second), "", low, count=1)):
+        if grammar.cue("yes_no").match(text):
+            return text
+    return low if t["either"].search(low) else None
+
+
+def asks_check(low: str) -> bool:
+    """A yes/no question (or "is A before or after B") about the order of two steps."""
+    body = _yes_no_body(low)
+    m = check_word(body) if body else None
+    if m is None:
+        return False
+    left, right = body[:m.start()], body[m.end():]
+    # a step on each side: by number or code, or content words
+    return all(re.search(r"[a-z]{3,}|\d", side) for side in (left, right))
+
+
+def asks_end(low: str) -> Optional[str]:
+    """'first' or 'last' when a yes/no question asks whether a step is the first or the last one
+    ("is it correct that volume calibration is the last thing done", "does work on idr2 start by fitting the glass")."""
+    body = _yes_no_body(low)
+    if not body or check_word(body) or not grammar.cue("end_check").search(body):
+        return None
+    ends = [e for e in ("first", "last") if grammar.has("slots", e, body)]
+    return ends[0] if len(ends) == 1 else None

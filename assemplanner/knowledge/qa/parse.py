@@ -14,7 +14,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
-from assemplanner.knowledge.qa import focus, grammar, spelling
+from assemplanner.knowledge.qa import focus, grammar, order, spelling
 from assemplanner.knowledge.qa.text import PART_NUMBER, canon
 
 ORDINALS = {
@@ -187,6 +187,12 @@ def parse(question: str, catalog: Catalog) -> Parsed:
         parsed.feature = asked
         return parsed
     named = {catalog.find(t.rstrip(".,;:")) for t in re.findall(r"[a-z0-9][a-z0-9._/-]*", low)} - {None}
+    if len(named) <= 1 and order.asks_check(low):
+        parsed.intent = "order_check"  # "is step 3 done before step 5", "does op 60 wait for op 40" (sequence.py)
+        return parsed
+    if len(named) <= 1 and (end := order.asks_end(low)):
+        parsed.intent, parsed.feature = "end_check", end  # "is it correct that calibration is the last thing done"
+        return parsed
     clash = _clash(low) or ("the question names two products" if len(named) > 1 else None)
     if clash:
         parsed.intent = "ambiguous"

@@ -42,6 +42,8 @@ PRED_QUERY = P + "SELECT ?g ?s ?x ?p ?o WHERE {\n  GRAPH ?g {\n    ?cur ap:prede
 SUCC_QUERY = P + "SELECT ?g ?s ?x ?p ?o WHERE {\n  GRAPH ?g {\n    ?s ap:predecessor ?cur ." + SUBGRAPH + "\n  }\n}"
 BEFORE_ALL_QUERY = P + "SELECT ?g ?s ?x ?p ?o WHERE {\n  GRAPH ?g {\n    ?cur ap:predecessor+ ?s ." + SUBGRAPH + "\n  }\n}"
 AFTER_ALL_QUERY = P + "SELECT ?g ?s ?x ?p ?o WHERE {\n  GRAPH ?g {\n    ?s ap:predecessor+ ?cur ." + SUBGRAPH + "\n  }\n}"
+# Every (step, direct predecessor) pair of a product: the graph a yes/no order question is read from (qa/sequence.py).
+ORDER_PAIRS_QUERY = P + """SELECT ?s ?pre WHERE { GRAPH ?g { ?prod ap:hasStep ?s . ?s ap:predecessor ?pre } }"""
 # Every step of a product with its subgraph: the vocabulary a step named in loose words is found in (qa/locate.py).
 PRODUCT_STEPS_QUERY = P + "SELECT ?g ?s ?x ?p ?o WHERE {\n  GRAPH ?g {\n    ?prod ap:hasStep ?s ." + SUBGRAPH + "\n  }\n}"
 
