@@ -49,13 +49,38 @@ def sentences(text: str) -> list[str]:
     return [s.strip() for s in _SENTENCE_END.split(text) if s and s.strip()]
 
 
+# A greeting or address before the message ("Dear colleague,", "Hi all -", "Good morning,").
+_GREETING = re.compile(r"^(?:(?:dear|hi|hello|hey|hallo|greetings|good\s+(?:morning|afternoon|evening|day))(?:\s+(?:all|team|everyone|"
+                       r"there|colleague|colleagues|folks|guys|[a-z]+))?\s*[,!:-]+\s*)")
+# An ask reported inside a sentence: "the incoming inspection asks what part p5116 is", "IT wants to know which tools".
+_REPORTED = re.compile(r"\b(?:asks?|asked|asking|wants?\s+to\s+know|would\s+like\s+to\s+know|needs?\s+to\s+know|wonders?|wondering)\s+"
+                       r"(?=(?:what|which|where|when|how|whether|if)\b)")
+# "that part", "this number": a demonstrative the context names (a part number or a name)
+_DEMONSTRATIVE = re.compile(r"\b(?:that|this)\s+(?:part(?:\s+number)?|number|item|component)\b")
+
+
+def _asking(parts: list[str]) -> list[str]:
+    """The sentences that ask, the ones a reader takes for the question first: ending with a question mark,
+    then starting like a question, then holding a question word ("I need to estimate how many ... ." is context)."""
+    asking = [s for s in parts if _ASKS.search(s)]
+    marked = [s for s in asking if s.rstrip().endswith("?")]
+    started = [s for s in asking if _QUESTION_START.match(s)]
+    return marked or started or asking
+
+
 def focus(low: str, names: Iterable[str] = ()) -> str:
     """The question part of a lower-case message, with a pronoun resolved from the dropped context."""
+    low = _GREETING.sub("", low)
     parts = sentences(low)
-    asking = [s for s in parts if _ASKS.search(s)]
+    asking = _asking(parts)
     if not asking:
         return low
     question = asking[0]
+    if len(parts) > 1 and not _CONTENT.search(re.sub(_FILLER, " ", question)):
+        # "... asks what part p5116 actually is. Could you tell me?": the ask is reported in another sentence
+        reported = [s for s in parts if s is not question and _REPORTED.search(s)]
+        if len(reported) == 1:
+            question = reported[0]
     if len(parts) > 1 and not _CONTENT.search(re.sub(_FILLER, " ", question)):
         # "I need the tooling for LGS4 at the cell. Give me the full list.": the ask holds nothing; the message is the question
         others = [s for s in parts if s is not question]
@@ -74,6 +99,8 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
             question = question.rstrip("?. ") + " for the direct ones"
         elif widened or re.search(r"\b(?:all|every|everything|to\s+the\s+end|indirect|indirectly|transitively|whole)\b", said):
             question = question.rstrip("?. ") + " for all steps"
+    if (m := _REPORTED.search(question)) and not _QUESTION_START.match(question):
+        question = question[m.end():]  # "the incoming inspection asks what part p5116 is": what part p5116 is
     question = _LEAD.sub("", question)
     if (m := _IF.match(question)) and not re.search(r"\d", m.group(1)) and not named_things(m.group(1), names):
         question = m.group(2)  # "if one person builds a whole speaker, how many seconds ...": the condition says nothing
@@ -85,7 +112,9 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
             k = starts[-1]
             context = [" ".join(pieces[:k])] + context
             question = " ".join(pieces[k:])
-    if context and _PRONOUN.search(question):
+    if context and _DEMONSTRATIVE.search(question) and len(numbers := named_things(" ".join(context), ())) == 1:
+        question = _DEMONSTRATIVE.sub(f"part {numbers[0]}", question, count=1)  # "... for p5106 ... . what is that part?"
+    elif context and _PRONOUN.search(question):
         named = named_things(" ".join(context), names) or _step_mentions(" ".join(context))
         if len(named) == 1:
             question = _PRONOUN.sub(named[0], question, count=1)
