@@ -175,6 +175,7 @@ class QAEngine:
             self._end_verb_names_step(parsed, answer)
             self._order_question(parsed, answer)
             self._step_asked(parsed)
+            self._whole_product(parsed, answer)
             self._named_step(parsed, answer)
             answer.intent = parsed.intent
             HANDLERS[parsed.intent](self, parsed, answer)
@@ -238,6 +239,32 @@ class QAEngine:
         "where do the bearings get pressed in") is a step to find by its loose words (locate.py)."""
         if parsed.intent == "unknown" and parsed.step is None and grammar.cue("asks_step").search(parsed.text):
             parsed.intent = "locate"
+
+    def _whole_product(self, parsed: Parsed, answer: Answer) -> None:
+        """"What tools does CRS7 need, from the first step to the last", "all the tools an operator would handle
+        during the build", "every part number on the dbk2 caliper": the parts or tools of the whole product. A
+        quantifier alone ("all", "every") yields to words that name a step ("all parts for the pressing", "step 3")."""
+        if parsed.intent not in ("parts", "tools") or (parsed.step is not None and re.search(r"\d", parsed.step.text)):
+            return
+        if grammar.cue("whole_product").search(parsed.text):
+            parsed.step = None
+            answer.notes.append("read as the whole product (every step)")
+            parsed.whole = True
+            return
+        if parsed.step is not None or not grammar.cue("every_item").search(parsed.text) or _ONE_STEP.search(parsed.text):
+            return
+        try:
+            product = self.product(parsed, answer)
+        except Unanswerable:
+            return
+        exclude = _own_words(product)
+        scope = set(grammar.tables()["product_scope"])
+        specific = [w for w in content_words(parsed.text, exclude) if w not in scope and stem(w) not in scope]
+        found, words = find_step(parsed.text, self.outline(product, answer), exclude)
+        named = found and len({canon(s.operation) for s in found}) == 1 and names_all(words, found[0])
+        if not named and not any(re.search(r"(?:ing|ion|ions|ment|ments)$", w) for w in specific):
+            answer.notes.append("read as the whole product: no words of the question name one of its steps")
+            parsed.whole = True
 
     def located(self, words: list[str], product: ProductRef, answer: Answer, text: str = "") -> Optional[StepData]:
         """The one step of the product the loose words name (locate.py), None; two alike are refused."""
@@ -321,7 +348,7 @@ class QAEngine:
         """
         if parsed.intent == "attribute":
             return self._attribute(parsed, answer)
-        if parsed.step is not None or parsed.intent not in _STEP_INTENTS:
+        if parsed.step is not None or parsed.intent not in _STEP_INTENTS or parsed.whole:
             return
         try:
             product = self.product(parsed, answer)

@@ -74,6 +74,7 @@ class Parsed:
     kind_filter: Optional[str] = None  # "which valves need ...": the family asked about
     counted: Optional[str] = None  # what a count question counts: steps | tools | parts
     span: Optional[tuple[str, int]] = None  # "the first three steps": ("first", 3), for the process intent
+    whole: bool = False  # the parts or tools of the whole product, whatever words the question holds (engine._whole_product)
     text: str = ""  # the normalised question, lower case, for resolving operation words against a product's steps
     message: str = ""  # the whole message, lower case, when the question was read out of a longer one (focus.py)
     notes: list[str] = field(default_factory=list)
