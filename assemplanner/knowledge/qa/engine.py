@@ -394,8 +394,12 @@ class QAEngine:
                 )
             return
         if len({canon(s.operation) for s in found}) > 1:
-            listed = join([f"step {s.index} ({s.operation})" for s in found])
-            raise Unanswerable(f"\"{' '.join(words)}\" could mean {listed} of {product.label}; say which step.")
+            # "where the motor wires get crimped": "motor" is in two operation names, but all the words fit one step
+            st = self.located(self.loose_words(parsed.text, product), product, answer, parsed.text) if specific else None
+            if st is None:
+                listed = join([f"step {s.index} ({s.operation})" for s in found])
+                raise Unanswerable(f"\"{' '.join(words)}\" could mean {listed} of {product.label}; say which step.")
+            found, words = [s for s in outline if s.index == st.index], specific
         if len(found) > 1:
             others = ", ".join(str(s.index) for s in found[1:])
             answer.notes.append(f'"{" ".join(words)}" matches steps {found[0].index}, {others}; the first is used')

@@ -57,6 +57,11 @@ _REPORTED = re.compile(r"\b(?:asks?|asked|asking|wants?\s+to\s+know|would\s+like
                        r"(?=(?:what|which|where|when|how|whether|if)\b)")
 # "that part", "this number": a demonstrative the context names (a part number or a name)
 _DEMONSTRATIVE = re.compile(r"\b(?:that|this)\s+(?:part(?:\s+number)?|number|item|component)\b")
+# "Which tool is used for that step?": the step a context sentence describes ("the station where the
+# O-ring goes onto the probe is being re-equipped")
+_THAT_STEP = re.compile(r"\b(?:that|this|the\s+same)\s+(?:step|station|operation|stage|point|workstation)\b")
+_WHERE_STEP = re.compile(r"\b(?:step|station|stage|operation|bit|point|place|workstation)\s+where\s+(.+?)"
+                         r"(?=\s+(?:is\s+being|are\s+being|has|have|had|keeps?|needs?|was|were|gets?\s+a)\b|\s*[,;.!?]|$)")
 
 
 def _asking(parts: list[str]) -> list[str]:
@@ -112,7 +117,9 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
             k = starts[-1]
             context = [" ".join(pieces[:k])] + context
             question = " ".join(pieces[k:])
-    if context and _DEMONSTRATIVE.search(question) and len(numbers := named_things(" ".join(context), ())) == 1:
+    if context and _THAT_STEP.search(question) and len(where := _WHERE_STEP.findall(" ".join(context))) == 1:
+        question = _THAT_STEP.sub(f"the step where {where[0]}", question, count=1)
+    elif context and _DEMONSTRATIVE.search(question) and len(numbers := named_things(" ".join(context), ())) == 1:
         question = _DEMONSTRATIVE.sub(f"part {numbers[0]}", question, count=1)  # "... for p5106 ... . what is that part?"
     elif context and _PRONOUN.search(question):
         named = named_things(" ".join(context), names) or _step_mentions(" ".join(context))
