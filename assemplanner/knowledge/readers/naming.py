@@ -9,9 +9,13 @@ process for"), with or without a kind and decoration (revisions, dates, parenthe
 
 Every place that names a product (a heading, a product column, a sheet, a file name) splits
 kind and ID with the same `split_name`, and IDs compare case-insensitively (`product_key`), so
-"bv40", "BV40" and "ball valve bv40" are one product. Where a line allows two readings (two ID
-tokens in one heading), the first is taken and the reading is recorded as a note that
-`kb validate` reports.
+"bv40", "BV40" and "ball valve bv40" are one product. Where a line holds two ID-shaped tokens, a
+token that names no product (a rating IP65 or DN25, a size 6x50, a document number WI-114) and a
+token written inside the kind ("Room CO2 sensor CRS7": words lead from it to the ID that ends the
+kind) give way to the other; a formula or a thread in the kind (CO2, H2O, M8) is no second reading,
+any other choice (two products, "Seal kit SK4 for hydraulic cylinder HC2") is recorded as a note
+that `kb validate` reports. A plain title line may carry a description after a dash ("Centrifuge
+rotor CTR9 - swing-out rotor, 6 x 50 ml"): only the name counts towards its length.
 """
 
 from __future__ import annotations
@@ -36,6 +40,13 @@ _REVISION_TOKEN = re.compile(r"^(?:rev|revision|ver)\.?\d[\w.]*$", re.IGNORECASE
 _PLACE_TOKEN = re.compile(r"^(?:line|station|cell|step|page|sheet|table|fig|figure|section|chapter)\d+$", re.IGNORECASE)
 # A document's own number ("WI-114", "SOP-0042", "DOC-7"): a product ID only when nothing else is one.
 _DOC_NUMBER = re.compile(r"^(?:wi|sop|doc|qp|ai|aa|pi|ws|ps|frm|form|dwg|drw|ecn|eco)-\d[\w.-]*$", re.IGNORECASE)
+# A size written as one token ("6x50", "10x20mm", "M8x20"): a product ID only when nothing else is one.
+_DIMENSION = re.compile(r"^(?:m)?\d+(?:[.,]\d+)?(?:x\d+(?:[.,]\d+)?)+(?:mm|cm|m|ml|l|in)?$", re.IGNORECASE)
+# A chemical formula or a metric thread inside a kind ("Room CO2 sensor", "H2O filter", "M8 hex bolt"): the
+# product's ID is another token when there is one. Formulas of two elements are matched in any case ("co2"),
+# one-element gases and threads only as written (O2, N2, M8), since 'n2' or 'm8' may well be a product's ID.
+_FORMULA = re.compile(r"^(?:co2|h2o|h2o2|nh3|ch4|c3h8|c4h10|so2|no2|n2o|sf6|h2s)$", re.IGNORECASE)
+_FORMULA_AS_WRITTEN = re.compile(r"^(?:O2|O3|N2|H2|M\d+(?:[.,]\d+)?)$")
 # A word before a token that makes it something else than a product ID ("step 10", "ISO 9001", "page 2").
 _NOT_BEFORE = {
     "step", "op", "operation", "page", "section", "chapter", "figure", "fig", "table", "appendix", "annex", "rev",
@@ -129,6 +140,17 @@ def is_id_token(token: str) -> bool:
     )
 
 
+def _no_product(token: str) -> bool:
+    """An ID-shaped token that names no product when another token does: a rating (IP65, DN25), a size
+    (6x50), a document number (WI-114)."""
+    return bool(_RATING.fullmatch(token) or _DOC_NUMBER.match(token) or _DIMENSION.match(token))
+
+
+def _formula(token: str) -> bool:
+    """A formula or a thread (CO2, H2O, M8): a word of a kind, not an ID, when another token is the ID."""
+    return bool(_FORMULA.match(token) or _FORMULA_AS_WRITTEN.match(token))
+
+
 def name_line(line: str, heading: bool = False) -> Optional[Name]:
     """The product (or product family) a document line names, or None.
 
@@ -183,8 +205,7 @@ def name_line(line: str, heading: bool = False) -> Optional[Name]:
     if m and len(s) > m.end():
         s, strong, allow_numeric = s[m.end():], True, True
     if not strong:
-        words = _strip_decoration(s).split()  # "Circuit breaker MCB6 (line 3, rev. 2)": the parentheses are no words
-        if (len(words) > MAX_TITLE_WORDS or re.search(r"[.,;!?]$", s) or re.search(r"[|\t:]", s)
+        if (not _title_length(s) or re.search(r"[.,;!?]$", s) or re.search(r"[|\t:]", s)
                 or re.match(r"^\d+\s*[.)]\s", s)):
             return None
     elif re.search(r"\.$", s) and not heading:
@@ -202,6 +223,34 @@ def name_line(line: str, heading: bool = False) -> Optional[Name]:
     if not strong and kind and len(kind.split()) > 5:
         return None
     return Name(pid, kind, title, strong, notes)
+
+
+def _title_length(s: str) -> bool:
+    """Whether a plain line is short enough for a title: the name, and a description after a dash.
+
+    The name (up to the piece that holds the ID) has at most MAX_TITLE_WORDS words, not counting
+    decoration ('Circuit breaker MCB6 (line 3, rev. 2)'); what follows a dash after it describes the
+    product ('Centrifuge rotor CTR9 - swing-out rotor, 6 x 50 ml', 'Orbital shaker OSP5 — 230 V, 4 kg
+    load') and may have as many again, if it names no other product and is no sentence.
+    """
+    bare = _strip_decoration(s)
+    words = bare.split()
+    if len(words) <= MAX_TITLE_WORDS:
+        return True
+    pieces = re.split(r"\s+[-–—]+\s+|\s*[–—]+\s*", bare)
+    for n, piece in enumerate(pieces):
+        tokens = [t.group(0) for t in _TOKEN.finditer(piece)]
+        if any(is_id_token(t) and not _no_product(t) for t in tokens):
+            name, rest = pieces[: n + 1], pieces[n + 1:]
+            break
+    else:
+        return False
+    described = " ".join(rest)
+    if not rest or len(" ".join(name).split()) > MAX_TITLE_WORDS or len(described.split()) > MAX_TITLE_WORDS:
+        return False
+    if re.search(r"[.!?]\s+\S", described):
+        return False
+    return not any(is_id_token(t.group(0)) and not _no_product(t.group(0)) for t in _TOKEN.finditer(described))
 
 
 def split_name(text: str) -> tuple[Optional[str], str]:
@@ -246,6 +295,9 @@ def name_from_label(text: str) -> Optional[tuple[Optional[str], str]]:
     return parsed[0], parsed[1]
 
 
+_AS_WRITTEN = re.compile(r"(?=[^\W_]*\d)(?=[^\W_]*[A-Z])[A-Z0-9]+(?:[./+-][A-Z0-9]+)*")
+
+
 def clean_kind(text: str) -> Optional[str]:
     """'Hydraulic Cylinders' -> 'hydraulic cylinders'; articles, markup and document words dropped.
 
@@ -261,7 +313,8 @@ def clean_kind(text: str) -> Optional[str]:
     prev = None
     while prev != t:
         prev, t = t, _KIND_EDGE.sub("", t).strip(" -/&")
-    t = t.lower()
+    # Lower-cased, but for a formula or a size written in capitals ('Room CO2 sensor' -> 'room CO2 sensor').
+    t = " ".join(w if _AS_WRITTEN.fullmatch(w) else w.lower() for w in t.split())
     if re.fullmatch(rf"(?:(?:{_DOC_WORDS}|assembly)\s*)+", t, re.IGNORECASE):
         return None
     return t or None
@@ -342,6 +395,29 @@ def _is_reference(before: list[str]) -> bool:
     return not is_word or lead in _REFERENCE_LEAD or lead in _NOT_BEFORE
 
 
+_KIND_WORDS = re.compile(r"\s+(?:[^\W\d_]+(?:[-'][^\W\d_]+)*\s+)*")
+
+
+def _in_kind(segments: list[str], found: list[tuple[int, re.Match]], i: int) -> bool:
+    """Whether ID token i is a word of a kind: in its segment, kind words lead from it to the next ID token.
+
+    'Room CO2 sensor CRS7', 'Room VOC2 sensor CRS7': the ID ends the kind, so the token before it is the
+    kind's. A formula or a thread needs no word between ('Hex bolt M8 HB8'); a word that leads a phrase does
+    ('Seal kit SK4 for hydraulic cylinder HC2' names two products).
+    """
+    k, m = found[i]
+    nxt = next((f for j, (seg, f) in enumerate(found) if j > i and seg == k), None)
+    if nxt is None:
+        return False
+    between = segments[k][m.end(): nxt.start()]
+    if not _KIND_WORDS.fullmatch(between):
+        return False
+    words = [w.lower() for w in between.split()]
+    if any(w in _REFERENCE_LEAD or w in _NOT_BEFORE for w in words):
+        return False
+    return bool(words) or _formula(m.group(0))
+
+
 def _parse_plain(text: str, allow_numeric: bool) -> Optional[tuple[Optional[str], str, list[str]]]:
     s = _strip_decoration(text)
     if not s:
@@ -363,9 +439,12 @@ def _parse_plain(text: str, allow_numeric: bool) -> Optional[tuple[Optional[str]
                 found.append((len(segments) - 1, tokens[-1]))
     if not found:
         return None
-    # 'IP65 relay RK2', 'SOP-0042 Ball valve bv40': the rating or the document number is not the product (stable otherwise).
-    found.sort(key=lambda f: bool(_RATING.fullmatch(f[1].group(0)) or _DOC_NUMBER.match(f[1].group(0))))
-    k, m = found[0]
+    # Which token is the ID (one rule for every layout): a token that names no product ('IP65 relay RK2',
+    # 'SOP-0042 Ball valve bv40', '6x50') and a token that is a word of the kind ('Room CO2 sensor CRS7') give
+    # way to one that is neither; otherwise the first is taken.
+    in_kind = [_in_kind(segments, found, i) for i in range(len(found))]
+    order = sorted(range(len(found)), key=lambda i: 2 if _no_product(found[i][1].group(0)) else int(in_kind[i]))
+    k, m = found[order[0]]
     pid = m.group(0)
     seg = segments[k]
     kind = clean_kind(seg[: m.start()])
@@ -379,8 +458,12 @@ def _parse_plain(text: str, allow_numeric: bool) -> Optional[tuple[Optional[str]
                 if kind:
                     break
     notes = []
-    others = list(dict.fromkeys(f.group(0) for _, f in found[1:] if product_key(f.group(0)) != product_key(pid)
-                                and not _RATING.fullmatch(f.group(0)) and not _DOC_NUMBER.match(f.group(0))))
+    # Noted: every other ID token, unless it names no product or is a formula or a thread written in the kind
+    # ('Room CO2 sensor CRS7' names one product; 'Room VOC2 sensor CRS7' may name VOC2).
+    others = list(dict.fromkeys(
+        f.group(0) for i, (_, f) in enumerate(found) if i != order[0] and product_key(f.group(0)) != product_key(pid)
+        and not _no_product(f.group(0)) and not (in_kind[i] and _formula(f.group(0)))
+    ))
     if others:
         notes.append(f"{text.strip()!r} names {pid} and {', '.join(others)}; read as product {pid}")
     return kind, pid, notes
