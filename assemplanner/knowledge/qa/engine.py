@@ -333,6 +333,10 @@ class QAEngine:
                 raise unread
             at = min((m.start() for w in named if (m := re.search(rf"\b{re.escape(w)}", text))), default=-1)
             anchor = StepRef("index", index, " ".join(named))
+            # the step's own words say no direction ("wiring the terminal block": block is no order word here)
+            op_words = canon(next(s.operation for s in self.outline(product, answer) if s.index == index)).split()
+            text = re.sub(r"[a-z0-9-]+", lambda m: " " * len(m.group(0)) if any(word_match(m.group(0), o) for o in op_words)
+                          else m.group(0), text)
         direction = order.direction(text, at if at >= 0 else None)
         if direction is None:
             raise unread

@@ -43,6 +43,9 @@ _ASK_START = r"(?:could|can|would|what|which|how|where|when|is|are|do|does|tell|
 _LEAD = re.compile(r"^(?:for|at|on|in)\s+(?:the|our|a|this|that)\s+[^,]{1,40}?(?:station|trolley|cell|line|bench|card|sheet|list|audit|kit)\s*,\s*(?=" + _ASK_START + ")")
 _IF = re.compile(r"^if\s+([^,]+),\s*(" + _ASK_START + ".*)$")
 _PRONOUN = re.compile(r"\b(?:it|them|they|those|these)\b")
+# "what is it", "what are they, including the indirect steps": an ask that only points back at a topic
+_WHAT_IS_IT = re.compile(r"(?:what|which)\s+(?:is|are)\s+(?:it|they|them|that|those)\s*,?\s*((?:including|incl\.?|i\.e\.|all|not\s+(?:just|only)|"
+                         r"directly|indirectly|only|just)\b[^?!]*)?[?.!]*")
 
 
 def sentences(text: str) -> list[str]:
@@ -109,6 +112,10 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
     question = _LEAD.sub("", question)
     if (m := _IF.match(question)) and not re.search(r"\d", m.group(1)) and not named_things(m.group(1), names):
         question = m.group(2)  # "if one person builds a whole speaker, how many seconds ...": the condition says nothing
+    if ((m := _TOPIC.match(question)) and re.match(r"(?:everything|all|every|which|what)\b", m.group(1))
+            and (tail := _WHAT_IS_IT.fullmatch(m.group(2).strip()))):
+        # "everything that has to be finished before X - what is it(, including the indirect steps)?": the topic is the question
+        return (m.group(1) + (" " + tail.group(1) if tail.group(1) else "")).strip()
     pieces = _CLAUSE.split(question)
     if len(pieces) > 1:
         # The last clause that starts like a question is the question; what stands before it is context.
@@ -125,9 +132,6 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
         named = named_things(" ".join(context), names) or _step_mentions(" ".join(context))
         if len(named) == 1:
             question = _PRONOUN.sub(named[0], question, count=1)
-    elif (m := _TOPIC.match(question)) and re.match(r"(?:everything|all|every|which|what)\b", m.group(1)) and re.fullmatch(
-            r"(?:what|which)\s+(?:is|are)\s+(?:it|they|them|that|those)\s*[?.!]*", m.group(2).strip()):
-        question = m.group(1)  # "everything that has to be finished before X - what is it?": the topic is the question
     elif ((m := _TOPIC.match(question)) and not _CONTEXT.search(m.group(1)) and _THING.search(m.group(2))
           and not re.fullmatch(r"[a-z]+-?\d+[a-z0-9]*", m.group(1).strip())  # "bsd7: ... before them": them are no product
           and not re.match(r"(?:on|in|at|for|with|from|to|by|of|during)\b", m.group(1))):
