@@ -48,6 +48,16 @@ _PENULTIMATE = re.compile(r"\b(?:before|next\s+to)\s+(?:the\s+)?(?:last|final)\b
 _ORDER_WORDS = re.compile(r"\b(?:predecessors?|preceding|precedes?|successors?|follows?|following|feeds?|feeding|blocks?|blocked|held|(?:leads?|leading)(?=\s+(?:up\s+)?(?:to|into))|"
                           r"depends?|depending|downstream|upstream|prerequisites?|before|after|next|previous|prior)\b")
 
+def _continued(phrase: str, text: str) -> Optional[str]:
+    """A step mention that ends in a verb ("putting", "the parts get dipped") with the words after it in the
+    question, up to a comma or an appended reach ("for the direct ones"); None when it does not end in a verb."""
+    at = text.find(phrase)
+    if at < 0 or not re.search(r"(?:^|\s)(?:[a-z]+(?:ing|ed)|put|get|set)$", phrase):
+        return None
+    rest = re.split(r"[,;?]|\s+-\s+|\bfor\s+(?:the\s+direct\s+ones|all\s+steps)\b", text[at + len(phrase):])[0]
+    return (phrase + rest).strip() if rest.strip() else None
+
+
 def _own_words(product: ProductRef) -> set[str]:
     """The words that name the product itself (its ID and kind): they name none of its steps."""
     return set(canon(product.kind).split()) | {product.id.lower()}
@@ -574,6 +584,12 @@ class QAEngine:
             matches = match_operation(ref.value, outline) or self._step_using(ref.value, product, answer)
             if not matches and (st := self.located(self.loose_words(ref.value, product), product, answer, parsed.text)):
                 matches = [s for s in outline if s.index == st.index]  # "after the thrust washer is seated"
+            if not matches and (longer := _continued(ref.value, parsed.text)):
+                # "before putting in the tpa insulator", "after the parts get dipped in electronic oil": the words
+                # after the verb, which the grammar took for a place, name the step
+                matches = match_operation(longer, outline)
+                if not matches and (st := self.located(self.loose_words(longer, product), product, answer, parsed.text)):
+                    matches = [s for s in outline if s.index == st.index]
             if not matches:
                 raise Unanswerable(f"No step of {product.label} is called or described as \"{ref.value}\".")
             if len({canon(s.operation) for s in matches}) > 1:
