@@ -66,6 +66,12 @@ def words(section: str, name: str) -> str:
 
 
 @lru_cache(maxsize=1)
+def joining_verbs() -> frozenset[str]:
+    """Plain joining verbs (the first verb_synonyms group: fit, mount, install, put, ...): any step's verb."""
+    return frozenset(tables()["verb_synonyms"]["groups"][0])
+
+
+@lru_cache(maxsize=1)
 def generic() -> frozenset[str]:
     return frozenset(tables()["generic"])
 

@@ -88,9 +88,9 @@ def find_step(text: str, outline: list[OutlineStep], exclude: set[str] = frozens
         # Grammar words count here: "install the spring assembly" names "Install spring assembly", not "Install spring seat".
         said = canon(text).split()
         full = [(k, s, h) for k, s, h in top
-                if all(any(word_match(q, o) for q in said) for o in canon(s.operation).split() if o not in STOP)]
+                if all(any(word_match(q, o) for q in said) for o in _object_words(s.operation))]
         if len({canon(s.operation) for _, s, _ in full}) == 1:
-            top = full
+            return [s for _, s, _ in full], top[0][2]  # named completely, grammar words included
     if len({canon(s.operation) for _, s, _ in top}) == 1 and top[0][0][1] < 0.5:
         # One word of a long name ("cylinder" of "Clean cylinder tube") names no step, unless it is
         # the operation's own verb and no other step has that verb ("the calibration": "Calibrate idle stop").
@@ -99,6 +99,15 @@ def find_step(text: str, outline: list[OutlineStep], exclude: set[str] = frozens
         if not (verb in top[0][2] and len({canon(s.operation) for s in same}) == 1 and len(verb) >= 4):
             return [], asked
     return [s for _, s, _ in top], top[0][2]
+
+
+def _object_words(operation: str) -> list[str]:
+    """The operation's words without a plain joining verb first ("Install spring assembly": spring, assembly):
+    "we put the spring assembly" names it as well as "install the spring assembly" does."""
+    from assemplanner.knowledge.qa.grammar import joining_verbs
+
+    words = [o for o in canon(operation).split() if o not in STOP]
+    return words[1:] if len(words) > 2 and words[0] in joining_verbs() else words  # "Insert coil" keeps its verb
 
 
 def names_all(words: list[str], step: OutlineStep) -> bool:
