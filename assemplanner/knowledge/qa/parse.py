@@ -574,7 +574,7 @@ def _base_ref(text: str) -> Optional[_Base]:
     # against the product's outline by the engine.
     m = re.search(
         r"\b(after|before|following|preceding|prior\s+to|follows?|precedes?|succeeds?|downstream\s+(?:of|from)|upstream\s+(?:of|from)"
-        r"|(?:depends?|depending|waits?|waiting|rel(?:y|ies|ying))\s+(?:on|upon|for))\s+(?:the\s+|a\s+|an\s+)?(.+?)"
+        r"|(?:depends?|depending|rel(?:y|ies|ying))\s+(?:on|upon|for)|(?:waits?|waiting)\s+(?:on|upon|for|until|till))\s+(?:the\s+|a\s+|an\s+)?(.+?)"
         r"(?:\s+(?:step|operation|process))?(?:\s+(?:of|for|in|on)\s+.*)?$",
         text,
     )
