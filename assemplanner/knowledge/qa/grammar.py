@@ -107,6 +107,12 @@ def unsupported(low: str) -> Optional[str]:
         w = words_re.search(m.group(1))
         if w:
             return w.group(0)
+    # a bare noun phrase asked ("brake block material for tbu3?"): its head noun, before "for/of/on"
+    m = re.match(r"^(?:the\s+)?((?:[\w-]+\s+){0,3}?[\w-]+)\s+(?:for|of|on|in)\s+(?:the\s+)?[\w-]+\s*$", low)
+    if m and not re.match(r"(?:what|which|how|who|where|when|why|is|are|does|do|can|list|give|show|name|tell)\b", m.group(1)):
+        w = next((w for w in words_re.finditer(m.group(1)) if w.end() == len(m.group(1))), None)
+        if w:
+            return w.group(0)
     return None
 
 
