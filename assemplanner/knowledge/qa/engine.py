@@ -241,8 +241,15 @@ class QAEngine:
         verb = ref.text.split()[0]
         if (found and len({canon(s.operation) for s in found}) == 1 and names_all(words, found[0])
                 and len(words) >= 2 and word_match(verb, canon(found[0].operation).split()[0])):
-            parsed.step = StepRef("index", found[0].index, " ".join(words), ref.relation)
-            answer.notes.append(f"\"{ref.text}\" names step {found[0].index} ({found[0].operation}), not the end of the process")
+            index = found[0].index
+        elif (len(loose := self.loose_words(parsed.text, product)) >= 3
+              and (st := self.located(loose, product, answer, parsed.text))):
+            index, words = st.index, loose  # "closing the cable exit": Seal cable exit, whose words are all there
+        else:
+            return
+        step = next(s for s in self.outline(product, answer) if s.index == index)
+        parsed.step = StepRef("index", index, " ".join(words), ref.relation)
+        answer.notes.append(f"\"{ref.text}\" names step {index} ({step.operation}), not the end of the process")
 
     def _step_asked(self, parsed: Parsed) -> None:
         """A question the grammar did not read that asks which step ("which step puts the nozzle on",

@@ -74,7 +74,8 @@ def _groups() -> list[list[str]]:
 def _synonyms(word: str) -> tuple[bool, tuple[str, ...]]:
     """(whether the word is a plain joining verb, the other verbs of its groups)."""
     # the verb itself in its forms ("pulled" is "pull"), not a longer word it begins ("pulley")
-    groups = [g for g in _groups() if any(stem(word) == stem(v) or word == v for v in g)]
+    base = stem(word)
+    groups = [g for g in _groups() if any(base in (stem(v), stem(v).rstrip("e")) or word == v for v in g)]  # "closing": close
     joining = bool(groups) and groups[0] is _groups()[0]
     return joining, tuple(v for g in groups for v in g if stem(v) != stem(word))
 
