@@ -186,6 +186,7 @@ class QAEngine:
             self._order_question(parsed, answer)
             self._step_asked(parsed)
             self._whole_product(parsed, answer)
+            self._timed_step(parsed, answer)
             self._named_step(parsed, answer)
             answer.intent = parsed.intent
             HANDLERS[parsed.intent](self, parsed, answer)
@@ -282,6 +283,25 @@ class QAEngine:
         if not named and not any(re.search(r"(?:ing|ion|ions|ment|ments)$", w) for w in specific):
             answer.notes.append("read as the whole product: no words of the question name one of its steps")
             parsed.whole = True
+
+    def _timed_step(self, parsed: Parsed, answer: Answer) -> None:
+        """"Cycle time for bolting the cyl cover": a total-time question whose words name one step asks for that step's time."""
+        if parsed.intent != "total_time" or parsed.step is not None:
+            return
+        try:
+            product = self.product(parsed, answer)
+        except Unanswerable:
+            return
+        outline = self.outline(product, answer)
+        found, words = find_step(parsed.text, outline, _own_words(product))
+        if not (found and len({canon(s.operation) for s in found}) == 1 and names_all(words, found[0])):
+            loose = self.loose_words(parsed.text, product)
+            st = self.located(loose, product, answer, parsed.text) if len(loose) >= 2 else None
+            if st is None:
+                return
+            found, words = [s for s in outline if s.index == st.index], loose
+        parsed.intent, parsed.step = "duration", StepRef("index", found[0].index, " ".join(words))
+        answer.notes.append(f"the time of step {found[0].index} ({found[0].operation}), which the question names")
 
     def located(self, words: list[str], product: ProductRef, answer: Answer, text: str = "") -> Optional[StepData]:
         """The one step of the product the loose words name (locate.py), None; two alike are refused."""
