@@ -748,6 +748,8 @@ def _yesno_subject(low: str, parsed: Parsed, catalog: Catalog) -> Optional[str]:
         return None
     kind = catalog.products.get(parsed.product or "", "")
     subject = m.group(1).strip()
+    if re.fullmatch(r"(?:any|some|one|either)\s+(?:of\s+)?(?:the\s+|its\s+)?(?:steps?|operations?|ops?|tasks?|stations?)", subject):
+        return None  # "does any operation on osp5 require the seal press": the whole product
     return subject if content_words(subject, set(kind.lower().split())) else None
 
 
