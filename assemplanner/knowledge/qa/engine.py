@@ -543,6 +543,16 @@ class QAEngine:
             found, words = find_step(text, self.outline(ref, answer), {pid.lower()})
             if found and len({canon(s.operation) for s in found}) == 1 and names_all(words, found[0]):
                 owners[pid] = found[0].operation
+        if not owners:
+            # "time for pressing the guide bushing into the valve body": every word fits one step of one product
+            for pid, ref in self.catalog().items():
+                words = self.loose_words(text, ref)
+                try:
+                    found_step = locate.locate(words, self.step_profiles(ref, answer), text) if words else None
+                except locate.Tie:
+                    found_step = None
+                if found_step is not None:
+                    owners[pid] = found_step.step.operation
         if len(owners) == 1:
             pid, op = next(iter(owners.items()))
             answer.notes.append(f"the question names no product; only {pid} has a step \"{op}\"")
