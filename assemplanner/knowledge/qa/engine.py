@@ -543,8 +543,9 @@ class QAEngine:
             found, words = find_step(text, self.outline(ref, answer), {pid.lower()})
             if found and len({canon(s.operation) for s in found}) == 1 and names_all(words, found[0]):
                 owners[pid] = found[0].operation
-        if not owners:
+        if not owners and parsed.intent in ("duration", "step"):
             # "time for pressing the guide bushing into the valve body": every word fits one step of one product
+            # (not for parts or tools: "which tools does the kettle body need" names a part, not a step)
             for pid, ref in self.catalog().items():
                 words = self.loose_words(text, ref)
                 try:
