@@ -90,7 +90,9 @@ def _yes_no_body(low: str) -> Optional[str]:
         return t["confirm"].sub(" ", low, count=1).strip()
     lead = r"^(?:on|for|in|at|with)\s+(?:the\s+)?[\w-]+{}\s*[,:-]?\s+"
     second = r"\s+(?!(?:what|which|how|when|where|who|why)\b)[\w-]+"
-    for text in (low, re.sub(lead.format(""), "", low, count=1), re.sub(lead.format(second), "", low, count=1)):
+    topic = r"^[\w-]+\s*[,:-]\s+"  # "sdc4 - can the depth wheel go on before ..."
+    for text in (low, re.sub(lead.format(""), "", low, count=1), re.sub(lead.format(second), "", low, count=1),
+                 re.sub(topic, "", low, count=1)):
         if grammar.cue("yes_no").match(text):
             return text
     return low if t["either"].search(low) else None
@@ -100,8 +102,8 @@ def asks_check(low: str) -> bool:
     """A yes/no question (or "is A before or after B") about the order of two steps."""
     body = _yes_no_body(low)
     m = check_word(body) if body else None
-    if m is None:
-        return False
+    if m is None or re.match(r"(?:is|are)\s+there\b", body):
+        return False  # "is there anything left to do after the air blow": the steps after it
     left, right = body[:m.start()], body[m.end():]
     # a step on each side: by number or code, or content words
     return all(re.search(r"[a-z]{3,}|\d", side) for side in (left, right))

@@ -352,7 +352,7 @@ def _clash(low: str) -> Optional[str]:
         return "the question asks for the first or last step that meets a condition"
     if re.search(rf"\b(?:{_CARD}|\d+)\s+(?:steps?|operations?|tasks?|ops?)\s+(?:after|before|later|earlier|on|back|ahead)\b", low):
         return "the question counts steps away from another step"  # "two steps after op 10"
-    if _YESNO.match(low) and re.search(r"\b(?:before|after|prior\s+to|earlier\s+than|later\s+than|ahead\s+of)\b", low):
+    if _YESNO.match(low) and not re.match(r"(?:is|are)\s+there\b", low) and re.search(r"\b(?:before|after|prior\s+to|earlier\s+than|later\s+than|ahead\s+of)\b", low):
         return "the question asks whether one step comes before another"  # "is the impeller pressed before the gasket"
     if re.search(r"\b(?:before\s+and\s+after|after\s+and\s+before)\b", low):
         return "the question asks both for the steps before and after"
