@@ -74,6 +74,7 @@ class Parsed:
     kind_filter: Optional[str] = None  # "which valves need ...": the family asked about
     counted: Optional[str] = None  # what a count question counts: steps | tools | parts
     span: Optional[tuple[str, int]] = None  # "the first three steps": ("first", 3), for the process intent
+    without_tooling: bool = False  # "the parts, not the inspection tooling": tooling parts left out of a parts list
     whole: bool = False  # the parts or tools of the whole product, whatever words the question holds (engine._whole_product)
     text: str = ""  # the normalised question, lower case, for resolving operation words against a product's steps
     message: str = ""  # the whole message, lower case, when the question was read out of a longer one (focus.py)
@@ -168,12 +169,15 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     q = normalise(question)
     asked = spelling.correct(focus.focus(q.lower(), catalog.names or ()), catalog.vocabulary())
     low = grammar.rewrite(asked.rstrip(" ?.!")).rstrip(" ?.!,")
+    # "cm2 part numbers, not the inspection tooling", "(leave out the check tooling)": parts without tooling parts
+    without = _WITHOUT_TOOLING.search(q.lower())  # in a clarification too ("cm2 part numbers? not the inspection tooling")
+    low = _WITHOUT_TOOLING.sub(" ", low).strip(" ,;-") if without else low
     if not low:
         return Parsed(question, "unknown", notes=["empty question"])
     if _INJECTION.search(q):
         return Parsed(question, "rejected", notes=["the text looks like a SPARQL query or update, not a question"])
 
-    parsed = Parsed(question, "unknown", text=low, message=q.lower())
+    parsed = Parsed(question, "unknown", text=low, message=q.lower(), without_tooling=bool(without))
     if asked != q.lower():
         parsed.notes.append(f"read as: {low}")
     _find_product(low, catalog, parsed)
@@ -622,6 +626,9 @@ _PART_ROLE = re.compile(
 # "Which step uses the electric screwdriver in cm13?", "When is laser marking done in cm5?"
 _WHICH_STEP = grammar.cue("which_step")
 # "How many positioning springs are installed in step 2?"
+_WITHOUT_TOOLING = re.compile(
+    r"[,(;-]?\s*\(?\b(?:not|no|without|excluding|except(?:\s+for)?|leave\s+out|leaving\s+out|minus|not\s+counting|but\s+not)\s+"
+    r"(?:any\s+|the\s+)?(?:inspection\s+|check\s+|test\s+|claw\s+check\s+)?(?:tooling|fixtures?|jigs?)(?:\s+parts?)?\)?")
 _QUANTITY = re.compile(r"\bhow\s+many\s+(?:of\s+(?:the\s+)?)?(?!(?:work\s+steps|process\s+steps|assembly\s+steps|steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types)\b)"
                        r"([a-z][a-z0-9 -]*?)\s+(?:are|is|get|gets|do|does|did|will|go|goes|fit|fits|come|comes|hold|holds|secure|secures|per|in\s+total|total|needed|used|required)\b")
 # "Where is part p617 used in hc2?", "Where does the packing tool go?"

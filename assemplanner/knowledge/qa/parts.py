@@ -21,11 +21,12 @@ if TYPE_CHECKING:
 def parts(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     product = eng.product(parsed, answer)
     if parsed.step is None:
-        return product_parts(eng, product, answer)
+        return product_parts(eng, product, answer, without_tooling=parsed.without_tooling)
     sentences = []
     for st in eng.targets(parsed, product, answer):
         head = cap(step_head(st, product))
-        parts = [with_role(u) for u in st.usages if not (u.previous and not u.role)]
+        parts = [with_role(u) for u in st.usages if not (u.previous and not u.role)
+                 and not (parsed.without_tooling and u.role == "tooling")]
         if not parts and not st.tools:
             sentences.append(f"{head} names no parts or tools.")
             continue
@@ -36,7 +37,7 @@ def parts(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     answer.answerable = True
 
 
-def product_parts(eng: "QAEngine", product: ProductRef, answer: Answer) -> None:
+def product_parts(eng: "QAEngine", product: ProductRef, answer: Answer, without_tooling: bool = False) -> None:
     rows = eng.select(answer, PROCESS_QUERY, prod=node(product.iri))
     numbers: dict[str, list[int]] = {}
     for row in rows:
@@ -46,15 +47,25 @@ def product_parts(eng: "QAEngine", product: ProductRef, answer: Answer) -> None:
         raise Unanswerable(f"The document of {product.label} gives no part numbers.")
     # each number with the name its first step gives it ("p2407 sensor chamber (step 5)")
     names = {}
+    roles: dict[str, set] = {}
     for st in eng.step_profiles(product, answer):
         for u in st.usages:
             if u.number and u.name and u.name.lower() != u.number.lower():
                 names.setdefault(u.number, u.name)
+            if u.number:
+                roles.setdefault(u.number, set()).add(u.role)
+    left_out = []
+    if without_tooling:
+        # a number used only as tooling is no part of the product ("not the inspection tooling")
+        left_out = sorted((pn for pn in numbers if roles.get(pn) == {"tooling"}), key=natural)
+        numbers = {pn: idx for pn, idx in numbers.items() if pn not in left_out}
     listed = [
         f"{pn}{' ' + names[pn] if pn in names else ''} (step{'s' if len(set(idx)) > 1 else ''} {', '.join(str(i) for i in sorted(set(idx)))})"
         for pn, idx in sorted(numbers.items(), key=lambda kv: natural(kv[0]))
     ]
     answer.text = f"{cap(product.label)} uses {len(numbers)} numbered parts: {join(listed)}."
+    if left_out:
+        answer.text += f" Left out as tooling: {len(left_out)} part number{'s' if len(left_out) != 1 else ''}."
     answer.answerable = True
 
 
