@@ -124,14 +124,22 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
             k = starts[-1]
             context = [" ".join(pieces[:k])] + context
             question = " ".join(pieces[k:])
-    if context and _THAT_STEP.search(question) and len(where := _WHERE_STEP.findall(" ".join(context))) == 1:
+    named = (named_things(" ".join(context), names) or _step_mentions(" ".join(context))) if context else []
+    where = _WHERE_STEP.findall(" ".join(context)) if context else []
+    if context and _THAT_STEP.search(question) and len(where) == 1:
         question = _THAT_STEP.sub(f"the step where {where[0]}", question, count=1)
     elif context and _DEMONSTRATIVE.search(question) and len(numbers := named_things(" ".join(context), ())) == 1:
         question = _DEMONSTRATIVE.sub(f"part {numbers[0]}", question, count=1)  # "... for p5106 ... . what is that part?"
-    elif context and _PRONOUN.search(question):
-        named = named_things(" ".join(context), names) or _step_mentions(" ".join(context))
-        if len(named) == 1:
-            question = _PRONOUN.sub(named[0], question, count=1)
+    elif context and _PRONOUN.search(question) and len(named) == 1:
+        question = _PRONOUN.sub(named[0], question, count=1)
+    elif (len(where) == 1 and re.fullmatch(r"(?:[\w-]+(?:\s+[\w-]+){0,2}\s*[:,-]\s*)?(?:the\s+)?(?:bit|step|station|stage|point|part)\s+where\s+.+",
+                                           context[0].strip())
+          and not re.search(r"\b(?:step|operation|op)\s*\d", question)):
+        # "DBH5: the bit where grease is pumped into the bush - which parts are used?": the topic is a step
+        if _PRONOUN.search(question):
+            question = _PRONOUN.sub(f"the step where {where[0]}", question, count=1)  # "which tool is specified for it"
+        else:
+            question = question.rstrip("?.! ") + f" in the step where {where[0]}"
     elif ((m := _TOPIC.match(question)) and not _CONTEXT.search(m.group(1)) and _THING.search(m.group(2))
           and not re.fullmatch(r"[a-z]+-?\d+[a-z0-9]*", m.group(1).strip())  # "bsd7: ... before them": them are no product
           and not re.match(r"(?:on|in|at|for|with|from|to|by|of|during)\b", m.group(1))):
