@@ -289,7 +289,7 @@ def parse(question: str, catalog: Catalog) -> Parsed:
         parsed.intent = "tools"
     elif parsed.step is not None:
         parsed.intent = "step"
-    elif parsed.product and re.search(r"\b(?:next|after|follows?|following|before|previous|preceding|precedes?)\b", low):
+    elif parsed.product and re.search(r"\b(?:next|after|follows?|following|before|previous|preceding|precedes?|predecessors?|prerequisites?|successors?)\b", low):
         parsed.intent = "step"
         parsed.notes.append("a step to start from is missing")
     elif parsed.product and grammar.has("intents", "describe_step", low) and not _PROCESS.search(low):
