@@ -283,6 +283,10 @@ def parse(question: str, catalog: Catalog) -> Parsed:
         parsed.intent = "tools"  # "what tooling does vp3 require": every tool and fixture of the product
     elif parsed.role and (parsed.step is not None or parsed.product):
         parsed.intent = "role"
+    elif (parsed.step is None and not _TOOL_WORD.search(low) and not _PART_WORD.search(low)
+          and re.search(r"\bwhat\s+(?:do|does|will|would)\s+(?:i|you|we|they|an?\s+operator)\s+need\b|\bwhat\s+(?:is|are)\s+(?:needed|required)\b", low)
+          and re.search(r"\b(?:put\s+together|assemble|assembling|build|building|make|making|on\s+the\s+bench|at\s+the\s+(?:bench|station))\b", low)):
+        parsed.intent = "needs"  # "what do I need on the bench to put together an ECC3": its tools and parts
     elif _PARTS.search(low) and not (_TOOL_WORD.search(low) and not _PART_WORD.search(low)):
         parsed.intent = "parts"
     elif _TOOLS.search(low):

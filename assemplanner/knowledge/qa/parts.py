@@ -265,4 +265,18 @@ def product_tools(eng: "QAEngine", product: ProductRef, answer: Answer) -> None:
     answer.answerable = True
 
 
-HANDLERS = {"parts": parts, "tools": tools, "role": role, "part_role": part_role, "quantity": quantity}
+def needs(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
+    """"What do I need on the bench to put together an ECC3": its tools and its parts, both."""
+    product = eng.product(parsed, answer)
+    said = []
+    for listing in (product_tools, product_parts):
+        try:
+            listing(eng, product, answer)
+            said.append(answer.text)
+        except Unanswerable as exc:
+            said.append(exc.text)
+    answer.text = " ".join(said)
+    answer.answerable = True
+
+
+HANDLERS = {"parts": parts, "tools": tools, "role": role, "part_role": part_role, "quantity": quantity, "needs": needs}
