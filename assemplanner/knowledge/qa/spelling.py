@@ -63,6 +63,8 @@ def correct(low: str, known: Iterable[str] = ()) -> str:
             return w
         # A typo drops, swaps or mistypes a letter, and rarely the first: "around" is no typo of "round".
         near = {x for x in _edits(w) & lexicon if len(x) >= len(w) and x[0] == w[0]}
+        # a letter mistyped (same length) only into a knowledge-base or core word: "wound" is no "would"
+        near = {x for x in near if len(x) > len(w) or x in vocab or x in CORE or sorted(x) == sorted(w)}
         if len(w) == 4:
             near &= CORE
         if len(near) > 1:
