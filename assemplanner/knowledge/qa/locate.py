@@ -97,7 +97,7 @@ def _modifier(word: str, following: str, text: str) -> bool:
 def _score(words: list[str], st: StepData, types: dict[str, str], text: str) -> Optional[tuple[float, list[str]]]:
     """(score, the words it matched by name) when every word is accounted for by the step, else None."""
     fields = _fields(st)
-    total, named, strong, loose, by_synonym = 0.0, [], False, [], False
+    total, named, strong, loose, by_synonym, alone = 0.0, [], False, [], False, True
     op_words = fields[0][1]  # the operation's words (_fields puts them first)
     op_head = op_words[-1:]
     for i, w in enumerate(words):
@@ -119,6 +119,7 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str) -> 
         elif synonyms and any(word_match(v, o) for v in synonyms for o in op_words):
             total += SYNONYM_WEIGHT
             by_synonym = True
+            alone = alone and not joining
         elif t != JOINING and not joining:
             loose.append(i)
     # One unaccounted word may modify the name that follows it ("pressure relief valve" for the relief valve),
@@ -131,6 +132,8 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str) -> 
     # "which step does the pressure check" for "Leak and stroke test: pressurise the valve": the operation's verb
     # by a synonym, and what it works on by the step's words
     strong = strong or (by_synonym and bool(named) and not loose)
+    # "where the software goes on" for "Flash firmware": a short operation named by a synonym alone
+    strong = strong or (by_synonym and alone and not loose and len(op_words) <= 2 and len(words) <= 2)
     return (total, named) if strong else None
 
 
