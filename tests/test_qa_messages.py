@@ -1,0 +1,106 @@
+"""Questions in the words of e-mails, phone notes and tickets, on documents the test writes: the question inside
+a message (greeting, reported ask, "that step"), the whole product's tools or parts, parts without tooling,
+quantities, spoken fillers, a step whose time is asked as a cycle time, a product found from its step's words,
+and the refusals that must stay refusals (qa/focus.py, engine.py, parts.py, grammar.json)."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+
+from assemplanner.knowledge.ingest import ingest_paths
+from assemplanner.knowledge.qa import QAEngine
+from assemplanner.knowledge.store import LocalKnowledgeBase
+
+_HUMIDISTAT = """# Duct humidistat HS4
+
+| Op | Operation | Description | Tool | Parts | Time | After |
+|----|-----------|-------------|------|-------|------|-------|
+| 10 | Load housing base | Place the housing base in the nest. | housing nest | 1 housing base p9201 (base) | 15 | |
+| 20 | Insert sensing element | Fit the humidity element into the probe tube. | element gripper | 1 humidity element p9202 | 50 | 10 |
+| 30 | Seal probe tube | Press the O-ring seal onto the probe tube. | seal press | 1 O-ring seal p9203 | 25 | 20 |
+| 40 | Mount setpoint dial | Push the setpoint dial onto its shaft. | dial press | 1 setpoint dial p9204 | 30 | 10 |
+| 50 | Solder element leads | Solder the element leads to the circuit board. | soldering iron | 1 circuit board p9205 | 70 | 30, 40 |
+| 60 | Bolt cylinder cover | Put the cylinder cover on and tighten the four bolts crosswise. | torque wrench | 1 cylinder cover p9206; 4 M6 bolts p9207 | 40 | 50 |
+| 70 | Check claws | Check the claws with the claw check tooling p9208. | | 1 claw check tooling p9208 (tooling) | 20 | 60 |
+| 80 | Flash firmware | Load the firmware through the test port. | programming station | | 60 | 70 |
+"""
+
+_PUMP = """Assembly process for condensate pump cp9
+
+1. Clamp pump body: clamp the pump body p9301 in the holding fixture. Tool: holding fixture. Time: 20 s.
+2. Press check valve: press the check valve p9302 into the outlet port. Tool: valve press. Time: 40 s.
+3. Fit float switch: clip the float switch p9303 into the reservoir. Tool: general tool. Time: 30 s.
+"""
+
+
+@pytest.fixture(scope="module")
+def engine(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("messages")
+    (folder / "docs").mkdir()
+    (folder / "docs" / "hs4.md").write_text(_HUMIDISTAT, encoding="utf-8")
+    (folder / "docs" / "cp9.txt").write_text(_PUMP, encoding="utf-8")
+    with LocalKnowledgeBase(folder / "kb", write=True) as kb:
+        results = ingest_paths(kb, [folder / "docs"])
+    assert all(r.status == "added" for r in results), [r.error for r in results]
+    kb = LocalKnowledgeBase(folder / "kb")
+    yield QAEngine(kb)
+    kb.close()
+
+
+@pytest.mark.parametrize("question,must,must_not", [
+    # the question inside a message
+    ("Dear colleague, the incoming inspection asks what part p9205 actually is. Could you tell me?", ["circuit board"], []),
+    ("Hi, there is an open requisition for p9204 and I don't recognise the number. What is that part?", ["setpoint dial"], []),
+    ("Hi, I need to estimate how many units one operator can do per shift. What is the total time for HS4?", ["310 s"], []),
+    ("Hello, the station where the O-ring goes onto the probe is being re-equipped. Which tool is used for that step on HS4?",
+     ["seal press"], ["torque wrench"]),
+    ("HS4: the bit where the element leads get soldered - which parts are used?", ["p9205"], ["p9201", "p9207"]),
+    # the whole product, whatever other words the question holds
+    ("What tools does the HS4 instruction need, from the first step to the last?", ["housing nest", "programming station"], []),
+    ("list every tool the operators will handle on HS4", ["housing nest", "torque wrench", "programming station"], []),
+    # parts without tooling, quantities
+    ("HS4 part numbers? just the parts, not the check tooling", ["p9201", "p9207"], ["p9208"]),
+    ("how many of the M6 bolts go into one HS4", ["4"], []),
+    ("p9207 how many of those do we need for one", ["4"], []),
+    # spoken fillers
+    ("um is there like a seal press used anywhere on the HS4 or not", ["yes"], []),
+    ("um can you give me like every tool they need for the HS4 the whole list of them", ["seal press", "soldering iron"], []),
+    # a step's time asked as a cycle time; a step named by a synonym alone or by the object of a closing verb
+    ("cycle time for bolting the cyl cover on HS4", ["40 s"], ["310"]),
+    ("on HS4 which step is where the software goes on", ["Flash firmware"], []),
+    # order: the words of the step's own name are no order words ("block"), "prerequisite", "wait until"
+    ("what's the prerequisite for sealing the probe tube on HS4", ["Insert sensing element"], ["Load housing base"]),
+    ("Which steps of HS4 need to wait until the setpoint dial is mounted?", ["Solder element leads", "Flash firmware"], ["Seal probe tube"]),
+    ("Everything that has to be finished before the element leads are soldered on HS4 - what is it, including the indirect steps?",
+     ["Load housing base", "Insert sensing element", "Seal probe tube", "Mount setpoint dial"], ["Bolt cylinder cover"]),
+    # no product named: the one product with a step all the words fit
+    ("time for pressing the check valve into the outlet port?", ["40 s"], []),
+    # what is needed on the bench: tools and parts
+    ("what do I need on the bench to put together a cp9", ["holding fixture", "valve press", "p9301", "p9303"], []),
+])
+def test_message_forms(engine, question, must, must_not):
+    a = engine.ask(question)
+    assert a.answerable, (question, a.text)
+    for s in must:
+        assert s.lower() in a.text.lower(), (question, s, a.text)
+    for s in must_not:
+        assert s.lower() not in a.text.lower(), (question, s, a.text)
+
+
+@pytest.mark.parametrize("question", [
+    "whats the material of the cylinder cover on HS4",  # no document states a material
+    "brake block material for HS4?",
+    "what is the torque for the M6 bolts on HS4",
+    "which tools does the pump body need",  # a part, not a product or a step
+])
+def test_still_refused(engine, question):
+    a = engine.ask(question)
+    assert not a.answerable, (question, a.text)
+    assert not re.search(r"\bp\d{4}\b", a.text), (question, a.text)
+
+
+def test_bill_of_materials_is_a_parts_list(engine):
+    a = engine.ask("bill of materials for HS4")
+    assert a.answerable and "p9201" in a.text, a.text
