@@ -173,6 +173,12 @@ def feature_matches(eng: "QAEngine", answer: Answer, feature: str, product: Opti
     laser-marking steps when no document uses the word.
     """
     hits = feature_hits(eng, answer, feature, product)
+    sizes = [w for w in feature.lower().split() if re.search(r"\d", w)]
+    if not hits and sizes and (rest := " ".join(w for w in feature.lower().split() if w not in sizes)).strip():
+        # "the M2x16 pan head screws": the name without the size, where the step states the size too
+        # (its description: "pan head screws p84 (M2x16)")
+        hits = [h for h in feature_hits(eng, answer, rest, product) if h["how"] != "operation type"
+                and all(s in _step_text(eng, answer, h) for s in sizes)]
     lexical = [h for h in hits if h["how"] != "operation type"]
     # Where the words stand as the phrase asked ("spring hook", a tool), the same words in another
     # order ("Hook spring", an operation) are another thing.
@@ -189,6 +195,14 @@ def feature_matches(eng: "QAEngine", answer: Answer, feature: str, product: Opti
         return typed
     anywhere = [h for h in feature_hits(eng, answer, feature, None) if h["how"] != "operation type"]
     return [] if anywhere else typed
+
+
+def _step_text(eng: "QAEngine", answer: Answer, hit: dict[str, Any]) -> str:
+    """A hit's step in words (operation, description, parts, tools), lower case."""
+    st = next((s for s in eng.step_profiles(eng.catalog()[hit["pid"]], answer) if s.iri == hit["s"]), None)
+    if st is None:
+        return ""
+    return " ".join([st.operation, st.description or "", *st.tools, *(u.name for u in st.usages if u.name)]).lower()
 
 
 def feature_known(eng: "QAEngine", answer: Answer, feature: str) -> bool:
