@@ -32,6 +32,7 @@ _PUMP = """Assembly process for condensate pump cp9
 1. Clamp pump body: clamp the pump body p9301 in the holding fixture. Tool: holding fixture. Time: 20 s.
 2. Press check valve: press the check valve p9302 into the outlet port. Tool: valve press. Time: 40 s.
 3. Fit float switch: clip the float switch p9303 into the reservoir. Tool: general tool. Time: 30 s.
+4. Leak test: pressurise the pump at 2 bar and watch the gauge. Tool: leak tester. Time: 45 s.
 """
 
 
@@ -99,6 +100,13 @@ def test_still_refused(engine, question):
     a = engine.ask(question)
     assert not a.answerable, (question, a.text)
     assert not re.search(r"\bp\d{4}\b", a.text), (question, a.text)
+
+
+def test_a_stated_value_is_quoted_not_guessed(engine):
+    a = engine.ask("what is the test pressure for cp9")
+    assert a.answerable and "2 bar" in a.text and "Leak test" in a.text, a.text
+    a = engine.ask("what temperature is the float switch fitted at on cp9")  # no step states a temperature
+    assert not a.answerable, a.text
 
 
 def test_bill_of_materials_is_a_parts_list(engine):

@@ -39,6 +39,8 @@ def unsupported(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     # The asked-for thing in the question's words, without part numbers: a refusal names no part.
     asked = " ".join(w for w in (parsed.feature or "").split() if not re.fullmatch(r"[a-z]{0,3}-?\d+[\w-]*", w)) or "this"
     answer.entities["asked"] = asked
+    if _stated_value(eng, parsed, answer, asked):
+        return
     raise Unanswerable(
         f"The process documents do not state \"{asked}\": the knowledge base holds steps, their order, parts, "
         "tools, part roles and times, so it cannot answer this question."
@@ -60,3 +62,45 @@ def several_steps(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
 
 
 HANDLERS = {"several_steps": several_steps, "rejected": rejected, "unknown": unknown, "unsupported": unsupported, "ambiguous": ambiguous}
+
+
+_NUMBER = r"\d+(?:[.,]\d+)?"
+
+
+def _stated_value(eng: "QAEngine", parsed: Parsed, answer: Answer, asked: str) -> bool:
+    """"What temperature is the heat shrink equipment preheated to on cm19": a physical value is answered only
+    where the description of the one step the question names states a number in its unit, quoted as written."""
+    from assemplanner.knowledge.qa import grammar, locate
+    from assemplanner.knowledge.qa.render import step_evidence
+
+    unit = grammar.tables()["stated_values"].get(asked)
+    if unit is None or not parsed.product:
+        return False
+    unit_re = re.compile(unit[3:] if unit.startswith("re:") else re.escape(unit), re.IGNORECASE)
+    product = eng.product(parsed, answer)
+    stating = []
+    for st in eng.step_profiles(product, answer):
+        for sentence in re.split(r"(?<=[.;])\s+", st.description or ""):
+            if any(re.search(_NUMBER + r"[^.;]{0,25}$", sentence[:m.start()]) for m in unit_re.finditer(sentence)):
+                stating.append((st, sentence.strip()))
+    steps = {st.iri: st for st, _ in stating}
+    if len(steps) > 1:
+        # the question's other words name one of them ("the heat shrink equipment")
+        words = [w for w in eng.loose_words(parsed.text, product) if w not in asked.split()]
+        try:
+            found = locate.locate(words, list(steps.values()), parsed.text) if words else None
+        except locate.Tie:
+            found = None
+        if found is None:
+            return False
+        stating = [(st, s) for st, s in stating if st.iri == found.step.iri]
+    if not stating:
+        return False
+    st = stating[0][0]
+    quoted = " ".join(s for _, s in stating)
+    answer.entities["step"] = {"index": st.index, "iri": st.iri, "operation": st.operation}
+    answer.evidence.extend(step_evidence(st))
+    answer.text = f"Step {st.index} of {product.label} ({st.operation}) states: \"{quoted}\""
+    answer.answerable = True
+    return True
+
