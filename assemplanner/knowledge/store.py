@@ -653,7 +653,7 @@ class LocalKnowledgeBase(KnowledgeBase):
         where = str(path or self.store_dir)
         try:
             if read_only:
-                return ox.Store.read_only(where)
+                return _open_read_only(ox, where)
             Path(where).mkdir(parents=True, exist_ok=True)
             return ox.Store(where)
         except OSError as exc:
@@ -1012,6 +1012,20 @@ def _credentials(url: str) -> Optional[tuple[str, str]]:
         return None
     login, _account, password = entry
     return login or "", password or ""
+
+
+def _open_read_only(ox, where: str, attempts: int = 5):
+    """A read-only open, retried when a writer's background compaction removed a file the open was reading
+    (RocksDB reports "Corruption: IO error: No such file or directory" for a file that existed a moment ago)."""
+    import time
+
+    for attempt in range(attempts):
+        try:
+            return ox.Store.read_only(where)
+        except RuntimeError as exc:
+            if "No such file or directory" not in str(exc) or attempt == attempts - 1:
+                raise
+            time.sleep(0.05 * (attempt + 1))
 
 
 def _opener(urls: list[str]):
