@@ -125,7 +125,7 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str) -> 
     # One unaccounted word may modify the name that follows it ("pressure relief valve" for the relief valve),
     # when the step is named strongly without it; any other unaccounted word ("paints the jaw plates") names no step.
     if loose and not (len(loose) == 1 and loose[0] + 1 < len(words) and words[loose[0] + 1] in named
-                      and total >= 2 * WEIGHTS["operation"] and _modifier(words[loose[0]], words[loose[0] + 1], text)):
+                      and total >= 1.5 * WEIGHTS["operation"] and _modifier(words[loose[0]], words[loose[0] + 1], text)):
         return None
     # Named by description words alone: three of them ("checking the spray pattern"), or every word of the question ("the ptfe tape").
     strong = strong or (len(named) >= 3 and total >= 3 * WEIGHTS["description"]) or (len(named) >= 2 and not loose and len(named) == len(words))

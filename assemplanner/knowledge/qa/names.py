@@ -71,7 +71,7 @@ def find_step(text: str, outline: list[OutlineStep], exclude: set[str] = frozens
         return [], []
     scored = []
     for s in outline:
-        op_words = [w for w in canon(s.operation).split() if w not in STOP and len(w) > 1]
+        op_words = list(dict.fromkeys(w for w in canon(s.operation).split() if w not in STOP and len(w) > 1))  # "push-push": once
         if not op_words:
             continue
         hit = [w for w in op_words if any(word_match(a, w) for a in asked)]
