@@ -97,6 +97,8 @@ def role(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     product = eng.product(parsed, answer)
     role = parsed.role or "base"
     answer.entities["role"] = role
+    if parsed.step is None and role == "base":
+        return _product_role(eng, product, role, answer)  # "which part is the base part of FFL6"
     if parsed.step is None:
         raise Unanswerable(f"The question does not say which step of {product.label} it means.")
     sentences = []
@@ -143,6 +145,23 @@ def role(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     if stated and len(asked) == 1 and re.match(r"(?:is|are|was)\b", parsed.text):
         # "is p58 the base part of the snap-fit": the answer says yes or no before it names the part
         answer.text = ("Yes. " if asked <= holding else "No. ") + answer.text
+
+
+def _product_role(eng: "QAEngine", product: ProductRef, role: str, answer: Answer) -> None:
+    """"Which part is the base part of FFL6": the numbered parts any of its steps gives that role, with the steps."""
+    holders: dict[str, list[int]] = {}
+    labels: dict[str, str] = {}
+    for st in eng.step_profiles(product, answer):
+        for u in st.usages:
+            if u.role == role and u.number:
+                holders.setdefault(u.number, []).append(st.index)
+                labels.setdefault(u.number, u.label())
+    if not holders:
+        raise Unanswerable(f"The document of {product.label} gives no numbered part the role of {ROLE_NAMES[role]}.")
+    listed = [f"the {labels[pn]} ({_steps_note(idx)})" for pn, idx in sorted(holders.items(), key=lambda kv: natural(kv[0]))]
+    name = ROLE_NAMES[role] + ("s" if len(listed) > 1 and ROLE_NAMES[role].endswith("part") else "")
+    answer.text = f"The {name} of {product.label} {'are' if len(listed) > 1 else 'is'} {join(listed)}."
+    answer.answerable = True
 
 
 def part_role(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
