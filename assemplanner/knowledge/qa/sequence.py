@@ -30,6 +30,15 @@ _NUMBERED = re.compile(r"\b(?:(step|task|stage)|(operation|op))\s*(?:no\.?\s*|nu
 _ENDS = re.compile(r"\b(?:the\s+)?(first|last|final|initial)\s+(?:step|operation|task|stage|one)\b")
 
 
+class _Alike(Unanswerable):
+    """One side's words name several operations alike ("the plug": Install plug, Pre-tighten plug)."""
+
+    def __init__(self, steps: list[OutlineStep], words: list[str], product: ProductRef):
+        listed = join([f"step {s.index} ({s.operation})" for s in steps])
+        super().__init__(f"\"{' '.join(words)}\" could mean {listed} of {product.label}; say which step.")
+        self.steps = steps
+
+
 def _side(eng: "QAEngine", text: str, product: ProductRef, answer: Answer, whole: str) -> OutlineStep:
     """The one step one side of the question names."""
     outline = eng.outline(product, answer)
@@ -49,8 +58,7 @@ def _side(eng: "QAEngine", text: str, product: ProductRef, answer: Answer, whole
     if found and len({canon(s.operation) for s in found}) == 1:
         return found[0]
     if found:
-        listed = join([f"step {s.index} ({s.operation})" for s in found])
-        raise Unanswerable(f"\"{' '.join(words)}\" could mean {listed} of {product.label}; say which step.")
+        raise _Alike(found, words, product)
     words = eng.loose_words(text, product)
     st = eng.located(words, product, answer, whole) if words else None
     if st is None:
@@ -88,8 +96,21 @@ def order_check(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     if m is None:
         raise Unanswerable("The question does not say which order it asks about.")
     word = m.group(0)
-    lefts = _sides(eng, low[:m.start()], product, answer, low)
-    rights = _sides(eng, low[m.end():], product, answer, low)
+    lefts, left_alike = _either(eng, low[:m.start()], product, answer, low)
+    rights, right_alike = _either(eng, low[m.end():], product, answer, low)
+    if left_alike or right_alike:
+        # "is the torque applied before the plug is screwed in": the plug is Install plug or Pre-tighten plug;
+        # when every reading gives the same answer, that is the answer, else say which step
+        if left_alike and right_alike:
+            raise left_alike
+        said = [_check(eng, product, answer, t, m.group(0), low, a, b) for a in lefts for b in rights]
+        if len({v for v, _ in said}) > 1:
+            raise left_alike or right_alike
+        alike = (left_alike or right_alike).steps
+        listed = " or ".join(f"step {s.index} ({s.operation})" for s in alike)
+        answer.text = f"{said[0][0]}: on {product.label}, whichever of {listed} is meant: " + "; ".join(w for _, w in said) + "."
+        answer.answerable = True
+        return
     if len(lefts) > 1 and len(rights) > 1:
         raise Unanswerable("The question names several steps on both sides; ask about one step at a time.")
     if len(lefts) > 1 or len(rights) > 1:
@@ -110,6 +131,14 @@ def _sides(eng: "QAEngine", text: str, product: ProductRef, answer: Answer, whol
     if len(numbered) > 1:
         return [_side(eng, n.group(0), product, answer, whole) for n in numbered]
     return [_side(eng, text, product, answer, whole)]
+
+
+def _either(eng: "QAEngine", text: str, product: ProductRef, answer: Answer, whole: str) -> tuple[list[OutlineStep], Optional[_Alike]]:
+    """The steps one side names, or the operations its words fit alike (with the refusal to give if they disagree)."""
+    try:
+        return _sides(eng, text, product, answer, whole), None
+    except _Alike as alike:
+        return alike.steps, alike
 
 
 def _check(eng: "QAEngine", product: ProductRef, answer: Answer, t: dict, word: str, low: str,
