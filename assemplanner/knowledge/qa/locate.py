@@ -60,7 +60,7 @@ def _fields(st: StepData) -> list[tuple[float, list[str]]]:
     return out
 
 
-SYNONYM_WEIGHT = 2.0  # a verb of the operation's synonym group ("hook up" for "Connect hose")
+SYNONYM_WEIGHT = 1.5  # a verb of the operation's synonym group ("hook up" for "Connect hose")
 HEAD_BONUS = 0.5  # the operation's last word is what it works on
 
 
