@@ -110,7 +110,8 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
     if (m := _REPORTED.search(question)) and not _QUESTION_START.match(question):
         question = question[m.end():]  # "the incoming inspection asks what part p5116 is": what part p5116 is
     question = _LEAD.sub("", question)
-    if (m := _IF.match(question)) and not re.search(r"\d", m.group(1)) and not named_things(m.group(1), names):
+    if ((m := _IF.match(question)) and not re.search(r"\d", m.group(1)) and not named_things(m.group(1), names)
+            and not re.search(r"\b(?:add|adding|sum|summing|total)\b", m.group(1))):  # "if I add up every operation time": the ask
         question = m.group(2)  # "if one person builds a whole speaker, how many seconds ...": the condition says nothing
     if ((m := _TOPIC.match(question)) and re.match(r"(?:everything|all|every|which|what)\b", m.group(1))
             and (tail := _WHAT_IS_IT.fullmatch(m.group(2).strip()))):
