@@ -35,6 +35,10 @@ _STEP_USING = re.compile(
     r"\b(?:step|operation|one|task|stage)\s+(?:that|which|where|with|using|in\s+which)\s+.+?(?=\s+(?:take|takes|last|lasts|of|on|in|for|at|need|needs|require|requires|use|uses)\b|$)"
 )
 
+# A question pointing back at a step of its message ("how much time is allowed for that", "how long does it take",
+# "the time for that step", "which part number is used there")
+_BACK_REFERENCE = re.compile(r"\b(?:for|of|in|at|during|with)\s+(?:that|this|it)(?:\s+(?:step|operation|station|one))?\s*$"
+                             r"|\b(?:does|did|will)\s+it\s+take\b|\b(?:that|this)\s+(?:step|operation|station)\b|\bthere\s*$|\bis\s+(?:that|this|it)\s*$")
 _ONE_STEP = re.compile(r"\b(?:the|this|that|a|one)\s+(?:[\w-]+\s+){0,3}?(?:step|operation|task|stage)\b(?!s)")
 
 def _part_numbers(text: str) -> set[str]:
@@ -400,6 +404,14 @@ class QAEngine:
         found, words = find_step(parsed.text, outline, exclude)
         if not found and (m := _STEP_USING.search(parsed.text)):
             found, words = self._step_using(m.group(0), product, answer), [m.group(0)]
+        if not found and _BACK_REFERENCE.search(parsed.text) and parsed.message and len(parsed.message) > len(parsed.text) + 10:
+            # "the worm shaft goes in early on. How much time is allowed for that?": the step the context names by its
+            # operation's words ("that" may also be the product: "I'm setting up the cm13 cell. Which tools have to be there?")
+            context = parsed.message.replace(parsed.text, " ")
+            named, context_words = find_step(context, outline, exclude)
+            if named and len({canon(s.operation) for s in named}) == 1:
+                found, words = named, context_words
+                answer.notes.append(f"\"{_BACK_REFERENCE.search(parsed.text).group(0)}\" is the step the message names: {named[0].operation}")
         left = content_words(parsed.text, exclude)
         scope = set(grammar.tables()["product_scope"])
         specific = [w for w in left if w not in scope and stem(w) not in scope]
