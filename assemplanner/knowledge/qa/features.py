@@ -152,7 +152,7 @@ def feature_hits(eng: "QAEngine", answer: Answer, feature: str, product: Optiona
         elif how != "operation type":  # a name: every word, in any order ("continuity ... test")
             if not all(re.search(word_pattern(w), row["text"].value, re.IGNORECASE) for w in stems):
                 continue
-        key = (pid, row["s"].value, how == "operation type")  # a type hit must not hide a word hit
+        key = (pid, row["s"].value, how)  # one hit per field: a tool's "cable tie gun" must not hide the part "cable ties"
         if key in seen:
             continue
         seen.add(key)
