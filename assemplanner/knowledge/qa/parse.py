@@ -234,6 +234,8 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     ):
         parsed.intent = "products_requiring"
         parsed.feature = _feature_after_verb(low, parsed, catalog)
+    elif _YESNO.match(low) and parsed.role == "base" and parsed.step is None and PART_NUMBER.search(low):
+        parsed.intent = "role"  # "is p6531 the base part of CRB8": the product's base parts, yes or no first
     elif _YESNO.match(low) and parsed.role and parsed.step is not None and (who := _role_subject(low, parsed, catalog)):
         parsed.intent = "part_role"  # "is p2540 the base part of step 1": the role the document gives it
         parsed.feature = who

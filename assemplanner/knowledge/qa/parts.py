@@ -98,7 +98,12 @@ def role(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     role = parsed.role or "base"
     answer.entities["role"] = role
     if parsed.step is None and role == "base":
-        return _product_role(eng, product, role, answer)  # "which part is the base part of FFL6"
+        _product_role(eng, product, role, answer)  # "which part is the base part of FFL6"
+        asked = {n.lower() for n in PART_NUMBER.findall(parsed.text)}
+        if len(asked) == 1 and (re.match(r"(?:is|are|was)\b", parsed.text) or re.search(r"\bconfirm\b", parsed.message or "")):
+            # "can you confirm p6531 is the base part of CRB8": yes or no first
+            answer.text = ("Yes. " if asked <= set(PART_NUMBER.findall(answer.text.lower())) else "No. ") + answer.text
+        return
     if parsed.step is None:
         raise Unanswerable(f"The question does not say which step of {product.label} it means.")
     sentences = []
