@@ -20,7 +20,7 @@ from assemplanner.knowledge.qa.names import content_words, find_step, match_oper
 from assemplanner.knowledge.qa.parse import Catalog, parse, Parsed, StepRef, transitive
 from assemplanner.knowledge.qa.queries import (
     AFTER_ALL_QUERY, BEFORE_ALL_QUERY, CATALOG_QUERY, node, PART_ID, OUTLINE_QUERY, PART_OWNERS_QUERY, NAMES_QUERY, PRED_QUERY, PROFILE_QUERY, DESCRIPTIONS_QUERY,
-    PRODUCT_STEPS_QUERY, STEP_QUERY, SUCC_QUERY,
+    PART_NUMBERS_QUERY, PRODUCT_STEPS_QUERY, STEP_QUERY, SUCC_QUERY,
 )
 from assemplanner.knowledge.qa.render import step_evidence
 from assemplanner.knowledge.qa.text import canon, cap, code_number, join, natural, stem, word_match
@@ -99,6 +99,7 @@ class QAEngine:
         self._profiles: dict[str, list[StepData]] = {}
         self._names: Optional[frozenset[str]] = None
         self._words: Optional[frozenset[str]] = None
+        self._part_numbers: Optional[frozenset[str]] = None
         self._parse_catalog: Optional[Catalog] = None
         self._retriever = None
 
@@ -127,6 +128,7 @@ class QAEngine:
         self._profiles.clear()
         self._names = None
         self._words = None
+        self._part_numbers = None
         self._parse_catalog = None
         self._retriever = None
 
@@ -147,6 +149,12 @@ class QAEngine:
         if self._names is None:
             self._names = frozenset(canon(r["name"].value) for r in self.kb.select(NAMES_QUERY))
         return self._names
+
+    def part_numbers(self) -> frozenset[str]:
+        """Every part number of the knowledge base, lower case (cached)."""
+        if self._part_numbers is None:
+            self._part_numbers = frozenset(r["pn"].value.lower() for r in self.kb.select(PART_NUMBERS_QUERY))
+        return self._part_numbers
 
     def words(self) -> frozenset[str]:
         """Every word of the knowledge base's names and step descriptions (cached)."""

@@ -78,8 +78,12 @@ def requires(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
 
 def products_requiring(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     feature = parsed.feature or ""
-    if len(numbers := set(PART_NUMBER.findall(feature))) == 1:
-        feature = numbers.pop()  # "the p84 screws": the part number says which
+    # "the p84 screws", "the steel ball S-dia-2-GQ0200001": the part number says which (one the knowledge base
+    # has, whatever its shape)
+    numbers = set(PART_NUMBER.findall(feature)) | {t for t in re.findall(r"[a-z0-9][a-z0-9-]*[a-z0-9]", feature.lower())
+                                                   if any(c.isdigit() for c in t) and t in eng.part_numbers()}
+    if len(numbers) == 1:
+        feature = numbers.pop()
     hits = feature_matches(eng, answer, feature, None) if feature and feature not in PRONOUNS else []
     product_kinds = {p.kind.lower() for p in eng.catalog().values() if p.kind}
     names = eng.names() - product_kinds  # "which connectors ...": the kind is what is asked for, not what they use

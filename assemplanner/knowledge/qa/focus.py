@@ -97,6 +97,9 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
     clarify = [s for s in parts[parts.index(question) + 1:]
                if re.match(r"(?:i\s+mean|that\s+is|i\.e\.|meaning|only|just|not|all|every|including|excluding|directly|transitively)\b", s)]
     context = [s for s in parts if s is not question and s not in clarify]
+    # "I need the full chain, not just the neighbours. Which operations must all be finished before X?": the context
+    # says the reach as a clarification would
+    clarify += [s for s in context if re.search(r"\b(?:full|whole|complete|entire)\s+chain\b|\bnot\s+(?:just|only)\s+the\s+(?:neighbou?rs|direct|immediate)", s)]
     if clarify:
         # Only what a clarification says about the reach of the question is kept: directly, or all the way.
         said = " ".join(clarify)

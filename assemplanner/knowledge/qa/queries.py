@@ -83,6 +83,9 @@ NAMES_QUERY = P + """SELECT DISTINCT ?name WHERE {
   GRAPH ?g { { ?s ap:operationName ?name } UNION { ?u ap:partName ?name } UNION { ?s ap:usesTool ?t . ?t rdfs:label ?name } }
 }"""
 
+# Every part number: the ones not shaped pNN ("S-dia-2-GQ0200001") are read as part numbers only where the knowledge base has them.
+PART_NUMBERS_QUERY = P + """SELECT DISTINCT ?pn WHERE { GRAPH ?g { ?pt ap:partNumber ?pn } }"""
+
 # Every step description: its words are the knowledge base's own (a typo is corrected to one of them).
 DESCRIPTIONS_QUERY = P + """SELECT DISTINCT ?text WHERE { GRAPH ?g { ?s ap:hasPartUsage|ap:stepIndex ?x ; dcterms:description ?text } }"""
 
