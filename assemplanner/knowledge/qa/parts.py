@@ -236,7 +236,8 @@ def _product_quantity(eng: "QAEngine", product: ProductRef, name: str, wanted: s
     for o in eng.outline(product, answer):
         for st in eng.subgraphs(answer, STEP_QUERY, s=node(o.iri)):
             for u in st.usages:
-                if wanted and " ".join(stem(w) for w in canon(u.name).split()).endswith(wanted):
+                if (wanted and " ".join(stem(w) for w in canon(u.name).split()).endswith(wanted)) or (
+                        u.number and u.number.lower() == name.lower()):  # "how many p6204 go into one SMG4"
                     found.append((st, u))
     if not found:
         raise Unanswerable(f"No step of {product.label} names {name}.")

@@ -149,7 +149,7 @@ def _check(eng: "QAEngine", product: ProductRef, answer: Answer, t: dict, word: 
         raise Unanswerable(f"Both sides of the question name step {a.index} ({a.operation}) of {product.label}.")
     direct, closure = _ancestors(eng, product, answer)
     name = {s.iri: f'step {s.index} ("{s.operation}")' for s in (a, b)}
-    is_direct = bool(t["direct"].search(low))
+    is_direct = bool(t["direct"].search(re.sub(r"\bdirect(?:ly)?\s+or\s+indirect(?:ly)?\b", " ", low)))
     preds = direct if is_direct else closure
     for s in (a, b):
         answer.evidence.append(Evidence(s.iri, "ap:operationName", s.operation, None, s.line))
