@@ -63,6 +63,9 @@ _DEMONSTRATIVE = re.compile(r"\b(?:that|this)\s+(?:part(?:\s+number)?|number|ite
 # "Which tool is used for that step?": the step a context sentence describes ("the station where the
 # O-ring goes onto the probe is being re-equipped")
 _THAT_STEP = re.compile(r"\b(?:that|this|the\s+same)\s+(?:step|station|operation|stage|point|workstation)\b")
+# "Which operation is that?", "what is that operation called?": the step the context describes is the question
+_WHICH_IS_THAT = re.compile(r"^(?:which|what)\s+(?:step|operation|op)(?:\s+number)?\s+(?:is|was)\s+(?:that|this|it)\b"
+                            r"|^what\s+is\s+(?:that|this)\s+(?:step|operation)(?:\s+called)?\b")
 _WHERE_STEP = re.compile(r"\b(?:step|station|stage|operation|bit|point|place|workstation)\s+where\s+(.+?)"
                          r"(?=\s+(?:is\s+being|are\s+being|has|have|had|keeps?|needs?|was|were|gets?\s+a)\b|\s*[,;.!?]|$)")
 
@@ -130,7 +133,9 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
             question = " ".join(pieces[k:])
     named = (named_things(" ".join(context), names) or _step_mentions(" ".join(context))) if context else []
     where = _WHERE_STEP.findall(" ".join(context)) if context else []
-    if context and _THAT_STEP.search(question) and len(where) == 1:
+    if context and _WHICH_IS_THAT.match(question) and len(where) == 1:
+        question = f"which step is where {where[0]}"  # "... the bit where the seal gets pressed in. Which operation is that?"
+    elif context and _THAT_STEP.search(question) and len(where) == 1:
         question = _THAT_STEP.sub(f"the step where {where[0]}", question, count=1)
     elif context and _DEMONSTRATIVE.search(question) and len(numbers := named_things(" ".join(context), ())) == 1:
         question = _DEMONSTRATIVE.sub(f"part {numbers[0]}", question, count=1)  # "... for p5106 ... . what is that part?"
