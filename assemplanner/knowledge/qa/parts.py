@@ -104,6 +104,9 @@ def role(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
             # "can you confirm p6531 is the base part of CRB8": yes or no first
             answer.text = ("Yes. " if asked <= set(PART_NUMBER.findall(answer.text.lower())) else "No. ") + answer.text
         return
+    if parsed.step is None and role == "assembly":
+        # "what components are assembled in cm6 (not counting the check tooling)": its parts
+        return product_parts(eng, product, answer, without_tooling=parsed.without_tooling)
     if parsed.step is None:
         raise Unanswerable(f"The question does not say which step of {product.label} it means.")
     sentences = []
