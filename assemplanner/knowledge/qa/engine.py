@@ -62,9 +62,14 @@ def _continued(phrase: str, text: str) -> Optional[str]:
     return (phrase + rest).strip() if rest.strip() else None
 
 
-def _own_words(product: ProductRef) -> set[str]:
-    """The words that name the product itself (its ID and kind): they name none of its steps."""
-    return set(canon(product.kind).split()) | {product.id.lower()}
+def _own_words(product: ProductRef, text: str = "") -> set[str]:
+    """The words that name the product itself (its ID and kind): they name none of its steps. In a question, the
+    noun right after "the <ID>" names it too ("the GTM4 tuner", "the dbk2 caliper")."""
+    own = set(canon(product.kind).split()) | {product.id.lower()}
+    if text and (m := re.search(rf"\b(?:the|a|an|this|our|one)\s+{re.escape(product.id.lower())}\s+([a-z]{{3,}})\b(?!\s+(?:step|operation|op)\b)", text)):
+        if m.group(1) not in grammar.generic() and not re.search(r"(?:ing|ed)$", m.group(1)):
+            own.add(m.group(1))
+    return own
 
 
 HANDLERS: dict[str, Any] = {**refusals.HANDLERS, **steps.HANDLERS, **parts.HANDLERS, **times.HANDLERS, **features.HANDLERS,
@@ -330,7 +335,7 @@ class QAEngine:
 
     def loose_words(self, text: str, product: ProductRef) -> list[str]:
         """The question's words that may name a step: not grammar, not the product's, not scope words."""
-        exclude = _own_words(product)
+        exclude = _own_words(product, text)
         ignore = set(grammar.tables()["product_scope"]) | set(grammar.tables()["locate_ignore"]["words"])
         return [w for w in content_words(text, exclude) if w not in ignore and stem(w) not in ignore]
 
@@ -407,7 +412,7 @@ class QAEngine:
             product = self.product(parsed, answer)
         except Unanswerable:
             return  # the handler says what is missing
-        exclude = _own_words(product)
+        exclude = _own_words(product, parsed.text)
         outline = self.outline(product, answer)
         found, words = find_step(parsed.text, outline, exclude)
         if not found and (m := _STEP_USING.search(parsed.text)):
