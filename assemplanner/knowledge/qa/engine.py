@@ -62,6 +62,11 @@ def _continued(phrase: str, text: str) -> Optional[str]:
     return (phrase + rest).strip() if rest.strip() else None
 
 
+def _names_one(found: list[OutlineStep], words: list[str]) -> bool:
+    """Whether the steps find_step returned are one operation that the words name completely."""
+    return bool(found) and len({canon(s.operation) for s in found}) == 1 and names_all(words, found[0])
+
+
 def _own_words(product: ProductRef, text: str = "") -> set[str]:
     """The words that name the product itself (its ID and kind): they name none of its steps. In a question, the
     noun right after "the <ID>" names it too ("the GTM4 tuner", "the dbk2 caliper")."""
@@ -250,14 +255,12 @@ class QAEngine:
             return
         if re.search(r"\b(?:last|final|first|finally|lastly|initially)\b", ref.text):
             return
-        try:
-            product = self.product(parsed, answer)
-        except Unanswerable:
+        if (product := self.product_or_none(parsed, answer)) is None:
             return
         exclude = _own_words(product)
         found, words = find_step(parsed.text, self.outline(product, answer), exclude)
         verb = ref.text.split()[0]
-        if (found and len({canon(s.operation) for s in found}) == 1 and names_all(words, found[0])
+        if (_names_one(found, words)
                 and len(words) >= 2 and word_match(verb, canon(found[0].operation).split()[0])):
             index = found[0].index
         elif (len(loose := self.loose_words(parsed.text, product)) >= 3
@@ -268,6 +271,14 @@ class QAEngine:
         step = next(s for s in self.outline(product, answer) if s.index == index)
         parsed.step = StepRef("index", index, " ".join(words), ref.relation)
         answer.notes.append(f"\"{ref.text}\" names step {index} ({step.operation}), not the end of the process")
+
+    def product_or_none(self, parsed: Parsed, answer: Answer) -> Optional[ProductRef]:
+        """The question's product, or None where it names none (a stage that only refines the parse leaves the
+        refusal to the question's handler)."""
+        try:
+            return self.product(parsed, answer)
+        except Unanswerable:
+            return None
 
     def _step_asked(self, parsed: Parsed) -> None:
         """A question the grammar did not read that asks which step ("which step puts the nozzle on",
@@ -288,15 +299,13 @@ class QAEngine:
             return
         if parsed.step is not None or not grammar.cue("every_item").search(parsed.text) or _ONE_STEP.search(parsed.text):
             return
-        try:
-            product = self.product(parsed, answer)
-        except Unanswerable:
+        if (product := self.product_or_none(parsed, answer)) is None:
             return
         exclude = _own_words(product)
         scope = set(grammar.tables()["product_scope"])
         specific = [w for w in content_words(parsed.text, exclude) if w not in scope and stem(w) not in scope]
         found, words = find_step(parsed.text, self.outline(product, answer), exclude)
-        named = found and len({canon(s.operation) for s in found}) == 1 and names_all(words, found[0])
+        named = _names_one(found, words)
         if not named and not any(re.search(r"(?:ing|ion|ions|ment|ments)$", w) for w in specific):
             answer.notes.append("read as the whole product: no words of the question name one of its steps")
             parsed.whole = True
@@ -305,13 +314,11 @@ class QAEngine:
         """"Cycle time for bolting the cyl cover": a total-time question whose words name one step asks for that step's time."""
         if parsed.intent != "total_time" or parsed.step is not None:
             return
-        try:
-            product = self.product(parsed, answer)
-        except Unanswerable:
+        if (product := self.product_or_none(parsed, answer)) is None:
             return
         outline = self.outline(product, answer)
         found, words = find_step(parsed.text, outline, _own_words(product))
-        if not (found and len({canon(s.operation) for s in found}) == 1 and names_all(words, found[0])):
+        if not _names_one(found, words):
             loose = self.loose_words(parsed.text, product)
             st = self.located(loose, product, answer, parsed.text) if len(loose) >= 2 else None
             if st is None:
@@ -488,9 +495,7 @@ class QAEngine:
     def _attribute(self, parsed: Parsed, answer: Answer) -> None:
         """"What is the X of P": X names one of P's steps (then it is that step), or something no document states."""
         parsed.intent = "unsupported"
-        try:
-            product = self.product(parsed, answer)
-        except Unanswerable:
+        if (product := self.product_or_none(parsed, answer)) is None:
             return
         exclude = _own_words(product)
         found, words = find_step(parsed.feature or "", self.outline(product, answer), exclude)
@@ -566,7 +571,7 @@ class QAEngine:
         for pid, ref in self.catalog().items():
             # no product was named, so its kind words are the operation's ("the injector body's been loaded")
             found, words = find_step(text, self.outline(ref, answer), {pid.lower()})
-            if found and len({canon(s.operation) for s in found}) == 1 and names_all(words, found[0]):
+            if _names_one(found, words):
                 owners[pid] = found[0].operation
         if not owners and parsed.intent in ("duration", "step"):
             # "time for pressing the guide bushing into the valve body": every word fits one step of one product
