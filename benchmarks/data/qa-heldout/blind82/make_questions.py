@@ -3,7 +3,6 @@
 import json
 from pathlib import Path
 
-B, R, H = r"\bGBN5\b", r"\bRVH8\b", r"\bHPF6\b"
 Q = []
 
 
@@ -66,7 +65,7 @@ q("counts", "rvh8 how many distinct parts", pattern=r"\b7\b")
 q("counts", "gbn5 - how many different tools", pattern=r"\b5\b")
 q("counts", "hpf6 cable ties qty", pattern=r"\b3\b")
 # products_using
-q("products_using", "which products use a torque driver", pattern=rf"(?=.*{B})(?=.*{R})(?=.*{H})")
+q("products_using", "which products use a torque driver", all=["GBN5", "RVH8", "HPF6"])
 q("products_using", "snap fixture - used on which products?", all=["RVH8", "HPF6"], none=["GBN5"])
 q("products_using", "who uses the M4 screws", all=["GBN5", "HPF6"], none=["RVH8"])
 q("products_using", "which product needs the leak tester", all=["GBN5"], none=["RVH8", "HPF6"])
