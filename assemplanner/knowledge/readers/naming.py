@@ -12,6 +12,11 @@ kind and ID with the same `split_name`, and IDs compare case-insensitively (`pro
 "bv40", "BV40" and "ball valve bv40" are one product. Where a line allows two readings (two ID
 tokens in one heading), the first is taken and the reading is recorded as a note that
 `kb validate` reports.
+
+A kind is what the name says before (or after) the ID, without its lead-in ("Assembly process for",
+"Assembly steps for", "Work steps for", "Steps to assemble"), decoration and ratings ("24 V DC"), in
+lower case but for a word written in capitals ("DC isolator switch", "LED curing light"); a kind
+may end in "assembly" ("tiller tine assembly TTA2"), and "assembly" alone is no kind.
 """
 
 from __future__ import annotations
@@ -60,9 +65,10 @@ _DECORATION = [
     re.compile(r"\b(?:variant|var\.|option|configuration|config|model\s+year)\s*[:#]?\s*\w[\w.]*", re.IGNORECASE),
 ]
 # A rating after a kind ("safety relay, 24 V DC", "room thermostat – 230 V", "valve DN 15, PN 16, IP65"): no kind.
+# A bare AC or DC before a word of the kind is the kind's own word ("DC isolator switch", "AC motor").
 _RATING = re.compile(
     r"(?<![\w.])(?:\d+(?:[.,]\d+)?\s*(?:v|kv|mv|a|ma|va|w|kw|hz|khz|bar|mbar|psi|°c|nm|mm|l|ml)(?:\s*(?:ac|dc|ac/dc))?|"
-    r"(?:ac|dc|ac/dc)|ip\s?\d{2}|dn\s?\d+|pn\s?\d+|\d+(?:[.,]\d+)?\s*(?:\"|in|inch))(?![\w/])",
+    r"(?:ac|dc|ac/dc)(?!\s+[^\W\d_]{2,})|ip\s?\d{2}|dn\s?\d+|pn\s?\d+|\d+(?:[.,]\d+)?\s*(?:\"|in|inch))(?![\w/])",
     re.IGNORECASE,
 )
 _SEGMENTS = re.compile(r"\s+[-–—]+\s+|\s*[–—]+\s*|\s*\|\s*|:\s+|\s+/\s+")
@@ -78,19 +84,23 @@ FAMILY_LABELS = {
 _DOC_WORDS = (
     r"assembly\s+process|assembly\s+sequence|assembly\s+instructions?|assembly\s+routing|work\s+instructions?|"
     r"process\s+sheet|routing\s+sheet|routing|operation\s+sheet|process\s+plan|bill\s+of\s+process|"
-    r"manufacturing\s+instructions?|standard\s+work|instructions?|procedure|sop|title|document|subject|job"
+    r"manufacturing\s+instructions?|standard\s+work|(?:assembly|work|process|production|manufacturing)\s+"
+    r"(?:steps|procedure)|instructions?|procedure|sop|title|document|subject|job"
 )
 _DOC_LABEL = re.compile(rf"^(?:{_DOC_WORDS})\b", re.IGNORECASE)
-# "Assembly process for", "Work instruction for the", "Assembly of", "How to assemble the".
+# A lead-in, decoration like the markup: "Assembly process for", "Work instruction for the", "Assembly steps for",
+# "Work steps for", "Steps for", "Assembly of", "Assembling", "How to assemble the", "Steps to assemble".
 _DOC_PREFIX = re.compile(
-    rf"^(?:(?:the\s+)?(?:{_DOC_WORDS})\s+(?:for|of)\s+|assembly\s+of\s+|assembling\s+|how\s+to\s+assemble\s+)"
+    rf"^(?:(?:the\s+)?(?:{_DOC_WORDS}|steps)\s+(?:for|of)\s+|assembly\s+of\s+|assembling\s+|"
+    r"(?:(?:the\s+)?(?:how|steps|instructions|procedure)\s+)?to\s+assemble\s+)"
     r"(?:(?:the|a|an)\s+)?",
     re.IGNORECASE,
 )
 _LABEL = re.compile(r"^(?P<label>[^\W\d_][\w .#/&-]{0,40}?)\s*[:：]\s*(?P<value>\S.*)$")
-# Words a kind does not end or start with: "hydraulic cylinder HC2 assembly", "the valve".
+# Words a kind does not end or start with: "ball valve assembly instructions", "the valve". A kind may end in
+# "assembly" ("tiller tine assembly TTA2"); "assembly" alone is no kind (clean_kind).
 _KIND_EDGE = re.compile(
-    rf"^(?:(?:the|a|an|for|of)\s+)+|(?:\s+(?:{_DOC_WORDS}|assembly|for|of|the|and|with|to))+$", re.IGNORECASE
+    rf"^(?:(?:the|a|an|for|of)\s+)+|(?:\s+(?:{_DOC_WORDS}|for|of|the|and|with|to))+$", re.IGNORECASE
 )
 _DEFAULT_NAMES = re.compile(
     r"^(?:sheet|tabelle|feuil|hoja|foglio|blad|arkusz|book|mappe|document|doc|untitled|table|tab|page)\s*\d*$",
@@ -261,13 +271,28 @@ def clean_kind(text: str) -> Optional[str]:
     prev = None
     while prev != t:
         prev, t = t, _KIND_EDGE.sub("", t).strip(" -/&")
-    t = t.lower()
+    t = _lower_kind(t)
     if re.fullmatch(rf"(?:(?:{_DOC_WORDS}|assembly)\s*)+", t, re.IGNORECASE):
         return None
     return t or None
 
 
 # ---------------------------------------------------------------------------- parsing
+
+# A word written in capitals: an acronym or a formula ('DC', 'LED', 'CO2', 'AC/DC', 'USB-C').
+_ACRONYM = re.compile(r"(?=(?:[^A-Z]*[A-Z]){2}|[^\W_]*\d)[A-Z0-9]+(?:[./+-][A-Z0-9]+)*")
+
+
+def _lower_kind(kind: str) -> str:
+    """A kind in lower case, but for a word written in capitals ('DC isolator switch', 'LED curing light').
+
+    A kind written all in capitals ('HYDRAULIC CYLINDER') is lower-cased as a whole.
+    """
+    words = kind.split()
+    if len(words) > 1 and not any(c.islower() for c in kind):
+        return kind.lower()
+    return " ".join(w if _ACRONYM.fullmatch(w) and not w.isdigit() else w.lower() for w in words)
+
 
 
 def _singular_kind(kind: str) -> str:

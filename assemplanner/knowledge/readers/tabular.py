@@ -486,7 +486,9 @@ def group_products(
             raise InputError(f"no product for this step row: {hint}", row.at(source))
         key = product_key(pid)
         groups.setdefault(key, []).append(row)
-        ids.setdefault(key, context.id if key == default_key else pid)
+        # The ID as the document writes it: a heading's spelling over the column's, the column's over a file name's
+        # ('pgr5-routing.csv' with 'PGR5' in the product column is PGR5).
+        ids.setdefault(key, context.id if key == default_key and context.origin != "file" else pid)
         if row.cells.get("kind", "").strip():
             kinds.setdefault(key, clean_kind(row.cells["kind"]) or "product")
         elif kind:
