@@ -16,6 +16,11 @@ kind) give way to the other; a formula or a thread in the kind (CO2, H2O, M8) is
 any other choice (two products, "Seal kit SK4 for hydraulic cylinder HC2") is recorded as a note
 that `kb validate` reports. A plain title line may carry a description after a dash ("Centrifuge
 rotor CTR9 - swing-out rotor, 6 x 50 ml"): only the name counts towards its length.
+
+A kind is what the name says before (or after) the ID, without its lead-in ("Assembly process for",
+"Assembly steps for", "Work steps for", "Steps to assemble"), decoration and ratings ("24 V DC"), in
+lower case but for a word written in capitals ("DC isolator switch", "LED curing light"); a kind
+may end in "assembly" ("tiller tine assembly TTA2"), and "assembly" alone is no kind.
 """
 
 from __future__ import annotations
@@ -71,9 +76,10 @@ _DECORATION = [
     re.compile(r"\b(?:variant|var\.|option|configuration|config|model\s+year)\s*[:#]?\s*\w[\w.]*", re.IGNORECASE),
 ]
 # A rating after a kind ("safety relay, 24 V DC", "room thermostat – 230 V", "valve DN 15, PN 16, IP65"): no kind.
+# A bare AC or DC before a word of the kind is the kind's own word ("DC isolator switch", "AC motor").
 _RATING = re.compile(
     r"(?<![\w.])(?:\d+(?:[.,]\d+)?\s*(?:v|kv|mv|a|ma|va|w|kw|hz|khz|bar|mbar|psi|°c|nm|mm|l|ml)(?:\s*(?:ac|dc|ac/dc))?|"
-    r"(?:ac|dc|ac/dc)|ip\s?\d{2}|dn\s?\d+|pn\s?\d+|\d+(?:[.,]\d+)?\s*(?:\"|in|inch))(?![\w/])",
+    r"(?:ac|dc|ac/dc)(?!\s+[^\W\d_]{2,})|ip\s?\d{2}|dn\s?\d+|pn\s?\d+|\d+(?:[.,]\d+)?\s*(?:\"|in|inch))(?![\w/])",
     re.IGNORECASE,
 )
 _SEGMENTS = re.compile(r"\s+[-–—]+\s+|\s*[–—]+\s*|\s*\|\s*|:\s+|\s+/\s+")
@@ -89,19 +95,23 @@ FAMILY_LABELS = {
 _DOC_WORDS = (
     r"assembly\s+process|assembly\s+sequence|assembly\s+instructions?|assembly\s+routing|work\s+instructions?|"
     r"process\s+sheet|routing\s+sheet|routing|operation\s+sheet|process\s+plan|bill\s+of\s+process|"
-    r"manufacturing\s+instructions?|standard\s+work|instructions?|procedure|sop|title|document|subject|job"
+    r"manufacturing\s+instructions?|standard\s+work|(?:assembly|work|process|production|manufacturing)\s+"
+    r"(?:steps|procedure)|instructions?|procedure|sop|title|document|subject|job"
 )
 _DOC_LABEL = re.compile(rf"^(?:{_DOC_WORDS})\b", re.IGNORECASE)
-# "Assembly process for", "Work instruction for the", "Assembly of", "How to assemble the".
+# A lead-in, decoration like the markup: "Assembly process for", "Work instruction for the", "Assembly steps for",
+# "Work steps for", "Steps for", "Assembly of", "Assembling", "How to assemble the", "Steps to assemble".
 _DOC_PREFIX = re.compile(
-    rf"^(?:(?:the\s+)?(?:{_DOC_WORDS})\s+(?:for|of)\s+|assembly\s+of\s+|assembling\s+|how\s+to\s+assemble\s+)"
+    rf"^(?:(?:the\s+)?(?:{_DOC_WORDS}|steps)\s+(?:for|of)\s+|assembly\s+of\s+|assembling\s+|"
+    r"(?:(?:the\s+)?(?:how|steps|instructions|procedure)\s+)?to\s+assemble\s+)"
     r"(?:(?:the|a|an)\s+)?",
     re.IGNORECASE,
 )
 _LABEL = re.compile(r"^(?P<label>[^\W\d_][\w .#/&-]{0,40}?)\s*[:：]\s*(?P<value>\S.*)$")
-# Words a kind does not end or start with: "hydraulic cylinder HC2 assembly", "the valve".
+# Words a kind does not end or start with: "ball valve assembly instructions", "the valve". A kind may end in
+# "assembly" ("tiller tine assembly TTA2"); "assembly" alone is no kind (clean_kind).
 _KIND_EDGE = re.compile(
-    rf"^(?:(?:the|a|an|for|of)\s+)+|(?:\s+(?:{_DOC_WORDS}|assembly|for|of|the|and|with|to))+$", re.IGNORECASE
+    rf"^(?:(?:the|a|an|for|of)\s+)+|(?:\s+(?:{_DOC_WORDS}|for|of|the|and|with|to))+$", re.IGNORECASE
 )
 _DEFAULT_NAMES = re.compile(
     r"^(?:sheet|tabelle|feuil|hoja|foglio|blad|arkusz|book|mappe|document|doc|untitled|table|tab|page)\s*\d*$",
@@ -295,7 +305,6 @@ def name_from_label(text: str) -> Optional[tuple[Optional[str], str]]:
     return parsed[0], parsed[1]
 
 
-_AS_WRITTEN = re.compile(r"(?=[^\W_]*\d)(?=[^\W_]*[A-Z])[A-Z0-9]+(?:[./+-][A-Z0-9]+)*")
 
 
 def clean_kind(text: str) -> Optional[str]:
@@ -313,14 +322,28 @@ def clean_kind(text: str) -> Optional[str]:
     prev = None
     while prev != t:
         prev, t = t, _KIND_EDGE.sub("", t).strip(" -/&")
-    # Lower-cased, but for a formula or a size written in capitals ('Room CO2 sensor' -> 'room CO2 sensor').
-    t = " ".join(w if _AS_WRITTEN.fullmatch(w) else w.lower() for w in t.split())
+    t = _lower_kind(t)  # lower case but for words written in capitals (DC, LED, CO2, M8)
     if re.fullmatch(rf"(?:(?:{_DOC_WORDS}|assembly)\s*)+", t, re.IGNORECASE):
         return None
     return t or None
 
 
 # ---------------------------------------------------------------------------- parsing
+
+# A word written in capitals: an acronym or a formula ('DC', 'LED', 'CO2', 'AC/DC', 'USB-C').
+_ACRONYM = re.compile(r"(?=(?:[^A-Z]*[A-Z]){2}|[^\W_]*\d)[A-Z0-9]+(?:[./+-][A-Z0-9]+)*")
+
+
+def _lower_kind(kind: str) -> str:
+    """A kind in lower case, but for a word written in capitals ('DC isolator switch', 'LED curing light').
+
+    A kind written all in capitals ('HYDRAULIC CYLINDER') is lower-cased as a whole.
+    """
+    words = kind.split()
+    if len(words) > 1 and not any(c.islower() for c in kind):
+        return kind.lower()
+    return " ".join(w if _ACRONYM.fullmatch(w) and not w.isdigit() else w.lower() for w in words)
+
 
 
 def _singular_kind(kind: str) -> str:
