@@ -16,7 +16,7 @@ from assemplanner.knowledge import vocab as v
 from assemplanner.knowledge.qa import features, grammar, locate, order, partinfo, parts, refusals, sequence, steps, times
 from assemplanner.knowledge.qa.answer import Answer, Evidence, QueryRun
 from assemplanner.knowledge.qa.facts import NoSuchNeighbour, OutlineStep, ProductRef, StepData, Unanswerable, Usage
-from assemplanner.knowledge.qa.names import content_words, find_step, match_operation, names_all
+from assemplanner.knowledge.qa.names import content_words, find_step, match_operation, names_all, own_words
 from assemplanner.knowledge.qa.parse import Catalog, parse, Parsed, StepRef, transitive
 from assemplanner.knowledge.qa.queries import (
     AFTER_ALL_QUERY, BEFORE_ALL_QUERY, CATALOG_QUERY, node, PART_ID, OUTLINE_QUERY, PART_OWNERS_QUERY, NAMES_QUERY, PRED_QUERY, PROFILE_QUERY, DESCRIPTIONS_QUERY,
@@ -65,16 +65,6 @@ def _continued(phrase: str, text: str) -> Optional[str]:
 def _names_one(found: list[OutlineStep], words: list[str]) -> bool:
     """Whether the steps find_step returned are one operation that the words name completely."""
     return bool(found) and len({canon(s.operation) for s in found}) == 1 and names_all(words, found[0])
-
-
-def _own_words(product: ProductRef, text: str = "") -> set[str]:
-    """The words that name the product itself (its ID and kind): they name none of its steps. In a question, the
-    noun right after "the <ID>" names it too ("the GTM4 tuner", "the dbk2 caliper")."""
-    own = set(canon(product.kind).split()) | {product.id.lower()}
-    if text and (m := re.search(rf"\b(?:the|a|an|this|our|one)\s+{re.escape(product.id.lower())}\s+([a-z]{{3,}})\b(?!\s+(?:step|operation|op)\b)", text)):
-        if m.group(1) not in grammar.generic() and not re.search(r"(?:ing|ed)$", m.group(1)):
-            own.add(m.group(1))
-    return own
 
 
 HANDLERS: dict[str, Any] = {**refusals.HANDLERS, **steps.HANDLERS, **parts.HANDLERS, **times.HANDLERS, **features.HANDLERS,
@@ -226,7 +216,7 @@ class QAEngine:
             return
         ids = _part_numbers(parsed.text)
         catalog = self.catalog()
-        product_words = {w for pid, p in catalog.items() for w in [pid.lower(), *canon(p.kind).split()]}
+        product_words = set().union(*(own_words(p) for p in catalog.values()))
         ids -= {pid.lower() for pid in catalog}
         name_words: set[str] = set()
         if len(ids) == 1:
@@ -257,7 +247,7 @@ class QAEngine:
             return
         if (product := self.product_or_none(parsed, answer)) is None:
             return
-        exclude = _own_words(product)
+        exclude = own_words(product)
         found, words = find_step(parsed.text, self.outline(product, answer), exclude)
         verb = ref.text.split()[0]
         if (_names_one(found, words)
@@ -301,7 +291,7 @@ class QAEngine:
             return
         if (product := self.product_or_none(parsed, answer)) is None:
             return
-        exclude = _own_words(product)
+        exclude = own_words(product)
         scope = set(grammar.tables()["product_scope"])
         specific = [w for w in content_words(parsed.text, exclude) if w not in scope and stem(w) not in scope]
         found, words = find_step(parsed.text, self.outline(product, answer), exclude)
@@ -317,7 +307,7 @@ class QAEngine:
         if (product := self.product_or_none(parsed, answer)) is None:
             return
         outline = self.outline(product, answer)
-        found, words = find_step(parsed.text, outline, _own_words(product))
+        found, words = find_step(parsed.text, outline, own_words(product))
         if not _names_one(found, words):
             loose = self.loose_words(parsed.text, product)
             st = self.located(loose, product, answer, parsed.text) if len(loose) >= 2 else None
@@ -342,7 +332,7 @@ class QAEngine:
 
     def loose_words(self, text: str, product: ProductRef) -> list[str]:
         """The question's words that may name a step: not grammar, not the product's, not scope words."""
-        exclude = _own_words(product, text)
+        exclude = own_words(product, text)
         ignore = set(grammar.tables()["product_scope"]) | set(grammar.tables()["locate_ignore"]["words"])
         return [w for w in content_words(text, exclude) if w not in ignore and stem(w) not in ignore]
 
@@ -385,7 +375,7 @@ class QAEngine:
             unordered = order.words_pattern().sub(" ", text)
             words = self.loose_words(unordered, product)
             # the question's own words, grammar words too: "into Install spring assembly" is not "Install spring seat"
-            found, named = find_step(unordered, self.outline(product, answer), _own_words(product))
+            found, named = find_step(unordered, self.outline(product, answer), own_words(product))
             if found and len({canon(s.operation) for s in found}) == 1:
                 index = found[0].index
             elif words and (st := self.located(words, product, answer, text)):
@@ -419,7 +409,7 @@ class QAEngine:
             product = self.product(parsed, answer)
         except Unanswerable:
             return  # the handler says what is missing
-        exclude = _own_words(product, parsed.text)
+        exclude = own_words(product, parsed.text)
         outline = self.outline(product, answer)
         found, words = find_step(parsed.text, outline, exclude)
         if not found and (m := _STEP_USING.search(parsed.text)):
@@ -497,7 +487,7 @@ class QAEngine:
         parsed.intent = "unsupported"
         if (product := self.product_or_none(parsed, answer)) is None:
             return
-        exclude = _own_words(product)
+        exclude = own_words(product)
         found, words = find_step(parsed.feature or "", self.outline(product, answer), exclude)
         if found and len({canon(s.operation) for s in found}) == 1:
             parsed.intent = "step"
@@ -662,7 +652,7 @@ class QAEngine:
                 raise Unanswerable(f"No step of {product.label} is called or described as \"{ref.value}\".")
             if len({canon(s.operation) for s in matches}) > 1:
                 # The rest of the question may tell them apart ("the press-in step of the valve seat").
-                exclude = _own_words(product)
+                exclude = own_words(product)
                 best, _ = find_step(parsed.text, outline, exclude)
                 narrowed = [s for s in matches if s in best]
                 if narrowed and len({canon(s.operation) for s in narrowed}) == 1:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import re
 
-from assemplanner.knowledge.qa.facts import OutlineStep
+from assemplanner.knowledge.qa.facts import OutlineStep, ProductRef
 from assemplanner.knowledge.qa.text import STOP, canon, word_match
 
 
@@ -114,3 +114,15 @@ def names_all(words: list[str], step: OutlineStep) -> bool:
     """Whether the words name every word of the step's operation ("fitting the throttle plate": "Fit throttle plate")."""
     op_words = [w for w in canon(step.operation).split() if w not in STOP and len(w) > 1]
     return bool(op_words) and all(any(word_match(a, w) for a in words) for w in op_words)
+
+
+def own_words(product: ProductRef, text: str = "") -> set[str]:
+    """The words that name the product itself (its ID and kind): they name none of its steps. In a question, the
+    noun right after "the <ID>" names it too ("the GTM4 tuner", "the dbk2 caliper")."""
+    from assemplanner.knowledge.qa.grammar import generic
+
+    own = set(canon(product.kind).split()) | {product.id.lower()}
+    if text and (m := re.search(rf"\b(?:the|a|an|this|our|one)\s+{re.escape(product.id.lower())}\s+([a-z]{{3,}})\b(?!\s+(?:step|operation|op)\b)", text)):
+        if m.group(1) not in generic() and not re.search(r"(?:ing|ed)$", m.group(1)):
+            own.add(m.group(1))
+    return own

@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Optional
 from assemplanner.knowledge.qa import order
 from assemplanner.knowledge.qa.answer import Answer, Evidence
 from assemplanner.knowledge.qa.facts import OutlineStep, ProductRef, Unanswerable
-from assemplanner.knowledge.qa.names import find_step
+from assemplanner.knowledge.qa.names import find_step, own_words
 from assemplanner.knowledge.qa.parse import Parsed
 from assemplanner.knowledge.qa.queries import node, ORDER_PAIRS_QUERY
 from assemplanner.knowledge.qa.text import canon, code_number, join
@@ -53,8 +53,7 @@ def _side(eng: "QAEngine", text: str, product: ProductRef, answer: Answer, whole
         return found[0]
     if m := _ENDS.search(text):
         return outline[0] if m.group(1) in ("first", "initial") else outline[-1]
-    own = {product.id.lower(), *canon(product.kind).split()}
-    found, words = find_step(text, outline, own)
+    found, words = find_step(text, outline, own_words(product))
     if found and len({canon(s.operation) for s in found}) == 1:
         return found[0]
     if found:
@@ -98,12 +97,13 @@ def order_check(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     word = m.group(0)
     lefts, left_alike = _either(eng, low[:m.start()], product, answer, low)
     rights, right_alike = _either(eng, low[m.end():], product, answer, low)
+    graph = _ancestors(eng, product, answer)  # once, for every pair below
     if left_alike or right_alike:
         # "is the torque applied before the plug is screwed in": the plug is Install plug or Pre-tighten plug;
         # when every reading gives the same answer, that is the answer, else say which step
         if left_alike and right_alike:
             raise left_alike
-        said = [_check(eng, product, answer, t, m.group(0), low, a, b) for a in lefts for b in rights]
+        said = [_check(graph, product, answer, t, word, low, a, b) for a in lefts for b in rights]
         if len({v for v, _ in said}) > 1:
             raise left_alike or right_alike
         alike = (left_alike or right_alike).steps
@@ -116,11 +116,11 @@ def order_check(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     if len(lefts) > 1 or len(rights) > 1:
         # "does X wait for both op 30 and op 50": each pair, and the answer is yes only if every pair says yes
         pairs = [(a, b) for a in lefts for b in rights]
-        said = [_check(eng, product, answer, t, m.group(0), low, a, b) for a, b in pairs]
+        said = [_check(graph, product, answer, t, word, low, a, b) for a, b in pairs]
         verdict = "Yes" if all(v == "Yes" for v, _ in said) else "No"
         answer.text = f"{verdict}: on {product.label}, " + "; ".join(why for _, why in said) + "."
     else:
-        verdict, why = _check(eng, product, answer, t, m.group(0), low, lefts[0], rights[0])
+        verdict, why = _check(graph, product, answer, t, word, low, lefts[0], rights[0])
         answer.text = f"{verdict}: on {product.label}, {why}."
     answer.answerable = True
 
@@ -141,13 +141,13 @@ def _either(eng: "QAEngine", text: str, product: ProductRef, answer: Answer, who
         return alike.steps, alike
 
 
-def _check(eng: "QAEngine", product: ProductRef, answer: Answer, t: dict, word: str, low: str,
-           a: OutlineStep, b: OutlineStep) -> tuple[str, str]:
-    """The verdict (Yes, No, Neither, Before) of "is a <word> b" and why, from the precedence graph."""
+def _check(graph: tuple[dict[str, set[str]], dict[str, set[str]]], product: ProductRef, answer: Answer, t: dict,
+           word: str, low: str, a: OutlineStep, b: OutlineStep) -> tuple[str, str]:
+    """The verdict (Yes, No, Neither, Before) of "is a <word> b" and why, from the precedence graph (_ancestors)."""
     m_at = low.find(word)
     if a.iri == b.iri:
         raise Unanswerable(f"Both sides of the question name step {a.index} ({a.operation}) of {product.label}.")
-    direct, closure = _ancestors(eng, product, answer)
+    direct, closure = graph
     name = {s.iri: f'step {s.index} ("{s.operation}")' for s in (a, b)}
     is_direct = bool(t["direct"].search(re.sub(r"\bdirect(?:ly)?\s+or\s+indirect(?:ly)?\b", " ", low)))
     preds = direct if is_direct else closure
