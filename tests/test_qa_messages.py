@@ -80,6 +80,14 @@ def engine(tmp_path_factory):
     ("time for pressing the check valve into the outlet port?", ["40 s"], []),
     # what is needed on the bench: tools and parts
     ("what do I need on the bench to put together a cp9", ["holding fixture", "valve press", "p9301", "p9303"], []),
+    # 2026-12-23: a format request is no reach; the end of the process in other words; a request reported of others
+    ("For HS4, which step is the one where the dial gets pushed onto its shaft? Just the step name please.", ["Mount setpoint dial"], []),
+    ("Quick one about HS4: what is the very last thing done before it leaves the station?", ["Flash firmware"], ["Check claws"]),
+    ("Purchasing wants the complete parts list for HS4, with part numbers please.", ["p9201", "p9207"], []),
+    ("hs4 m6 bolts qty", ["4"], []),
+    ("seal probe tube time on hs4", ["25 s"], ["310"]),
+    # "pressurised" is no "press" (Press check valve): the leak test pressurises the pump
+    ("cp9 when the pump gets pressurised what do we use", ["leak tester"], ["valve press"]),
 ])
 def test_message_forms(engine, question, must, must_not):
     a = engine.ask(question)

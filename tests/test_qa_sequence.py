@@ -74,3 +74,38 @@ def test_other_yes_no_questions_are_not_order_checks(engine):
     a = engine.ask("does the first step of dp7 use the assembly fixture?")
     assert a.answerable and a.text.lower().startswith("yes"), a.text
     assert a.intent != "order_check"
+
+
+@pytest.mark.parametrize("question,verdict", [
+    ("dp7 can i fit the check valves before the shaft bearing is in?", "yes"),  # a product code first, no comma
+    ("pump: does closing the pump head depend on the diaphragm going in first?", "yes"),  # a two-word topic first
+    ("is pressing the shaft bearing a prerequisite for fitting the check valves on dp7?", "no"),
+    ("is the diaphragm a prerequisite for closing the pump head on dp7?", "yes"),
+])
+def test_order_in_other_words(engine, question, verdict):
+    a = engine.ask(question)
+    assert a.answerable and a.intent == "order_check", (question, a.text)
+    assert a.text.lower().startswith(verdict), (question, a.text)
+
+
+@pytest.mark.parametrize("question,total", [
+    ("dp7 step 2 + step 3 time", "70 s"),
+    ("how long do op 20 and op 30 take together on dp7", "70 s"),
+    ("On dp7, pressing the bearing plus the leak test, both times summed, how many seconds?", "100 s"),
+])
+def test_two_step_times_added(engine, question, total):
+    a = engine.ask(question)
+    assert a.answerable and a.intent == "summed_time", (question, a.text)
+    assert a.text.endswith(f"{total} together."), (question, a.text)
+
+
+@pytest.mark.parametrize("question", [
+    "sum of all step times for dp7",  # the total, not two steps
+    "the painting plus the leak test on dp7, both times summed",  # one side names no step
+])
+def test_summed_time_only_for_two_named_steps(engine, question):
+    a = engine.ask(question)
+    if a.answerable:
+        assert a.intent == "total_time" and "230 s" in a.text, (question, a.text)
+    else:
+        assert a.intent == "summed_time", (question, a.text)

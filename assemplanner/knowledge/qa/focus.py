@@ -70,6 +70,20 @@ _WHERE_STEP = re.compile(r"\b(?:step|station|stage|operation|bit|point|place|wor
                          r"(?=\s+(?:is\s+being|are\s+being|has|have|had|keeps?|needs?|was|were|gets?\s+a)\b|\s*[,;.!?]|$)")
 
 
+# "Just the step name please.", "only the number": how to answer, not the reach of the question
+_FORMAT = re.compile(r"(?:just|only)\s+(?:the\s+|a\s+)?(?:step\s+|op(?:eration)?\s+|part\s+|tool\s+)?(?:names?|numbers?|ids?|figures?|totals?|counts?|answers?|codes?|"
+                     r"seconds|minutes|list|yes\s+or\s+no)\b")
+# "the last thing done before it leaves the station": the end of the process, not a step "it"
+_LEAVES = re.compile(r"\s+before\s+(?:it|the\s+(?:unit|product|assembly|part|job|piece))\s+(?:leaves|ships|goes\s+out|is\s+(?:shipped|packed|boxed|sent|released)|gets\s+(?:packed|boxed|shipped))\b"
+                     r"(?:\s+(?:the\s+)?(?:station|line|cell|bench|plant|factory|building))?")
+
+# "Purchasing wants the complete parts list for LHB2": a request reported of somebody else is the ask
+_WANTS = re.compile(r"^(?!(?:what|which|how|who|where|when|why|does|do|did|is|are|can|could|step|op|operation|it|this|that|each|every)\b)"
+                    r"(?:[a-z]+\s+){1,3}?(?:wants|needs|asked\s+for|is\s+asking\s+for|asks\s+for|would\s+like|requests?|requested)\s+"
+                    r"(?=(?:the|a|an|all|every|our|your)\s+(?:(?:complete|full|whole|entire)\s+)?(?:list|parts|tools|tooling|part|bom|bill|times?)\b)")
+_WITH_NUMBERS = re.compile(r",?\s+with\s+(?:the\s+|their\s+)?(?:part\s+numbers|numbers|ids|quantities|step\s+numbers)(?=\s*(?:please)?\s*[.!?]?\s*$)")
+
+
 def _asking(parts: list[str]) -> list[str]:
     """The sentences that ask, the ones a reader takes for the question first: ending with a question mark,
     then starting like a question, then holding a question word ("I need to estimate how many ... ." is context)."""
@@ -82,7 +96,7 @@ def _asking(parts: list[str]) -> list[str]:
 def focus(low: str, names: Iterable[str] = ()) -> str:
     """The question part of a lower-case message, with a pronoun resolved from the dropped context."""
     low = _GREETING.sub("", low)
-    parts = sentences(low)
+    parts = [_WITH_NUMBERS.sub("", _WANTS.sub("give me ", p)) for p in sentences(low)]
     asking = _asking(parts)
     if not asking:
         return low
@@ -98,7 +112,8 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
         return " ".join([question.rstrip("?.! ")] + [s.rstrip("?.! ") for s in others]).strip()
     # "... what does that block? I mean all the steps after it, to the end.": a clarification belongs to the question
     clarify = [s for s in parts[parts.index(question) + 1:]
-               if re.match(r"(?:i\s+mean|that\s+is|i\.e\.|meaning|only|just|not|all|every|including|excluding|directly|transitively)\b", s)]
+               if re.match(r"(?:i\s+mean|that\s+is|i\.e\.|meaning|only|just|not|all|every|including|excluding|directly|transitively)\b", s)
+               and not _FORMAT.match(s)]
     context = [s for s in parts if s is not question and s not in clarify]
     # "I need the full chain, not just the neighbours. Which operations must all be finished before X?": the context
     # says the reach as a clarification would
@@ -116,6 +131,7 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
     if (m := _REPORTED.search(question)) and not _QUESTION_START.match(question):
         question = question[m.end():]  # "the incoming inspection asks what part p5116 is": what part p5116 is
     question = _LEAD.sub("", question)
+    question = _LEAVES.sub(" at the end", question)
     if ((m := _IF.match(question)) and not re.search(r"\d", m.group(1)) and not named_things(m.group(1), names)
             and not re.search(r"\b(?:add|adding|sum|summing|total)\b", m.group(1))):  # "if I add up every operation time": the ask
         question = m.group(2)  # "if one person builds a whole speaker, how many seconds ...": the condition says nothing

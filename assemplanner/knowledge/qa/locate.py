@@ -33,6 +33,10 @@ WEIGHTS = {"operation": 3.0, "part": 2.0, "tool": 1.5, "description": 1.0}
 TYPE_WEIGHT = 1.5  # a verb of the step's operation type the documents do not use
 MARGIN = 1.0  # the best step must beat the second by this much
 JOINING = "insertion"  # the operation type of plain joining verbs: they fit any step
+# Where something goes: a word of the step's text when it has it, no word against a step that does not
+# ("the little spring goes in under the cap" for "Insert the return spring and snap the push cap over it")
+PLACE_WORDS = frozenset({"under", "underneath", "beneath", "below", "above", "over", "behind", "onto", "into", "inside",
+                         "around", "through", "between", "next"})
 
 
 @dataclass
@@ -120,7 +124,7 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str) -> 
             total += SYNONYM_WEIGHT
             by_synonym = True
             alone = alone and not joining
-        elif t != JOINING and not joining:
+        elif t != JOINING and not joining and w not in PLACE_WORDS:
             loose.append(i)
     # One unaccounted word may modify the name that follows it ("pressure relief valve" for the relief valve),
     # when the step is named strongly without it; any other unaccounted word ("paints the jaw plates") names no step.
@@ -151,6 +155,11 @@ def locate(words: list[str], steps: list[StepData], text: str = "") -> Optional[
         return None
     scored.sort(key=lambda x: -x[0])
     best = scored[0]
+    whole = [x for x in scored if len(x[2]) == len(words)]
+    if len(whole) == 1 and best is not whole[0] and best[0] - whole[0][0] < MARGIN:
+        # of two close steps, the one whose own text holds every word ("torquing the bonnet": Apply torque, "Tighten
+        # the bonnet to the specified torque") before one credited for a word by its operation type (Pre-tighten bonnet)
+        return Located(whole[0][1], whole[0][2], whole[0][0])
     close = [x for x in scored if best[0] - x[0] < MARGIN]
     if len({canon(x[1].operation) for x in close}) > 1:
         raise Tie([x[1] for x in close], best[2])

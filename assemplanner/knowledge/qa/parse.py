@@ -198,6 +198,9 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     if len(named) <= 1 and (end := order.asks_end(low)):
         parsed.intent, parsed.feature = "end_check", end  # "is it correct that calibration is the last thing done"
         return parsed
+    if _SUMMED.search(low) and not re.search(r"\b(?:all|every|each|whole|entire|overall)\b", low) and (_DURATION.search(low) or re.search(r"\b(?:seconds|minutes|times)\b", low)) and not _TOTAL.search(low):
+        parsed.intent = "summed_time"  # "pre-tightening plus torquing the bonnet, both times summed" (times.py)
+        return parsed
     clash = _clash(low) or ("the question names two products" if len(named) > 1 else None)
     if clash:
         parsed.intent = "ambiguous"
@@ -249,7 +252,7 @@ def parse(question: str, catalog: Catalog) -> Parsed:
             parsed.step = StepRef("name", subject, subject)
     elif not counted and (m := _QUANTITY.search(low)) and (parsed.step is not None or parsed.product):
         parsed.intent = "quantity"
-        parsed.feature = _clean_feature(m.group(1))
+        parsed.feature = _clean_feature(m.group(1) or m.group(2))
     elif _extreme(parsed, parsed.text):
         parsed.intent = "extreme_time"  # "which step takes longest", "the shortest step"
         parsed.step = None
@@ -637,12 +640,17 @@ _WITHOUT_TOOLING = re.compile(
     r"(?:any\s+|the\s+)?(?:inspection\s+|check\s+|test\s+|claw\s+check\s+)?(?:tooling|fixtures?|jigs?|plates?)(?:\s+parts?)?\)?"
     r"|[,(;-]?\s*\bleave\s+(?:the\s+|any\s+)?(?:inspection\s+|check\s+|test\s+)?(?:tooling|fixtures?|jigs?|plates?)\s+out\b")
 _QUANTITY = re.compile(r"\bhow\s+many\s+(?:of\s+(?:the\s+)?)?(?!(?:work\s+steps|process\s+steps|assembly\s+steps|steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types)\b)"
-                       r"([a-z][a-z0-9 -]*?)\s+(?:are|is|get|gets|do|does|did|will|go|goes|fit|fits|come|comes|hold|holds|secure|secures|per|in\s+total|total|needed|used|required)\b")
+                       r"([a-z][a-z0-9 -]*?)\s+(?:are|is|get|gets|do|does|did|will|go|goes|fit|fits|come|comes|hold|holds|secure|secures|per|in\s+total|total|needed|used|required|on|in|into|for)\b|"
+                       r"\bhow\s+many\s+(?!(?:work\s+steps|process\s+steps|assembly\s+steps|steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types)\b)"
+                       r"([a-z][a-z0-9-]*(?:\s+[a-z0-9-]+){0,2})$")  # "gearbox cover - how many m3 screws"
 # "Where is part p617 used in hc2?", "Where does the packing tool go?"
 _WHERE = grammar.cue("where")
 _YESNO = grammar.cue("yes_no")
 _VERBS = "(?:" + grammar.words("verbs", "use") + ")"
 _COUNT = grammar.cue("count_steps")
+# the times of two named steps added up ("step 2 plus step 5", "both times summed", "combined time of X and Y")
+_SUMMED = re.compile(r"\bplus\b|\s\+\s|\bsummed\b|\bsum\s+of\b|\badded\s+(?:up|together)\b|\bcombined\b|^(?=.*\b(?:and|plus)\b).*\btogether\b"
+                     r"|\bboth\s+(?:times|steps|operations|ops)\b")
 _TOTAL = grammar.cue("total_time")
 _DURATION = grammar.pattern("intents", "duration")
 _PARTS = grammar.cue("parts")
@@ -740,7 +748,7 @@ def _feature_after_verb(low: str, parsed: Parsed, catalog: Catalog) -> Optional[
 def _which_step_feature(low: str, parsed: Parsed, catalog: Catalog) -> Optional[str]:
     text = _strip_mentions(low, parsed, catalog)
     text = re.sub(r"^(?:(?:in|at|during|on)\s+)?(?:which|what)\s+(?:steps?|operations?|stages?)\s*(?:of\s*)?|^when\s+|^where\s+in\s+", " ", text.strip())
-    text = re.sub(r"^where\s+", " ", text.strip())
+    text = re.sub(r"^(?:is\s+)?(?:the\s+)?(?:one|bit|part|point)?\s*(?:where|in\s+which|during\s+which|when)\s+", " ", text.strip())
     text = re.sub(r"\b(?:uses?|used|using|is|are|does|do|done|performed|carried\s+out|happens?|needed|required|needs?|involves?|included?|includes|takes?\s+place|applied|installed|mounted|fitted|inserted|placed|added|go|goes|gets?|put|there|contains?|appears?|occurs?|shows?\s+up|comes?\s+in|enters?|features?|mentioned|listed|consumed)\b", " ", text)
     text = re.sub(rf"\b{_VERBS}\b", " ", text)  # "which operation consumes item p2168"
     return _clean_feature(text)

@@ -39,7 +39,7 @@ class _Alike(Unanswerable):
         self.steps = steps
 
 
-def _side(eng: "QAEngine", text: str, product: ProductRef, answer: Answer, whole: str) -> OutlineStep:
+def step_named(eng: "QAEngine", text: str, product: ProductRef, answer: Answer, whole: str) -> OutlineStep:
     """The one step one side of the question names."""
     outline = eng.outline(product, answer)
     if m := _NUMBERED.search(text):
@@ -56,13 +56,21 @@ def _side(eng: "QAEngine", text: str, product: ProductRef, answer: Answer, whole
     found, words = find_step(text, outline, own_words(product))
     if found and len({canon(s.operation) for s in found}) == 1:
         return found[0]
+    loose = eng.loose_words(text, product)
+    tie: Optional[Unanswerable] = None
+    try:
+        st = eng.located(loose, product, answer, whole) if loose else None
+    except Unanswerable as e:
+        st, tie = None, e
     if found:
+        # "torquing the bonnet": Pre-tighten bonnet or Apply torque by name; the one all the words describe
+        if st is not None and st.index in {s.index for s in found}:
+            return next(s for s in outline if s.index == st.index)
         raise _Alike(found, words, product)
-    words = eng.loose_words(text, product)
-    st = eng.located(words, product, answer, whole) if words else None
+    if tie is not None:
+        raise tie
     if st is None:
-        raise Unanswerable(f"The question compares two steps of {product.label}, but \"{text.strip()}\" names none of "
-                           "its steps; name them by number or operation.")
+        raise Unanswerable(f"\"{text.strip()}\" names none of the steps of {product.label}; name them by number or operation.")
     return next(s for s in outline if s.index == st.index)
 
 
@@ -129,8 +137,8 @@ def _sides(eng: "QAEngine", text: str, product: ProductRef, answer: Answer, whol
     """The steps one side names: several only by number or code ("both op 30 and op 50")."""
     numbered = list(_NUMBERED.finditer(text))
     if len(numbered) > 1:
-        return [_side(eng, n.group(0), product, answer, whole) for n in numbered]
-    return [_side(eng, text, product, answer, whole)]
+        return [step_named(eng, n.group(0), product, answer, whole) for n in numbered]
+    return [step_named(eng, text, product, answer, whole)]
 
 
 def _either(eng: "QAEngine", text: str, product: ProductRef, answer: Answer, whole: str) -> tuple[list[OutlineStep], Optional[_Alike]]:
@@ -194,7 +202,7 @@ def end_check(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     product = eng.product(parsed, answer)
     end = parsed.feature
     low = order.check_tables()["confirm"].sub(" ", parsed.text, count=1)
-    st = _side(eng, _END_WORDS.sub(" ", low), product, answer, low)
+    st = step_named(eng, _END_WORDS.sub(" ", low), product, answer, low)
     direct, _ = _ancestors(eng, product, answer)
     outline = eng.outline(product, answer)
     if end == "first":

@@ -41,7 +41,7 @@ def stem(word: str) -> str:
 
 
 # Short forms engineers write for the documents' words ("hex nuts" for "hexagon nuts").
-ABBREVIATIONS = {"hex": "hexagon", "assy": "assembly", "conn": "connector", "ctrl": "control", "temp": "temperature",
+ABBREVIATIONS = {"hex": "hexagon", "assy": "assembly", "conn": "connector", "ctrl": "control", "temp": "temperature", "diff": "differential",
                  # irregular past forms: "the brake is bled" names "Bleed brake"
                  "bled": "bleed", "fed": "feed", "held": "hold", "wound": "wind", "bent": "bend", "bound": "bind",
                  "spun": "spin", "laid": "lay", "stuck": "stick", "hung": "hang", "ground": "grind", "struck": "strike"}
@@ -52,7 +52,11 @@ def word_match(asked: str, word: str) -> bool:
     a, w = stem(ABBREVIATIONS.get(asked, asked)), stem(ABBREVIATIONS.get(word, word))
     if a == w or a + "e" == w or w + "e" == a:  # "wiring" names "wire"
         return True
-    return min(len(a), len(w)) >= 4 and (a.startswith(w) or w.startswith(a))
+    if (asked.endswith("ing") and w == a + "er") or (word.endswith("ing") and a == w + "er"):
+        return True  # "the felt lining" names the "flocking liner"
+    short, long_ = sorted((a, w), key=len)
+    # a longer word it begins ("lubricat" of "lubrication"), not another word ("pressurised" is no "press")
+    return len(short) >= 4 and long_.startswith(short) and not long_[len(short):].startswith("ur")
 
 
 def feature_words(feature: str) -> list[str]:

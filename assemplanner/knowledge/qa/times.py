@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from typing import TYPE_CHECKING
 
 from assemplanner.knowledge import vocab as v
@@ -67,6 +68,38 @@ def duration(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
             sentences.append(f"{cap(step_head(st, product))} takes {num(st.duration)} s.")
     answer.text = " ".join(sentences)
     answer.answerable = known
+
+
+# What a summed-time question says besides its two steps
+_SUM_WORDS = re.compile(r"\b(?:both\s+(?:times|steps|operations|ops)|(?:the\s+)?times?\s+(?:of|for)|summed|sum\s+of|added\s+(?:up|together)|combined|together|"
+                        r"in\s+total|total|how\s+(?:many\s+(?:seconds|minutes)|long|much\s+time)|(?:do|does|will|would)\s+(?:they|these|those|it|that)\s+take|take|takes|"
+                        r"what\s+is|what\s+are|what's|give\s+me|tell\s+me|seconds|minutes|time|duration)\b")
+_SUM_SPLIT = re.compile(r"\s*(?:,\s*)?(?:\bplus\b|\+|\band\b|\btogether\s+with\b)\s*")
+
+
+def summed_time(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
+    """The times of two named steps added up; each side named as a yes/no order question names one (sequence.py)."""
+    from assemplanner.knowledge.qa.sequence import step_named
+
+    product = eng.product(parsed, answer)
+    text = re.sub(rf"(?<![\w-]){re.escape(product.id.lower())}(?![\w-])", " ", parsed.text)
+    text = re.sub(r"^\s*(?:on|for|in|at)\s+[,:]?|\s*[,:;]\s*(?:on|for|in|at)?\s*$", " ", _SUM_WORDS.sub(" ", text))
+    sides = [s.strip(" ,;:-") for s in _SUM_SPLIT.split(text)]
+    sides = [s for s in sides if re.search(r"[a-z]{3,}|\d", s) and not re.fullmatch(r"(?:on|for|in|at|the|of|step|steps)", s)]
+    if len(sides) != 2:
+        raise Unanswerable("The question adds up step times, but its steps are not two clear ones; ask for each step's time.")
+    steps = [step_named(eng, side, product, answer, parsed.text) for side in sides]
+    if steps[0].index == steps[1].index:
+        raise Unanswerable(f"Both sides of the sum name step {steps[0].index} of {product.label}; name two steps.")
+    profiles = {st.index: st for st in eng.step_profiles(product, answer)}
+    missing = [s for s in steps if profiles[s.index].duration is None]
+    if missing:
+        raise Unanswerable(f"The document does not state the duration of {step_head(profiles[missing[0].index], product)}.")
+    times = [profiles[s.index].duration for s in steps]
+    answer.text = (f"{cap(step_head(profiles[steps[0].index], product))} takes {num(times[0])} s and step {steps[1].index} "
+                   f"({steps[1].operation}) {num(times[1])} s: {num(times[0] + times[1])} s together.")
+    answer.entities["steps"] = [s.index for s in steps]
+    answer.answerable = True
 
 
 def total_time(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
@@ -166,4 +199,4 @@ def extreme_time(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     answer.answerable = True
 
 
-HANDLERS = {"count": count, "duration": duration, "total_time": total_time, "extreme_time": extreme_time}
+HANDLERS = {"count": count, "duration": duration, "summed_time": summed_time, "total_time": total_time, "extreme_time": extreme_time}
