@@ -88,6 +88,15 @@ def engine(tmp_path_factory):
     ("seal probe tube time on hs4", ["25 s"], ["310"]),
     # "pressurised" is no "press" (Press check valve): the leak test pressurises the pump
     ("cp9 when the pump gets pressurised what do we use", ["leak tester"], ["valve press"]),
+    # blind87-92: "station" for a step when it is asked like one; the operator as the one doing the work
+    ("What's the very first station on HS4?", ["Load housing base"], []),
+    ("How many stations does the HS4 routing have?", ["8 steps"], []),
+    ("What does the operator finish HS4 with?", ["Flash firmware"], []),
+    ("Found a bag of p9204 on the floor, what are they?", ["setpoint dial"], []),
+    ("what does HS4 take start to finish if you add every step together?", ["310 s"], []),
+    ("The customer wants to confirm: on HS4, is the dial mounted before the leads are soldered?", ["yes"], []),
+    ("If op 20 on HS4 slips, which later operations are held up, directly or down the line?",
+     ["Seal probe tube", "Solder element leads", "Flash firmware"], ["Mount setpoint dial"]),
 ])
 def test_message_forms(engine, question, must, must_not):
     a = engine.ask(question)
@@ -103,6 +112,8 @@ def test_message_forms(engine, question, must, must_not):
     "brake block material for HS4?",
     "what is the torque for the M6 bolts on HS4",
     "which tools does the pump body need",  # a part, not a product or a step
+    "Which station does step 2 of HS4 run on?",  # a station of a line: no document assigns one
+    "what is the leak test reject limit on cp9",  # a value of the step, not the step
 ])
 def test_still_refused(engine, question):
     a = engine.ask(question)

@@ -349,6 +349,11 @@ class QAEngine:
         direction from the order words (order.py), its step by number, code or loose words (locate.py).
         Either unclear: refused, since answering with the step itself would answer another question."""
         text = _PENULTIMATE.sub(" ", parsed.text)  # "the step before last" names a step
+        if parsed.product:
+            # an order word of the product's kind says no direction ("snatch blocks snb4: what comes last"); blanked, positions kept
+            kind = set(canon(self.catalog()[parsed.product].kind).split()) if parsed.product in self.catalog() else set()
+            text = re.sub(r"[a-z0-9-]+", lambda m: " " * len(m.group(0)) if (m.group(0) in kind or m.group(0).rstrip("s") in kind)
+                          and order.words_pattern().fullmatch(m.group(0)) else m.group(0), text)
         if parsed.step is not None and parsed.step.relation:
             # The grammar read a direction; order words that say only the other one make it unsure.
             said = order.votes(text, order.mention_at(text, parsed.step.text))
@@ -489,7 +494,9 @@ class QAEngine:
             return
         exclude = own_words(product)
         found, words = find_step(parsed.feature or "", self.outline(product, answer), exclude)
-        if found and len({canon(s.operation) for s in found}) == 1:
+        head = (canon(parsed.feature or "").split() or [""])[-1]
+        # the step itself only when the phrase ends with its name ("the pull test load" is the load, not the step)
+        if found and len({canon(s.operation) for s in found}) == 1 and any(word_match(head, w) for w in words):
             parsed.intent = "step"
             parsed.step = StepRef("index", found[0].index, " ".join(words))
 

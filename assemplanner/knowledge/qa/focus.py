@@ -29,7 +29,7 @@ _ASKS = re.compile(
     r"|\b(?:i'd\s+like\s+to\s+know|i\s+would\s+like\s+to\s+know|tell\s+me|which|what|how\s+(?:many|long|much))\b"
 )
 # A context clause before the question: "I'm setting up a bench for X, so which tools ...", "... - which products ...".
-_CLAUSE = re.compile(r"(?:,\s*(?:so|but|and\s+so|then)\s+|\s+-+\s+|\s*;\s+|:\s+(?=(?:what|which|where|when|how|is|are|does|do|could|can)\b))")
+_CLAUSE = re.compile(r"(?:,\s*(?:so|but|and\s+so|then)\s+|,\s+(?=(?:could|can|would)\s+you\b)|\s+-+\s+|\s*;\s+|:\s+(?=(?:what|which|where|when|how|is|are|does|do|could|can)\b))")
 _QUESTION_START = re.compile(r"^(?:(?:so|but|then|and)\s+)?(?:what|which|where|when|how|is|are|does|do|did|can|could|would|will|list|give|tell|show|"
                              r"name|i'd\s+like|i\s+would\s+like|any)\b")
 # A topic, then the question about it: "arbor press, what products is it used on".
@@ -70,6 +70,8 @@ _WHERE_STEP = re.compile(r"\b(?:step|station|stage|operation|bit|point|place|wor
                          r"(?=\s+(?:is\s+being|are\s+being|has|have|had|keeps?|needs?|was|were|gets?\s+a)\b|\s*[,;.!?]|$)")
 
 
+# "Found a bag of p7809 on the floor, what are they?": what a part number of the message is
+_IT_IS = re.compile(r"\bwhat\s+(?:is|are|'s)\s+(?:it|they|that|those|these|this)\s*(?:for)?\s*[?.!]*$")
 # "Just the step name please.", "only the number": how to answer, not the reach of the question
 _FORMAT = re.compile(r"(?:just|only)\s+(?:the\s+|a\s+)?(?:step\s+|op(?:eration)?\s+|part\s+|tool\s+)?(?:names?|numbers?|ids?|figures?|totals?|counts?|answers?|codes?|"
                      r"seconds|minutes|list|yes\s+or\s+no)\b")
@@ -130,6 +132,8 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
             question = question.rstrip("?. ") + " for all steps"
     if (m := _REPORTED.search(question)) and not _QUESTION_START.match(question):
         question = question[m.end():]  # "the incoming inspection asks what part p5116 is": what part p5116 is
+    if _IT_IS.search(question) and len(numbers := list(dict.fromkeys(PART_NUMBER.findall(low)))) == 1:
+        question = _IT_IS.sub(f"what is part {numbers[0]}", question, count=1)  # "found a bin of p8046 what is it"
     question = _LEAD.sub("", question)
     question = _LEAVES.sub(" at the end", question)
     if ((m := _IF.match(question)) and not re.search(r"\d", m.group(1)) and not named_things(m.group(1), names)
@@ -166,6 +170,7 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
         else:
             question = question.rstrip("?.! ") + f" in the step where {where[0]}"
     elif ((m := _TOPIC.match(question)) and not _CONTEXT.search(m.group(1)) and _THING.search(m.group(2))
+          and not re.search(r"\b(?:it|them)\s+(?:off|out|up)\b", m.group(2))  # "which task closes it out": an idiom
           and not re.fullmatch(r"[a-z]+-?\d+[a-z0-9]*", m.group(1).strip())  # "bsd7: ... before them": them are no product
           and not re.match(r"(?:on|in|at|for|with|from|to|by|of|during)\b", m.group(1))):
         # "join seat to base on och4 - which ops come before it": "it" stands for the topic ("on the wiper motor, ...

@@ -321,6 +321,9 @@ def parse(question: str, catalog: Catalog) -> Parsed:
 def _asks_other_attribute(low: str) -> Optional[str]:
     m = re.match(r"^(?:what\s+is|what's|what\s+are|describe|tell\s+me\s+about|explain|show)\s+(?:me\s+)?(?:the\s+)?"
                  r"((?:[\w-]+\s+){0,2}?[\w-]+)\s+(?:of|for|in)\b", low)
+    # "what is the pull test load on dkc6": a noun phrase of plain words, then the product
+    m = m or re.match(r"^(?:what\s+is|what\s+are)\s+the\s+((?:(?!(?:and|or|it|this|that|step|called|for|on|at|in|of)\b)[a-z-]+\s+){1,3}"
+                      r"(?!(?:and|or|it|this|that|step|called)\b)[a-z-]+)\s+(?:on|at|in)\s+(?:the\s+)?[a-z]+-?\d[\w-]*\b", low)
     if not m:
         return None
     nouns = set(grammar.tables()["process_nouns"]["words"])
@@ -469,7 +472,7 @@ def _without_product(low: str, parsed: "Parsed", catalog: "Catalog") -> str:
 
 
 _BOTH_REACH = re.compile(
-    r"\bdirect(?:ly)?\s*,?\s*(?:and|or|&|\+|as\s+well\s+as)\s+(?:indirect(?:ly)?|not|further|through|via|transitively|otherwise|later|earlier|all\s+the\s+way)\b"
+    r"\bdirect(?:ly)?\s*,?\s*(?:and|or|&|\+|as\s+well\s+as)\s+(?:indirect(?:ly)?|not|further|through|via|transitively|otherwise|later|earlier|all\s+the\s+way|down\s+the\s+line|further\s+down)\b"
     r"|\bnot\s+(?:just|only)\s+(?:the\s+)?(?:direct|next|immediate)\b")
 
 
@@ -748,7 +751,7 @@ def _feature_after_verb(low: str, parsed: Parsed, catalog: Catalog) -> Optional[
 def _which_step_feature(low: str, parsed: Parsed, catalog: Catalog) -> Optional[str]:
     text = _strip_mentions(low, parsed, catalog)
     text = re.sub(r"^(?:(?:in|at|during|on)\s+)?(?:which|what)\s+(?:steps?|operations?|stages?)\s*(?:of\s*)?|^when\s+|^where\s+in\s+", " ", text.strip())
-    text = re.sub(r"^(?:is\s+)?(?:the\s+)?(?:one|bit|part|point)?\s*(?:where|in\s+which|during\s+which|when)\s+", " ", text.strip())
+    text = re.sub(r"^(?:is\s+)?(?:the\s+)?(?:one|bit|part|point)?\s*(?:where|in\s+which|during\s+which|when)\s+(?:(?:you|we|they|i)\s+)?", " ", text.strip())
     text = re.sub(r"\b(?:uses?|used|using|is|are|does|do|done|performed|carried\s+out|happens?|needed|required|needs?|involves?|included?|includes|takes?\s+place|applied|installed|mounted|fitted|inserted|placed|added|go|goes|gets?|put|there|contains?|appears?|occurs?|shows?\s+up|comes?\s+in|enters?|features?|mentioned|listed|consumed)\b", " ", text)
     text = re.sub(rf"\b{_VERBS}\b", " ", text)  # "which operation consumes item p2168"
     return _clean_feature(text)
