@@ -33,7 +33,7 @@ _CLAUSE = re.compile(r"(?:,\s*(?:so|but|and\s+so|then)\s+|,\s+(?=(?:could|can|wo
 _QUESTION_START = re.compile(r"^(?:(?:so|but|then|and)\s+)?(?:what|which|where|when|how|is|are|does|do|did|can|could|would|will|list|give|tell|show|"
                              r"name|i'd\s+like|i\s+would\s+like|any)\b")
 # A topic, then the question about it: "arbor press, what products is it used on".
-_TOPIC = re.compile(r"^(.{3,80}?)\s*(?:\s-+\s|[:,])\s*((?:what|which|where|when|how|is|are|does|do|can|could|list)\b.*)$")
+_TOPIC = re.compile(r"^(.{3,80}?)\s*(?:\s-+>?\s|\s=>\s|[:,/])\s*((?:what|which|where|when|how|is|are|does|do|can|could|list)\b.*)$")
 _THING = re.compile(r"\b(?:it|them)\b")
 # Words an ask holds without saying what it asks about ("give me the full list", "list it", "which one is it").
 _FILLER = re.compile(r"\b(?:give|me|the|a|an|full|whole|complete|list|it|them|this|that|please|which|what|one|is|are|"
@@ -77,7 +77,8 @@ _FORMAT = re.compile(r"(?:just|only)\s+(?:the\s+|a\s+)?(?:step\s+|op(?:eration)?
                      r"seconds|minutes|list|yes\s+or\s+no)\b")
 # "the last thing done before it leaves the station": the end of the process, not a step "it"
 _LEAVES = re.compile(r"\s+before\s+(?:it|the\s+(?:unit|product|assembly|part|job|piece))\s+(?:leaves|ships|goes\s+out|is\s+(?:shipped|packed|boxed|sent|released)|gets\s+(?:packed|boxed|shipped))\b"
-                     r"(?:\s+(?:the\s+)?(?:station|line|cell|bench|plant|factory|building))?")
+                     r"(?:\s+(?:the\s+)?(?:station|line|cell|bench|plant|factory|building))?"
+                     r"|\s+before\s+(?:it|the|an?)\b[^,?]{0,40}?\s+(?:is|gets)\s+(?:signed\s+off|released|approved|handed\s+over)\b")
 
 # "Purchasing wants the complete parts list for LHB2": a request reported of somebody else is the ask
 _WANTS = re.compile(r"^(?!(?:what|which|how|who|where|when|why|does|do|did|is|are|can|could|step|op|operation|it|this|that|each|every)\b)"

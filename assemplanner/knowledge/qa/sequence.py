@@ -27,6 +27,7 @@ if TYPE_CHECKING:
 
 
 _NUMBERED = re.compile(r"\b(?:(step|task|stage)|(operation|op))\s*(?:no\.?\s*|number\s+|#\s*)?(\d+)\b")
+_SIDE_FILLER = re.compile(r"\b(?:need|needs|have|has|got)\s+to\s+be(?:\s+(?:in|on|done|fitted|finished|complete))?\b|\balready\b|\bfirst\s+of\s+all\b")
 _ENDS = re.compile(r"\b(?:the\s+)?(first|last|final|initial)\s+(?:step|operation|task|stage|one)\b")
 
 
@@ -42,6 +43,7 @@ class _Alike(Unanswerable):
 def step_named(eng: "QAEngine", text: str, product: ProductRef, answer: Answer, whole: str) -> OutlineStep:
     """The one step one side of the question names."""
     outline = eng.outline(product, answer)
+    text = _SIDE_FILLER.sub(" ", text)  # "does the hinge pin need to be in already before ..."
     if m := _NUMBERED.search(text):
         n = int(m.group(3))
         if m.group(1) or not any(s.code for s in outline):
