@@ -97,6 +97,13 @@ def engine(tmp_path_factory):
     ("The customer wants to confirm: on HS4, is the dial mounted before the leads are soldered?", ["yes"], []),
     ("If op 20 on HS4 slips, which later operations are held up, directly or down the line?",
      ["Seal probe tube", "Solder element leads", "Flash firmware"], ["Mount setpoint dial"]),
+    # blind99-104: an addition is no SPARQL update; piece counts; the kind's last word beside the ID; "that one"
+    ("Hello, what is the total assembly time of one HS4 if you add all its steps up?", ["310 s"], []),
+    ("Counting every piece, how many parts go into one HS4?", ["11 pieces"], []),
+    ("does the HS4 humidistat use a torque wrench anywhere?", ["yes"], []),
+    ("Hi, on HS4 the dial gets pushed onto its shaft in step 4. Which steps feed directly into that one?", ["Load housing base"], ["Seal probe tube"]),
+    ("Count the M6 bolts on HS4 for me.", ["4"], []),
+    ("what parts is cp9 made of", ["p9301", "p9302", "p9303"], []),
 ])
 def test_message_forms(engine, question, must, must_not):
     a = engine.ask(question)
@@ -114,6 +121,7 @@ def test_message_forms(engine, question, must, must_not):
     "which tools does the pump body need",  # a part, not a product or a step
     "Which station does step 2 of HS4 run on?",  # a station of a line: no document assigns one
     "what is the leak test reject limit on cp9",  # a value of the step, not the step
+    "which tool is used to laser-mark the serial number on the HS4 housing?",  # no step marks: not "Load housing base"
 ])
 def test_still_refused(engine, question):
     a = engine.ask(question)

@@ -468,6 +468,15 @@ class QAEngine:
                 listed = join([f"step {s.index} ({s.operation})" for s in found])
                 raise Unanswerable(f"\"{' '.join(words)}\" could mean {listed} of {product.label}; say which step.")
             found, words = [s for s in outline if s.index == st.index], specific
+        if len(found) == 1 and specific and (loose := self.loose_words(parsed.text, product)):
+            # Named by an operation word, the step must not be asked doing other work: "which tool laser-marks the
+            # serial number on the housing" is not "Load housing"; the step all the words fit is meant, or none
+            profile = next((s for s in self.step_profiles(product, answer) if s.index == found[0].index), None)
+            if profile is not None and locate.other_work(loose, profile):
+                st = self.located(loose, product, answer, parsed.text)
+                if st is None:
+                    raise Unanswerable(f"No step of {product.label} is called or described as \"{' '.join(loose)}\".")
+                found, words = [s for s in outline if s.index == st.index], loose
         if len(found) > 1:
             others = ", ".join(str(s.index) for s in found[1:])
             answer.notes.append(f'"{" ".join(words)}" matches steps {found[0].index}, {others}; the first is used')

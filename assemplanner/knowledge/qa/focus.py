@@ -70,6 +70,8 @@ _WHERE_STEP = re.compile(r"\b(?:step|station|stage|operation|bit|point|place|wor
                          r"(?=\s+(?:is\s+being|are\s+being|has|have|had|keeps?|needs?|was|were|gets?\s+a)\b|\s*[,;.!?]|$)")
 
 
+# "that one", "this one": a step the context names by number
+_THAT_ONE = re.compile(r"\b(?:that|this)\s+(?:one|step|operation|op)\b")
 # "Found a bag of p7809 on the floor, what are they?": what a part number of the message is
 _IT_IS = re.compile(r"\bwhat\s+(?:is|are|'s)\s+(?:it|they|that|those|these|this)\s*(?:for)?\s*[?.!]*$")
 # "Just the step name please.", "only the number": how to answer, not the reach of the question
@@ -77,6 +79,8 @@ _FORMAT = re.compile(r"(?:just|only)\s+(?:the\s+|a\s+)?(?:step\s+|op(?:eration)?
                      r"seconds|minutes|list|yes\s+or\s+no)\b")
 # "the last thing done before it leaves the station": the end of the process, not a step "it"
 _LEAVES = re.compile(r"\s+before\s+(?:it|the\s+(?:unit|product|assembly|part|job|piece))\s+(?:leaves|ships|goes\s+out|is\s+(?:shipped|packed|boxed|sent|released)|gets\s+(?:packed|boxed|shipped))\b"
+                     r"|\s+before\s+(?:it|the\s+[a-z0-9-]+|an?\s+[a-z0-9-]+)\s+goes\s+(?:in|into|on|onto|to|off\s+to)\s+(?:the\s+|a\s+)?"
+                     r"(?:bin|box|rack|shelf|pallet|crate|stores?|warehouse|stock|dispatch|packing|tote|carton|bag|customer)\b"
                      r"(?:\s+(?:the\s+)?(?:station|line|cell|bench|plant|factory|building))?"
                      r"|\s+before\s+(?:it|the|an?)\b[^,?]{0,40}?\s+(?:is|gets)\s+(?:signed\s+off|released|approved|handed\s+over)\b")
 
@@ -154,8 +158,16 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
             question = " ".join(pieces[k:])
     named = (named_things(" ".join(context), names) or _step_mentions(" ".join(context))) if context else []
     where = _WHERE_STEP.findall(" ".join(context)) if context else []
+    steps_named = _step_mentions(" ".join(context)) if context else []
     if context and _WHICH_IS_THAT.match(question) and len(where) == 1:
         question = f"which step is where {where[0]}"  # "... the bit where the seal gets pressed in. Which operation is that?"
+    elif context and _WHICH_IS_THAT.match(question) and not where and len(context) == 1 and not steps_named:
+        # "on SCC6 the unit is hooked up to the PV simulator to check the charging current. Which step number is that?":
+        # the context sentence describes the step
+        said = re.sub(r"^(?:(?:on|for|in|at)\s+(?:the\s+)?[\w-]+\s*,?\s+)", "", context[0].strip(" .!"))
+        question = f"which step is where {said}"
+    elif context and _THAT_ONE.search(question) and len(steps_named) == 1:
+        question = _THAT_ONE.sub(steps_named[0], question, count=1)  # "... in step 6. Which steps feed directly into that one?"
     elif context and _THAT_STEP.search(question) and len(where) == 1:
         question = _THAT_STEP.sub(f"the step where {where[0]}", question, count=1)
     elif context and _DEMONSTRATIVE.search(question) and len(numbers := named_things(" ".join(context), ())) == 1:

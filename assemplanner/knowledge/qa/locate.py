@@ -36,7 +36,7 @@ JOINING = "insertion"  # the operation type of plain joining verbs: they fit any
 # Where something goes: a word of the step's text when it has it, no word against a step that does not
 # ("the little spring goes in under the cap" for "Insert the return spring and snap the push cap over it")
 PLACE_WORDS = frozenset({"under", "underneath", "beneath", "below", "above", "over", "behind", "onto", "into", "inside",
-                         "around", "through", "between", "next"})
+                         "around", "through", "between", "next", "from", "off", "out", "away", "back", "together", "against"})
 
 
 @dataclass
@@ -84,7 +84,7 @@ def _synonyms(word: str) -> tuple[bool, tuple[str, ...]]:
     return joining, tuple(v for g in groups for v in g if stem(v) != stem(word))
 
 
-def _word_type(word: str) -> str:
+def word_type(word: str) -> str:
     from assemplanner.knowledge.optypes import classify
 
     t = classify(word)
@@ -98,7 +98,7 @@ def _modifier(word: str, following: str, text: str) -> bool:
     return re.search(rf"\b{re.escape(word)}[\s-]+{re.escape(following)}\b", text) is not None
 
 
-def _score(words: list[str], st: StepData, types: dict[str, str], text: str) -> Optional[tuple[float, list[str]]]:
+def score(words: list[str], st: StepData, types: dict[str, str], text: str) -> Optional[tuple[float, list[str]]]:
     """(score, the words it matched by name) when every word is accounted for by the step, else None."""
     fields = _fields(st)
     total, named, strong, loose, by_synonym, alone = 0.0, [], False, [], False, True
@@ -141,14 +141,30 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str) -> 
     return (total, named) if strong else None
 
 
+def other_work(words: list[str], st: StepData) -> list[str]:
+    """The words naming a kind of work the step does not do ("laser-mark" of "Load housing"): a verb of an
+    operation type other than the step's, found in none of its fields and no synonym of its operation."""
+    fields = [w for _, fw in _fields(st) for w in fw]
+    out = []
+    for w in words:
+        t = word_type(w)
+        if t in ("other", JOINING) or t == st.op_type or any(word_match(w, f) for f in fields):
+            continue
+        joining, synonyms = _synonyms(w)
+        if joining or any(word_match(v, o) for v in synonyms for o in fields):
+            continue
+        out.append(w)
+    return out
+
+
 def locate(words: list[str], steps: list[StepData], text: str = "") -> Optional[Located]:
     """The one step the words (in the order of `text`, the question) name, None when none does; raises Tie when several fit alike."""
     if not words or not steps:
         return None
-    types = {w: _word_type(w) for w in words}
+    types = {w: word_type(w) for w in words}
     scored = []
     for st in steps:
-        s = _score(words, st, types, text)
+        s = score(words, st, types, text)
         if s is not None:
             scored.append((s[0], st, s[1]))
     if not scored:

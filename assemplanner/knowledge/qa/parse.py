@@ -37,7 +37,7 @@ _STEPWORD = r"(?:step|operation|process\s+step|stage|task)"
 
 # Text that is a query or an update rather than a question: never interpreted (and never run).
 _INJECTION = re.compile(
-    r"[{}]|<https?:|\b(?:drop|clear|load|create|insert|delete|copy|move|add)\s+(?:silent\s+)?(?:graph|data|all|default|named|where|\{)"
+    r"[{}]|<https?:|\b(?:drop|clear)\s+(?:silent\s+)?all\b|\b(?:drop|clear|load|create|insert|delete|copy|move|add)\s+(?:silent\s+)?(?:graph|data|default|named|where|\{)"
     r"|\bselect\s+(?:\*|\?|distinct|reduced)|\b(?:prefix|base)\s+\w*:?\s*<|\bunion\s*\{|\bfilter\s*\(|\?\w+\s+\?\w+|\bservice\s*<",
     re.IGNORECASE,
 )
@@ -467,8 +467,12 @@ def _without_product(low: str, parsed: "Parsed", catalog: "Catalog") -> str:
         return low
     # A kind word that named the product stays: it may name the step too ("after the wheel is mounted").
     kind = catalog.products.get(parsed.product, "")
-    kinds = "|".join(re.escape(k) for k in {kind, "product"} if k)
-    return re.sub(rf"(?:\b(?:the\s+)?(?:{kinds})\s+)?(?<![\w-]){re.escape(parsed.product.lower())}(?![\w-])(?:'s)?", " ", low)
+    # the kind or its last words, before the ID ("the lock cylinder DLC4") or its last word after it ("the DLC4 cylinder")
+    words = kind.split()
+    tails = {" ".join(words[i:]) for i in range(len(words))} | {"product"}
+    kinds = "|".join(re.escape(k) for k in sorted(tails, key=len, reverse=True) if k)
+    after = rf"(?:\s+{re.escape(words[-1])}s?\b)?" if words else ""
+    return re.sub(rf"(?:\b(?:the\s+)?(?:{kinds})\s+)?(?<![\w-]){re.escape(parsed.product.lower())}(?![\w-])(?:'s)?{after}", " ", low)
 
 
 _BOTH_REACH = re.compile(
@@ -640,7 +644,7 @@ _WHICH_STEP = grammar.cue("which_step")
 # "How many positioning springs are installed in step 2?"
 _WITHOUT_TOOLING = re.compile(
     r"[,(;-]?\s*\(?\b(?:not|no|without|excluding|except(?:\s+for)?|leave\s+out|leaving\s+out|minus|not\s+counting|but\s+not)\s+"
-    r"(?:any\s+|the\s+)?(?:inspection\s+|check\s+|test\s+|claw\s+check\s+)?(?:tooling|fixtures?|jigs?|plates?)(?:\s+parts?)?\)?"
+    r"(?:any\s+|the\s+)?(?:inspection\s+|check\s+|test\s+|claw\s+check\s+)?(?:tooling|fixtures?|jigs?|plates?)(?:\s+parts?)?(?:\s*,\s*no\s+(?:press|tools?))?\)?"
     r"|[,(;-]?\s*\b(?:leave|leaving|setting|putting)\s+(?:the\s+|any\s+)?(?:inspection\s+|check\s+|test\s+)?(?:tooling|fixtures?|jigs?|plates?)\s+(?:out|aside)\b")
 _QUANTITY = re.compile(r"\bhow\s+many\s+(?:of\s+(?:the\s+)?)?(?!(?:work\s+steps|process\s+steps|assembly\s+steps|steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types)\b)"
                        r"([a-z][a-z0-9 -]*?)\s+(?:are|is|get|gets|do|does|did|will|go|goes|fit|fits|come|comes|hold|holds|secure|secures|per|in\s+total|total|needed|used|required|on|in|into|for)\b|"
@@ -697,7 +701,10 @@ def _strip_mentions(text: str, parsed: Parsed, catalog: Catalog) -> str:
     if parsed.product:
         kind = catalog.products.get(parsed.product, "")
         pid = re.escape(parsed.product.lower())
-        text = re.sub(rf"(?:\b(?:of|for|in|by|on)\s+)?(?:the\s+)?(?:assembly\s+(?:process\s+)?of\s+)?(?:the\s+)?(?:{re.escape(kind)}\s+|product\s+)?{pid}(?![\w-])(?:'s)?(?:\s+assembly)?", " ", text)
+        words = kind.split()
+        tails = "|".join(re.escape(" ".join(words[i:])) for i in range(len(words))) or re.escape(kind)
+        after = rf"(?:\s+{re.escape(words[-1])}s?\b)?" if words else ""  # "the DLC4 cylinder", "the cylinder DLC4"
+        text = re.sub(rf"(?:\b(?:of|for|in|by|on)\s+)?(?:the\s+)?(?:assembly\s+(?:process\s+)?of\s+)?(?:the\s+)?(?:(?:{tails})\s+|product\s+)?{pid}(?![\w-])(?:'s)?{after}(?:\s+assembly)?", " ", text)
     if parsed.unknown_product:
         text = text.replace(parsed.unknown_product, " ")
     if parsed.step and parsed.step.kind != "name":

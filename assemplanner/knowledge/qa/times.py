@@ -140,8 +140,12 @@ def _count_parts(eng: "QAEngine", product: ProductRef, answer: Answer) -> None:
     if not numbers:
         raise Unanswerable(f"The document of {product.label} gives no part numbers.")
     n = len(numbers)
+    used = [u for st in eng.step_profiles(product, answer) for u in st.usages if u.number and not u.previous]
+    pieces = sum(u.quantity if u.quantity is not None else 1 for u in used)
+    # "counting every piece": the quantities added up too, when they differ from the count of numbers
+    extra = f"; {num(pieces)} pieces in all, counting each part's quantity" if pieces > n and all(u.quantity is not None for u in used) else ""
     answer.text = (f"{cap(product.label)} uses {n} different part number{'s' if n != 1 else ''} "
-                   f"({n} different part{'s' if n != 1 else ''}): {join(numbers)}.")
+                   f"({n} different part{'s' if n != 1 else ''}{extra}): {join(numbers)}.")
     answer.answerable = True
 
 
