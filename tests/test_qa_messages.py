@@ -104,6 +104,9 @@ def engine(tmp_path_factory):
     ("Hi, on HS4 the dial gets pushed onto its shaft in step 4. Which steps feed directly into that one?", ["Load housing base"], ["Seal probe tube"]),
     ("Count the M6 bolts on HS4 for me.", ["4"], []),
     ("what parts is cp9 made of", ["p9301", "p9302", "p9303"], []),
+    ("They're asking whether the dial on HS4 is mounted ahead of the element leads being soldered.", ["yes"], []),
+    ("In HS4 there is a step in which the dial is pushed onto its shaft; which part number is used there?", ["p9204"], ["p9201"]),
+    ("HS4: when the O-ring goes onto the probe tube, what tool is that and how long does it take?", ["seal press", "25 s"], []),
 ])
 def test_message_forms(engine, question, must, must_not):
     a = engine.ask(question)

@@ -22,11 +22,20 @@ _PUMP = """# Dosing pump DP7
 """
 
 
+_VALVE = """Assembly process for float valve fv2
+
+1. Install seat O-ring: fit the O-ring p9111 onto the valve seat. Tool: O-ring tool. Time: 30 s.
+2. Press-fit valve seat: press the valve seat p9112 into the body. Tool: seat press. Time: 40 s.
+3. Install stem O-ring: fit the O-ring p9113 onto the stem. Tool: O-ring tool. Time: 45 s.
+"""
+
+
 @pytest.fixture(scope="module")
 def engine(tmp_path_factory):
     folder = tmp_path_factory.mktemp("sequence")
     (folder / "docs").mkdir()
     (folder / "docs" / "dp7.md").write_text(_PUMP, encoding="utf-8")
+    (folder / "docs" / "fv2.txt").write_text(_VALVE, encoding="utf-8")
     with LocalKnowledgeBase(folder / "kb", write=True) as kb:
         ingest_paths(kb, [folder / "docs"])
     kb = LocalKnowledgeBase(folder / "kb")
@@ -92,6 +101,7 @@ def test_order_in_other_words(engine, question, verdict):
     ("dp7 step 2 + step 3 time", "70 s"),
     ("how long do op 20 and op 30 take together on dp7", "70 s"),
     ("On dp7, pressing the bearing plus the leak test, both times summed, how many seconds?", "100 s"),
+    ("The two O-ring fitting jobs on fv2 - how much time do they come to together?", "75 s"),  # both steps that name it
 ])
 def test_two_step_times_added(engine, question, total):
     a = engine.ask(question)

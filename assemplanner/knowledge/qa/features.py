@@ -243,7 +243,8 @@ def which_step(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
             raise Unanswerable(f"The knowledge base does not mention \"{feature}\" in any process.")
         raise Unanswerable(f"No step of {product.label} mentions {feature}.")
     steps = sorted({(h["index"], h["op"]) for h in hits})
-    listed = join([f"step {i} ({op})" for i, op in steps])
+    codes = {s.index: s.code for s in eng.outline(product, answer) if s.code}  # "what's the op number": op 80 too
+    listed = join([f"step {i} ({codes[i] + ', ' if i in codes else ''}{op})" for i, op in steps])
     answer.entities["steps"] = [i for i, _ in steps]
     answer.text = f"{cap(product.label)} mentions {feature} in {listed}."
     answer.answerable = True

@@ -26,7 +26,7 @@ _CONTEXT = re.compile(r"\b(?:i|i'm|i've|i'd|we|we're|we've|we'd|you|sorry|if|sin
 _ASKS = re.compile(
     r"\?\s*$|^(?:what|which|where|when|how|who|is|are|does|do|did|can|could|would|will|should|list|give|tell|show|name|"
     r"i'd\s+like|i\s+would\s+like|i\s+need\s+to\s+know|i\s+want\s+to\s+know|any\s+idea)\b"
-    r"|\b(?:i'd\s+like\s+to\s+know|i\s+would\s+like\s+to\s+know|tell\s+me|which|what|how\s+(?:many|long|much))\b"
+    r"|\b(?:i'd\s+like\s+to\s+know|i\s+would\s+like\s+to\s+know|tell\s+me|which|what|whether|how\s+(?:many|long|much))\b"
 )
 # A context clause before the question: "I'm setting up a bench for X, so which tools ...", "... - which products ...".
 _CLAUSE = re.compile(r"(?:,\s*(?:so|but|and\s+so|then)\s+|,\s+(?=(?:could|can|would)\s+you\b)|\s+-+\s+|\s*;\s+|:\s+(?=(?:what|which|where|when|how|is|are|does|do|could|can)\b))")
@@ -66,10 +66,11 @@ _THAT_STEP = re.compile(r"\b(?:that|this|the\s+same)\s+(?:step|station|operation
 # "Which operation is that?", "what is that operation called?": the step the context describes is the question
 _WHICH_IS_THAT = re.compile(r"^(?:which|what)\s+(?:step|operation|op)(?:\s+number)?\s+(?:is|was)\s+(?:that|this|it)\b"
                             r"|^what\s+is\s+(?:that|this)\s+(?:step|operation)(?:\s+called)?\b")
-_WHERE_STEP = re.compile(r"\b(?:step|station|stage|operation|bit|point|place|workstation)\s+where\s+(.+?)"
+_WHERE_STEP = re.compile(r"\b(?:step|station|stage|operation|bit|point|place|workstation)\s+(?:where|in\s+which|during\s+which)\s+(.+?)"
                          r"(?=\s+(?:is\s+being|are\s+being|has|have|had|keeps?|needs?|was|were|gets?\s+a)\b|\s*[,;.!?]|$)")
 
 
+_DOING = re.compile(r"^((?:i'm|i\s+am|we're|we\s+are|i've|we've|i'll|we'll)\s+[a-z]+ing\b[^,]*),\s+((?:what|which)\s+(?:tools|parts|tooling|equipment|kit)\b.*)$")
 # "that one", "this one": a step the context names by number
 _THAT_ONE = re.compile(r"\b(?:that|this)\s+(?:one|step|operation|op)\b")
 # "Found a bag of p7809 on the floor, what are they?": what a part number of the message is
@@ -82,7 +83,8 @@ _LEAVES = re.compile(r"\s+before\s+(?:it|the\s+(?:unit|product|assembly|part|job
                      r"|\s+before\s+(?:it|the\s+[a-z0-9-]+|an?\s+[a-z0-9-]+)\s+goes\s+(?:in|into|on|onto|to|off\s+to)\s+(?:the\s+|a\s+)?"
                      r"(?:bin|box|rack|shelf|pallet|crate|stores?|warehouse|stock|dispatch|packing|tote|carton|bag|customer)\b"
                      r"(?:\s+(?:the\s+)?(?:station|line|cell|bench|plant|factory|building))?"
-                     r"|\s+before\s+(?:it|the|an?)\b[^,?]{0,40}?\s+(?:is|gets)\s+(?:signed\s+off|released|approved|handed\s+over)\b")
+                     r"|\s+before\s+(?:it|the|an?)\b[^,?]{0,40}?\s+(?:is|gets)\s+(?:signed\s+off|released|approved|handed\s+over)\b"
+                     r"|\s+before\s+it(?:'s|\s+is|\s+gets)\s+(?:finished|done|complete|completed)\b")
 
 # "Purchasing wants the complete parts list for LHB2": a request reported of somebody else is the ask
 _WANTS = re.compile(r"^(?!(?:what|which|how|who|where|when|why|does|do|did|is|are|can|could|step|op|operation|it|this|that|each|every)\b)"
@@ -148,6 +150,10 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
             and (tail := _WHAT_IS_IT.fullmatch(m.group(2).strip()))):
         # "everything that has to be finished before X - what is it(, including the indirect steps)?": the topic is the question
         return (m.group(1) + (" " + tail.group(1) if tail.group(1) else "")).strip()
+    if m := _DOING.match(question):
+        # "I'm setting up a bench for the PWH2 hubs tomorrow, what tools want laying out?": what the writer is doing is context
+        context = [m.group(1)] + context
+        question = m.group(2)
     pieces = _CLAUSE.split(question)
     if len(pieces) > 1:
         # The last clause that starts like a question is the question; what stands before it is context.
@@ -170,6 +176,9 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
         question = _THAT_ONE.sub(steps_named[0], question, count=1)  # "... in step 6. Which steps feed directly into that one?"
     elif context and _THAT_STEP.search(question) and len(where) == 1:
         question = _THAT_STEP.sub(f"the step where {where[0]}", question, count=1)
+    elif (context and re.search(r"\bthere\s*[?.!]*$", question) and len(where) == 1
+          and re.search(r"\bthere\s+is\s+(?:a|one)\s+(?:step|operation|station)\b", " ".join(context))):
+        question = re.sub(r"\bthere(\s*[?.!]*)$", rf"in the step where {where[0]}\1", question)  # "... which part number is used there?"
     elif context and _DEMONSTRATIVE.search(question) and len(numbers := named_things(" ".join(context), ())) == 1:
         question = _DEMONSTRATIVE.sub(f"part {numbers[0]}", question, count=1)  # "... for p5106 ... . what is that part?"
     elif context and _PRONOUN.search(question) and len(named) == 1:

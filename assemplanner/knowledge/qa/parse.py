@@ -201,6 +201,9 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     if _SUMMED.search(low) and not re.search(r"\b(?:all|every|each|whole|entire|overall)\b", low) and (_DURATION.search(low) or re.search(r"\b(?:seconds|minutes|times)\b", low)) and not _TOTAL.search(low):
         parsed.intent = "summed_time"  # "pre-tightening plus torquing the bonnet, both times summed" (times.py)
         return parsed
+    if re.search(r"\b(?:what|which)\s+tools?\b.*\band\s+how\s+long\b|\bhow\s+long\b.*\band\s+(?:what|which)\s+tools?\b", low):
+        parsed.intent = "step"  # "what tool is that and how long does it take": the step, described with both
+        return parsed
     clash = _clash(low) or ("the question names two products" if len(named) > 1 else None)
     if clash:
         parsed.intent = "ambiguous"
@@ -657,7 +660,7 @@ _VERBS = "(?:" + grammar.words("verbs", "use") + ")"
 _COUNT = grammar.cue("count_steps")
 # the times of two named steps added up ("step 2 plus step 5", "both times summed", "combined time of X and Y")
 _SUMMED = re.compile(r"\bplus\b|\s\+\s|\bsummed\b|\bsum\s+of\b|\badded\s+(?:up|together)\b|\bcombined\b|^(?=.*\b(?:and|plus)\b).*\btogether\b"
-                     r"|\bboth\s+(?:times|steps|operations|ops)\b")
+                     r"|\bboth\s+(?:times|steps|operations|ops)\b|\b(?:the\s+)?(?:two|both)\s+[a-z -]+?\s+(?:jobs|steps|operations|ops|tasks)\b.*\btogether\b")
 _TOTAL = grammar.cue("total_time")
 _DURATION = grammar.pattern("intents", "duration")
 _PARTS = grammar.cue("parts")

@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING
 
 from assemplanner.knowledge import vocab as v
 from assemplanner.knowledge.qa.answer import Answer, Evidence
-from assemplanner.knowledge.qa.facts import ProductRef, Unanswerable
+from assemplanner.knowledge.qa.facts import OutlineStep, ProductRef, Unanswerable
 from assemplanner.knowledge.qa.parse import Parsed, StepRef
 from assemplanner.knowledge.qa.queries import COUNT_QUERY, node, PROCESS_QUERY, TIMES_QUERY
 from assemplanner.knowledge.qa.render import step_head
@@ -74,6 +74,7 @@ def duration(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
 _SUM_WORDS = re.compile(r"\b(?:both\s+(?:times|steps|operations|ops)|(?:the\s+)?times?\s+(?:of|for)|summed|sum\s+of|added\s+(?:up|together)|combined|together|"
                         r"in\s+total|total|how\s+(?:many\s+(?:seconds|minutes)|long|much\s+time)|(?:do|does|will|would)\s+(?:they|these|those|it|that)\s+take|take|takes|"
                         r"what\s+is|what\s+are|what's|give\s+me|tell\s+me|seconds|minutes|time|duration)\b")
+_THE_TWO = re.compile(r"\b(?:the\s+)?(?:two|both)\s+([a-z -]+?)\s+(?:jobs|steps|operations|ops|tasks)\b")
 _SUM_SPLIT = re.compile(r"\s*(?:,\s*)?(?:\bplus\b|\+|\band\b|\btogether\s+with\b)\s*")
 
 
@@ -86,11 +87,25 @@ def summed_time(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     text = re.sub(r"^\s*(?:on|for|in|at)\s+[,:]?|\s*[,:;]\s*(?:on|for|in|at)?\s*$", " ", _SUM_WORDS.sub(" ", text))
     sides = [s.strip(" ,;:-") for s in _SUM_SPLIT.split(text)]
     sides = [s for s in sides if re.search(r"[a-z]{3,}|\d", s) and not re.fullmatch(r"(?:on|for|in|at|the|of|step|steps)", s)]
+    if len(sides) != 2 and (m := _THE_TWO.search(parsed.text)):
+        # "the two O-ring fitting jobs on prv1 ... together": the two steps those words name
+        from assemplanner.knowledge.qa.names import find_step, own_words
+
+        outline, own = eng.outline(product, answer), own_words(product)
+        found, _ = find_step(m.group(1), outline, own)
+        if len({s.index for s in found}) != 2:  # "the two O-ring fitting jobs": the thing they work on names them
+            found, _ = find_step(re.sub(r"(?<![\w-])[a-z]{3,}(?:ing|ed)\b", " ", m.group(1)), outline, own)
+        if len({s.index for s in found}) == 2:
+            return _summed(eng, sorted({s.index: s for s in found}.values(), key=lambda s: s.index), product, answer)
     if len(sides) != 2:
         raise Unanswerable("The question adds up step times, but its steps are not two clear ones; ask for each step's time.")
     steps = [step_named(eng, side, product, answer, parsed.text) for side in sides]
     if steps[0].index == steps[1].index:
         raise Unanswerable(f"Both sides of the sum name step {steps[0].index} of {product.label}; name two steps.")
+    _summed(eng, steps, product, answer)
+
+
+def _summed(eng: "QAEngine", steps: list[OutlineStep], product: ProductRef, answer: Answer) -> None:
     profiles = {st.index: st for st in eng.step_profiles(product, answer)}
     missing = [s for s in steps if profiles[s.index].duration is None]
     if missing:
