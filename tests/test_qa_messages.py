@@ -107,6 +107,12 @@ def engine(tmp_path_factory):
     ("They're asking whether the dial on HS4 is mounted ahead of the element leads being soldered.", ["yes"], []),
     ("In HS4 there is a step in which the dial is pushed onto its shaft; which part number is used there?", ["p9204"], ["p9201"]),
     ("HS4: when the O-ring goes onto the probe tube, what tool is that and how long does it take?", ["seal press", "25 s"], []),
+    # blind105-110: relayed questions, German-English "working step", "describe part", an inspected-with product list
+    ("Customer asks: 'we are quoting the HS4, can you send every tool in its routing?'", ["housing nest", "programming station"], []),
+    ("Question from the dealer - what is p9206 for?", ["cylinder cover"], []),
+    ("Which working step follows directly on the dial mounting at HS4?", ["Solder element leads"], ["Flash firmware"]),
+    ("Please describe part p9203 and say how many of them are fitted.", ["O-ring seal"], []),
+    ("What follows straight after the dial is pushed on at HS4?", ["Solder element leads"], ["Seal probe tube"]),
 ])
 def test_message_forms(engine, question, must, must_not):
     a = engine.ask(question)

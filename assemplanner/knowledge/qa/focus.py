@@ -74,7 +74,13 @@ _DOING = re.compile(r"^((?:i'm|i\s+am|we're|we\s+are|i've|we've|i'll|we'll)\s+[a
 # "that one", "this one": a step the context names by number
 _THAT_ONE = re.compile(r"\b(?:that|this)\s+(?:one|step|operation|op)\b")
 # "Found a bag of p7809 on the floor, what are they?": what a part number of the message is
-_IT_IS = re.compile(r"\bwhat\s+(?:is|are|'s)\s+(?:it|they|that|those|these|this)\s*(?:for)?\s*[?.!]*$")
+_IT_IS = re.compile(r"\bwhat\s+(?:is|are|'s)\s+(?:it|they|that|those|these|this)\s*(?:for)?\s*[?.!]*$|\bwhat\s+(?:it\s+is|they\s+are)(?:\s+for)?\s*[?.!]*$")
+# A question relayed from somebody else: "Customer asks: ...", "Question from the dealer - ...", "Purchasing forwarded this: ..."
+_RELAYED = re.compile(r"^(?:(?:a|the|our|one)\s+)?(?:customer|client|dealer|field\s+rep|rep|caller|plant|purchasing|supplier|planner|planning|"
+                      r"quality|qa|engineering|sales|service|support|production|buyer|auditor|line\s+lead|foreman|supervisor)\s+"
+                      r"(?:asks|asked|is\s+asking|forwarded\s+this|writes|wrote|says|sent\s+this)\s*(?:about\s+(?=the\b))?\s*[:,-]?\s*"
+                      r"(?=\S)(?!whether\b|what\b|which\b|how\b|if\b|where\b|when\b)"
+                      r"|^question\s+from\s+(?:the\s+|a\s+|our\s+)?[a-z ]{2,20}?\s*(?:[-:,]|\s-)\s*")
 # "Just the step name please.", "only the number": how to answer, not the reach of the question
 _FORMAT = re.compile(r"(?:just|only)\s+(?:the\s+|a\s+)?(?:step\s+|op(?:eration)?\s+|part\s+|tool\s+)?(?:names?|numbers?|ids?|figures?|totals?|counts?|answers?|codes?|"
                      r"seconds|minutes|list|yes\s+or\s+no)\b")
@@ -105,6 +111,8 @@ def _asking(parts: list[str]) -> list[str]:
 def focus(low: str, names: Iterable[str] = ()) -> str:
     """The question part of a lower-case message, with a pronoun resolved from the dropped context."""
     low = _GREETING.sub("", low)
+    low = _RELAYED.sub("", low).strip(" '\"\u2018\u2019\u201c\u201d")  # "Customer asks: 'we are quoting ...'"
+    low = re.sub(r"^(.*?)['\"\u2018\u2019\u201c\u201d]+\s*$", r"\1", low) if low.count("'") % 2 or re.search(r"[\"\u201d]\s*$", low) else low
     parts = [_WITH_NUMBERS.sub("", _WANTS.sub("give me ", p)) for p in sentences(low)]
     asking = _asking(parts)
     if not asking:

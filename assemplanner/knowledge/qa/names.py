@@ -36,8 +36,17 @@ def match_operation(phrase: str, outline: list[OutlineStep]) -> list[OutlineStep
             if allw:
                 return allw
     op_type = classify(phrase)
+    # by its kind of work, unless another word names another step's operation and none of these ("the damper is
+    # pressed in" is no press-fit step when "Insert rotary damper" is named by "damper": the loose words decide)
     if op_type not in ("other", "insertion"):
-        return [s for s in outline if s.op_type == op_type]
+        typed = [s for s in outline if s.op_type == op_type]
+        things = [w for w in content_words(phrase) if classify(w) == "other"]
+        def names(w: str, steps: list[OutlineStep]) -> bool:
+            return any(word_match(w, o) for s in steps for o in canon(s.operation).split())
+
+        others = [s for s in outline if s not in typed]
+        elsewhere = any(names(w, others) for w in things) and not any(names(w, typed) for w in things)
+        return [] if elsewhere else typed
     return []
 
 

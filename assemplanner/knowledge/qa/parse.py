@@ -198,7 +198,7 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     if len(named) <= 1 and (end := order.asks_end(low)):
         parsed.intent, parsed.feature = "end_check", end  # "is it correct that calibration is the last thing done"
         return parsed
-    if _SUMMED.search(low) and not re.search(r"\b(?:all|every|each|whole|entire|overall)\b", low) and (_DURATION.search(low) or re.search(r"\b(?:seconds|minutes|times)\b", low)) and not _TOTAL.search(low):
+    if _THE_TWO_TOGETHER.search(low) or _SUMMED.search(low) and not re.search(r"\b(?:all|every|each|whole|entire|overall)\b", low) and (_DURATION.search(low) or re.search(r"\b(?:seconds|minutes|times)\b", low)) and not _TOTAL.search(low):
         parsed.intent = "summed_time"  # "pre-tightening plus torquing the bonnet, both times summed" (times.py)
         return parsed
     if re.search(r"\b(?:what|which)\s+tools?\b.*\band\s+how\s+long\b|\bhow\s+long\b.*\band\s+(?:what|which)\s+tools?\b", low):
@@ -233,7 +233,7 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     parsed.role = _role(low)
 
     counted = _counted(low)
-    if _CATALOG.search(low) and not parsed.product:
+    if _CATALOG.search(low) and not parsed.product and not PART_NUMBER.search(low):
         parsed.intent = "catalog"  # "how many products are there", "which products do you know"
     elif _PRODUCTS_LIST.search(low) or _kind_list(low, catalog, parsed) or (
         not parsed.product and not parsed.unknown_product and (_WHERE.search(low) or _WHAT_USES.search(low))
@@ -329,6 +329,8 @@ def _asks_other_attribute(low: str) -> Optional[str]:
                       r"(?!(?:and|or|it|this|that|step|called)\b)[a-z-]+)\s+(?:on|at|in)\s+(?:the\s+)?[a-z]+-?\d[\w-]*\b", low)
     if not m:
         return None
+    if PART_NUMBER.fullmatch(m.group(1)):
+        return None  # "what is p209 for at prv1": the part, not an attribute
     nouns = set(grammar.tables()["process_nouns"]["words"])
     words = m.group(1).split()
     return None if any(w in nouns for w in words) else m.group(1)
@@ -340,7 +342,8 @@ def _asks_other_noun(low: str) -> Optional[str]:
         return None
     word = m.group(1)
     ok = set(grammar.tables()["step_question_words"]["words"])
-    return None if word in ok else word
+    # "what you start with", "what we do last": a pronoun is the subject of the ask, no other noun
+    return None if word in ok or word in ("you", "we", "i", "they", "one", "he", "she") else word
 
 
 def _extreme(parsed: Parsed, low: str) -> bool:
@@ -660,7 +663,8 @@ _VERBS = "(?:" + grammar.words("verbs", "use") + ")"
 _COUNT = grammar.cue("count_steps")
 # the times of two named steps added up ("step 2 plus step 5", "both times summed", "combined time of X and Y")
 _SUMMED = re.compile(r"\bplus\b|\s\+\s|\bsummed\b|\bsum\s+of\b|\badded\s+(?:up|together)\b|\bcombined\b|^(?=.*\b(?:and|plus)\b).*\btogether\b"
-                     r"|\bboth\s+(?:times|steps|operations|ops)\b|\b(?:the\s+)?(?:two|both)\s+[a-z -]+?\s+(?:jobs|steps|operations|ops|tasks)\b.*\btogether\b")
+                     r"|\bboth\s+(?:times|steps|operations|ops)\b")
+_THE_TWO_TOGETHER = re.compile(r"^(?=.*\b(?:the\s+)?(?:two|both)\s+[a-z -]+?\s+(?:jobs|steps|operations|ops|tasks)\b)(?=.*\b(?:together|combined|summed|in\s+total)\b)")
 _TOTAL = grammar.cue("total_time")
 _DURATION = grammar.pattern("intents", "duration")
 _PARTS = grammar.cue("parts")
@@ -762,7 +766,7 @@ def _feature_after_verb(low: str, parsed: Parsed, catalog: Catalog) -> Optional[
 def _which_step_feature(low: str, parsed: Parsed, catalog: Catalog) -> Optional[str]:
     text = _strip_mentions(low, parsed, catalog)
     text = re.sub(r"^(?:(?:in|at|during|on)\s+)?(?:which|what)\s+(?:steps?|operations?|stages?)\s*(?:of\s*)?|^when\s+|^where\s+in\s+", " ", text.strip())
-    text = re.sub(r"^(?:is\s+)?(?:the\s+)?(?:one|bit|part|point)?\s*(?:where|in\s+which|during\s+which|when)\s+(?:(?:you|we|they|i)\s+)?", " ", text.strip())
+    text = re.sub(r"^(?:is\s+)?(?:the\s+)?(?:one|bit|part|point|it)?\s*(?:where|in\s+which|during\s+which|when)\s+(?:(?:you|we|they|i)\s+)?", " ", text.strip())
     text = re.sub(r"\b(?:uses?|used|using|is|are|does|do|done|performed|carried\s+out|happens?|needed|required|needs?|involves?|included?|includes|takes?\s+place|applied|installed|mounted|fitted|inserted|placed|added|go|goes|gets?|put|there|contains?|appears?|occurs?|shows?\s+up|comes?\s+in|enters?|features?|mentioned|listed|consumed)\b", " ", text)
     text = re.sub(rf"\b{_VERBS}\b", " ", text)  # "which operation consumes item p2168"
     return _clean_feature(text)
