@@ -349,9 +349,9 @@ class QAEngine:
         direction from the order words (order.py), its step by number, code or loose words (locate.py).
         Either unclear: refused, since answering with the step itself would answer another question."""
         text = _PENULTIMATE.sub(" ", parsed.text)  # "the step before last" names a step
-        if parsed.product:
+        if parsed.product in self.catalog():
             # an order word of the product's kind says no direction ("snatch blocks snb4: what comes last"); blanked, positions kept
-            kind = set(canon(self.catalog()[parsed.product].kind).split()) if parsed.product in self.catalog() else set()
+            kind = set(canon(self.catalog()[parsed.product].kind).split())
             text = re.sub(r"[a-z0-9-]+", lambda m: " " * len(m.group(0)) if (m.group(0) in kind or m.group(0).rstrip("s") in kind)
                           and order.words_pattern().fullmatch(m.group(0)) else m.group(0), text)
         if parsed.step is not None and parsed.step.relation:

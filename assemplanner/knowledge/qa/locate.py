@@ -84,7 +84,7 @@ def _synonyms(word: str) -> tuple[bool, tuple[str, ...]]:
     return joining, tuple(v for g in groups for v in g if stem(v) != stem(word))
 
 
-def word_type(word: str) -> str:
+def _word_type(word: str) -> str:
     from assemplanner.knowledge.optypes import classify
 
     t = classify(word)
@@ -98,7 +98,7 @@ def _modifier(word: str, following: str, text: str) -> bool:
     return re.search(rf"\b{re.escape(word)}[\s-]+{re.escape(following)}\b", text) is not None
 
 
-def score(words: list[str], st: StepData, types: dict[str, str], text: str) -> Optional[tuple[float, list[str]]]:
+def _score(words: list[str], st: StepData, types: dict[str, str], text: str) -> Optional[tuple[float, list[str]]]:
     """(score, the words it matched by name) when every word is accounted for by the step, else None."""
     fields = _fields(st)
     total, named, strong, loose, by_synonym, alone = 0.0, [], False, [], False, True
@@ -147,7 +147,7 @@ def other_work(words: list[str], st: StepData) -> list[str]:
     fields = [w for _, fw in _fields(st) for w in fw]
     out = []
     for w in words:
-        t = word_type(w)
+        t = _word_type(w)
         if t in ("other", JOINING) or t == st.op_type or any(word_match(w, f) for f in fields):
             continue
         joining, synonyms = _synonyms(w)
@@ -161,10 +161,10 @@ def locate(words: list[str], steps: list[StepData], text: str = "") -> Optional[
     """The one step the words (in the order of `text`, the question) name, None when none does; raises Tie when several fit alike."""
     if not words or not steps:
         return None
-    types = {w: word_type(w) for w in words}
+    types = {w: _word_type(w) for w in words}
     scored = []
     for st in steps:
-        s = score(words, st, types, text)
+        s = _score(words, st, types, text)
         if s is not None:
             scored.append((s[0], st, s[1]))
     if not scored:

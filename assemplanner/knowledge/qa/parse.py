@@ -198,7 +198,9 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     if len(named) <= 1 and (end := order.asks_end(low)):
         parsed.intent, parsed.feature = "end_check", end  # "is it correct that calibration is the last thing done"
         return parsed
-    if _THE_TWO_TOGETHER.search(low) or _SUMMED.search(low) and not re.search(r"\b(?:all|every|each|whole|entire|overall)\b", low) and (_DURATION.search(low) or re.search(r"\b(?:seconds|minutes|times)\b", low)) and not _TOTAL.search(low):
+    summed = (_SUMMED.search(low) and not re.search(r"\b(?:all|every|each|whole|entire|overall)\b", low) and not _TOTAL.search(low)
+              and (_DURATION.search(low) or re.search(r"\b(?:seconds|minutes|times)\b", low)))
+    if summed or _THE_TWO_TOGETHER.search(low):
         parsed.intent = "summed_time"  # "pre-tightening plus torquing the bonnet, both times summed" (times.py)
         return parsed
     if re.search(r"\b(?:what|which)\s+tools?\b.*\band\s+how\s+long\b|\bhow\s+long\b.*\band\s+(?:what|which)\s+tools?\b", low):
@@ -472,13 +474,18 @@ def _without_product(low: str, parsed: "Parsed", catalog: "Catalog") -> str:
     if not parsed.product:
         return low
     # A kind word that named the product stays: it may name the step too ("after the wheel is mounted").
-    kind = catalog.products.get(parsed.product, "")
-    # the kind or its last words, before the ID ("the lock cylinder DLC4") or its last word after it ("the DLC4 cylinder")
+    before, after = _kind_around(catalog.products.get(parsed.product, ""))
+    return re.sub(rf"(?:\b(?:the\s+)?(?:{before}|product)\s+)?(?<![\w-]){re.escape(parsed.product.lower())}(?![\w-])(?:'s)?{after}", " ", low)
+
+
+def _kind_around(kind: str) -> tuple[str, str]:
+    """Patterns of the kind beside a product ID: the kind or its last words before it ("the lock cylinder DLC4"),
+    its last word after it ("the DLC4 cylinder")."""
     words = kind.split()
-    tails = {" ".join(words[i:]) for i in range(len(words))} | {"product"}
-    kinds = "|".join(re.escape(k) for k in sorted(tails, key=len, reverse=True) if k)
-    after = rf"(?:\s+{re.escape(words[-1])}s?\b)?" if words else ""
-    return re.sub(rf"(?:\b(?:the\s+)?(?:{kinds})\s+)?(?<![\w-]){re.escape(parsed.product.lower())}(?![\w-])(?:'s)?{after}", " ", low)
+    if not words:
+        return "product", ""
+    tails = sorted({" ".join(words[i:]) for i in range(len(words))}, key=len, reverse=True)
+    return "|".join(re.escape(t) for t in tails), rf"(?:\s+{re.escape(words[-1])}s?\b)?"
 
 
 _BOTH_REACH = re.compile(
@@ -706,12 +713,9 @@ def _strip_mentions(text: str, parsed: Parsed, catalog: Catalog) -> str:
     if parsed.product_words:
         text = _strip_kind(text, parsed.product_words)
     if parsed.product:
-        kind = catalog.products.get(parsed.product, "")
         pid = re.escape(parsed.product.lower())
-        words = kind.split()
-        tails = "|".join(re.escape(" ".join(words[i:])) for i in range(len(words))) or re.escape(kind)
-        after = rf"(?:\s+{re.escape(words[-1])}s?\b)?" if words else ""  # "the DLC4 cylinder", "the cylinder DLC4"
-        text = re.sub(rf"(?:\b(?:of|for|in|by|on)\s+)?(?:the\s+)?(?:assembly\s+(?:process\s+)?of\s+)?(?:the\s+)?(?:(?:{tails})\s+|product\s+)?{pid}(?![\w-])(?:'s)?{after}(?:\s+assembly)?", " ", text)
+        before, after = _kind_around(catalog.products.get(parsed.product, ""))
+        text = re.sub(rf"(?:\b(?:of|for|in|by|on)\s+)?(?:the\s+)?(?:assembly\s+(?:process\s+)?of\s+)?(?:the\s+)?(?:(?:{before})\s+|product\s+)?{pid}(?![\w-])(?:'s)?{after}(?:\s+assembly)?", " ", text)
     if parsed.unknown_product:
         text = text.replace(parsed.unknown_product, " ")
     if parsed.step and parsed.step.kind != "name":

@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING
 from assemplanner.knowledge import vocab as v
 from assemplanner.knowledge.qa.answer import Answer, Evidence
 from assemplanner.knowledge.qa.facts import OutlineStep, ProductRef, Unanswerable
+from assemplanner.knowledge.qa.names import find_step, own_words
 from assemplanner.knowledge.qa.parse import Parsed, StepRef
 from assemplanner.knowledge.qa.queries import COUNT_QUERY, node, PROCESS_QUERY, TIMES_QUERY
 from assemplanner.knowledge.qa.render import step_head
@@ -89,8 +90,6 @@ def summed_time(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     sides = [s for s in sides if re.search(r"[a-z]{3,}|\d", s) and not re.fullmatch(r"(?:on|for|in|at|the|of|step|steps)", s)]
     if len(sides) != 2 and (m := _THE_TWO.search(parsed.text)):
         # "the two O-ring fitting jobs on prv1 ... together": the two steps those words name
-        from assemplanner.knowledge.qa.names import find_step, own_words
-
         outline, own = eng.outline(product, answer), own_words(product)
         found, _ = find_step(m.group(1), outline, own)
         if len({s.index for s in found}) != 2:  # "the two O-ring fitting jobs": the thing they work on names them
