@@ -113,6 +113,12 @@ def engine(tmp_path_factory):
     ("Which working step follows directly on the dial mounting at HS4?", ["Solder element leads"], ["Flash firmware"]),
     ("Please describe part p9203 and say how many of them are fitted.", ["O-ring seal"], []),
     ("What follows straight after the dial is pushed on at HS4?", ["Solder element leads"], ["Seal probe tube"]),
+    # blind111-116: a claim in the context confirmed; singular and plural names alike; a base-parts clause in a parts list
+    ("Hi, the line lead says the dial on HS4 has to be mounted before the leads are soldered. Is that right?", ["yes"], []),
+    ("list every product that gets an M6 bolt", ["HS4"], []),
+    ("Hello, I need every part number in the HS4 process, base parts and the check tooling included.", ["p9201", "p9207", "p9208"], []),
+    ("Please confirm the quantity of p9207 per HS4.", ["4"], []),
+    ("Which operation closes the HS4 process?", ["Flash firmware"], []),
 ])
 def test_message_forms(engine, question, must, must_not):
     a = engine.ask(question)

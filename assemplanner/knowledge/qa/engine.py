@@ -356,7 +356,11 @@ class QAEngine:
                           and order.words_pattern().fullmatch(m.group(0)) else m.group(0), text)
         if parsed.step is not None and parsed.step.relation:
             # The grammar read a direction; order words that say only the other one make it unsure.
-            said = order.votes(text, order.mention_at(text, parsed.step.text))
+            at = order.mention_at(text, parsed.step.text)
+            if at >= 0:  # the step's own words say no direction ("before the corner block gets bolted on")
+                end = text.find(parsed.step.text) + len(parsed.step.text)
+                text = text[:at] + " " * max(0, end - at) + text[max(at, end):]
+            said = order.votes(text, at)
             want = "previous" if parsed.step.relation in ("previous", "before_all") else "next"
             if said and len(said) > 1:
                 raise Unanswerable("The question's words point both before and after the step; ask, e.g., "

@@ -71,6 +71,7 @@ _WHERE_STEP = re.compile(r"\b(?:step|station|stage|operation|bit|point|place|wor
 
 
 _DOING = re.compile(r"^((?:i'm|i\s+am|we're|we\s+are|i've|we've|i'll|we'll)\s+[a-z]+ing\b[^,]*),\s+((?:what|which)\s+(?:tools|parts|tooling|equipment|kit)\b.*)$")
+_IS_THAT_RIGHT = re.compile(r"^(?:is|was)\s+(?:that|this|it)\s+(?:right|correct|true|so|the\s+case)\s*[?.!]*$")
 # "that one", "this one": a step the context names by number
 _THAT_ONE = re.compile(r"\b(?:that|this)\s+(?:one|step|operation|op)\b")
 # "Found a bag of p7809 on the floor, what are they?": what a part number of the message is
@@ -170,9 +171,15 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
             k = starts[-1]
             context = [" ".join(pieces[:k])] + context
             question = " ".join(pieces[k:])
-    named = (named_things(" ".join(context), names) or _step_mentions(" ".join(context))) if context else []
+    # a step by number before a name: "start the stem assembly install (op 110) earlier ... before it"
+    named = (_step_mentions(" ".join(context)) or named_things(" ".join(context), names)) if context else []
     where = _WHERE_STEP.findall(" ".join(context)) if context else []
     steps_named = _step_mentions(" ".join(context)) if context else []
+    if context and _IS_THAT_RIGHT.match(question) and len(context) == 1:
+        # "the line lead says the lock nut has to be tightened before the diaphragm goes in. Is that right?": the claim
+        claim = re.sub(r"^(?:(?:hi|hello)\b[^,]*,\s*)?(?:[a-z ]{1,30}?\s+(?:says|said|claims|told\s+me|thinks|reckons)\s+(?:that\s+)?)?", "",
+                       context[0].strip(" .!"))
+        return f"is it correct that {claim}"
     if context and _WHICH_IS_THAT.match(question) and len(where) == 1:
         question = f"which step is where {where[0]}"  # "... the bit where the seal gets pressed in. Which operation is that?"
     elif context and _WHICH_IS_THAT.match(question) and not where and len(context) == 1 and not steps_named:

@@ -232,7 +232,8 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     # intent: its words ("part") say nothing about what is asked.
     if parsed.step is not None and parsed.step.kind == "name":
         low = low.replace(parsed.step.text, " ")
-    parsed.role = _role(low)
+    # "every part number, base parts and the screw tooling included": a parts list, no question about roles
+    parsed.role = _role(_ROLES_INCLUDED.sub(" ", low))
 
     counted = _counted(low)
     if _CATALOG.search(low) and not parsed.product and not PART_NUMBER.search(low):
@@ -668,6 +669,8 @@ _WHERE = grammar.cue("where")
 _YESNO = grammar.cue("yes_no")
 _VERBS = "(?:" + grammar.words("verbs", "use") + ")"
 _COUNT = grammar.cue("count_steps")
+_ROLES_INCLUDED = re.compile(r"\b(?:including\s+)?(?:the\s+)?base\s+parts?(?:\s+and\s+(?:the\s+)?[a-z ]+?)?\s+(?:included|too|as\s+well)\b"
+                             r"|\bincluding\s+(?:the\s+)?base\s+parts?\b|,\s*(?:the\s+)?base\s+parts?(?:\s+and\s+[a-z ]+)?$")
 # the times of two named steps added up ("step 2 plus step 5", "both times summed", "combined time of X and Y")
 _SUMMED = re.compile(r"\bplus\b|\s\+\s|\bsummed\b|\bsum\s+of\b|\badded\s+(?:up|together)\b|\bcombined\b|^(?=.*\b(?:and|plus)\b).*\btogether\b"
                      r"|\bboth\s+(?:times|steps|operations|ops)\b")
