@@ -119,6 +119,10 @@ def engine(tmp_path_factory):
     ("Hello, I need every part number in the HS4 process, base parts and the check tooling included.", ["p9201", "p9207", "p9208"], []),
     ("Please confirm the quantity of p9207 per HS4.", ["4"], []),
     ("Which operation closes the HS4 process?", ["Flash firmware"], []),
+    # blind117-122: a ticket subject; a product code as topic before a yes/no; "that O-ring" of the context's part number
+    ("Re: HS4 tooling - does any step of the humidistat use the torque wrench?", ["yes"], []),
+    ("HS4: is the seal press needed anywhere on the humidistat?", ["yes"], []),
+    ("Supplier change on O-ring seal p9203 - where is that O-ring seal used?", ["HS4"], []),
 ])
 def test_message_forms(engine, question, must, must_not):
     a = engine.ask(question)
@@ -137,6 +141,8 @@ def test_message_forms(engine, question, must, must_not):
     "Which station does step 2 of HS4 run on?",  # a station of a line: no document assigns one
     "what is the leak test reject limit on cp9",  # a value of the step, not the step
     "which tool is used to laser-mark the serial number on the HS4 housing?",  # no step marks: not "Load housing base"
+    "How long does the leak test on HS4 take?",  # no leak test on HS4: not its total time
+    "Which tools are needed across ops 20 to 40 on HS4?",  # a range of steps: not the whole product
 ])
 def test_still_refused(engine, question):
     a = engine.ask(question)

@@ -71,6 +71,13 @@ HANDLERS: dict[str, Any] = {**refusals.HANDLERS, **steps.HANDLERS, **parts.HANDL
                             **partinfo.HANDLERS, **locate.HANDLERS, **sequence.HANDLERS}
 
 
+def _names_work(words: list[str]) -> bool:
+    """Whether a word names a kind of work ("test", "welding"), by the operation-type table."""
+    from assemplanner.knowledge.optypes import classify
+
+    return any(classify(w) not in ("other", "insertion") for w in words)
+
+
 class QAEngine:
     """Answers questions from one open knowledge base. Caches the catalog and product outlines.
 
@@ -442,7 +449,9 @@ class QAEngine:
                 answer.notes.append(f"the step is the one of {product.id} whose {hits[0]['how']} names {' '.join(specific)}")
         if not found and specific and (st := self.located(self.loose_words(parsed.text, product), product, answer, parsed.text)):
             found, words = [s for s in outline if s.index == st.index], specific
-        if not found and specific and self._filler(specific, parsed.text, product, answer):
+        if (not found and specific and not (parsed.intent == "duration" and _names_work(specific))
+                and self._filler(specific, parsed.text, product, answer)):
+            # (a duration of work no step does is no total: "how long does the leak test take" on a product without one)
             # "which tooling is specified in the work instruction for spd7": words no step of the product
             # uses, none of them naming work ("painting", "the X step"), say nothing about a step.
             answer.notes.append(f"not read as a step: {' '.join(specific)} (no step of {product.id} uses these words)")

@@ -12,7 +12,7 @@ The product may be named anywhere: the parser looks for it in the whole message 
 from __future__ import annotations
 
 import re
-from typing import Iterable
+from typing import Iterable, Optional
 
 from assemplanner.knowledge.qa.text import PART_NUMBER, canon
 
@@ -36,7 +36,7 @@ _QUESTION_START = re.compile(r"^(?:(?:so|but|then|and)\s+)?(?:what|which|where|w
 _TOPIC = re.compile(r"^(.{3,80}?)\s*(?:\s-+>?\s|\s=>\s|[:,/])\s*((?:what|which|where|when|how|is|are|does|do|can|could|list)\b.*)$")
 _THING = re.compile(r"\b(?:it|them)\b")
 # Words an ask holds without saying what it asks about ("give me the full list", "list it", "which one is it").
-_FILLER = re.compile(r"\b(?:give|me|the|a|an|full|whole|complete|list|it|them|this|that|please|which|what|one|is|are|"
+_FILLER = re.compile(r"\b(?:give|me|the|a|an|full|whole|complete|list|it|them|this|that|please|which|what|one|is|are|add|adds|up|sum|come|comes|to|does|do|"
                      r"show|tell|name|all|of|step|steps|for|us|can|you|could|would|i|need|want|get|just)\b|[?.!,]")
 _CONTENT = re.compile(r"[a-z0-9]{3,}")
 _ASK_START = r"(?:could|can|would|what|which|how|where|when|is|are|do|does|tell|list|give|name)\b"
@@ -53,7 +53,7 @@ def sentences(text: str) -> list[str]:
 
 
 # A greeting or address before the message ("Dear colleague,", "Hi all -", "Good morning,").
-_GREETING = re.compile(r"^(?:(?:dear|hi|hello|hey|hallo|greetings|good\s+(?:morning|afternoon|evening|day))(?:\s+(?:all|team|everyone|"
+_GREETING = re.compile(r"^(?:(?:dear|hi|hello|hey|hallo|greetings|morning|afternoon|evening|good\s+(?:morning|afternoon|evening|day))(?:\s+(?:all|team|everyone|"
                        r"there|colleague|colleagues|folks|guys|[a-z]+))?\s*[,!:-]+\s*)")
 # An ask reported inside a sentence: "the incoming inspection asks what part p5116 is", "IT wants to know which tools".
 _REPORTED = re.compile(r"\b(?:asks?|asked|asking|wants?\s+to\s+know|would\s+like\s+to\s+know|needs?\s+to\s+know|wonders?|wondering)\s+"
@@ -194,6 +194,8 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
     elif (context and re.search(r"\bthere\s*[?.!]*$", question) and len(where) == 1
           and re.search(r"\bthere\s+is\s+(?:a|one)\s+(?:step|operation|station)\b", " ".join(context))):
         question = re.sub(r"\bthere(\s*[?.!]*)$", rf"in the step where {where[0]}\1", question)  # "... which part number is used there?"
+    elif hit := _named_number(question, " ".join(context)):
+        question = question.replace(hit[0], f"part {hit[1]}", 1)  # "on O-ring p1751 - where is that O-ring used?"
     elif context and _DEMONSTRATIVE.search(question) and len(numbers := named_things(" ".join(context), ())) == 1:
         question = _DEMONSTRATIVE.sub(f"part {numbers[0]}", question, count=1)  # "... for p5106 ... . what is that part?"
     elif context and _PRONOUN.search(question) and len(named) == 1:
@@ -214,6 +216,20 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
         # before they mount": a place is no topic, and "they" are the people)
         question = _THING.sub(m.group(1).strip(), m.group(2), count=1)
     return question.strip()
+
+
+def _named_number(question: str, context: str) -> Optional[tuple[str, str]]:
+    """("that O-ring seal", "p9203") when the question points at a name the context gives with its part number."""
+    m = re.search(r"\b(?:that|this|those|these)\s+([a-z][a-z-]+(?:\s+[a-z][a-z-]+){0,2})", question)
+    if not m:
+        return None
+    words = m.group(1).split()
+    context = context + " " + question[:m.start()]  # "supplier change on O-ring p1751 - where is that O-ring used"
+    for k in range(len(words), 0, -1):  # the longest name first
+        name = " ".join(words[:k])
+        if n := re.search(rf"\b{re.escape(name.rstrip('s'))}s?\s+(p-?\d{{2,}})\b", context):
+            return f"{m.group(0).split()[0]} {name}", n.group(1)
+    return None
 
 
 def _step_mentions(text: str) -> list[str]:

@@ -198,7 +198,8 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     if len(named) <= 1 and (end := order.asks_end(low)):
         parsed.intent, parsed.feature = "end_check", end  # "is it correct that calibration is the last thing done"
         return parsed
-    summed = (_SUMMED.search(low) and not re.search(r"\b(?:all|every|each|whole|entire|overall)\b", low) and not _TOTAL.search(low)
+    summed = (_SUMMED.search(low) and not re.search(r"\b(?:all|every|each|whole|entire|overall|full|complete)\b", low)
+              and (not _TOTAL.search(low) or re.search(r"\s(?:and|plus|\+)\s", low))  # "add up the seat O-ring and the stem O-ring steps"
               and (_DURATION.search(low) or re.search(r"\b(?:seconds|minutes|times)\b", low)))
     if summed or _THE_TWO_TOGETHER.search(low):
         parsed.intent = "summed_time"  # "pre-tightening plus torquing the bonnet, both times summed" (times.py)
@@ -210,6 +211,10 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     if clash:
         parsed.intent = "ambiguous"
         parsed.notes.append(clash)
+        return parsed
+    if m := re.search(r"\bseveral steps (\d+) to (\d+)\b", low):
+        parsed.intent = "several_steps"  # "which tools are needed across ops 80 to 110": a range, not the product
+        parsed.feature = f"steps {m.group(1)} to {m.group(2)}"
         return parsed
     m = re.search(rf"\b(first|last|final)\s+({_CARD}|\d+)\s+(?:process\s+|assembly\s+)?(?:steps|operations|tasks|stages|ops)\b", low)
     if m and (_COUNT.search(low) or _DURATION.search(low)):
@@ -329,7 +334,7 @@ def _asks_other_attribute(low: str) -> Optional[str]:
                  r"((?:[\w-]+\s+){0,2}?[\w-]+)\s+(?:of|for|in)\b", low)
     # "what is the pull test load on dkc6": a noun phrase of plain words, then the product
     m = m or re.match(r"^(?:what\s+is|what\s+are)\s+the\s+((?:(?!(?:and|or|it|this|that|step|called|for|on|at|in|of)\b)[a-z-]+\s+){1,3}"
-                      r"(?!(?:and|or|it|this|that|step|called)\b)[a-z-]+)\s+(?:on|at|in)\s+(?:the\s+)?[a-z]+-?\d[\w-]*\b", low)
+                      r"(?!(?:and|or|it|this|that|step|called)\b)[a-z-]+)\s+(?:on|at|in|of)\s+(?:the\s+)?[a-z]+-?\d[\w-]*\b", low)
     if not m:
         return None
     if PART_NUMBER.fullmatch(m.group(1)):
@@ -480,13 +485,13 @@ def _without_product(low: str, parsed: "Parsed", catalog: "Catalog") -> str:
 
 
 def _kind_around(kind: str) -> tuple[str, str]:
-    """Patterns of the kind beside a product ID: the kind or its last words before it ("the lock cylinder DLC4"),
-    its last word after it ("the DLC4 cylinder")."""
+    """Patterns of the kind beside a product ID: the kind or its last words, before it ("the lock cylinder DLC4")
+    or after it ("the DLC4 cylinder", "the FRH4 rod holder")."""
     words = kind.split()
     if not words:
         return "product", ""
-    tails = sorted({" ".join(words[i:]) for i in range(len(words))}, key=len, reverse=True)
-    return "|".join(re.escape(t) for t in tails), rf"(?:\s+{re.escape(words[-1])}s?\b)?"
+    tails = "|".join(re.escape(t) for t in sorted({" ".join(words[i:]) for i in range(len(words))}, key=len, reverse=True))
+    return tails, rf"(?:\s+(?:{tails})s?\b)?"
 
 
 _BOTH_REACH = re.compile(
@@ -672,7 +677,7 @@ _COUNT = grammar.cue("count_steps")
 _ROLES_INCLUDED = re.compile(r"\b(?:including\s+)?(?:the\s+)?base\s+parts?(?:\s+and\s+(?:the\s+)?[a-z ]+?)?\s+(?:included|too|as\s+well)\b"
                              r"|\bincluding\s+(?:the\s+)?base\s+parts?\b|,\s*(?:the\s+)?base\s+parts?(?:\s+and\s+[a-z ]+)?$")
 # the times of two named steps added up ("step 2 plus step 5", "both times summed", "combined time of X and Y")
-_SUMMED = re.compile(r"\bplus\b|\s\+\s|\bsummed\b|\bsum\s+of\b|\badded\s+(?:up|together)\b|\bcombined\b|^(?=.*\b(?:and|plus)\b).*\btogether\b"
+_SUMMED = re.compile(r"\bplus\b|\s\+\s|\bsummed\b|\bsum\s+of\b|\badd(?:ed)?\s+(?:up|together)\b|\bcombined\b|^(?=.*\b(?:and|plus)\b).*\btogether\b"
                      r"|\bboth\s+(?:times|steps|operations|ops)\b")
 _THE_TWO_TOGETHER = re.compile(r"^(?=.*\b(?:the\s+)?(?:two|both)\s+[a-z -]+?\s+(?:jobs|steps|operations|ops|tasks)\b)(?=.*\b(?:together|combined|summed|in\s+total)\b)")
 _TOTAL = grammar.cue("total_time")
