@@ -123,6 +123,11 @@ def engine(tmp_path_factory):
     ("Re: HS4 tooling - does any step of the humidistat use the torque wrench?", ["yes"], []),
     ("HS4: is the seal press needed anywhere on the humidistat?", ["yes"], []),
     ("Supplier change on O-ring seal p9203 - where is that O-ring seal used?", ["HS4"], []),
+    # blind123-128: "as soon as" is directly; "what is it and which ..." of a part; two asks of a part's step
+    ("On HS4, which steps can start as soon as the housing base is loaded?", ["Insert sensing element", "Mount setpoint dial"],
+     ["Seal probe tube"]),
+    ("p9204 - what is it and which products is it on?", ["setpoint dial"], []),
+    ("p9206 - what op is it fitted in and with what tool", ["Bolt cylinder cover", "torque wrench"], []),
 ])
 def test_message_forms(engine, question, must, must_not):
     a = engine.ask(question)
@@ -143,6 +148,8 @@ def test_message_forms(engine, question, must, must_not):
     "which tool is used to laser-mark the serial number on the HS4 housing?",  # no step marks: not "Load housing base"
     "How long does the leak test on HS4 take?",  # no leak test on HS4: not its total time
     "Which tools are needed across ops 20 to 40 on HS4?",  # a range of steps: not the whole product
+    "What torque setting is specified for the torque wrench when the cover is bolted on HS4?",  # a value, not the step
+    "What is the maximum permissible leak rate for cp9?",
 ])
 def test_still_refused(engine, question):
     a = engine.ask(question)

@@ -247,6 +247,13 @@ def which_step(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
             raise Unanswerable(f"The knowledge base does not mention \"{feature}\" in any process.")
         raise Unanswerable(f"No step of {product.label} mentions {feature}.")
     steps = sorted({(h["index"], h["op"]) for h in hits})
+    if len(steps) == 1 and PART_NUMBER.fullmatch(feature) and re.search(r"\b(?:and|with)\s+(?:what|which)\s+tool", parsed.text):
+        # "p1365 - what op is it fitted in and with what tool": the step, described (its tools too)
+        st = next(s for s in eng.step_profiles(product, answer) if s.index == steps[0][0])
+        answer.entities["step"] = {"index": st.index, "iri": st.iri, "operation": st.operation}
+        answer.text = describe(st, product)
+        answer.answerable = True
+        return
     codes = {s.index: s.code for s in eng.outline(product, answer) if s.code}  # "what's the op number": op 80 too
     listed = join([f"step {i} ({codes[i] + ', ' if i in codes else ''}{op})" for i, op in steps])
     answer.entities["steps"] = [i for i, _ in steps]

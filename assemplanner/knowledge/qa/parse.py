@@ -186,7 +186,9 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     asked = grammar.unsupported(low)
     if asked and asked.startswith("how many") and PART_NUMBER.search(low):
         asked = None  # "p3423 ... how many per unit": the quantity of a part, not a throughput
-    if asked and not catalog.in_names(asked, low) and not any(asked in k.split() for k in catalog.kinds):
+    # "torque driver" is a tool, not a torque value; "what torque setting is specified for the torque driver" asks the value
+    setting = asked and re.search(rf"\b{re.escape(asked)}\s+(?:setting|value|spec|specification|level|limit|range|rating)\b", low)
+    if asked and (setting or not catalog.in_names(asked, low)) and not any(asked in k.split() for k in catalog.kinds):
         # "torque wrench" is a tool, not a torque value; "which speaker steps" asks about the speaker
         parsed.intent = "unsupported"
         parsed.feature = asked
@@ -201,7 +203,7 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     summed = (_SUMMED.search(low) and not re.search(r"\b(?:all|every|each|whole|entire|overall|full|complete)\b", low)
               and (not _TOTAL.search(low) or re.search(r"\s(?:and|plus|\+)\s", low))  # "add up the seat O-ring and the stem O-ring steps"
               and (_DURATION.search(low) or re.search(r"\b(?:seconds|minutes|times)\b", low)))
-    if summed or _THE_TWO_TOGETHER.search(low):
+    if summed or (_THE_TWO_TOGETHER.search(low) and (_DURATION.search(low) or re.search(r"\b(?:seconds|minutes|time|take)\b", low))):
         parsed.intent = "summed_time"  # "pre-tightening plus torquing the bonnet, both times summed" (times.py)
         return parsed
     if re.search(r"\b(?:what|which)\s+tools?\b.*\band\s+how\s+long\b|\bhow\s+long\b.*\band\s+(?:what|which)\s+tools?\b", low):
