@@ -128,6 +128,10 @@ def engine(tmp_path_factory):
      ["Seal probe tube"]),
     ("p9204 - what is it and which products is it on?", ["setpoint dial"], []),
     ("p9206 - what op is it fitted in and with what tool", ["Bolt cylinder cover", "torque wrench"], []),
+    # blind129-134: "the <kind> job" is the product; "once" after "directly"; another step's object is no match for this one
+    ("how many distinct tools on the humidistat job?", ["7 different tools"], []),
+    ("Which operations can start directly once the housing base (op 10) is in on HS4?", ["Insert sensing element", "Mount setpoint dial"],
+     ["Seal probe tube"]),
 ])
 def test_message_forms(engine, question, must, must_not):
     a = engine.ask(question)
@@ -150,6 +154,7 @@ def test_message_forms(engine, question, must, must_not):
     "Which tools are needed across ops 20 to 40 on HS4?",  # a range of steps: not the whole product
     "What torque setting is specified for the torque wrench when the cover is bolted on HS4?",  # a value, not the step
     "What is the maximum permissible leak rate for cp9?",
+    "HS4 - which tool is used when the dial is pushed onto the sensing element tube?",  # not "Insert sensing element"
 ])
 def test_still_refused(engine, question):
     a = engine.ask(question)

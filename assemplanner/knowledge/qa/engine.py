@@ -482,10 +482,12 @@ class QAEngine:
                 raise Unanswerable(f"\"{' '.join(words)}\" could mean {listed} of {product.label}; say which step.")
             found, words = [s for s in outline if s.index == st.index], specific
         if len(found) == 1 and specific and (loose := self.loose_words(parsed.text, product)):
-            # Named by an operation word, the step must not be asked doing other work: "which tool laser-marks the
-            # serial number on the housing" is not "Load housing"; the step all the words fit is meant, or none
-            profile = next((s for s in self.step_profiles(product, answer) if s.index == found[0].index), None)
-            if profile is not None and locate.other_work(loose, profile):
+            # Named by an operation word, the step must not be asked doing other work ("which tool laser-marks the serial
+            # number on the housing" is not "Load housing") nor with another step's object ("when the diaphragm is laid
+            # onto the stem assembly" is not "Install stem assembly"): the step all the words fit is meant, or none
+            profiles = self.step_profiles(product, answer)
+            profile = next((s for s in profiles if s.index == found[0].index), None)
+            if profile is not None and (locate.other_work(loose, profile) or locate.other_steps_word(loose, profile, profiles)):
                 st = self.located(loose, product, answer, parsed.text)
                 if st is None:
                     raise Unanswerable(f"No step of {product.label} is called or described as \"{' '.join(loose)}\".")

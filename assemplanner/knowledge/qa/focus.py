@@ -44,7 +44,7 @@ _LEAD = re.compile(r"^(?:for|at|on|in)\s+(?:the|our|a|this|that)\s+[^,]{1,40}?(?
 _IF = re.compile(r"^if\s+([^,]+),\s*(" + _ASK_START + ".*)$")
 _PRONOUN = re.compile(r"\b(?:it|them|they|those|these)\b")
 # "what is it", "what are they, including the indirect steps": an ask that only points back at a topic
-_WHAT_IS_IT = re.compile(r"(?:what|which)\s+(?:is|are)\s+(?:it|they|them|that|those)\s*,?\s*((?:including|incl\.?|i\.e\.|all|not\s+(?:just|only)|"
+_WHAT_IS_IT = re.compile(r"(?:what|which)(?:\s+(?:steps|operations|ops|ones))?\s+(?:is|are)\s+(?:it|they|them|that|those|these)\s*,?\s*((?:including|incl\.?|i\.e\.|all|not\s+(?:just|only)|"
                          r"directly|indirectly|only|just)\b[^?!]*)?[?.!]*")
 
 
@@ -91,7 +91,8 @@ _LEAVES = re.compile(r"\s+before\s+(?:it|the\s+(?:unit|product|assembly|part|job
                      r"(?:bin|box|rack|shelf|pallet|crate|stores?|warehouse|stock|dispatch|packing|tote|carton|bag|customer)\b"
                      r"(?:\s+(?:the\s+)?(?:station|line|cell|bench|plant|factory|building))?"
                      r"|\s+before\s+(?:it|the|an?)\b[^,?]{0,40}?\s+(?:is|gets)\s+(?:signed\s+off|released|approved|handed\s+over)\b"
-                     r"|\s+before\s+it(?:'s|\s+is|\s+gets)\s+(?:finished|done|complete|completed)\b")
+                     r"|\s+before\s+it(?:'s|\s+is|\s+gets)\s+(?:finished|done|complete|completed)\b"
+                     r"|\s+before\s+(?:it|the\s+[a-z0-9-]+)\s+(?:goes|comes)\s+off\s+the\s+(?:bench|line|station|cell|fixture)\b")
 
 # "Purchasing wants the complete parts list for LHB2": a request reported of somebody else is the ask
 _WANTS = re.compile(r"^(?!(?:what|which|how|who|where|when|why|does|do|did|is|are|can|could|step|op|operation|it|this|that|each|every)\b)"

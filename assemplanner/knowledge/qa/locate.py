@@ -157,6 +157,14 @@ def other_work(words: list[str], st: StepData) -> list[str]:
     return out
 
 
+def other_steps_word(words: list[str], st: StepData, steps: list[StepData]) -> list[str]:
+    """The words that are the head of another step's operation ("diaphragm" of "Install diaphragm") and in none
+    of this step's fields."""
+    fields = [w for _, fw in _fields(st) for w in fw]
+    heads = [canon(o.operation).split()[-1] for o in steps if o.index != st.index and canon(o.operation)]
+    return [w for w in words if not any(word_match(w, f) for f in fields) and any(word_match(w, h) for h in heads)]
+
+
 def locate(words: list[str], steps: list[StepData], text: str = "") -> Optional[Located]:
     """The one step the words (in the order of `text`, the question) name, None when none does; raises Tie when several fit alike."""
     if not words or not steps:
