@@ -125,6 +125,8 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
         reported = [s for s in parts if s is not question and _REPORTED.search(s)]
         if len(reported) == 1:
             question = reported[0]
+    if _IT_IS.search(question) and len(numbers := list(dict.fromkeys(PART_NUMBER.findall(low)))) == 1:
+        return f"what is part {numbers[0]}"  # "Someone left a bin labelled p164 at my station. What is it?"
     if len(parts) > 1 and not _CONTENT.search(re.sub(_FILLER, " ", question)):
         # "I need the tooling for LGS4 at the cell. Give me the full list.": the ask holds nothing; the message is the question
         others = [s for s in parts if s is not question]

@@ -506,7 +506,7 @@ def transitive(rel: Optional[str], low: str) -> Optional[str]:
     both = _BOTH_REACH.search(low)  # "directly or indirectly", "direct and indirect", "not just the direct ones"
     direct = grammar.has("slots", "direct", _BOTH_REACH.sub(" ", low))
     # "which steps come after step 2": plural steps with no "next"/"directly" ask for all of them
-    plural = re.search(r"\b(?:which|what|list|all|name)\s+(?:the\s+)?(?:steps|operations|ops|tasks|jobs)\s+(?:come|are|happen|precede|must|have|can|get)\b", low) \
+    plural = re.search(r"\b(?:which|what|list|all|name)\s+(?:the\s+)?(?:steps|operations|ops|tasks|jobs)\s+(?:all\s+)?(?:come|are|happen|precede|must|have|can|get)\b", low) \
         and not re.search(r"\b(?:next|previous|following|preceding|follow|follows|depend|depends|wait|waits|feed|feeds|straight|right)\b", low)
     if rel in ("next", "previous") and (both or plural or grammar.has("slots", "transitive", low)) and not direct:
         return "after_all" if rel == "next" else "before_all"
