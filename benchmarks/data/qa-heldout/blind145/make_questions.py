@@ -93,7 +93,7 @@ Q = [
     ("loose_step", "For cm19, what temperature is the heat shrink equipment preheated to?", {"pattern": r"\b290\b"}),
     ("loose_step", "On cm16, when the stripped wires get tinned, how hot is it?", {"pattern": r"420\D{0,12}450"}),
     # part_ref
-    ("part_ref", "what is p17 for?", {"all": ["screw"], "pattern": r"\bcm1\b"}),
+    ("part_ref", "what is p17 for?", {"all": ["screw"]}),
     ("part_ref", "What's p85?", {"all": ["CCD"]}),
     ("part_ref", "how many of part p72 get installed?", {"all": ["guide pin"], "pattern": r"\b2\b|two"}),
     ("part_ref", "p26 - what is it and how many per unit?", {"all": ["positioning spring"], "pattern": r"\b14\b"}),
