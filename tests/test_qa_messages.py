@@ -132,6 +132,10 @@ def engine(tmp_path_factory):
     ("how many distinct tools on the humidistat job?", ["7 different tools"], []),
     ("Which operations can start directly once the housing base (op 10) is in on HS4?", ["Insert sensing element", "Mount setpoint dial"],
      ["Seal probe tube"]),
+    # blind147-152: numbers said in words; "X, then what"; "what does the whole P add up to, time-wise"
+    ("how long does op fifty take on the humidistat", ["70 s"], []),
+    ("uh which operation does the hs four routing open with", ["Load housing base"], []),
+    ("what does the whole HS4 add up to, time-wise?", ["310 s"], []),
 ])
 def test_message_forms(engine, question, must, must_not):
     a = engine.ask(question)

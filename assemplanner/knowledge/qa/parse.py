@@ -158,6 +158,29 @@ class Catalog:
         return self._in_a_name(phrase) or (phrase.endswith("s") and self._in_a_name(phrase[:-1]))
 
 
+_TENS = {"twenty": 20, "thirty": 30, "forty": 40, "fifty": 50, "sixty": 60, "seventy": 70, "eighty": 80, "ninety": 90}
+_UNITS = "one two three four five six seven eight nine ten eleven twelve thirteen fourteen fifteen sixteen seventeen eighteen nineteen".split()
+_SPOKEN = re.compile(r"(" + "|".join(_TENS) + r")(?:[\s-]+(one|two|three|four|five|six|seven|eight|nine))?|("
+                     + "|".join(sorted(_UNITS, key=len, reverse=True)) + r")")
+
+
+def _spoken_numbers(low: str, catalog: "Catalog") -> str:
+    """A number said in words where it names a step or a product ("op ninety", "cm nineteen"): in digits."""
+    def value(m: re.Match) -> int:
+        return _TENS[m.group(1)] + (CARDINALS[m.group(2)] if m.group(2) else 0) if m.group(1) else CARDINALS[m.group(3)]
+
+    def spoken(m: re.Match) -> str:
+        n = _SPOKEN.fullmatch(m.group(2))
+        if n is None:
+            return m.group(0)
+        if m.group(1) in ("step", "stage", "task") or (m.group(1) in ("op", "operation") and value(n) >= 10):
+            return f"{m.group(1)} {value(n)}"  # ("operation one" stays the first operation, not op code 1)
+        pid = f"{m.group(1)}{value(n)}"
+        return pid if catalog.find(pid) else m.group(0)
+
+    return re.sub(r"\b([a-z]{1,9})\s+(" + _SPOKEN.pattern + r")\b", spoken, low)
+
+
 def normalise(question: str) -> str:
     q = question.replace("\u2019", "'").replace("\u2018", "'").replace("\u201c", '"').replace("\u201d", '"')
     q = q.replace("\u2013", "-").replace("\u2014", "-")
@@ -167,22 +190,23 @@ def normalise(question: str) -> str:
 
 def parse(question: str, catalog: Catalog) -> Parsed:
     q = normalise(question)
-    asked = spelling.correct(focus.focus(q.lower(), catalog.names or ()), catalog.vocabulary())
+    ql = _spoken_numbers(q.lower(), catalog)  # "cm nineteen", "op ninety"
+    asked = spelling.correct(focus.focus(ql, catalog.names or ()), catalog.vocabulary())
     low = grammar.rewrite(asked.rstrip(" ?.!")).rstrip(" ?.!,")
     # "cm2 part numbers, not the inspection tooling", "(leave out the check tooling)": parts without tooling parts
-    without = _WITHOUT_TOOLING.search(q.lower())  # in a clarification too ("cm2 part numbers? not the inspection tooling")
+    without = _WITHOUT_TOOLING.search(ql)  # in a clarification too ("cm2 part numbers? not the inspection tooling")
     low = _WITHOUT_TOOLING.sub(" ", low).strip(" ,;-") if without else low
     if not low:
         return Parsed(question, "unknown", notes=["empty question"])
     if _INJECTION.search(q):
         return Parsed(question, "rejected", notes=["the text looks like a SPARQL query or update, not a question"])
 
-    parsed = Parsed(question, "unknown", text=low, message=q.lower(), without_tooling=bool(without))
-    if asked != q.lower():
+    parsed = Parsed(question, "unknown", text=low, message=ql, without_tooling=bool(without))
+    if asked != ql:
         parsed.notes.append(f"read as: {low}")
     _find_product(low, catalog, parsed)
     if not (parsed.product or parsed.unknown_product):
-        _find_product(q.lower().rstrip(" ?.!"), catalog, parsed)  # named in the context, or in words a rewrite took
+        _find_product(ql.rstrip(" ?.!"), catalog, parsed)  # named in the context, or in words a rewrite took
     asked = grammar.unsupported(low)
     if asked and asked.startswith("how many") and PART_NUMBER.search(low):
         asked = None  # "p3423 ... how many per unit": the quantity of a part, not a throughput
