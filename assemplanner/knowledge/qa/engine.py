@@ -16,7 +16,7 @@ from assemplanner.knowledge import vocab as v
 from assemplanner.knowledge.qa import features, grammar, locate, order, partinfo, parts, refusals, sequence, steps, times
 from assemplanner.knowledge.qa.answer import Answer, Evidence, QueryRun
 from assemplanner.knowledge.qa.facts import NoSuchNeighbour, OutlineStep, ProductRef, StepData, Unanswerable, Usage
-from assemplanner.knowledge.qa.names import content_words, find_step, match_operation, names_all, own_words
+from assemplanner.knowledge.qa.names import content_words, find_step, match_operation, names_all, one_operation, own_words
 from assemplanner.knowledge.qa.parse import Catalog, parse, Parsed, StepRef, transitive
 from assemplanner.knowledge.qa.queries import (
     AFTER_ALL_QUERY, BEFORE_ALL_QUERY, CATALOG_QUERY, node, PART_ID, OUTLINE_QUERY, PART_OWNERS_QUERY, NAMES_QUERY, PRED_QUERY, PROFILE_QUERY, DESCRIPTIONS_QUERY,
@@ -64,7 +64,7 @@ def _continued(phrase: str, text: str) -> Optional[str]:
 
 def _names_one(found: list[OutlineStep], words: list[str]) -> bool:
     """Whether the steps find_step returned are one operation that the words name completely."""
-    return bool(found) and len({canon(s.operation) for s in found}) == 1 and names_all(words, found[0])
+    return one_operation(found) and names_all(words, found[0])
 
 
 HANDLERS: dict[str, Any] = {**refusals.HANDLERS, **steps.HANDLERS, **parts.HANDLERS, **times.HANDLERS, **features.HANDLERS,
@@ -392,7 +392,7 @@ class QAEngine:
             words = self.loose_words(unordered, product)
             # the question's own words, grammar words too: "into Install spring assembly" is not "Install spring seat"
             found, named = find_step(unordered, self.outline(product, answer), own_words(product))
-            if found and len({canon(s.operation) for s in found}) == 1:
+            if one_operation(found):
                 index = found[0].index
             elif words and (st := self.located(words, product, answer, text)):
                 index, named = st.index, words
@@ -435,7 +435,7 @@ class QAEngine:
             # operation's words ("that" may also be the product: "I'm setting up the cm13 cell. Which tools have to be there?")
             context = parsed.message.replace(parsed.text, " ")
             named, context_words = find_step(context, outline, exclude)
-            if named and len({canon(s.operation) for s in named}) == 1:
+            if one_operation(named):
                 found, words = named, context_words
                 answer.notes.append(f"\"{_BACK_REFERENCE.search(parsed.text).group(0)}\" is the step the message names: {named[0].operation}")
         left = content_words(parsed.text, exclude)
@@ -520,7 +520,7 @@ class QAEngine:
         found, words = find_step(parsed.feature or "", self.outline(product, answer), exclude)
         head = (canon(parsed.feature or "").split() or [""])[-1]
         # the step itself only when the phrase ends with its name ("the pull test load" is the load, not the step)
-        if found and len({canon(s.operation) for s in found}) == 1 and any(word_match(head, w) for w in words):
+        if one_operation(found) and any(word_match(head, w) for w in words):
             parsed.intent = "step"
             parsed.step = StepRef("index", found[0].index, " ".join(words))
 
@@ -686,7 +686,7 @@ class QAEngine:
                 exclude = own_words(product)
                 best, _ = find_step(parsed.text, outline, exclude)
                 narrowed = [s for s in matches if s in best]
-                if narrowed and len({canon(s.operation) for s in narrowed}) == 1:
+                if one_operation(narrowed):
                     matches = narrowed
             if len({canon(s.operation) for s in matches}) > 1:
                 listed = join([f"step {s.index} ({s.operation})" for s in matches])

@@ -151,8 +151,6 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
             question = question.rstrip("?. ") + " for all steps"
     if (m := _REPORTED.search(question)) and not _QUESTION_START.match(question):
         question = question[m.end():]  # "the incoming inspection asks what part p5116 is": what part p5116 is
-    if _IT_IS.search(question) and len(numbers := list(dict.fromkeys(PART_NUMBER.findall(low)))) == 1:
-        question = _IT_IS.sub(f"what is part {numbers[0]}", question, count=1)  # "found a bin of p8046 what is it"
     question = _LEAD.sub("", question)
     question = _LEAVES.sub(" at the end", question)
     if ((m := _IF.match(question)) and not re.search(r"\d", m.group(1)) and not named_things(m.group(1), names)

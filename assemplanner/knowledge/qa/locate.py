@@ -141,10 +141,14 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str) -> 
     return (total, named) if strong else None
 
 
+def _field_words(st: StepData) -> list[str]:
+    return [w for _, fw in _fields(st) for w in fw]
+
+
 def other_work(words: list[str], st: StepData) -> list[str]:
     """The words naming a kind of work the step does not do ("laser-mark" of "Load housing"): a verb of an
     operation type other than the step's, found in none of its fields and no synonym of its operation."""
-    fields = [w for _, fw in _fields(st) for w in fw]
+    fields = _field_words(st)
     out = []
     for w in words:
         t = _word_type(w)
@@ -160,7 +164,7 @@ def other_work(words: list[str], st: StepData) -> list[str]:
 def other_steps_word(words: list[str], st: StepData, steps: list[StepData]) -> list[str]:
     """The words that are the head of another step's operation ("diaphragm" of "Install diaphragm") and in none
     of this step's fields."""
-    fields = [w for _, fw in _fields(st) for w in fw]
+    fields = _field_words(st)
     heads = [canon(o.operation).split()[-1] for o in steps if o.index != st.index and canon(o.operation)]
     return [w for w in words if not any(word_match(w, f) for f in fields) and any(word_match(w, h) for h in heads)]
 

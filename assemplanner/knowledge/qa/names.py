@@ -31,7 +31,7 @@ def match_operation(phrase: str, outline: list[OutlineStep]) -> list[OutlineStep
             if len({canon(s.operation) for s in allw}) > 1:
                 # "the fan is fitted": "Fit fan" is named completely, "Fit fan cover" is not.
                 whole = [s for s in allw if all(any(word_match(w, o) for w in ws) for o in canon(s.operation).split() if o not in STOP)]
-                if len({canon(s.operation) for s in whole}) == 1:
+                if one_operation(whole):
                     return whole
             if allw:
                 return allw
@@ -41,11 +41,8 @@ def match_operation(phrase: str, outline: list[OutlineStep]) -> list[OutlineStep
     if op_type not in ("other", "insertion"):
         typed = [s for s in outline if s.op_type == op_type]
         things = [w for w in content_words(phrase) if classify(w) == "other"]
-        def names(w: str, steps: list[OutlineStep]) -> bool:
-            return any(word_match(w, o) for s in steps for o in canon(s.operation).split())
-
         others = [s for s in outline if s not in typed]
-        elsewhere = any(names(w, others) for w in things) and not any(names(w, typed) for w in things)
+        elsewhere = any(_in_operations(w, others) for w in things) and not any(_in_operations(w, typed) for w in things)
         return [] if elsewhere else typed
     return []
 
@@ -117,6 +114,16 @@ def _object_words(operation: str) -> list[str]:
 
     words = [o for o in canon(operation).split() if o not in STOP]
     return words[1:] if len(words) > 2 and words[0] in joining_verbs() else words  # "Insert coil" keeps its verb
+
+
+def _in_operations(word: str, steps: list[OutlineStep]) -> bool:
+    """Whether the word is a word of one of the steps' operation names."""
+    return any(word_match(word, o) for s in steps for o in canon(s.operation).split())
+
+
+def one_operation(steps: list[OutlineStep]) -> bool:
+    """Whether the steps are one operation (a name may stand for several steps: cm16's six "Press-fit")."""
+    return bool(steps) and len({canon(s.operation) for s in steps}) == 1
 
 
 def names_all(words: list[str], step: OutlineStep) -> bool:

@@ -90,7 +90,7 @@ def _yes_no_body(low: str) -> Optional[str]:
         return t["confirm"].sub(" ", low, count=1).strip()
     lead = r"^(?:on|for|in|at|with)\s+(?:the\s+)?[\w-]+{}\s*[,:-]?\s+"
     second = r"\s+(?!(?:what|which|how|when|where|who|why)\b)[\w-]+"
-    topic = r"^(?:(?:on|for|in|at|with)\s+(?:the\s+)?)?[\w-]+(?:\s+[\w-]+){0,3}?\s*(?:[,:/]|\s-)\s+"  # "on the toilet roll holder, must ..."  # "sdc4 - can the depth wheel go on before ...", "valve head: does ..."
+    topic = r"^(?:(?:on|for|in|at|with)\s+(?:the\s+)?)?[\w-]+(?:\s+[\w-]+){0,3}?\s*(?:[,:/]|\s-)\s+"  # "sdc4 - can ...", "valve head: does ...", "on the toilet roll holder, must ..."
     code = r"^[a-z]+-?\d+[a-z0-9-]*\s+"  # "gbn5 can i fit the flame sensor before ..."
     for text in (low, re.sub(lead.format(""), "", low, count=1), re.sub(lead.format(second), "", low, count=1),
                  re.sub(topic, "", low, count=1), re.sub(code, "", low, count=1)):

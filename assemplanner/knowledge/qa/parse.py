@@ -159,9 +159,8 @@ class Catalog:
 
 
 _TENS = {"twenty": 20, "thirty": 30, "forty": 40, "fifty": 50, "sixty": 60, "seventy": 70, "eighty": 80, "ninety": 90}
-_UNITS = "one two three four five six seven eight nine ten eleven twelve thirteen fourteen fifteen sixteen seventeen eighteen nineteen".split()
-_SPOKEN = re.compile(r"(" + "|".join(_TENS) + r")(?:[\s-]+(one|two|three|four|five|six|seven|eight|nine))?|("
-                     + "|".join(sorted(_UNITS, key=len, reverse=True)) + r")")
+_SPOKEN = re.compile(r"(" + "|".join(_TENS) + r")(?:[\s-]+(" + "|".join(k for k, n in CARDINALS.items() if n < 10) + r"))?|("
+                     + "|".join(sorted((k for k, n in CARDINALS.items() if n < 20), key=len, reverse=True)) + r")")
 
 
 def _spoken_numbers(low: str, catalog: "Catalog") -> str:
@@ -227,7 +226,7 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     summed = (_SUMMED.search(low) and not re.search(r"\b(?:all|every|each|whole|entire|overall|full|complete)\b", low)
               and (not _TOTAL.search(low) or re.search(r"\s(?:and|plus|\+)\s", low))  # "add up the seat O-ring and the stem O-ring steps"
               and (_DURATION.search(low) or re.search(r"\b(?:seconds|minutes|times)\b", low)))
-    if summed or (_THE_TWO_TOGETHER.search(low) and (_DURATION.search(low) or re.search(r"\b(?:seconds|minutes|time|take)\b", low))):
+    if summed or (THE_TWO.search(low) and _TOGETHER.search(low) and (_DURATION.search(low) or re.search(r"\b(?:seconds|minutes|time|take)\b", low))):
         parsed.intent = "summed_time"  # "pre-tightening plus torquing the bonnet, both times summed" (times.py)
         return parsed
     if re.search(r"\b(?:what|which)\s+tools?\b.*\band\s+how\s+long\b|\bhow\s+long\b.*\band\s+(?:what|which)\s+tools?\b", low):
@@ -705,7 +704,9 @@ _ROLES_INCLUDED = re.compile(r"\b(?:including\s+)?(?:the\s+)?base\s+parts?(?:\s+
 # the times of two named steps added up ("step 2 plus step 5", "both times summed", "combined time of X and Y")
 _SUMMED = re.compile(r"\bplus\b|\s\+\s|\bsummed\b|\bsum\s+of\b|\badd(?:ed)?\s+(?:up|together)\b|\bcombined\b|^(?=.*\b(?:and|plus)\b).*\btogether\b"
                      r"|\bboth\s+(?:times|steps|operations|ops)\b")
-_THE_TWO_TOGETHER = re.compile(r"^(?=.*\b(?:the\s+)?(?:two|both)\s+[a-z -]+?\s+(?:jobs|steps|operations|ops|tasks)\b)(?=.*\b(?:together|combined|summed|in\s+total)\b)")
+# "the two O-ring fitting jobs": the steps the words between name (times.summed_time)
+THE_TWO = re.compile(r"\b(?:the\s+)?(?:two|both)\s+([a-z -]+?)\s+(?:jobs|steps|operations|ops|tasks)\b")
+_TOGETHER = re.compile(r"\b(?:together|combined|summed|in\s+total)\b")
 _TOTAL = grammar.cue("total_time")
 _DURATION = grammar.pattern("intents", "duration")
 _PARTS = grammar.cue("parts")

@@ -17,10 +17,10 @@ from typing import TYPE_CHECKING, Optional
 from assemplanner.knowledge.qa import order
 from assemplanner.knowledge.qa.answer import Answer, Evidence
 from assemplanner.knowledge.qa.facts import OutlineStep, ProductRef, Unanswerable
-from assemplanner.knowledge.qa.names import find_step, own_words
+from assemplanner.knowledge.qa.names import find_step, one_operation, own_words
 from assemplanner.knowledge.qa.parse import Parsed
 from assemplanner.knowledge.qa.queries import node, ORDER_PAIRS_QUERY
-from assemplanner.knowledge.qa.text import canon, code_number, join
+from assemplanner.knowledge.qa.text import code_number, join
 
 if TYPE_CHECKING:
     from assemplanner.knowledge.qa.engine import QAEngine
@@ -56,7 +56,7 @@ def step_named(eng: "QAEngine", text: str, product: ProductRef, answer: Answer, 
     if m := _ENDS.search(text):
         return outline[0] if m.group(1) in ("first", "initial") else outline[-1]
     found, words = find_step(text, outline, own_words(product))
-    if found and len({canon(s.operation) for s in found}) == 1:
+    if one_operation(found):
         return found[0]
     loose = eng.loose_words(text, product)
     tie: Optional[Unanswerable] = None

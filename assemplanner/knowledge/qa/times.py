@@ -9,9 +9,10 @@ from assemplanner.knowledge import vocab as v
 from assemplanner.knowledge.qa.answer import Answer, Evidence
 from assemplanner.knowledge.qa.facts import OutlineStep, ProductRef, Unanswerable
 from assemplanner.knowledge.qa.names import find_step, own_words
-from assemplanner.knowledge.qa.parse import Parsed, StepRef
+from assemplanner.knowledge.qa.parse import THE_TWO, Parsed, StepRef
 from assemplanner.knowledge.qa.queries import COUNT_QUERY, node, PROCESS_QUERY, TIMES_QUERY
 from assemplanner.knowledge.qa.render import step_head
+from assemplanner.knowledge.qa.sequence import step_named
 from assemplanner.knowledge.qa.text import canon, cap, join, natural, num
 
 if TYPE_CHECKING:
@@ -75,20 +76,17 @@ def duration(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
 _SUM_WORDS = re.compile(r"\b(?:both\s+(?:times|steps|operations|ops)|(?:the\s+)?times?\s+(?:of|for)|summed|sum\s+of|added\s+(?:up|together)|combined|together|"
                         r"in\s+total|total|how\s+(?:many\s+(?:seconds|minutes)|long|much\s+time)|(?:do|does|will|would)\s+(?:they|these|those|it|that)\s+take|take|takes|"
                         r"what\s+is|what\s+are|what's|give\s+me|tell\s+me|seconds|minutes|time|duration)\b")
-_THE_TWO = re.compile(r"\b(?:the\s+)?(?:two|both)\s+([a-z -]+?)\s+(?:jobs|steps|operations|ops|tasks)\b")
 _SUM_SPLIT = re.compile(r"\s*(?:,\s*)?(?:\bplus\b|\+|\band\b|\btogether\s+with\b)\s*")
 
 
 def summed_time(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     """The times of two named steps added up; each side named as a yes/no order question names one (sequence.py)."""
-    from assemplanner.knowledge.qa.sequence import step_named
-
     product = eng.product(parsed, answer)
     text = re.sub(rf"(?<![\w-]){re.escape(product.id.lower())}(?![\w-])", " ", parsed.text)
     text = re.sub(r"^\s*(?:on|for|in|at)\s+[,:]?|\s*[,:;]\s*(?:on|for|in|at)?\s*$", " ", _SUM_WORDS.sub(" ", text))
     sides = [s.strip(" ,;:-") for s in _SUM_SPLIT.split(text)]
     sides = [s for s in sides if re.search(r"[a-z]{3,}|\d", s) and not re.fullmatch(r"(?:on|for|in|at|the|of|step|steps)", s)]
-    if len(sides) != 2 and (m := _THE_TWO.search(parsed.text)):
+    if len(sides) != 2 and (m := THE_TWO.search(parsed.text)):
         # "the two O-ring fitting jobs on prv1 ... together": the two steps those words name
         outline, own = eng.outline(product, answer), own_words(product)
         found, _ = find_step(m.group(1), outline, own)

@@ -305,8 +305,6 @@ def name_from_label(text: str) -> Optional[tuple[Optional[str], str]]:
     return parsed[0], parsed[1]
 
 
-
-
 def clean_kind(text: str) -> Optional[str]:
     """'Hydraulic Cylinders' -> 'hydraulic cylinders'; articles, markup and document words dropped.
 
