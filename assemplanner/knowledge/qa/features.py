@@ -17,7 +17,7 @@ from assemplanner.knowledge.qa.facts import ProductRef, Unanswerable
 from assemplanner.knowledge.qa.parse import Parsed
 from assemplanner.knowledge.qa.queries import feature_query, node
 from assemplanner.knowledge.qa.render import describe
-from assemplanner.knowledge.qa.text import PART_NUMBER, canon, cap, feature_words, join, natural, phrase_pattern, word_pattern
+from assemplanner.knowledge.qa.text import PART_NUMBER, canon, cap, feature_words, join, longest_first, natural, phrase_pattern, word_pattern
 
 if TYPE_CHECKING:
     from assemplanner.knowledge.qa.engine import QAEngine
@@ -267,7 +267,7 @@ def catalog(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     if not products:
         raise Unanswerable("The knowledge base is empty: ingest process documents first (assemplanner kb ingest).")
     kinds = {p.kind.lower() for p in products if p.kind}
-    asked = [k for k in sorted(kinds | {k.split()[-1] for k in kinds}, key=len, reverse=True)
+    asked = [k for k in longest_first(kinds | {k.split()[-1] for k in kinds})
              if re.search(rf"\b{re.escape(k)}(?:s|es|\s+(?:variants|types|models|products))\b", parsed.text)]
     if asked:  # "how many relief valves": the products of that kind ("valve" covers "check valve")
         products = [p for p in products if p.kind and (p.kind.lower() == asked[0] or p.kind.lower().endswith(" " + asked[0]))]

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from typing import Any, Optional
 
 from assemplanner.knowledge.qa import focus, grammar, order, spelling
-from assemplanner.knowledge.qa.text import PART_NUMBER, canon
+from assemplanner.knowledge.qa.text import PART_NUMBER, canon, longest_first
 
 ORDINALS = {
     "first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7, "eighth": 8,
@@ -468,8 +468,8 @@ def _find_product(low: str, catalog: Catalog, parsed: Parsed) -> None:
     # that product (two linear actuators: the question names none of them).
     # "The hinge" names the cabinet hinge the same way. A kind word followed by a word that is not
     # grammar ("the hinge cup") names a part, not the product.
-    kinds = sorted(catalog.kinds - _GENERIC_KINDS, key=len, reverse=True)
-    families = sorted({w for k in kinds for w in k.split() if len(w) >= 4} - _GENERIC_KINDS - set(kinds), key=len, reverse=True)
+    kinds = longest_first(catalog.kinds - _GENERIC_KINDS)
+    families = longest_first({w for k in kinds for w in k.split() if len(w) >= 4} - _GENERIC_KINDS - set(kinds))
     for kind, whole in [(k, True) for k in kinds] + [(f, False) for f in families]:
         if re.search(rf"\b(?:which|what)\s+{re.escape(kind)}\s+(?:steps?|ops?|operations?|tasks?|stages?|tools?|parts?|components?)\b", low):
             owners = [pid for pid, k in catalog.products.items() if k and (k.lower() == kind if whole else kind in k.lower().split())]
@@ -729,7 +729,7 @@ def _role(low: str) -> Optional[str]:
 def _kind_list(low: str, catalog: Catalog, parsed: Parsed) -> bool:
     """'Which valves need an O-ring tool?': a list over one product family ('valve' covers 'check valve')."""
     families = set(catalog.kinds) | {k.split()[-1] for k in catalog.kinds if k}
-    for kind in sorted(families, key=len, reverse=True):
+    for kind in longest_first(families):
         plural = kind + ("es" if kind.endswith(("s", "x", "ch", "sh")) else "s")
         if re.search(rf"\b(?:which|what|list|name|all|any)\s+(?:the\s+|of\s+the\s+)?{re.escape(plural)}\b", low) and re.search(rf"\b(?:{_VERBS}|are|get|is)\b", low):
             parsed.kind_filter = kind

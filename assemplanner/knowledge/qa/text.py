@@ -47,6 +47,12 @@ ABBREVIATIONS = {"hex": "hexagon", "assy": "assembly", "conn": "connector", "ctr
                  "spun": "spin", "laid": "lay", "stuck": "stick", "hung": "hang", "ground": "grind", "struck": "strike"}
 
 
+def longest_first(words) -> list[str]:
+    """Longest first, ties alphabetical: the order a set of names is tried in, the same in every run (a set's own
+    order changes with the interpreter's hash seed)."""
+    return sorted(words, key=lambda w: (-len(w), w))
+
+
 def word_match(asked: str, word: str) -> bool:
     """'installation' names 'install', 'marking' names 'mark': shared stems of four letters or more."""
     a, w = stem(ABBREVIATIONS.get(asked, asked)), stem(ABBREVIATIONS.get(word, word))
