@@ -108,10 +108,16 @@ def products_requiring(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
             by_product[h["pid"]].append(h["index"])
         kinds[h["pid"]] = h["kind"]
     family = (parsed.kind_filter + "s") if parsed.kind_filter else "products"
+    besides = ""
+    if parsed.excluded and parsed.excluded in eng.catalog():
+        # "anything other than the frame feeder": that product is left out, and the answer says so
+        by_product.pop(parsed.excluded, None)
+        besides = f" besides {eng.catalog()[parsed.excluded].label}"
+        answer.notes.append(f"{parsed.excluded} is left out, as the question asks")
     if not by_product:
         if not feature_known(eng, answer, feature):
             raise Unanswerable(f"The knowledge base does not mention \"{feature}\" in any process.")
-        answer.text = ("No, n" if _asks_yes_no(parsed) else "N") + f"o {family} in the knowledge base require {feature}."
+        answer.text = ("No, n" if _asks_yes_no(parsed) else "N") + f"o {family}{besides} in the knowledge base require {feature}."
         answer.answerable = True
         return
     items = []
@@ -121,7 +127,7 @@ def products_requiring(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         items.append(f"{label} (step{'s' if len(idx) > 1 else ''} {', '.join(str(i) for i in idx)})")
     n = len(items)
     answer.text = ("Yes: " if _asks_yes_no(parsed) else "") + (
-        f"{n} {family if n != 1 else family.rstrip('s')} require{'s' if n == 1 else ''} {feature}: {join(items)}.")
+        f"{n} {family if n != 1 else family.rstrip('s')}{besides} require{'s' if n == 1 else ''} {feature}: {join(items)}.")
     answer.entities["products"] = sorted(by_product, key=natural)
     answer.answerable = True
 

@@ -100,6 +100,45 @@ _WANTS = re.compile(r"^(?!(?:what|which|how|who|where|when|why|does|do|did|is|ar
                     r"(?=(?:the|a|an|all|every|our|your)\s+(?:(?:complete|full|whole|entire)\s+)?(?:list|parts|tools|tooling|part|bom|bill|times?)\b)")
 _WITH_NUMBERS = re.compile(r",?\s+with\s+(?:the\s+|their\s+)?(?:part\s+numbers|numbers|ids|quantities|step\s+numbers)(?=\s*(?:please)?\s*[.!?]?\s*$)")
 
+# A claim the writer asks to have checked: "So the gasket goes on before the gate, right?", "I think p9002 is the
+# lever handle, yes?", "I reckon step 2 takes about a minute?", "in cm13 the test is made before the air blow?"
+_CLAIM_LEAD = re.compile(r"^(?:(?:so|and|ok|okay|right)\s*,?\s+)*(?:(?:i\s+(?:think|reckon|guess|believe|assume|suppose|understand)"
+                         r"|if\s+i'?m\s+not\s+mistaken|as\s+far\s+as\s+i\s+(?:know|can\s+tell))\s*,?\s+(?:that\s+)?)?")
+_CLAIM_TAG = re.compile(r"\s*[,-]?\s*\b(?:right|yes|yeah|yep|correct|true|no|isn'?t\s+it|aren'?t\s+they|don'?t\s+they|doesn'?t\s+it|"
+                        r"is\s+that\s+(?:right|correct|so)|am\s+i\s+right|have\s+i\s+got\s+that\s+right|ok|eh)\s*[?.!]*$")
+_CLAIM_VERB = re.compile(r"\b(?:is|are|was|were|gets?|goes|go|comes?|happens?|done|made|performed|carried\s+out|takes?|needs?|uses?|"
+                         r"has|have|fitted|installed|pressed)\b")
+# "everything that has to be done before X?", "steps done after the test?": a list asked for, not a claim
+_LISTING = re.compile(r"\b(?:everything|anything|all|whatever|something|nothing|steps|operations|ops|jobs|tasks|things|stuff)\b")
+_WH = re.compile(r"\b(?:what|which|where|when|how|who|why|whether)\b")
+
+
+def claim(question: str) -> Optional[str]:
+    """"is it correct that <claim>" for a statement the writer wants confirmed, else None (on the question as
+    spelling.correct leaves it: "wich step comes rigth after" is a question)."""
+    if _QUESTION_START.match(question):
+        return None
+    body = question.strip()
+    tag = _CLAIM_TAG.search(body)
+    lead = _CLAIM_LEAD.match(body)
+    said = body[lead.end():] if lead else body
+    said = said[:tag.start()] if tag and tag.start() > lead.end() else said
+    said = said.strip(" ,?.!")
+    if not said or _WH.search(said) or re.match(r"(?:is|are|does|do|did|can|could|must|should|will|has|have)\b", said):
+        return None
+    led = bool(lead and lead.group(0).strip())
+    if tag and tag.start() > 0 and (led or body[tag.start():].lstrip().startswith((",", "-"))):
+        return f"is it correct that {said}"  # "..., right?"
+    if body.endswith("?") and (re.search(r"\bi\s+(?:think|reckon|guess|believe)\b", lead.group(0)) if lead else False):
+        return f"is it correct that {said}"  # "I reckon step 2 takes about a minute?"
+    # a statement asked with a question mark: only the order of two steps ("the test is made before the air blow?")
+    m = re.search(r"\b(?:before|after)\b", said)
+    if (body.endswith("?") and m and _CLAIM_VERB.search(said[:m.start()]) and re.search(r"[a-z]{3,}", said[m.end():])
+            and not _LISTING.search(said[:m.start()])):
+        return f"is it correct that {said}"
+    return None
+
+
 
 def _asking(parts: list[str]) -> list[str]:
     """The sentences that ask, the ones a reader takes for the question first: ending with a question mark,

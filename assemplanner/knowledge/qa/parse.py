@@ -72,6 +72,8 @@ class Parsed:
     role: Optional[str] = None
     feature: Optional[str] = None
     kind_filter: Optional[str] = None  # "which valves need ...": the family asked about
+    excluded: Optional[str] = None  # "used on anything other than the frame feeder": a product left out of the answer
+    left_out: Optional[str] = None  # "which tools besides the torque driver": a tool or part left out of a product's list
     counted: Optional[str] = None  # what a count question counts: steps | tools | parts
     span: Optional[tuple[str, int]] = None  # "the first three steps": ("first", 3), for the process intent
     without_tooling: bool = False  # "the parts, not the inspection tooling": tooling parts left out of a parts list
@@ -191,7 +193,9 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     q = normalise(question)
     ql = _spoken_numbers(q.lower(), catalog)  # "cm nineteen", "op ninety"
     asked = spelling.correct(focus.focus(ql, catalog.names or ()), catalog.vocabulary())
-    low = grammar.rewrite(asked.rstrip(" ?.!")).rstrip(" ?.!,")
+    asked = focus.claim(asked) or asked  # "so the seal goes in before the blade, right?"
+    asked, excluded, left_out = _besides(asked.rstrip(" ?.!"), catalog)  # before the rewrites, which drop a lead phrase
+    low = grammar.rewrite(asked).rstrip(" ?.!,")
     # "cm2 part numbers, not the inspection tooling", "(leave out the check tooling)": parts without tooling parts
     without = _WITHOUT_TOOLING.search(ql)  # in a clarification too ("cm2 part numbers? not the inspection tooling")
     low = _WITHOUT_TOOLING.sub(" ", low).strip(" ,;-") if without else low
@@ -200,11 +204,11 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     if _INJECTION.search(q):
         return Parsed(question, "rejected", notes=["the text looks like a SPARQL query or update, not a question"])
 
-    parsed = Parsed(question, "unknown", text=low, message=ql, without_tooling=bool(without))
+    parsed = Parsed(question, "unknown", text=low, message=ql, without_tooling=bool(without), excluded=excluded, left_out=left_out)
     if asked != ql:
         parsed.notes.append(f"read as: {low}")
     _find_product(low, catalog, parsed)
-    if not (parsed.product or parsed.unknown_product):
+    if not (parsed.product or parsed.unknown_product or excluded):
         _find_product(ql.rstrip(" ?.!"), catalog, parsed)  # named in the context, or in words a rewrite took
     asked = grammar.unsupported(low)
     if asked and asked.startswith("how many") and PART_NUMBER.search(low):
@@ -420,6 +424,43 @@ def _clash(low: str) -> Optional[str]:
 
 
 # ---------------------------------------------------------------------------- products
+
+
+_BESIDES = re.compile(r"\s*,?\s*\b(?:other\s+than|besides|apart\s+from|aside\s+from|except(?:\s+for)?|in\s+addition\s+to|beyond)\s+")
+_BESIDES_END = re.compile(r"\s*(?:[,?;:]|\s-\s|\b(?:that|which|who|do|does|is|are|use|uses|using|need|needs|require|requires|also)\b|$)")
+_ELSEWHERE = re.compile(r"\b(?:(?:on|in|for|by)\s+)?(?:anything|anywhere|something|any\s+(?:other\s+)?(?:products?|units?|builds?|assembl(?:y|ies))|"
+                        r"other\s+products?|elsewhere)(?:\s+else)?\b|\bwhere\s+else\b")
+
+
+_LISTS = re.compile(r"\b(?:tools?|tooling|parts?|components?|pns?|part\s+numbers|bom|materials|items|what\s+else|anything\s+else)\b")
+
+
+def _besides(low: str, catalog: Catalog) -> tuple[str, Optional[str], Optional[str]]:
+    """(the question without its "besides X" phrase, the product X, the tool or part X) for a question that
+    leaves something out: "is the rubber mallet used on anything other than the frame feeder", "where else is the
+    staple gun used besides the smoker bellows", "which tools besides the torque driver does HGV4 need";
+    (low, None, None) when it leaves nothing out."""
+    m = _BESIDES.search(low)
+    if not m:
+        return low, None, None
+    end = _BESIDES_END.search(low, m.end())
+    phrase = low[m.end():end.start() if end else len(low)].strip()
+    if not phrase or len(phrase.split()) > 6:
+        return low, None, None
+    rest = re.sub(r"\s+", " ", low[:m.start()] + " " + low[end.start() if end else len(low):]).strip(" ,")
+    probe, other = Parsed("", "unknown"), Parsed("", "unknown")
+    _find_product(phrase, catalog, probe)
+    _find_product(rest, catalog, other)
+    if probe.product and not other.product:
+        # what is left asks across products: "used on anything" is "used on any product"
+        rest = _ELSEWHERE.sub(lambda w: "where" if w.group(0).startswith("where") else "on any product", rest, count=1)
+        return rest, probe.product, None
+    item = re.sub(r"^(?:the|a|an|our|any)\s+|\s+(?:ones?|too|as\s+well)$", "", phrase)
+    if (not probe.product and _LISTS.search(rest) and item
+            and (PART_NUMBER.fullmatch(item) or all(any(w in n.split() or w.rstrip("s") in n.split() for n in catalog.names or ())
+                                                    for w in canon(item).split()))):
+        return re.sub(r"\bwhat\s+else\b", "what", rest), None, item  # "what else do I need besides the mallet"
+    return low, None, None
 
 
 def _find_product(low: str, catalog: Catalog, parsed: Parsed) -> None:

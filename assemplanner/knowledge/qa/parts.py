@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import re
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Optional
 
 from assemplanner.knowledge import vocab as v
 
@@ -12,7 +12,7 @@ from assemplanner.knowledge.qa.facts import ProductRef, Unanswerable
 from assemplanner.knowledge.qa.parse import Parsed, ROLE_NAMES
 from assemplanner.knowledge.qa.queries import node, PROCESS_QUERY, ROLES_QUERY, TOOLS_QUERY
 from assemplanner.knowledge.qa.render import step_head, with_role
-from assemplanner.knowledge.qa.text import PART_NUMBER, canon, cap, join, natural, num, stem
+from assemplanner.knowledge.qa.text import PART_NUMBER, canon, cap, join, natural, num, stem, word_match
 
 if TYPE_CHECKING:
     from assemplanner.knowledge.qa.engine import QAEngine
@@ -20,8 +20,11 @@ if TYPE_CHECKING:
 
 def parts(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     product = eng.product(parsed, answer)
+    if parsed.step is None and parsed.left_out and not _asks_parts(parsed.text) and parsed.left_out in {
+            t.lower() for t in tools_of(eng, product, answer)[0]}:
+        return needs(eng, parsed, answer)  # "what else besides the rubber mallet do I need": a tool left out, so tools too
     if parsed.step is None:
-        return product_parts(eng, product, answer, without_tooling=parsed.without_tooling)
+        return product_parts(eng, product, answer, without_tooling=parsed.without_tooling, left_out=parsed.left_out)
     sentences = []
     for st in eng.targets(parsed, product, answer):
         head = cap(step_head(st, product))
@@ -37,7 +40,14 @@ def parts(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     answer.answerable = True
 
 
-def product_parts(eng: "QAEngine", product: ProductRef, answer: Answer, without_tooling: bool = False) -> None:
+def _named(item: str, name: str) -> bool:
+    """Whether a tool or part name is the one "besides X" leaves out (every word of X in it: "the screws" of "M5 screws")."""
+    words = canon(name).split()
+    return all(any(word_match(w, n) for n in words) for w in canon(item).split())
+
+
+def product_parts(eng: "QAEngine", product: ProductRef, answer: Answer, without_tooling: bool = False,
+                  left_out: Optional[str] = None) -> None:
     rows = eng.select(answer, PROCESS_QUERY, prod=node(product.iri))
     numbers: dict[str, list[int]] = {}
     for row in rows:
@@ -54,11 +64,15 @@ def product_parts(eng: "QAEngine", product: ProductRef, answer: Answer, without_
                 names.setdefault(u.number, u.name)
             if u.number:
                 roles.setdefault(u.number, set()).add(u.role)
-    left_out = []
+    left_out_name, left_out = left_out, []
     if without_tooling:
         # a number used only as tooling is no part of the product ("not the inspection tooling")
         left_out = sorted((pn for pn in numbers if roles.get(pn) == {"tooling"}), key=natural)
         numbers = {pn: idx for pn, idx in numbers.items() if pn not in left_out}
+    besides = []
+    if left_out_name:  # "the parts other than the screws"
+        besides = [pn for pn in numbers if pn.lower() == left_out_name.lower() or (pn in names and _named(left_out_name, names[pn]))]
+        numbers = {pn: idx for pn, idx in numbers.items() if pn not in besides}
     listed = [
         f"{pn}{' ' + names[pn] if pn in names else ''} (step{'s' if len(set(idx)) > 1 else ''} {', '.join(str(i) for i in sorted(set(idx)))})"
         for pn, idx in sorted(numbers.items(), key=lambda kv: natural(kv[0]))
@@ -66,13 +80,15 @@ def product_parts(eng: "QAEngine", product: ProductRef, answer: Answer, without_
     answer.text = f"{cap(product.label)} uses {len(numbers)} numbered parts: {join(listed)}."
     if left_out:
         answer.text += f" Left out as tooling: {len(left_out)} part number{'s' if len(left_out) != 1 else ''}."
+    if left_out_name:
+        answer.text += f" Left out, as asked: {join([f'{pn} {names[pn]}' if pn in names else pn for pn in besides])}." if besides else ""
     answer.answerable = True
 
 
 def tools(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     product = eng.product(parsed, answer)
     if parsed.step is None:
-        return product_tools(eng, product, answer)
+        return product_tools(eng, product, answer, left_out=parsed.left_out)
     sentences = []
     any_tool = False
     for st in eng.targets(parsed, product, answer):
@@ -280,14 +296,21 @@ def _steps_note(idx: list[int]) -> str:
     return f"step{'s' if len(idx) > 1 else ''} {', '.join(str(i) for i in idx)}"
 
 
-def product_tools(eng: "QAEngine", product: ProductRef, answer: Answer) -> None:
+def product_tools(eng: "QAEngine", product: ProductRef, answer: Answer, left_out: Optional[str] = None) -> None:
     tools, tooling = tools_of(eng, product, answer)
+    besides = []
+    if left_out:  # "which tools besides the torque driver"
+        besides = [t for t in list(tools) + list(tooling) if _named(left_out, t)]
+        tools = {t: i for t, i in tools.items() if t not in besides}
+        tooling = {t: i for t, i in tooling.items() if t not in besides}
     if not tools and not tooling:
         raise Unanswerable(f"The document of {product.label} names no tools.")
     text = f"{cap(product.label)} uses {len(tools)} tool{'s' if len(tools) != 1 else ''}: " + join(
         [f"{t} ({_steps_note(idx)})" for t, idx in tools.items()]) + "." if tools else f"The document of {product.label} names no tools."
     if tooling:
         text += " Tooling parts (fixtures): " + join([f"{t} ({_steps_note(idx)})" for t, idx in tooling.items()]) + "."
+    if left_out:
+        text += f" Left out, as asked: {join(besides)}." if besides else ""
     answer.entities["tools"] = list(tools)
     answer.text = text
     answer.answerable = True
@@ -299,7 +322,7 @@ def needs(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     said = []
     for listing in (product_tools, product_parts):
         try:
-            listing(eng, product, answer)
+            listing(eng, product, answer, left_out=parsed.left_out)
             said.append(answer.text)
         except Unanswerable as exc:
             said.append(exc.text)

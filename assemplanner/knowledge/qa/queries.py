@@ -50,7 +50,8 @@ PRODUCT_STEPS_QUERY = P + "SELECT ?g ?s ?x ?p ?o WHERE {\n  GRAPH ?g {\n    ?pro
 PROCESS_QUERY = P + """SELECT ?s ?index ?op ?line ?pn WHERE {
   GRAPH ?g {
     ?prod ap:hasStep ?s . ?s ap:stepIndex ?index ; ap:operationName ?op .
-    { ?s ap:sourceLine ?line } UNION { ?s ap:hasPartUsage ?u . ?u ap:part ?part . ?part ap:partNumber ?pn }
+    # OPTIONAL, not a UNION of the two: a step with neither (an office document's test step) is still a step
+    OPTIONAL { ?s ap:sourceLine ?line } OPTIONAL { ?s ap:hasPartUsage ?u . ?u ap:part ?part . ?part ap:partNumber ?pn }
   }
 } ORDER BY ?index"""
 
