@@ -20,10 +20,10 @@ from assemplanner.knowledge.qa.names import content_words, find_step, match_oper
 from assemplanner.knowledge.qa.parse import Catalog, parse, Parsed, StepRef, transitive
 from assemplanner.knowledge.qa.queries import (
     AFTER_ALL_QUERY, BEFORE_ALL_QUERY, CATALOG_QUERY, node, PART_ID, OUTLINE_QUERY, PART_OWNERS_QUERY, NAMES_QUERY, PRED_QUERY, PROFILE_QUERY, DESCRIPTIONS_QUERY,
-    PART_NUMBERS_QUERY, PRODUCT_STEPS_QUERY, STEP_QUERY, SUCC_QUERY,
+    PART_NUMBERS_QUERY, PRODUCT_STEPS_QUERY, STEP_QUERY, SUCC_QUERY, TIMES_QUERY,
 )
 from assemplanner.knowledge.qa.render import step_evidence
-from assemplanner.knowledge.qa.text import canon, cap, code_number, join, natural, stem, word_match
+from assemplanner.knowledge.qa.text import canon, cap, code_number, join, natural, num, stem, word_match
 from assemplanner.knowledge.store import KnowledgeBase, Term
 
 # Intents about one step: when the question gives no step number, the engine looks for the
@@ -208,12 +208,64 @@ class QAEngine:
             self._timed_step(parsed, answer)
             self._named_step(parsed, answer)
             answer.intent = parsed.intent
+            if self._leave_out(parsed, answer):
+                return answer
             HANDLERS[parsed.intent](self, parsed, answer)
         except Unanswerable as exc:
             # A refusal names no part: echoing a part number back would read as an answer about it.
             answer.text = exc.text if exc.answerable else PART_ID.sub("that part", exc.text)
             answer.answerable = exc.answerable
         return answer
+
+    def _leave_out(self, parsed: Parsed, answer: Answer) -> bool:
+        """A step the question leaves out ("not counting the pressure test, what's the last operation", "the total
+        work content if you leave out the continuity test", "how many steps, leaving out the leak check"): left
+        out of a step count, a total time, the first or last step, or a product's tool or part list; any other
+        question that leaves something out is refused, never answered as if it left nothing out. True when answered here."""
+        if not parsed.left_out or parsed.intent in ("unsupported", "rejected", "ambiguous", "unknown"):
+            return False
+        product = self.product(parsed, answer)
+        lists = parsed.intent in ("tools", "parts", "needs") and parsed.step is None
+        if lists and parts.names_item(self, product, parsed.left_out, answer):
+            return False  # a tool or part left out of the list (parts.py)
+        steps = self._steps_named(parsed.left_out, product)
+        if not steps:
+            raise Unanswerable(f"\"{parsed.left_out}\" names no tool, part or step of {product.label}, so it cannot be left out.")
+        outline = self.outline(product, answer)
+        kept = [s for s in outline if s.index not in steps]
+        said = join([f"step {s.index} ({s.operation})" for s in outline if s.index in steps])
+        answer.notes.append(f"left out, as the question asks: {said}")
+        ref = parsed.step
+        if lists:
+            parsed.skip_steps = set(steps)
+            return False
+        if parsed.intent == "count" and parsed.counted in (None, "steps") and ref is None:
+            answer.text = f"{cap(product.label)} has {len(outline)} steps; leaving out {said}, {len(kept)}."
+            answer.answerable = True
+            return True
+        if parsed.intent == "total_time" and ref is None:
+            rows = self.select(answer, TIMES_QUERY, prod=node(product.iri))
+            timed = {int(r["index"].value): float(r["dur"].value) for r in rows}
+            if any(s.index not in timed for s in kept):
+                raise Unanswerable(f"The document does not state a time for every step of {product.label}.")
+            total = sum(timed[s.index] for s in kept)
+            answer.text = (f"Leaving out {said}, the steps of {product.label} add up to {num(total)} s "
+                           f"(all {len(outline)} steps: {num(sum(timed.values()))} s).")
+            answer.answerable = True
+            return True
+        first = ref is not None and ref.kind == "index" and ref.value == 1 and re.search(r"\b(?:first|start|begin|open)", ref.text or "")
+        if parsed.intent == "step" and ref is not None and not ref.relation and (ref.kind == "last" or first) and kept:
+            parsed.step = StepRef("index", (kept[0] if first else kept[-1]).index, ref.text)  # the first or last of the others
+            return False
+        raise Unanswerable(f"The question leaves out {said}; the embedded engine leaves a step out only of a step count, "
+                           "a total time, the first or last step and a product's tool or part list.")
+
+    def _steps_named(self, phrase: str, product: ProductRef) -> list[int]:
+        """The steps of the product a phrase names ("the pressure test", "op 70", "step 3"), as the grammar finds them."""
+        found = self._embedded(f"which step of {product.id} is {phrase}").entities
+        if "step" in found and "index" in found["step"]:
+            return [found["step"]["index"]]
+        return list(found.get("steps") or [])
 
     def _part_question(self, parsed: Parsed, answer: Answer) -> None:
         """A question about one part number and nothing else is about that part (partinfo.py)."""

@@ -73,7 +73,8 @@ class Parsed:
     feature: Optional[str] = None
     kind_filter: Optional[str] = None  # "which valves need ...": the family asked about
     excluded: Optional[str] = None  # "used on anything other than the frame feeder": a product left out of the answer
-    left_out: Optional[str] = None  # "which tools besides the torque driver": a tool or part left out of a product's list
+    left_out: Optional[str] = None  # "which tools besides the torque driver": a tool, part or step left out (engine._leave_out)
+    skip_steps: set[int] = field(default_factory=set)  # the steps a left-out phrase names, left out of a product's lists
     counted: Optional[str] = None  # what a count question counts: steps | tools | parts
     span: Optional[tuple[str, int]] = None  # "the first three steps": ("first", 3), for the process intent
     without_tooling: bool = False  # "the parts, not the inspection tooling": tooling parts left out of a parts list
@@ -426,13 +427,12 @@ def _clash(low: str) -> Optional[str]:
 # ---------------------------------------------------------------------------- products
 
 
-_BESIDES = re.compile(r"\s*,?\s*\b(?:other\s+than|besides|apart\s+from|aside\s+from|except(?:\s+for)?|in\s+addition\s+to|beyond)\s+")
+_BESIDES = re.compile(r"\s*,?\s*\b(?:other\s+than|besides|apart\s+from|aside\s+from|except(?:\s+for)?|in\s+addition\s+to|beyond|"
+                      r"(?:if\s+(?:you|we|i)\s+)?(?:not\s+counting|leaving\s+out|leave\s+out|excluding|ignoring|disregarding|without\s+counting|but\s+not)|"
+                      r"(?:if\s+(?:you|we|i)\s+)?(?:leave|take)\s+(?=\S+(?:\s+\S+){0,5}\s+out\b))\s+")
 _BESIDES_END = re.compile(r"\s*(?:[,?;:]|\s-\s|\b(?:that|which|who|do|does|is|are|use|uses|using|need|needs|require|requires|also)\b|$)")
 _ELSEWHERE = re.compile(r"\b(?:(?:on|in|for|by)\s+)?(?:anything|anywhere|something|any\s+(?:other\s+)?(?:products?|units?|builds?|assembl(?:y|ies))|"
                         r"other\s+products?|elsewhere)(?:\s+else)?\b|\bwhere\s+else\b")
-
-
-_LISTS = re.compile(r"\b(?:tools?|tooling|parts?|components?|pns?|part\s+numbers|bom|materials|items|what\s+else|anything\s+else)\b")
 
 
 def _besides(low: str, catalog: Catalog) -> tuple[str, Optional[str], Optional[str]]:
@@ -441,8 +441,8 @@ def _besides(low: str, catalog: Catalog) -> tuple[str, Optional[str], Optional[s
     staple gun used besides the smoker bellows", "which tools besides the torque driver does HGV4 need";
     (low, None, None) when it leaves nothing out."""
     m = _BESIDES.search(low)
-    if not m:
-        return low, None, None
+    if not m or _WITHOUT_TOOLING.search(low):
+        return low, None, None  # "not counting the check tooling" is read by without_tooling
     end = _BESIDES_END.search(low, m.end())
     phrase = low[m.end():end.start() if end else len(low)].strip()
     if not phrase or len(phrase.split()) > 6:
@@ -455,12 +455,11 @@ def _besides(low: str, catalog: Catalog) -> tuple[str, Optional[str], Optional[s
         # what is left asks across products: "used on anything" is "used on any product"
         rest = _ELSEWHERE.sub(lambda w: "where" if w.group(0).startswith("where") else "on any product", rest, count=1)
         return rest, probe.product, None
-    item = re.sub(r"^(?:the|a|an|our|any)\s+|\s+(?:ones?|too|as\s+well)$", "", phrase)
-    if (not probe.product and _LISTS.search(rest) and item
-            and (PART_NUMBER.fullmatch(item) or all(any(w in n.split() or w.rstrip("s") in n.split() for n in catalog.names or ())
-                                                    for w in canon(item).split()))):
-        return re.sub(r"\bwhat\s+else\b", "what", rest), None, item  # "what else do I need besides the mallet"
-    return low, None, None
+    item = re.sub(r"^(?:the|a|an|our|any)\s+|\s+(?:ones?|too|as\s+well|out)$", "", phrase)
+    if probe.product or not item or re.search(r"\s(?:and|or)\s|[()]", item) or re.fullmatch(r"(?:it|that|this|them|those|these|one|hands?|our\s+hands)", item) or _WITHOUT_TOOLING.match(phrase):
+        return low, None, None  # "apart from that", "besides our hands", "not counting the tooling" (read elsewhere)
+    # A tool, part or step left out: the families that can leave it out do (engine._leave_out), the others refuse
+    return re.sub(r"\bwhat\s+else\b", "what", rest), None, item  # "what else do I need besides the mallet"
 
 
 def _find_product(low: str, catalog: Catalog, parsed: Parsed) -> None:

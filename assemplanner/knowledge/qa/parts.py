@@ -24,7 +24,8 @@ def parts(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
             t.lower() for t in tools_of(eng, product, answer)[0]}:
         return needs(eng, parsed, answer)  # "what else besides the rubber mallet do I need": a tool left out, so tools too
     if parsed.step is None:
-        return product_parts(eng, product, answer, without_tooling=parsed.without_tooling, left_out=parsed.left_out)
+        return product_parts(eng, product, answer, without_tooling=parsed.without_tooling, left_out=parsed.left_out,
+                             skip_steps=frozenset(parsed.skip_steps))
     sentences = []
     for st in eng.targets(parsed, product, answer):
         head = cap(step_head(st, product))
@@ -46,12 +47,20 @@ def _named(item: str, name: str) -> bool:
     return all(any(word_match(w, n) for n in words) for w in canon(item).split())
 
 
+def names_item(eng: "QAEngine", product: ProductRef, item: str, answer: Answer) -> bool:
+    """Whether a phrase names a tool or a part of the product (not a step): "the torque driver", "the screws", "p9656"."""
+    tools, tooling = tools_of(eng, product, answer)
+    names = [u.name for st in eng.step_profiles(product, answer) for u in st.usages if u.name]
+    numbers = {u.number.lower() for st in eng.step_profiles(product, answer) for u in st.usages if u.number}
+    return item.lower() in numbers or any(_named(item, n) for n in [*tools, *tooling, *names])
+
+
 def product_parts(eng: "QAEngine", product: ProductRef, answer: Answer, without_tooling: bool = False,
-                  left_out: Optional[str] = None) -> None:
+                  left_out: Optional[str] = None, skip_steps: frozenset[int] = frozenset()) -> None:
     rows = eng.select(answer, PROCESS_QUERY, prod=node(product.iri))
     numbers: dict[str, list[int]] = {}
     for row in rows:
-        if row.get("pn"):
+        if row.get("pn") and int(row["index"].value) not in skip_steps:  # "not counting the test step"
             numbers.setdefault(row["pn"].value, []).append(int(row["index"].value))
     if not numbers:
         raise Unanswerable(f"The document of {product.label} gives no part numbers.")
@@ -70,7 +79,7 @@ def product_parts(eng: "QAEngine", product: ProductRef, answer: Answer, without_
         left_out = sorted((pn for pn in numbers if roles.get(pn) == {"tooling"}), key=natural)
         numbers = {pn: idx for pn, idx in numbers.items() if pn not in left_out}
     besides = []
-    if left_out_name:  # "the parts other than the screws"
+    if left_out_name and not skip_steps:  # "the parts other than the screws"
         besides = [pn for pn in numbers if pn.lower() == left_out_name.lower() or (pn in names and _named(left_out_name, names[pn]))]
         numbers = {pn: idx for pn, idx in numbers.items() if pn not in besides}
     listed = [
@@ -80,15 +89,18 @@ def product_parts(eng: "QAEngine", product: ProductRef, answer: Answer, without_
     answer.text = f"{cap(product.label)} uses {len(numbers)} numbered parts: {join(listed)}."
     if left_out:
         answer.text += f" Left out as tooling: {len(left_out)} part number{'s' if len(left_out) != 1 else ''}."
-    if left_out_name:
-        answer.text += f" Left out, as asked: {join([f'{pn} {names[pn]}' if pn in names else pn for pn in besides])}." if besides else ""
+    if skip_steps:
+        answer.text += f" Left out, as asked: step{'s' if len(skip_steps) > 1 else ''} {', '.join(str(i) for i in sorted(skip_steps))}."
+    elif left_out_name:
+        # by name, not number: a part list answer names the numbers it lists and no other
+        answer.text += f" Left out, as asked: {join([names.get(pn, 'one part number') for pn in besides])}." if besides else ""
     answer.answerable = True
 
 
 def tools(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     product = eng.product(parsed, answer)
     if parsed.step is None:
-        return product_tools(eng, product, answer, left_out=parsed.left_out)
+        return product_tools(eng, product, answer, left_out=parsed.left_out, skip_steps=frozenset(parsed.skip_steps))
     sentences = []
     any_tool = False
     for st in eng.targets(parsed, product, answer):
@@ -296,10 +308,13 @@ def _steps_note(idx: list[int]) -> str:
     return f"step{'s' if len(idx) > 1 else ''} {', '.join(str(i) for i in idx)}"
 
 
-def product_tools(eng: "QAEngine", product: ProductRef, answer: Answer, left_out: Optional[str] = None) -> None:
+def product_tools(eng: "QAEngine", product: ProductRef, answer: Answer, left_out: Optional[str] = None,
+                  skip_steps: frozenset[int] = frozenset()) -> None:
     tools, tooling = tools_of(eng, product, answer)
+    if skip_steps:  # "not counting the pressure test": the tools of the other steps
+        tools, tooling = ({t: k for t, i in d.items() if (k := [x for x in i if x not in skip_steps])} for d in (tools, tooling))
     besides = []
-    if left_out:  # "which tools besides the torque driver"
+    if left_out and not skip_steps:  # "which tools besides the torque driver"
         besides = [t for t in list(tools) + list(tooling) if _named(left_out, t)]
         tools = {t: i for t, i in tools.items() if t not in besides}
         tooling = {t: i for t, i in tooling.items() if t not in besides}
@@ -309,8 +324,10 @@ def product_tools(eng: "QAEngine", product: ProductRef, answer: Answer, left_out
         [f"{t} ({_steps_note(idx)})" for t, idx in tools.items()]) + "." if tools else f"The document of {product.label} names no tools."
     if tooling:
         text += " Tooling parts (fixtures): " + join([f"{t} ({_steps_note(idx)})" for t, idx in tooling.items()]) + "."
-    if left_out:
-        text += f" Left out, as asked: {join(besides)}." if besides else ""
+    if besides:
+        text += f" Left out, as asked: {join(besides)}."
+    elif skip_steps:
+        text += f" Left out, as asked: step{'s' if len(skip_steps) > 1 else ''} {', '.join(str(i) for i in sorted(skip_steps))}."
     answer.entities["tools"] = list(tools)
     answer.text = text
     answer.answerable = True
@@ -322,7 +339,7 @@ def needs(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     said = []
     for listing in (product_tools, product_parts):
         try:
-            listing(eng, product, answer, left_out=parsed.left_out)
+            listing(eng, product, answer, left_out=parsed.left_out, skip_steps=frozenset(parsed.skip_steps))
             said.append(answer.text)
         except Unanswerable as exc:
             said.append(exc.text)
