@@ -17,7 +17,7 @@ from assemplanner.knowledge.qa import features, grammar, locate, order, partinfo
 from assemplanner.knowledge.qa.answer import Answer, Evidence, QueryRun
 from assemplanner.knowledge.qa.facts import NoSuchNeighbour, OutlineStep, ProductRef, StepData, Unanswerable, Usage
 from assemplanner.knowledge.qa.names import content_words, find_step, match_operation, names_all, one_operation, own_words
-from assemplanner.knowledge.qa.parse import Catalog, parse, Parsed, StepRef, transitive
+from assemplanner.knowledge.qa.parse import Catalog, left_out_items, parse, Parsed, StepRef, transitive
 from assemplanner.knowledge.qa.queries import (
     AFTER_ALL_QUERY, BEFORE_ALL_QUERY, CATALOG_QUERY, node, PART_ID, OUTLINE_QUERY, PART_OWNERS_QUERY, NAMES_QUERY, PRED_QUERY, PROFILE_QUERY, DESCRIPTIONS_QUERY,
     PART_NUMBERS_QUERY, PRODUCT_STEPS_QUERY, STEP_QUERY, SUCC_QUERY, TIMES_QUERY,
@@ -262,10 +262,14 @@ class QAEngine:
 
     def _steps_named(self, phrase: str, product: ProductRef) -> list[int]:
         """The steps of the product a phrase names ("the pressure test", "op 70", "step 3"), as the grammar finds them."""
-        found = self._embedded(f"which step of {product.id} is {phrase}").entities
-        if "step" in found and "index" in found["step"]:
-            return [found["step"]["index"]]
-        return list(found.get("steps") or [])
+        named: list[int] = []
+        for one in left_out_items(phrase):  # "the glue step and the test"
+            found = self._embedded(f"which step of {product.id} is {one}").entities
+            steps = [found["step"]["index"]] if "index" in found.get("step", {}) else list(found.get("steps") or [])
+            if not steps:
+                return []
+            named += [i for i in steps if i not in named]
+        return named
 
     def _part_question(self, parsed: Parsed, answer: Answer) -> None:
         """A question about one part number and nothing else is about that part (partinfo.py)."""
@@ -589,7 +593,8 @@ class QAEngine:
             raise Unanswerable(f"{parsed.unknown_product} is not in the knowledge base.")
         elif len(catalog) == 1:
             product = next(iter(catalog.values()))
-        elif (owner := self._part_owner(parsed, answer)) or (owner := self._operation_owner(parsed, answer)):
+        elif ((owner := self._part_owner(parsed, answer)) or (owner := self._operation_owner(parsed, answer))
+              or (owner := self._operation_name_owner(parsed, answer))):
             product = catalog[owner]
         elif not catalog:
             raise Unanswerable("The knowledge base is empty: ingest process documents first (assemplanner kb ingest).")
@@ -633,6 +638,22 @@ class QAEngine:
         if owners:
             raise Unanswerable(f"That part is used by {join(sorted(owners, key=natural))}; say which product you mean.")
         return None
+
+    def _operation_name_owner(self, parsed: Parsed, answer: Answer) -> Optional[str]:
+        """The one product with a step whose whole operation name (two words or more) the question writes, quoted
+        or not ("does \"Roll in lens gasket\" have to wait until ..."), or None."""
+        text = f" {canon(parsed.question)} "
+        owners = {}
+        for pid, ref in self.catalog().items():
+            for st in self.outline(ref, answer):
+                name = canon(re.sub(r"^op\s*\d+\s+", "", st.operation, flags=re.I))
+                if len(name.split()) >= 2 and f" {name} " in text:
+                    owners.setdefault(pid, st.operation)
+        if len(owners) != 1:
+            return None
+        pid, op = next(iter(owners.items()))
+        answer.notes.append(f"the question names no product; only {pid} has a step \"{op}\"")
+        return pid
 
     def _operation_owner(self, parsed: Parsed, answer: Answer) -> Optional[str]:
         """The one product with a step the question names completely by its operation's words

@@ -228,6 +228,13 @@ def feature_known(eng: "QAEngine", answer: Answer, feature: str) -> bool:
 
 
 def which_step(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
+    if (not parsed.product and not parsed.unknown_product and len(eng.catalog()) > 1 and parsed.feature
+            and re.search(r"\b(?:which|what)\s+(?:steps|operations|ops|jobs|tasks)\b", parsed.text)):
+        try:
+            eng.product(parsed, answer)
+        except Unanswerable:
+            # "what jobs need the spring hook", no product named: the products that do, with their steps
+            return products_requiring(eng, parsed, answer)
     product = eng.product(parsed, answer)
     feature = parsed.feature or ""
     hits = feature_matches(eng, answer, feature, product) if feature else []

@@ -92,6 +92,7 @@ _LEAVES = re.compile(r"\s+before\s+(?:it|the\s+(?:unit|product|assembly|part|job
                      r"(?:\s+(?:the\s+)?(?:station|line|cell|bench|plant|factory|building))?"
                      r"|\s+before\s+(?:it|the|an?)\b[^,?]{0,40}?\s+(?:is|gets)\s+(?:signed\s+off|released|approved|handed\s+over)\b"
                      r"|\s+before\s+it(?:'s|\s+is|\s+gets)\s+(?:finished|done|complete|completed)\b"
+                     r"|\s+before\s+(?:it|the\s+[a-z0-9-]+)(?:'s|\s+is)\s+off\s+the\s+(?:bench|line|station|cell|fixture)\b"
                      r"|\s+before\s+(?:it|the\s+[a-z0-9-]+)\s+(?:goes|comes)\s+off\s+the\s+(?:bench|line|station|cell|fixture)\b")
 
 # "Purchasing wants the complete parts list for LHB2": a request reported of somebody else is the ask
@@ -140,6 +141,10 @@ def claim(question: str) -> Optional[str]:
 
 
 
+_LEAVE_OUT = re.compile(r"(?:please\s+)?(?:leave|leaving|not\s+counting|excluding|exclude|except|skip|ignore|ignoring|"
+                        r"don'?t\s+count|do\s+not\s+count|without\s+counting)\b")
+
+
 def _asking(parts: list[str]) -> list[str]:
     """The sentences that ask, the ones a reader takes for the question first: ending with a question mark,
     then starting like a question, then holding a question word ("I need to estimate how many ... ." is context)."""
@@ -175,6 +180,11 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
                if re.match(r"(?:i\s+mean|that\s+is|i\.e\.|meaning|only|just|not|all|every|including|excluding|directly|transitively)\b", s)
                and not _FORMAT.match(s)]
     context = [s for s in parts if s is not question and s not in clarify]
+    # "Which parts make up cm8? Leave the press and the inspection plate out.": what to leave out belongs to the question
+    leave = [s for s in context if _LEAVE_OUT.match(s)]
+    if leave:
+        question = question.rstrip("?.! ") + ", " + " ".join(x.strip(" .!") for x in leave)
+        context = [s for s in context if s not in leave]
     # "I need the full chain, not just the neighbours. Which operations must all be finished before X?": the context
     # says the reach as a clarification would
     clarify += [s for s in context if re.search(r"\b(?:full|whole|complete|entire)\s+chain\b|\bnot\s+(?:just|only)\s+the\s+(?:neighbou?rs|direct|immediate)", s)]

@@ -429,10 +429,15 @@ def _clash(low: str) -> Optional[str]:
 
 _BESIDES = re.compile(r"\s*,?\s*\b(?:other\s+than|besides|apart\s+from|aside\s+from|except(?:\s+for)?|in\s+addition\s+to|beyond|"
                       r"(?:if\s+(?:you|we|i)\s+)?(?:not\s+counting|leaving\s+out|leave\s+out|excluding|ignoring|disregarding|without\s+counting|but\s+not)|"
-                      r"(?:if\s+(?:you|we|i)\s+)?(?:leave|take)\s+(?=\S+(?:\s+\S+){0,5}\s+out\b))\s+")
+                      r"(?:if\s+(?:you|we|i)\s+)?(?:leave|take)(?=\s+\S+(?:\s+\S+){0,5}\s+out\b))\s+")
 _BESIDES_END = re.compile(r"\s*(?:[,?;:]|\s-\s|\b(?:that|which|who|do|does|is|are|use|uses|using|need|needs|require|requires|also)\b|$)")
 _ELSEWHERE = re.compile(r"\b(?:(?:on|in|for|by)\s+)?(?:anything|anywhere|something|any\s+(?:other\s+)?(?:products?|units?|builds?|assembl(?:y|ies))|"
                         r"other\s+products?|elsewhere)(?:\s+else)?\b|\bwhere\s+else\b")
+
+
+def left_out_items(phrase: str) -> list[str]:
+    """"the press and the inspection plate": each thing a left-out phrase names."""
+    return [w for w in re.split(r"\s*(?:,|\band\b|\bor\b|\bnor\b|&)\s*(?:the\s+|a\s+|an\s+)?", phrase) if w]
 
 
 def _besides(low: str, catalog: Catalog) -> tuple[str, Optional[str], Optional[str]]:
@@ -441,11 +446,11 @@ def _besides(low: str, catalog: Catalog) -> tuple[str, Optional[str], Optional[s
     staple gun used besides the smoker bellows", "which tools besides the torque driver does HGV4 need";
     (low, None, None) when it leaves nothing out."""
     m = _BESIDES.search(low)
-    if not m or _WITHOUT_TOOLING.search(low):
+    if not m or _WITHOUT_TOOLING.search(low) or re.search(r"\b(?:tooling|fixtures|jigs)\b", low[m.end():]):
         return low, None, None  # "not counting the check tooling" is read by without_tooling
     end = _BESIDES_END.search(low, m.end())
     phrase = low[m.end():end.start() if end else len(low)].strip()
-    if not phrase or len(phrase.split()) > 6:
+    if not phrase or len(phrase.split()) > 8:
         return low, None, None
     rest = re.sub(r"\s+", " ", low[:m.start()] + " " + low[end.start() if end else len(low):]).strip(" ,")
     probe, other = Parsed("", "unknown"), Parsed("", "unknown")
@@ -456,7 +461,7 @@ def _besides(low: str, catalog: Catalog) -> tuple[str, Optional[str], Optional[s
         rest = _ELSEWHERE.sub(lambda w: "where" if w.group(0).startswith("where") else "on any product", rest, count=1)
         return rest, probe.product, None
     item = re.sub(r"^(?:the|a|an|our|any)\s+|\s+(?:ones?|too|as\s+well|out)$", "", phrase)
-    if probe.product or not item or re.search(r"\s(?:and|or)\s|[()]", item) or re.fullmatch(r"(?:it|that|this|them|those|these|one|hands?|our\s+hands)", item) or _WITHOUT_TOOLING.match(phrase):
+    if probe.product or not item or re.search(r"[()]", item) or re.fullmatch(r"(?:it|that|this|them|those|these|one|hands?|our\s+hands)", item) or _WITHOUT_TOOLING.match(phrase):
         return low, None, None  # "apart from that", "besides our hands", "not counting the tooling" (read elsewhere)
     # A tool, part or step left out: the families that can leave it out do (engine._leave_out), the others refuse
     return re.sub(r"\bwhat\s+else\b", "what", rest), None, item  # "what else do I need besides the mallet"
@@ -728,7 +733,8 @@ _WHICH_STEP = grammar.cue("which_step")
 # "How many positioning springs are installed in step 2?"
 _WITHOUT_TOOLING = re.compile(
     r"[,(;-]?\s*\(?\b(?:not|no|without|excluding|except(?:\s+for)?|leave\s+out|leaving\s+out|minus|not\s+counting|but\s+not)\s+"
-    r"(?:any\s+|the\s+)?(?:inspection\s+|check\s+|test\s+|claw\s+check\s+)?(?:tooling|fixtures?|jigs?|plates?)(?:\s+parts?)?(?:\s*,\s*no\s+(?:press|tools?))?\)?"
+    r"(?:any\s+|the\s+)?(?:inspection\s+|check\s+|test\s+|claw\s+check\s+)?(?:tooling|fixtures?|jigs?|plates?)(?:\s+parts?)?(?:\s*,\s*no\s+(?:press|tools?))?"
+    r"(?:\s+(?:or|and|nor)\s+(?:any\s+|the\s+)?(?:inspection\s+|check\s+|test\s+|claw\s+check\s+)?(?:tooling|fixtures?|jigs?|plates?))?\)?"
     r"|[,(;-]?\s*\b(?:leave|leaving|setting|putting)\s+(?:the\s+|any\s+)?(?:inspection\s+|check\s+|test\s+)?(?:tooling|fixtures?|jigs?|plates?)\s+(?:out|aside)\b")
 _QUANTITY = re.compile(r"\bhow\s+many\s+(?:of\s+(?:the\s+)?)?(?!(?:work\s+steps|process\s+steps|assembly\s+steps|steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types)\b)"
                        r"([a-z][a-z0-9 -]*?)\s+(?:are|is|get|gets|do|does|did|will|go|goes|fit|fits|come|comes|hold|holds|secure|secures|per|in\s+total|total|needed|used|required|on|in|into|for)\b|"

@@ -9,7 +9,7 @@ from assemplanner.knowledge import vocab as v
 
 from assemplanner.knowledge.qa.answer import Answer, Evidence
 from assemplanner.knowledge.qa.facts import ProductRef, Unanswerable
-from assemplanner.knowledge.qa.parse import Parsed, ROLE_NAMES
+from assemplanner.knowledge.qa.parse import Parsed, ROLE_NAMES, left_out_items
 from assemplanner.knowledge.qa.queries import node, PROCESS_QUERY, ROLES_QUERY, TOOLS_QUERY
 from assemplanner.knowledge.qa.render import step_head, with_role
 from assemplanner.knowledge.qa.text import PART_NUMBER, canon, cap, join, natural, num, stem, word_match
@@ -41,10 +41,10 @@ def parts(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     answer.answerable = True
 
 
-def _named(item: str, name: str) -> bool:
-    """Whether a tool or part name is the one "besides X" leaves out (every word of X in it: "the screws" of "M5 screws")."""
+def _named(phrase: str, name: str) -> bool:
+    """Whether a tool or part name is one that "besides X (and Y)" leaves out (every word of X in it: "the screws" of "M5 screws")."""
     words = canon(name).split()
-    return all(any(word_match(w, n) for n in words) for w in canon(item).split())
+    return any(all(any(word_match(w, n) for n in words) for w in canon(item).split()) for item in left_out_items(phrase))
 
 
 def names_item(eng: "QAEngine", product: ProductRef, item: str, answer: Answer) -> bool:
@@ -52,7 +52,7 @@ def names_item(eng: "QAEngine", product: ProductRef, item: str, answer: Answer) 
     tools, tooling = tools_of(eng, product, answer)
     names = [u.name for st in eng.step_profiles(product, answer) for u in st.usages if u.name]
     numbers = {u.number.lower() for st in eng.step_profiles(product, answer) for u in st.usages if u.number}
-    return item.lower() in numbers or any(_named(item, n) for n in [*tools, *tooling, *names])
+    return all(one.lower() in numbers or any(_named(one, n) for n in [*tools, *tooling, *names]) for one in left_out_items(item))
 
 
 def product_parts(eng: "QAEngine", product: ProductRef, answer: Answer, without_tooling: bool = False,
@@ -80,7 +80,8 @@ def product_parts(eng: "QAEngine", product: ProductRef, answer: Answer, without_
         numbers = {pn: idx for pn, idx in numbers.items() if pn not in left_out}
     besides = []
     if left_out_name and not skip_steps:  # "the parts other than the screws"
-        besides = [pn for pn in numbers if pn.lower() == left_out_name.lower() or (pn in names and _named(left_out_name, names[pn]))]
+        asked = {one.lower() for one in left_out_items(left_out_name)}
+        besides = [pn for pn in numbers if pn.lower() in asked or (pn in names and _named(left_out_name, names[pn]))]
         numbers = {pn: idx for pn, idx in numbers.items() if pn not in besides}
     listed = [
         f"{pn}{' ' + names[pn] if pn in names else ''} (step{'s' if len(set(idx)) > 1 else ''} {', '.join(str(i) for i in sorted(set(idx)))})"
