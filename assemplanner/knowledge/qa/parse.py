@@ -180,7 +180,18 @@ def _spoken_numbers(low: str, catalog: "Catalog") -> str:
         pid = f"{m.group(1)}{value(n)}"
         return pid if catalog.find(pid) else m.group(0)
 
+    low = re.sub(r"\b([a-z]{1,9})\s+(?:number|no\.?|nr\.?|#)\s*(" + _SPOKEN.pattern + r")\b",
+                 lambda m: f"{m.group(1)} {value(_SPOKEN.fullmatch(m.group(2)))}", low)  # "connector number two": connector 2
     return re.sub(r"\b([a-z]{1,9})\s+(" + _SPOKEN.pattern + r")\b", spoken, low)
+
+
+def _split_ids(low: str, catalog: "Catalog") -> str:
+    """A product ID written with a hyphen or a space in it ("CM-19", "cm 13"): as the catalog has it (cm19)."""
+    def joined(m: re.Match) -> str:
+        pid = f"{m.group(1)}{m.group(2)}"
+        return pid if catalog.find(pid) and not catalog.find(m.group(0)) else m.group(0)
+
+    return re.sub(r"(?<![\w-])([a-z]{1,5})(?:-|\s)(\d{1,4}[a-z]?)(?![\w-])", joined, low)
 
 
 def normalise(question: str) -> str:
@@ -192,7 +203,7 @@ def normalise(question: str) -> str:
 
 def parse(question: str, catalog: Catalog) -> Parsed:
     q = normalise(question)
-    ql = _spoken_numbers(q.lower(), catalog)  # "cm nineteen", "op ninety"
+    ql = _split_ids(_spoken_numbers(q.lower(), catalog), catalog)  # "cm nineteen", "op ninety", "CM-19", "cm 13"
     asked = spelling.correct(focus.focus(ql, catalog.names or ()), catalog.vocabulary())
     asked = focus.claim(asked) or asked  # "so the seal goes in before the blade, right?"
     asked, excluded, left_out = _besides(asked.rstrip(" ?.!"), catalog)  # before the rewrites, which drop a lead phrase
@@ -428,7 +439,8 @@ def _clash(low: str) -> Optional[str]:
 
 
 _BESIDES = re.compile(r"\s*,?\s*\b(?:other\s+than|besides|apart\s+from|aside\s+from|except(?:\s+for)?|in\s+addition\s+to|beyond|"
-                      r"(?:if\s+(?:you|we|i)\s+)?(?:not\s+counting|leaving\s+out|leave\s+out|excluding|ignoring|disregarding|without\s+counting|but\s+not)|"
+                      r"(?:if\s+(?:you|we|i)\s+)?(?:not\s+counting|leaving\s+out|leave\s+out|excluding|ignoring|ignore|disregarding|without\s+counting|"
+                      r"but\s+not|skipping|skip|omitting|omit|minus)|"
                       r"(?:if\s+(?:you|we|i)\s+)?(?:leave|take)(?=\s+\S+(?:\s+\S+){0,5}\s+out\b))\s+")
 _BESIDES_END = re.compile(r"\s*(?:[,?;:]|\s-\s|\b(?:that|which|who|do|does|is|are|use|uses|using|need|needs|require|requires|also)\b|$)")
 _ELSEWHERE = re.compile(r"\b(?:(?:on|in|for|by)\s+)?(?:anything|anywhere|something|any\s+(?:other\s+)?(?:products?|units?|builds?|assembl(?:y|ies))|"
