@@ -594,7 +594,7 @@ class QAEngine:
         elif len(catalog) == 1:
             product = next(iter(catalog.values()))
         elif ((owner := self._part_owner(parsed, answer)) or (owner := self._operation_owner(parsed, answer))
-              or (owner := self._operation_name_owner(parsed, answer))):
+              or (owner := self._operation_name_owner(parsed, answer)) or (owner := self._names_owner(parsed, answer))):
             product = catalog[owner]
         elif not catalog:
             raise Unanswerable("The knowledge base is empty: ingest process documents first (assemplanner kb ingest).")
@@ -654,6 +654,28 @@ class QAEngine:
         pid, op = next(iter(owners.items()))
         answer.notes.append(f"the question names no product; only {pid} has a step \"{op}\"")
         return pid
+
+    def _names_owner(self, parsed: Parsed, answer: Answer) -> Optional[str]:
+        """The one product that has every part and tool name the question writes, when it names no product
+        ("spring needed before end caps?", "how many guide rollers"), or None."""
+        text = f" {canon(parsed.text)} "
+
+        def said(name: str) -> bool:
+            return any(f" {n} " in text for n in (name, name + "s", name[:-1] if name.endswith("s") else name))
+
+        names = {}
+        for pid, ref in self.catalog().items():
+            names[pid] = {canon(n) for st in self.step_profiles(ref, answer)
+                          for n in [*st.tools, *(u.name for u in st.usages if u.name)] if len(canon(n)) >= 4}
+        found = [n for n in set().union(*names.values()) if said(n)] if names else []
+        found = [n for n in found if not any(n != m and f" {n} " in f" {m} " for m in found)]  # the longest names
+        if not found:
+            return None
+        owners = [pid for pid, own in names.items() if all(any(n == o or n.rstrip("s") == o.rstrip("s") for o in own) for n in found)]
+        if len(owners) != 1:
+            return None
+        answer.notes.append(f"the question names no product; only {owners[0]} has {join(sorted(found))}")
+        return owners[0]
 
     def _operation_owner(self, parsed: Parsed, answer: Answer) -> Optional[str]:
         """The one product with a step the question names completely by its operation's words

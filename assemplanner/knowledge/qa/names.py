@@ -141,4 +141,8 @@ def own_words(product: ProductRef, text: str = "") -> set[str]:
     if text and (m := re.search(rf"\b(?:the|a|an|this|our|one)\s+{re.escape(product.id.lower())}\s+([a-z]{{3,}})\b(?!\s+(?:step|operation|op)\b)", text)):
         if m.group(1) not in generic() and not re.search(r"(?:ing|ed)$", m.group(1)):
             own.add(m.group(1))
+    # "to build FCR52 valves": the kind in the plural right after the ID names the product
+    if text and (m := re.search(rf"\b{re.escape(product.id.lower())}\s+([a-z]{{3,}})\b", text)):
+        if re.sub(r"e?s$", "", m.group(1)) in own or m.group(1)[:-1] in own:
+            own.add(m.group(1))
     return own
