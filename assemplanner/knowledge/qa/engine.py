@@ -657,7 +657,10 @@ class QAEngine:
 
     def _names_owner(self, parsed: Parsed, answer: Answer) -> Optional[str]:
         """The one product that has every part and tool name the question writes, when it names no product
-        ("spring needed before end caps?", "how many guide rollers"), or None."""
+        ("spring needed before end caps?", "how many guide rollers"), or None. Not for a product's tools or parts:
+        "which tools does the kettle body need" names a part where a product belongs, and is refused."""
+        if parsed.intent in ("tools", "parts", "needs", "process", "total_time") and parsed.step is None:
+            return None
         text = f" {canon(parsed.text)} "
 
         def said(name: str) -> bool:
