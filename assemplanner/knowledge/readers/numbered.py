@@ -14,8 +14,11 @@ groove"), read as the prose reader reads them; with a Part field, that list is t
 A line that starts neither a step nor a product continues the step above it. A product is
 named by a line that holds its ID (naming.py): "Assembly Process for check valve cn1",
 "# Ball valve bv40 (rev. C)", "Product: HC2", "HC2 — hydraulic cylinder", or a plain title line
-("Hydraulic cylinder HC2") after a blank line and right above a step; a "Product family:" line
-gives the product its kind; steps before any name belong to the product the file name names.
+("Hydraulic cylinder HC2", "Print head carriage PHC4 (rev. B) - thermal head carriage") where the
+Markdown reader takes one: right above a step, after a blank line or, for the first product, after
+any letterhead line; a title that opens the document also over note lines down to step 1 (_title).
+A "Product family:" line gives the product its kind; steps before any name belong to the product
+the file name names.
 
 Steps numbered 10, 20, 30 (or written "Op 10: ...") carry operation codes: they are numbered
 by position and After names the codes, as in a routing sheet. Between a product's name and its
@@ -59,21 +62,52 @@ def detect(text: str) -> float:
         return 0.0
     steps = sum(1 for ln in lines if _match(ln))
     headings = sum(1 for ln in lines if not _match(ln) and _strong(ln))
-    if not headings:  # a plain title line ('Bedside table NST2') after a blank line, right above a step
+    if not headings:  # a plain title line ('Bedside table NST2') where read() takes one (_title)
         raw = text.splitlines()
-        headings = sum(1 for i, ln in enumerate(raw) if _title(raw, i))
+        first = True  # before the first product
+        for i, ln in enumerate(raw):
+            if _match(ln.strip()):
+                first = False
+            elif _title(raw, i, first):
+                headings, first = headings + 1, False
     if not headings:
         return 0.1 if steps else 0.0
     return min(1.0, steps / max(1, len(lines) - headings))
 
 
-def _title(lines: list[str], i: int) -> bool:
-    """Whether line i is a plain title line that read() takes as a product: after a blank line, above a step."""
+def _title(lines: list[str], i: int, first: bool = False) -> bool:
+    """Whether line i (from 0) is a plain title line ('Print head carriage PHC4 (rev. B)') that read() takes as a product.
+
+    The title is read by naming.name_line, as the Markdown reader's headings and title lines are, and it
+    stands where the Markdown reader takes a plain title line (tabular.Namer): right above the steps (a
+    separator, a labelled note or a 'Product family:' line may come between), after a blank line, or, for
+    the first product (`first`), after any line of preamble; and a title that opens the document holds over
+    the note lines below it down to the first step ('Wear gloves when handling the head.'), which read()
+    keeps as the product's notes. Further down, a line right below a step continues that step.
+    """
     line = lines[i].strip()
-    if not line or (i > 0 and lines[i - 1].strip()) or _match(line):
+    if not line or _match(line):
         return False
     name = name_line(line)
-    return name is not None and not name.family and _next_is_step(lines, i + 1)
+    if name is None or name.family:
+        return False
+    if _next_is_step(lines, i + 1):
+        return first or i == 0 or not lines[i - 1].strip()
+    return first and not any(ln.strip() for ln in lines[:i]) and _notes_then_step(lines, i + 1)
+
+
+def _notes_then_step(lines: list[str], start: int) -> bool:
+    """Whether a step follows lines[start:] with no other product name before it (only notes, whatever they say)."""
+    for k in range(start, len(lines)):
+        line = lines[k].strip()
+        if not line:
+            continue
+        if _match(line):
+            return True
+        name = name_line(line)
+        if name is not None and not name.family and (name.strong or _title(lines, k)):
+            return False  # another line names the product
+    return False
 
 
 def _match(line: str):
@@ -123,17 +157,14 @@ def read(text: str, source: str) -> list[Product]:
             _resolve_order(current, source)
 
     lines = text.splitlines()
-    blank_before = True
     for lineno, raw in enumerate(lines, start=1):
         line = raw.strip()
         if not line:
-            blank_before = True
             continue
-        after_blank, blank_before = blank_before, False
         m = _match(line)
         name = None if m else name_line(line)
-        if name is not None and not name.strong and not (after_blank and _next_is_step(lines, lineno)):
-            name = None  # a plain line with an ID mid-text: part of a step, not a title
+        if name is not None and not name.strong and not name.family and not _title(lines, lineno - 1, current is None):
+            name = None  # a plain line with an ID mid-text: part of a step or a note, not a title
         if name is not None and name.family:
             if current is not None and not pending:
                 current.kind = name.kind or current.kind

@@ -11,8 +11,9 @@ Layout (issue 2, reader 2; paper §3.2, knowledge extraction from process docume
 
 A line that names a product opens it (naming.py): "Assembly process for <kind> <id>", a
 Markdown heading ("# Work instruction: hydraulic cylinder HC2", "## HC2 — double-acting
-hydraulic cylinder"), "Product: HC2", or, before the first product, a plain title line
-("Ball valve bv40 (rev. C)"); a "Product family:" line gives it its kind. Every other non-empty
+hydraulic cylinder"), "Product: HC2", or a plain title line ("Ball valve bv40 (rev. C)"): before the
+first product anywhere, below a product's steps after a blank line and right above a step, if it is
+no step itself (_title); a "Product family:" line gives it its kind. Every other non-empty
 line after it is one step, numbered from 1; a line with nothing of a step in it (no word, as in
 a block of base64) is refused with its line number, and separator lines ("-----") are skipped. The operation is the text before the first colon (a line with
 no colon is an operation with no description). Every part ID `pNN` becomes a part usage
@@ -106,6 +107,32 @@ def _heading(line: str, preamble: bool):
     return name
 
 
+def _title(lines: list[str], i: int) -> bool:
+    """Whether line i (from 0), a plain title line below another product's steps, opens the next product.
+
+    As in the Markdown and numbered readers, a plain title line ('Cabinet door damper CDD3 - assembly
+    instruction', read by naming.name_line) names a product when it stands right above its steps: after a
+    blank line or a separator, with a step line next (a labelled note, a separator or a 'Product family:'
+    line may come between). A line that looks like a step itself (an operation and a colon, a part ID, an
+    instruction verb first: 'Check continuity with tester T5') stays a step, and so does a bare ID with no kind.
+    """
+    if _prose_step_like(lines[i]) or (i > 0 and lines[i - 1].strip() and not _SEPARATOR_LINE.match(lines[i - 1].strip())):
+        return False
+    name = name_line(lines[i])
+    first = re.sub(r"^[\W_]+|[\W_]+$", "", lines[i].split()[0])
+    if name is None or name.family or not name.kind or _verb(first):
+        return False
+    for raw in lines[i + 1:]:
+        line = raw.strip()
+        if not line or _SEPARATOR_LINE.match(line) or NOTE_LABEL.match(line):
+            continue
+        name = _heading(line, preamble=False)
+        if name is not None and name.family:
+            continue
+        return name is None and _prose_step_like(line)
+    return False
+
+
 def detect(text: str) -> float:
     """Confidence (0..1) that `text` is in this layout: headings, then unnumbered step lines."""
     lines = [ln for ln in text.splitlines() if ln.strip()]
@@ -166,16 +193,17 @@ def read(text: str, source: str) -> list[Product]:
     text = text.lstrip("\ufeff")
     products: list[Product] = []
     current: Optional[Product] = None
-    for lineno, raw in enumerate(text.splitlines(), start=1):
+    lines = text.splitlines()
+    for lineno, raw in enumerate(lines, start=1):
         line = raw.strip()
         if not line:
             continue
-        name = _heading(line, preamble=current is None or not current.steps)
+        name = _heading(line, preamble=True)
         if name is not None and name.family:
             if current is not None and not current.steps:
                 current.kind = name.kind or current.kind
             continue
-        if name is not None and (name.strong or current is None):
+        if name is not None and (name.strong or current is None or (bool(current.steps) and _title(lines, lineno - 1))):
             current = Product(id=name.id, kind=name.kind or "product", title=name.title, line=lineno, notes=name.notes)
             products.append(current)
             continue
