@@ -121,3 +121,13 @@ def test_prose_step_lines_stay_steps_below_a_product():
         assert got == [("PHC4", 5)], line
     got = [(p.id, p.kind, len(p.steps)) for p in prose.read(head + TITLES[2][0] + "\n" + PROSE2, "x.txt")]
     assert got == [("PHC4", "print head carriage", 2), ("CDD3", "cabinet door damper", 2)]
+
+
+def test_numbered_document_number_is_no_title_over_notes(tmp_path):
+    """A document's number opening the file ('Work instruction WI-114') does not take the product from the file name
+    over a note line or below a letterhead line; the product's own title there does."""
+    for head in ("Work instruction WI-114\nPlant 3, line 2 assembly\n\n", "ACME plant 3\nSOP-0042\n"):
+        p = one(write(tmp_path / "a" / "phc4.txt", head + NUMBERED))
+        assert (p.id, p.kind) == ("phc4", "product"), head
+    p = one(write(tmp_path / "b" / "phc4.txt", f"ACME plant 3\n{TITLES[1][0]}\n{NUMBERED}"))
+    assert (p.id, p.kind) == ("PHC4", "print head carriage")

@@ -38,7 +38,7 @@ from assemplanner.knowledge.model import Product, Step
 from assemplanner.knowledge.optypes import classify
 from assemplanner.knowledge.readers.common import (NOTE_LABEL, numbers_are_codes, parse_part, parse_refs, parse_time,
                                                    split_parts)
-from assemplanner.knowledge.readers.naming import _MEASURE, name_from_file, name_line
+from assemplanner.knowledge.readers.naming import _MEASURE, _no_product, name_from_file, name_line
 from assemplanner.knowledge.readers.prose import _has_words, _parts_and_tools
 
 NAME_HINT = "name the product on a line above its steps, e.g. 'Assembly Process for check valve cn1', '# Ball valve bv40' or 'Product: bv40'"
@@ -91,9 +91,13 @@ def _title(lines: list[str], i: int, first: bool = False) -> bool:
     name = name_line(line)
     if name is None or name.family:
         return False
+    if _next_is_step(lines, i + 1) and (i == 0 or not lines[i - 1].strip()):
+        return True
+    if not first or _no_product(name.id):
+        return False  # a document's number ('Work instruction WI-114') over a letterhead or notes is no title
     if _next_is_step(lines, i + 1):
-        return first or i == 0 or not lines[i - 1].strip()
-    return first and not any(ln.strip() for ln in lines[:i]) and _notes_then_step(lines, i + 1)
+        return True
+    return not any(ln.strip() for ln in lines[:i]) and _notes_then_step(lines, i + 1)
 
 
 def _notes_then_step(lines: list[str], start: int) -> bool:
