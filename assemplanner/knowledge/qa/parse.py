@@ -302,7 +302,10 @@ def parse(question: str, catalog: Catalog) -> Parsed:
         if parsed.step is None and (subject := _yesno_subject(low, parsed, catalog)):
             # "does the installation of the gasket on wp6 use a nut runner": that step, not the whole product.
             parsed.step = StepRef("name", subject, subject)
-    elif not counted and (m := _QUANTITY.search(low)) and (parsed.step is not None or parsed.product):
+    elif not counted and (m := _QUANTITY.search(low)) and (
+            parsed.step is not None or parsed.product
+            # "how many hanging lugs": no product named, but a part name the engine may find it by (engine._names_owner)
+            or (not parsed.unknown_product and focus.named_things(_clean_feature(m.group(1) or m.group(2)), catalog.names or ()))):
         parsed.intent = "quantity"
         parsed.feature = _clean_feature(m.group(1) or m.group(2))
     elif _extreme(parsed, parsed.text):
