@@ -208,13 +208,18 @@ def test_tool_of_a_step_named_in_words(engine):
     "How many units of hp8 are produced per shift?",
     "What is the scrap rate of wd3?",
     "How many steps and how long does wd3 take?",
-    "What are the first and last steps of hp8?",
     "How long does the frobnication of wd3 take?",
     "How many steps does wd9 have?",
 ])
 def test_refused_not_answered_for_something_else(engine, question):
     a, text = ask(engine, question)
     assert not a.answerable and not ids(text), text
+
+
+def test_two_questions_in_one_get_both_answers(engine):
+    # "the first and the last": both asked, both answered (compound.py), never only one of them
+    a, text = ask(engine, "What are the first and last steps of hp8?")
+    assert a.answerable and a.intent == "two_questions" and "Step 1 of hand pump hp8" in text and "Function test" in text, text
 
 
 def test_ambiguous_operation_words_are_refused(engine):

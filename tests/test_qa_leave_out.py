@@ -6,6 +6,7 @@ documents the test writes (qa/parse.py `_besides`, engine.py `_leave_out` and th
   other question that leaves something out is refused, not answered as if it left nothing out;
 - "So X before Y, right?", "I reckon ...?", "the test is done before ...?": yes/no about the order;
 - "FF-6", "ff 6", "frame feeder number six"; a product found by a step's whole name or by names only it has;
+- two questions in one ("how many steps ... and which one is the last"): both answered (qa/compound.py);
 - a step with neither a source line nor a numbered part still counts in the process listing (an xlsx test step).
 """
 
@@ -98,6 +99,10 @@ def engine(tmp_path_factory):
     ("what is the first step of frame feeder number six", ["Load feeder box"], []),
     ('Does "Fit top bar" have to wait for the float ladder?', ["Yes", "frame feeder FF6"], []),
     ("how many hanging lugs", ["2"], []),
+    # two questions in one: both answered
+    ("how many steps does FF6 have and which one is the last", ["6 steps", "Fill test"], []),
+    ("step 3 of FF6 - how many seconds, and with what tool?", ["40 s", "rubber mallet"], []),
+    ("FF6: times for op 10 and op 20?", ["20 s", "30 s"], []),
     # an office step with no numbered part and no source line is still a step
     ("list the operations of TG8", ["3 steps", "Function test"], []),
 ])

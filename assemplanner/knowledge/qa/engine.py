@@ -13,7 +13,7 @@ import time
 from typing import Any, Optional
 
 from assemplanner.knowledge import vocab as v
-from assemplanner.knowledge.qa import features, grammar, locate, order, partinfo, parts, refusals, sequence, steps, times
+from assemplanner.knowledge.qa import compound, features, grammar, locate, order, partinfo, parts, refusals, sequence, steps, times
 from assemplanner.knowledge.qa.answer import Answer, Evidence, QueryRun
 from assemplanner.knowledge.qa.facts import NoSuchNeighbour, OutlineStep, ProductRef, StepData, Unanswerable, Usage
 from assemplanner.knowledge.qa.names import content_words, find_step, match_operation, names_all, one_operation, own_words
@@ -192,10 +192,29 @@ class QAEngine:
     # -- the embedded path
 
     def _embedded(self, question: str) -> Answer:
-        catalog = self.catalog()
+        """The answer; a question that asks two (compound.py) gets both answers when the engine has both."""
+        whole = self._embedded_one(question)
+        halves = compound.split(question, parse(question, self._catalog_for_parse()).product)
+        if halves is None or whole.intent in ("part_profile", "summed_time", "order_check"):
+            return whole  # "what is p72 and where does it go", "op 20 and op 30 together": one family answers both
+            return whole
+        one, two = (self._embedded_one(h) for h in halves)
+        if not (one.answerable and two.answerable):
+            # a half the engine cannot read alone ("for cm8 what press"): the question as a whole, as read before
+            return whole
+        return Answer(question=question, text=f"{one.text} {two.text}", answerable=True, intent="two_questions",
+                      entities={"questions": [one.entities, two.entities]}, queries=one.queries + two.queries,
+                      evidence=one.evidence + two.evidence,
+                      notes=[f"two questions in one, asked one by one: \"{halves[0]}\" and \"{halves[1]}\""] + one.notes + two.notes)
+
+    def _catalog_for_parse(self) -> Catalog:
         if self._parse_catalog is None:
+            catalog = self.catalog()
             self._parse_catalog = Catalog({pid: p.kind for pid, p in catalog.items()}, self.names(), self.words())
-        parsed = parse(question, self._parse_catalog)
+        return self._parse_catalog
+
+    def _embedded_one(self, question: str) -> Answer:
+        parsed = parse(question, self._catalog_for_parse())
         answer = Answer(question=question, text="", answerable=False, intent=parsed.intent, entities=parsed.to_dict())
         answer.notes.extend(parsed.notes)
         try:
@@ -264,7 +283,7 @@ class QAEngine:
         """The steps of the product a phrase names ("the pressure test", "op 70", "step 3"), as the grammar finds them."""
         named: list[int] = []
         for one in left_out_items(phrase):  # "the glue step and the test"
-            found = self._embedded(f"which step of {product.id} is {one}").entities
+            found = self._embedded_one(f"which step of {product.id} is {one}").entities
             steps = [found["step"]["index"]] if "index" in found.get("step", {}) else list(found.get("steps") or [])
             if not steps:
                 return []

@@ -1,0 +1,54 @@
+"""Two questions in one ("what is step 3 of cm5 and which tool does it use", "how many steps does cm16 have and
+which one is the last", "what are the first and the last operations of cm1", "times for op 10 and op 20 of prv1"):
+split into the two questions, each asked on its own (engine.QAEngine._embedded), and answered only when both are.
+
+Answering one half would answer a different question than the one asked, so a question is split only where
+the second half starts like a question of its own (or the two halves are "the first and the last", "op 10
+and op 20"), and the product the first half names is carried into the second ("... and which tool does it use").
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Optional
+
+_SECOND = re.compile(r"^(?P<a>.{6,}?)\s*[,;]?\s+(?:and|&)\s+(?:also\s+)?(?P<b>(?:what|which|how|where|when|with\s+(?:what|which))\b.{4,})$", re.I)
+# "what tool is that and how long does it take": one step, described with both (parse.py answers it whole)
+_ONE_STEP = re.compile(r"\b(?:what|which)\s+tools?\b.*\band\s+how\s+long\b|\bhow\s+long\b.*\band\s+(?:what|which)\s+tools?\b", re.I)
+_ENDS = re.compile(r"\b(?:the\s+)?first\s+and\s+(?:the\s+)?(?:last|final)\b", re.I)
+_TWO_STEPS = re.compile(r"\b(?P<w>op|operation|step)s?\s*(?P<x>\d+)\s+and\s+(?:(?:op|operation|step)\s*)?(?P<y>\d+)\b", re.I)
+_PRONOUN = re.compile(r"\b(?:it|its|this\s+one|that\s+one|the\s+same\s+(?:product|connector|valve))\b", re.I)
+
+
+def split(question: str, product_id: Optional[str]) -> Optional[tuple[str, str]]:
+    """The two questions a question asks, or None when it asks one. `product_id` is the product the whole
+    question names, carried into a half that names none ("... and which tool does it use")."""
+    q = question.strip()
+    if _ONE_STEP.search(q):
+        return None
+    if m := _ENDS.search(q):
+        # "the first and the last operations": the first, and the last
+        one, two = (_singular(q[:m.start()] + w + q[m.end():]) for w in ("the first", "the last"))
+        return one, two
+    if ((m := _TWO_STEPS.search(q)) and m.group("x") != m.group("y")
+            and not re.search(r"\b(?:before|after|between|wait|waits|precede|precedes|follow|follows|together|combined|plus|sum|total)\b", q, re.I)):
+        word = m.group("w").lower()
+        one = q[:m.start()] + f"{word} {m.group('x')}" + q[m.end():]
+        two = q[:m.start()] + f"{word} {m.group('y')}" + q[m.end():]
+        return _singular(one), _singular(two)
+    m = _SECOND.match(q)
+    if not m:
+        return None
+    one, two = m.group("a").strip(" ,;"), m.group("b").strip()
+    step = re.search(r"\b(?:step|op|operation)\s*\d+\b", one, re.I)
+    if step and not re.search(r"\b(?:steps?|ops?|operations?)\b", two, re.I):
+        two = f"{two.rstrip(' ?.!')} in {step.group(0)}"  # "step 3 of prv1 - how many seconds, and with what tool"
+    if product_id and product_id.lower() not in two.lower():
+        two = _PRONOUN.sub(product_id, two, count=1) if _PRONOUN.search(two) else f"{two.rstrip(' ?.!')} of {product_id}"
+    return one, two
+
+
+def _singular(text: str) -> str:
+    """"the first operations", "times for op 10": one step's words."""
+    text = re.sub(r"\b(operations|steps|ops|tasks)\b", lambda w: w.group(1)[:-1], text, count=1)
+    return re.sub(r"\btimes\b", "time", text, count=1)
