@@ -225,10 +225,47 @@ def split_count(text: str) -> tuple[Optional[float], str]:
     return number_value(words[0]), " ".join(rest)
 
 
-def parse_part(item: str) -> PartUsage:
+_NAME_WORD = re.compile(r"^[^\W\d_]+(?:-[^\W\d_]+)*$")
+
+
+def _role_stripped(item: str) -> str:
+    text = item.strip().rstrip(".")
+    m = re.search(r"\(([^()]*)\)\s*$", text)
+    if m and m.group(1).strip().lower() in ROLE_WORDS:
+        text = text[: m.start()].strip()
+    return text
+
+
+def one_before_unit(item: str) -> bool:
+    """Whether a part item reads '1 <unit> <words> <part ID>' ('1 bar clamp block p6074', '1 mm spacer p12').
+
+    Alone, the 1 is read as a measure ('1 mm spacer': the name); in a part list that writes a count before
+    every other part it is the count (`counts_before_units`).
+    """
+    words = _role_stripped(item).split()
+    return (len(words) >= 4 and words[0] == "1" and words[1].lower() in _UNITS and words[1] != "a"
+            and all(_NAME_WORD.match(w) for w in words[2:-1]) and bool(PART_NUMBER.match(words[-1])))
+
+
+def counts_before_units(items: list[str]) -> bool:
+    """Whether a product's part items write a count before every part, so that '1 bar clamp block p6074' is
+    one 'bar clamp block' and not a 1 bar one (issue 12 §2).
+
+    Conservative: only a leading 1 (a 1 read as a count where it was a measure still gives the right number
+    of parts), only in a part list with at least one other part, and only when every other part has a count
+    ('1 clamp screw p6075'); a list that writes a part without a count ('O-ring p201') keeps '1 mm spacer'
+    as a name. A Qty column gives the counts itself (the callers do not ask then).
+    """
+    others = [i for i in items if not one_before_unit(i) and not PREVIOUS_ASSEMBLY.match(split_count(_role_stripped(i))[1])]
+    return len(others) < len(items) and bool(others) and all(split_count(_role_stripped(i))[0] is not None for i in others)
+
+
+def parse_part(item: str, counted: bool = False) -> PartUsage:
     """'1 O-ring p175', '2x spring p91', 'valve housing p109 (base)', 'O-ring p167' -> PartUsage.
 
     "1 subassembly from Process 2" is an earlier step's work piece (previous_assembly), no part.
+    `counted`: the part list writes a count before every part (counts_before_units), so the 1 of
+    '1 bar clamp block p6074' is the count, not a measure.
     """
     text = item.strip().rstrip(".")
     role = None
@@ -236,7 +273,10 @@ def parse_part(item: str) -> PartUsage:
     if m and m.group(1).strip().lower() in ROLE_WORDS:
         role = ROLE_WORDS[m.group(1).strip().lower()]
         text = text[: m.start()].strip()
-    quantity, text = split_count(text)
+    if counted and one_before_unit(text):
+        quantity, text = 1.0, text.split(None, 1)[1]
+    else:
+        quantity, text = split_count(text)
     if PREVIOUS_ASSEMBLY.match(text):
         # "subassembly from Process 4": the work piece of an earlier step, named as the document names it.
         return PartUsage(name=text, quantity=quantity, role=role, previous_assembly=True)

@@ -488,3 +488,28 @@ def _parse_plain(text: str, allow_numeric: bool) -> Optional[tuple[Optional[str]
     if others:
         notes.append(f"{text.strip()!r} names {pid} and {', '.join(others)}; read as product {pid}")
     return kind, pid, notes
+
+
+def family_kind(kind: Optional[str], family: Optional[str], title: Optional[str], where: str = "") -> tuple[Optional[str], list[str]]:
+    """(the product's kind, notes) from the kind its name gives and the kind a 'Product family:' line gives.
+
+    Issue 12 §1: a name without a kind ('Product: HG3') takes the family's. A name with a kind keeps it:
+    the family line says what the product belongs to, the name what it is. Where one kind ends in the other
+    ('full-extension drawer slide' in the family 'drawer slides'; 'cylinder HC2' in the family 'hydraulic
+    cylinders') they agree and the longer one is kept; where they differ ('Collector header fitting CHF6'
+    over 'Product family: solar collector hydraulics') the name's kind is kept and a note says so, for
+    `kb ingest` and `kb validate`. `where` says where the family line is ('line 3', "'Routing'!A2").
+    """
+    if not family:
+        return kind, []
+    if not kind or kind == "product":
+        return family, []
+    a, b = _singular_kind(kind).casefold().split(), family.casefold().split()
+    if a[-len(b):] == b:
+        return kind, []
+    if b[-len(a):] == a:
+        return family, []
+    at = f" ({where})" if where else ""
+    named = f"the title {title!r}" if title else "the product's name"
+    return kind, [f"{named} names the kind {kind!r}, but the product family line{at} names {family!r}; "
+                  f"read as kind {kind!r}"]

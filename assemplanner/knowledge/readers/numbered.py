@@ -17,7 +17,8 @@ named by a line that holds its ID (naming.py): "Assembly Process for check valve
 ("Hydraulic cylinder HC2", "Print head carriage PHC4 (rev. B) - thermal head carriage") where the
 Markdown reader takes one: right above a step, after a blank line or, for the first product, after
 any letterhead line; a title that opens the document also over note lines down to step 1 (_title).
-A "Product family:" line gives the product its kind; steps before any name belong to the product
+A "Product family:" line gives the product its kind where its name gives none (a name's own kind
+wins, and a family naming another kind is noted: naming.family_kind); steps before any name belong to the product
 the file name names.
 
 Steps numbered 10, 20, 30 (or written "Op 10: ...") carry operation codes: they are numbered
@@ -36,9 +37,9 @@ import re
 from assemplanner.errors import InputError
 from assemplanner.knowledge.model import Product, Step
 from assemplanner.knowledge.optypes import classify
-from assemplanner.knowledge.readers.common import (NOTE_LABEL, numbers_are_codes, parse_part, parse_refs, parse_time,
-                                                   split_parts)
-from assemplanner.knowledge.readers.naming import _MEASURE, _no_product, name_from_file, name_line
+from assemplanner.knowledge.readers.common import (NOTE_LABEL, counts_before_units, numbers_are_codes, parse_part,
+                                                   parse_refs, parse_time, split_parts)
+from assemplanner.knowledge.readers.naming import _MEASURE, _no_product, family_kind, name_from_file, name_line
 from assemplanner.knowledge.readers.prose import _has_words, _parts_and_tools
 
 NAME_HINT = "name the product on a line above its steps, e.g. 'Assembly Process for check valve cn1', '# Ball valve bv40' or 'Product: bv40'"
@@ -149,12 +150,15 @@ def read(text: str, source: str) -> list[Product]:
     products: list[Product] = []
     current: Product | None = None
     pending: list[tuple[int, int, str, bool]] = []  # (line, number, text, op code) of the current product's steps
+    named_kind = None  # the kind the current product's name gives
 
     def flush() -> None:
         if current is not None:
             # 10, 20, 30 (or 'Op 10: ...') are operation codes, as in a routing sheet: steps by position.
             codes = any(op for *_, op in pending) or numbers_are_codes([str(n) for _, n, _, _ in pending])
-            current.steps = [_step(k if codes else n, body, ln, source, f"op {n}" if codes else None)
+            # '1 bar clamp block p6074' where every other part has a count: one bar clamp block.
+            counted = counts_before_units([i for _, _, body, _ in pending for i in split_parts(_part_field(body))])
+            current.steps = [_step(k if codes else n, body, ln, source, f"op {n}" if codes else None, counted)
                              for k, (ln, n, body, _) in enumerate(pending, start=1)]
             if codes:
                 _codes_to_steps(current, pending, source)
@@ -171,12 +175,16 @@ def read(text: str, source: str) -> list[Product]:
             name = None  # a plain line with an ID mid-text: part of a step or a note, not a title
         if name is not None and name.family:
             if current is not None and not pending:
-                current.kind = name.kind or current.kind
+                # The name's own kind wins; a family naming another kind is noted (naming.family_kind).
+                current.kind, notes = family_kind(named_kind, name.kind, current.title, f"line {lineno}")
+                current.kind = current.kind or "product"
+                current.notes += notes
             continue
         if name is not None:
             flush()
             pending = []
             current = Product(id=name.id, kind=name.kind or "product", title=name.title, line=lineno, notes=name.notes)
+            named_kind = name.kind
             products.append(current)
             continue
         if current is None and m:
@@ -184,6 +192,7 @@ def read(text: str, source: str) -> list[Product]:
             if named is None:
                 raise InputError(f"a numbered step before any product: {NAME_HINT}", f"{source}:{lineno}")
             current = Product(id=named[1], kind=named[0] or "product")
+            named_kind = named[0]
             products.append(current)
         if current is None:
             continue  # a title or preamble before the first product
@@ -262,7 +271,18 @@ def _next_is_step(lines: list[str], lineno: int) -> bool:
     return False
 
 
-def _step(number: int, body: str, line: int, source: str, code: str | None = None) -> Step:
+def _part_field(body: str) -> str:
+    """The Part field(s) of a step's text, as _step reads them ('' when there is none)."""
+    marks = list(FIELD.finditer(body))
+    values = []
+    for i, m in enumerate(marks):
+        if m.group(1).lower().rstrip("s") == "part":
+            end = marks[i + 1].start() if i + 1 < len(marks) else len(body)
+            values.append(body[m.end():end].strip().rstrip(".").strip())
+    return "; ".join(v.rstrip(";, ") for v in values)
+
+
+def _step(number: int, body: str, line: int, source: str, code: str | None = None, counted: bool = False) -> Step:
     where = f"{source}:{line}"
     fields: dict[str, str] = {}
     marks = list(FIELD.finditer(body))
@@ -288,7 +308,7 @@ def _step(number: int, body: str, line: int, source: str, code: str | None = Non
     if not operation:
         raise InputError(f"step {number} has no operation", where)
     tools = [t for t in (x.strip().rstrip(".") for x in re.split(r"\s*(?:[,;]|\band\b)\s*", fields.get("tool", ""))) if t]
-    parts = [parse_part(item) for item in split_parts(fields.get("part", ""))]
+    parts = [parse_part(item, counted) for item in split_parts(fields.get("part", ""))]
     if "part" not in fields:
         # No Part field: the part IDs the description names are the step's parts ("push O-ring p169 along the
         # guide sleeve ...", cn11 step 7 of data_valve.txt), read as the prose reader reads them (name, count, role).

@@ -13,9 +13,9 @@ A line that names a product opens it (naming.py): "Assembly process for <kind> <
 Markdown heading ("# Work instruction: hydraulic cylinder HC2", "## HC2 — double-acting
 hydraulic cylinder"), "Product: HC2", or a plain title line ("Ball valve bv40 (rev. C)"): before the
 first product anywhere, below a product's steps after a blank line and right above a step, if it is
-no step itself (_title); a "Product family:" line gives it its kind. Every other non-empty
-line after it is one step, numbered from 1; a line with nothing of a step in it (no word, as in
-a block of base64) is refused with its line number, and separator lines ("-----") are skipped. The operation is the text before the first colon (a line with
+no step itself (_title); a "Product family:" line gives it its kind where its name gives none
+(naming.family_kind). Every other non-empty line after it is one step, numbered from 1; a line
+with nothing of a step in it (no word, as in a block of base64) is refused with its line number, and separator lines ("-----") are skipped. The operation is the text before the first colon (a line with
 no colon is an operation with no description). Every part ID `pNN` becomes a part usage
 named by the noun phrase the step gives it; role sentences ("X is the base part, and Y is
 the assembly part", "The inspection plate is the tooling", "The connector is the product")
@@ -42,7 +42,7 @@ from assemplanner.errors import InputError
 from assemplanner.knowledge.model import PartUsage, Product, Step
 from assemplanner.knowledge.optypes import classify
 from assemplanner.knowledge.readers.common import NOTE_LABEL, NUMBER_WORDS, _COUNT_WORDS, is_count, number_value, split_count
-from assemplanner.knowledge.readers.naming import name_line
+from assemplanner.knowledge.readers.naming import family_kind, name_line
 
 NAME = "prose"
 
@@ -193,6 +193,7 @@ def read(text: str, source: str) -> list[Product]:
     text = text.lstrip("\ufeff")
     products: list[Product] = []
     current: Optional[Product] = None
+    named_kind: Optional[str] = None  # the kind the current product's name gives
     lines = text.splitlines()
     for lineno, raw in enumerate(lines, start=1):
         line = raw.strip()
@@ -201,10 +202,14 @@ def read(text: str, source: str) -> list[Product]:
         name = _heading(line, preamble=True)
         if name is not None and name.family:
             if current is not None and not current.steps:
-                current.kind = name.kind or current.kind
+                # The name's own kind wins; a family naming another kind is noted (naming.family_kind).
+                kind, notes = family_kind(named_kind, name.kind, current.title, f"line {lineno}")
+                current.kind = kind or "product"
+                current.notes += notes
             continue
         if name is not None and (name.strong or current is None or (bool(current.steps) and _title(lines, lineno - 1))):
             current = Product(id=name.id, kind=name.kind or "product", title=name.title, line=lineno, notes=name.notes)
+            named_kind = name.kind
             products.append(current)
             continue
         if current is None:

@@ -31,6 +31,7 @@ from assemplanner.errors import InputError
 from assemplanner.knowledge.model import Product, Step
 from assemplanner.knowledge.optypes import classify
 from assemplanner.knowledge.readers.common import (
+    counts_before_units,
     normalize_op_code,
     numbers_are_codes,
     parse_part,
@@ -38,7 +39,7 @@ from assemplanner.knowledge.readers.common import (
     parse_time,
     split_list,
 )
-from assemplanner.knowledge.readers.naming import clean_kind, product_key, split_name
+from assemplanner.knowledge.readers.naming import clean_kind, family_kind, product_key, split_name
 
 # The synonym table: each column key and the header names plants give it. Headers are compared
 # after `_normal` (lower case, units and '(s)' dropped, punctuation to spaces, each word singular),
@@ -273,6 +274,9 @@ def rows_to_steps(rows: list[Row], source: str, product_id: str) -> list[Step]:
     step_codes = (not in_cell and not any(r.cells.get("op", "").strip() for r in rows)
                   and (numbers_are_codes(numbers) or named_codes))
     has_op = bool(in_cell) or step_codes or any(r.cells.get("op", "").strip() for r in rows)
+    # '1 bar clamp block p6074' where every other part has a count: one bar clamp block (common.counts_before_units).
+    counted = not any(r.cells.get("qty", "").strip() for r in rows) and counts_before_units(
+        [item for r in rows for item in split_list(r.cells.get("parts", ""))])
     refs: list[tuple[Step, list[str], Row, str]] = []
     by_code: dict[str, Step] = {}
     code_row: dict[str, Row] = {}
@@ -307,7 +311,7 @@ def rows_to_steps(rows: list[Row], source: str, product_id: str) -> list[Step]:
             op_type=classify(operation, description),
             duration=parse_time(c.get("time", ""), row.at(source, "time")),
             tools=split_list(c.get("tools", "")),
-            parts=_parts(c, row, source),
+            parts=_parts(c, row, source, counted),
             line=row.line,
             location=row.location,
             text=" | ".join(v for v in c.values() if v),
@@ -377,10 +381,10 @@ def _refs_by_name(cell: str, by_name: dict[str, list[Step]]) -> Optional[list[St
     return [by_name[i][0] for i in items]
 
 
-def _parts(c: dict[str, str], row: Row, source: str) -> list:
+def _parts(c: dict[str, str], row: Row, source: str, counted: bool = False) -> list:
     """The step's parts; a Qty column and a Part name column beside a Part no. column go with its items."""
     items = split_list(c.get("parts", ""))
-    parts = [parse_part(item) for item in items]
+    parts = [parse_part(item, counted) for item in items]
     for key in ("qty", "part_name"):
         values = split_list(c.get(key, "")) if c.get(key, "").strip() else []
         if not values:
@@ -525,12 +529,17 @@ class Namer:
     A strong name (a heading, 'Product: HC2', 'Assembly process for ...') holds until the next
     one; a weak one (a plain title line such as 'Hydraulic cylinder HC2') counts only for the
     next table and only while no other text comes between (except when it opens the document);
-    a 'Product family:' line gives the next table's product its kind. Without any of these the
+    a 'Product family:' line gives the next table's product its kind when its name gives none
+    (naming.family_kind: a name's own kind wins, and a family naming another kind is noted). Without any of these the
     file name can name the product ('bv40.md', 'ball_valve_bv40.xlsx').
     """
 
-    def __init__(self, source: str, file_default: bool = True):
+    def __init__(self, source: str, file_default: bool = True, keep_notes: bool = False):
         self.source = source
+        # keep_notes (the workbook reader): a row between the product's name and its table that names nothing
+        # ('Note: flush the rig first.') is kept as a note of the product, as the numbered reader keeps such a line.
+        self.keep_notes = keep_notes
+        self.pending_notes: list[str] = []
         self.strong: Optional[Context] = None
         self.strong_heading = False
         self.used = True
@@ -545,7 +554,9 @@ class Namer:
             if named:
                 self.fallback = Context(id=named[1], kind=named[0], origin="file")
 
-    def line(self, text: str, line: Optional[int] = None, location: Optional[str] = None, heading: bool = False) -> None:
+    def line(self, text: str, line: Optional[int] = None, location: Optional[str] = None, heading: bool = False,
+             note_location: Optional[str] = None) -> None:
+        from assemplanner.knowledge.readers.common import NOTE_LABEL
         from assemplanner.knowledge.readers.naming import name_line
 
         if not text.strip():
@@ -554,11 +565,18 @@ class Namer:
         if name is None:
             self.seen_text = True
             self._unread_id(text, line, location)
-            if self.weak is not None and not self.weak_opens:
-                self.weak = None
+            named = (self.strong is not None and not self.used) or self.weak is not None
+            if self.keep_notes and named:
+                shown = " ".join(text.split())
+                shown = shown if len(shown) <= 80 else shown[:77] + "..."
+                where = note_location or location or (f"line {line}" if line else "")
+                self.pending_notes.append(f"cell {where} above the first step is read as a note, not a step: {shown!r}")
+            if self.weak is not None and not self.weak_opens and not (self.keep_notes and NOTE_LABEL.match(text.strip())):
+                self.weak = None  # (a labelled note between a title row and its table keeps the title, as in numbered)
             return
         if name.family:
             self.family = name.kind
+            self.family_at = str(location) if location else f"line {line}" if line else ""
             return
         ctx = Context(id=name.id, kind=name.kind, title=name.title, line=line, location=location, notes=list(name.notes))
         if not name.strong:
@@ -581,6 +599,7 @@ class Namer:
         self.seen_text = True
 
     weak_opens = False
+    family_at = ""  # where the last 'Product family:' line is ('line 3', "Routing!A2")
     unread: Optional[tuple[str, str, str]] = None  # (line, where, ID token) of a line with an ID not read as a name
 
     def _unread_id(self, text: str, line: Optional[int], location: Optional[str]) -> None:
@@ -610,7 +629,14 @@ class Namer:
                     f"the file name names product {ctx.id}"]})
         self.unread = None
         if ctx is not None and self.family:
-            ctx = Context(**{**ctx.__dict__, "kind": self.family, "notes": list(ctx.notes)})
+            # A name's own kind wins over the family line's; a family that names another kind is noted (issue 12 §1).
+            # Only the file name naming the product: the family line gives the kind, as it always did.
+            kind, notes = (self.family, []) if ctx.origin == "file" else family_kind(ctx.kind, self.family, ctx.title,
+                                                                                      self.family_at)
+            ctx = Context(**{**ctx.__dict__, "kind": kind, "notes": list(ctx.notes) + notes})
+        if ctx is not None and self.pending_notes:
+            ctx = Context(**{**ctx.__dict__, "notes": list(ctx.notes) + self.pending_notes})
+        self.pending_notes = []
         self.used = True
         self.weak = None
         self.family = None
@@ -666,7 +692,7 @@ def grid_products(blocks: list, source: str, namer: Namer) -> list[Product]:
                 namer.line(_joined(cells), location=grid.locate(r, 0))
             continue
         for r in range(headers[0]):
-            namer.line(_joined(rows[r]), location=grid.locate(r, 0))
+            namer.line(_joined(rows[r]), location=grid.locate(r, 0), note_location=grid.locate(r, _first_filled(rows[r])))
         for n, h in enumerate(headers):
             end = headers[n + 1] if n + 1 < len(headers) else len(rows)
             body = list(range(h + 1, end))
@@ -710,7 +736,7 @@ def grid_products(blocks: list, source: str, namer: Namer) -> list[Product]:
             products += group_products(step_rows, source, namer.table(), f"{source}:{grid.locate(h, 0)}",
                                        header.notes([rows[r] for r in body]))
             for r in preamble:
-                namer.line(_joined(rows[r]), location=grid.locate(r, 0))
+                namer.line(_joined(rows[r]), location=grid.locate(r, 0), note_location=grid.locate(r, _first_filled(rows[r])))
     namer.finish()
     return products
 
@@ -723,3 +749,8 @@ def _joined(cells: list[str]) -> str:
         if c and (not out or out[-1] != c):
             out.append(c)
     return " ".join(out)
+
+
+def _first_filled(cells: list[str]) -> int:
+    """The column of a row's first filled cell (0 for an empty row)."""
+    return next((k for k, c in enumerate(cells) if c.strip()), 0)

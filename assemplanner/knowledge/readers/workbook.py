@@ -7,7 +7,9 @@ cell merged down its rows, a title across the top); numbers are read as numbers 
 10.0; a time stored as a clock time in seconds); a formula counts with the value Excel saved
 for it. The product comes from a product column, else the rows above the header (a title,
 'Product: HC2', 'Product family: ...'), else the sheet's name ('HC2', 'Ball valve bv40', not
-'Sheet1'), else, in a workbook with one step sheet, the file name. Provenance is the sheet and
+'Sheet1'), else, in a workbook with one step sheet, the file name. A row between the row that names
+the product and the header ('Note: flush the test rig first.') is kept as a note of the product, a
+warning naming its cell, as the Word and text readers keep a note line above the first step. Provenance is the sheet and
 cell: a step's location is 'HC2!A5', an error names the cell ('HC2!F7: cannot read the time').
 openpyxl is imported only here.
 """
@@ -122,7 +124,7 @@ def read(data: bytes, source: str) -> list[Product]:
         )
     products: list[Product] = []
     for title, grid, locate in found:
-        namer = Namer(source, file_default=len(found) == 1)
+        namer = Namer(source, file_default=len(found) == 1, keep_notes=True)
         named = name_from_label(title)
         if named:
             namer.fallback = Context(id=named[1], kind=named[0], origin="file", location=f"{_quote(title)}!A1")
