@@ -194,6 +194,8 @@ class QAEngine:
     def _embedded(self, question: str) -> Answer:
         """The answer; a question that asks two (compound.py) gets both answers when the engine has both."""
         whole = self._embedded_one(question)
+        if compound.split(question, None) is None:  # the common case, without parsing the question again
+            return whole
         halves = compound.split(question, parse(question, self._catalog_for_parse()).product)
         if halves is None or whole.intent in ("part_profile", "summed_time", "order_check"):
             return whole  # "what is p72 and where does it go", "op 20 and op 30 together": one family answers both
