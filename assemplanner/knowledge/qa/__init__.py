@@ -7,7 +7,8 @@ The package, bottom up: `answer` (the result types), `facts` (what families read
 store), `text`/`render`/`names` (words, sentences, operation names resolved against a
 product's own steps), `grammar` + `grammar.json` (intents, slots and synonym tables, as data),
 `parse` (question -> intent and slots), `queries` (SPARQL templates), one module per question
-family (`steps`, `parts`, `times`, `features`), `engine` (resolution and dispatch) and `llm`
+family (`steps`, `parts`, `times`, `features`), `compound` (a question that asks two, split in
+two), `engine` (resolution and dispatch) and `llm`
 (the model path over the retrieved context).
 """
 
