@@ -103,6 +103,10 @@ def engine(tmp_path_factory):
     ("how many steps does FF6 have and which one is the last", ["6 steps", "Fill test"], []),
     ("step 3 of FF6 - how many seconds, and with what tool?", ["40 s", "rubber mallet"], []),
     ("FF6: times for op 10 and op 20?", ["20 s", "30 s"], []),
+    # words of the last round
+    ("How long is the whole FF6 job, all steps added up?", ["245 s"], []),
+    ("What do ops 20 and 30 on FF6 take together?", ["70 s together"], []),
+    ("Check: does step 4 of FF6 use the staple gun?", ["Yes"], []),
     # an office step with no numbered part and no source line is still a step
     ("list the operations of TG8", ["3 steps", "Function test"], []),
 ])
