@@ -476,8 +476,8 @@ def _besides(low: str, catalog: Catalog) -> tuple[str, Optional[str], Optional[s
         rest = _ELSEWHERE.sub(lambda w: "where" if w.group(0).startswith("where") else "on any product", rest, count=1)
         return rest, probe.product, None
     item = re.sub(r"^(?:the|a|an|our|any)\s+|\s+(?:ones?|too|as\s+well|out)$", "", phrase)
-    if probe.product or not item or re.search(r"[()]", item) or re.fullmatch(r"(?:it|that|this|them|those|these|one|hands?|our\s+hands)", item) or _WITHOUT_TOOLING.match(phrase):
-        return low, None, None  # "apart from that", "besides our hands", "not counting the tooling" (read elsewhere)
+    if probe.product or not item or re.search(r"[()]", item) or re.fullmatch(r"(?:it|that|this|them|those|these|one|hands?|our\s+hands)", item):
+        return low, None, None  # "apart from that", "besides our hands"
     # A tool, part or step left out: the families that can leave it out do (engine._leave_out), the others refuse
     return re.sub(r"\bwhat\s+else\b", "what", rest), None, item  # "what else do I need besides the mallet"
 
