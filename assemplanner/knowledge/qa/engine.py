@@ -199,7 +199,6 @@ class QAEngine:
         halves = compound.split(question, parse(question, self._catalog_for_parse()).product)
         if halves is None or whole.intent in ("part_profile", "summed_time", "order_check"):
             return whole  # "what is p72 and where does it go", "op 20 and op 30 together": one family answers both
-            return whole
         one, two = (self._embedded_one(h) for h in halves)
         if not (one.answerable and two.answerable):
             # a half the engine cannot read alone ("for cm8 what press"): the question as a whole, as read before

@@ -17,7 +17,7 @@ from assemplanner.knowledge.qa.facts import ProductRef, Unanswerable
 from assemplanner.knowledge.qa.parse import Parsed
 from assemplanner.knowledge.qa.queries import feature_query, node
 from assemplanner.knowledge.qa.render import describe
-from assemplanner.knowledge.qa.text import PART_NUMBER, canon, cap, feature_words, join, longest_first, natural, phrase_pattern, word_pattern
+from assemplanner.knowledge.qa.text import PART_NUMBER, cap, feature_words, join, longest_first, natural, phrase_pattern, singular, word_pattern
 
 if TYPE_CHECKING:
     from assemplanner.knowledge.qa.engine import QAEngine
@@ -196,7 +196,7 @@ def feature_matches(eng: "QAEngine", answer: Answer, feature: str, product: Opti
     exact = [h for h in lexical if phrase and phrase.search(h["text"])]
     if exact and len(feature_words(feature)) > 1:
         # "thread tool" is the thread tool, not the thread tightening tool, where a document names it so
-        named = [h for h in exact if _singular(h["text"]) == _singular(feature)]  # "M3 screw" is the "M3 screws" too
+        named = [h for h in exact if singular(h["text"]) == singular(feature)]  # "M3 screw" is the "M3 screws" too
         return named or exact
     if lexical:
         return lexical
@@ -205,10 +205,6 @@ def feature_matches(eng: "QAEngine", answer: Answer, feature: str, product: Opti
         return typed
     anywhere = [h for h in feature_hits(eng, answer, feature, None) if h["how"] != "operation type"]
     return [] if anywhere else typed
-
-
-def _singular(text: str) -> str:
-    return " ".join(w[:-1] if len(w) > 3 and w.endswith("s") and not w.endswith("ss") else w for w in canon(text).split())
 
 
 def _step_text(eng: "QAEngine", answer: Answer, hit: dict[str, Any]) -> str:

@@ -14,7 +14,7 @@ from __future__ import annotations
 import re
 from typing import Iterable, Optional
 
-from assemplanner.knowledge.qa.text import PART_NUMBER, canon
+from assemplanner.knowledge.qa.text import PART_NUMBER, canon, singular
 
 # A sentence ends at ? or !, or at a full stop after a word that is not an abbreviation ("no.", "op.").
 _SENTENCE_END = re.compile(r"(?<=[?!])\s+|(?<!\bno\.)(?<!\bop\.)(?<!\bnr\.)(?<!e\.g\.)(?<!i\.e\.)(?<!approx\.)(?<!\bvs\.)"
@@ -293,10 +293,9 @@ def named_things(text: str, names: Iterable[str]) -> list[str]:
     numbers = list(dict.fromkeys(PART_NUMBER.findall(text)))
     if numbers:
         return numbers
-    words = canon(text).split()  # canonical, as the names are
-    joined = " " + " ".join(words) + " "
-    singular = " " + " ".join(w[:-1] if len(w) > 3 and w.endswith("s") and not w.endswith("ss") else w for w in words) + " "
-    found = [n for n in names if n and len(n) > 3 and (f" {n} " in joined or f" {n} " in singular)]  # "the clock springs"
+    joined = f" {canon(text)} "  # canonical, as the names are
+    plain = f" {singular(text)} "
+    found = [n for n in names if n and len(n) > 3 and (f" {n} " in joined or f" {n} " in plain)]  # "the clock springs"
     # Keep the longest names only: "hex flange bolts" names "bolts" too.
     found = [n for n in found if not any(n != m and f" {n} " in f" {m} " for m in found)]
     return sorted(set(found))

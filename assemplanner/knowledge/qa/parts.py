@@ -91,7 +91,7 @@ def product_parts(eng: "QAEngine", product: ProductRef, answer: Answer, without_
     if left_out:
         answer.text += f" Left out as tooling: {len(left_out)} part number{'s' if len(left_out) != 1 else ''}."
     if skip_steps:
-        answer.text += f" Left out, as asked: step{'s' if len(skip_steps) > 1 else ''} {', '.join(str(i) for i in sorted(skip_steps))}."
+        answer.text += f" Left out, as asked: {_steps_note(list(skip_steps))}."
     elif left_out_name:
         # by name, not number: a part list answer names the numbers it lists and no other
         answer.text += f" Left out, as asked: {join([names.get(pn, 'one part number') for pn in besides])}." if besides else ""
@@ -328,7 +328,7 @@ def product_tools(eng: "QAEngine", product: ProductRef, answer: Answer, left_out
     if besides:
         text += f" Left out, as asked: {join(besides)}."
     elif skip_steps:
-        text += f" Left out, as asked: step{'s' if len(skip_steps) > 1 else ''} {', '.join(str(i) for i in sorted(skip_steps))}."
+        text += f" Left out, as asked: {_steps_note(list(skip_steps))}."
     answer.entities["tools"] = list(tools)
     answer.text = text
     answer.answerable = True

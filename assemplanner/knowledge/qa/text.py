@@ -47,6 +47,11 @@ ABBREVIATIONS = {"hex": "hexagon", "assy": "assembly", "conn": "connector", "ctr
                  "spun": "spin", "laid": "lay", "stuck": "stick", "hung": "hang", "ground": "grind", "struck": "strike"}
 
 
+def singular(text: str) -> str:
+    """The canonical words with a plain plural "s" dropped ("clock springs" -> "clock spring", not "glass" or "bus")."""
+    return " ".join(w[:-1] if len(w) > 3 and w.endswith("s") and not w.endswith("ss") else w for w in canon(text).split())
+
+
 def longest_first(words) -> list[str]:
     """Longest first, ties alphabetical: the order a set of names is tried in, the same in every run (a set's own
     order changes with the interpreter's hash seed)."""
