@@ -210,6 +210,11 @@ def is_count(words: list[str], k: int) -> bool:
     return True
 
 
+def shortened(text: str, width: int = 80) -> str:
+    """A line as a message quotes it: whole up to `width` characters, else cut with "..."."""
+    return text if len(text) <= width else text[:width - 3] + "..."
+
+
 def split_count(text: str) -> tuple[Optional[float], str]:
     """A leading count and the rest of the name: '4 M4 x 12 Torx screws' -> (4, 'M4 x 12 Torx screws').
 

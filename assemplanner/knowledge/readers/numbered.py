@@ -37,7 +37,7 @@ import re
 from assemplanner.errors import InputError
 from assemplanner.knowledge.model import Product, Step
 from assemplanner.knowledge.optypes import classify
-from assemplanner.knowledge.readers.common import (NOTE_LABEL, counts_before_units, numbers_are_codes, parse_part,
+from assemplanner.knowledge.readers.common import (NOTE_LABEL, counts_before_units, numbers_are_codes, parse_part, shortened,
                                                    parse_refs, parse_time, split_parts)
 from assemplanner.knowledge.readers.naming import _MEASURE, _no_product, family_kind, name_from_file, name_line
 from assemplanner.knowledge.readers.prose import _has_words, _parts_and_tools
@@ -214,7 +214,7 @@ def read(text: str, source: str) -> list[Product]:
                 )
             ln, n, body, op = pending[-1]
             if re.match(r"^\d+\.\d+(?:\.\d+)*[.)]?\s+\S", line):
-                shown = line if len(line) <= 60 else line[:57] + "..."
+                shown = shortened(line, 60)
                 current.notes.append(f"line {lineno} is a sub-step, read as part of step {n}: {shown!r}")
                 # Its text joins the step's description (before the step's fields), its fields the step's fields.
                 sub = FIELD.search(line)
@@ -247,7 +247,7 @@ def read(text: str, source: str) -> list[Product]:
                 f"{source}:{lineno}",
             )
         elif _is_note(line):
-            shown = line if len(line) <= 80 else line[:77] + "..."
+            shown = shortened(line)
             current.notes.append(f"line {lineno} above the first step is read as a note, not a step: {shown!r}")
         else:
             raise InputError("expected a numbered step such as '1. Install O-ring: ...'", f"{source}:{lineno}")

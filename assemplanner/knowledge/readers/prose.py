@@ -41,7 +41,7 @@ from typing import Optional
 from assemplanner.errors import InputError
 from assemplanner.knowledge.model import PartUsage, Product, Step
 from assemplanner.knowledge.optypes import classify
-from assemplanner.knowledge.readers.common import NOTE_LABEL, NUMBER_WORDS, _COUNT_WORDS, is_count, number_value, split_count
+from assemplanner.knowledge.readers.common import NOTE_LABEL, _COUNT_WORDS, is_count, number_value, shortened, split_count
 from assemplanner.knowledge.readers.naming import family_kind, name_line
 
 NAME = "prose"
@@ -217,7 +217,7 @@ def read(text: str, source: str) -> list[Product]:
         if _SEPARATOR_LINE.match(line):
             continue
         if NOTE_LABEL.match(line):
-            shown = line if len(line) <= 80 else line[:77] + "..."
+            shown = shortened(line)
             current.notes.append(f"line {lineno} is read as a note, not a step: {shown!r}")
             continue
         # A bulleted list ("- Install ...", "• Install ...") is the same list of steps.

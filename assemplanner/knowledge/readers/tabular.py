@@ -31,12 +31,14 @@ from assemplanner.errors import InputError
 from assemplanner.knowledge.model import Product, Step
 from assemplanner.knowledge.optypes import classify
 from assemplanner.knowledge.readers.common import (
+    NOTE_LABEL,
     counts_before_units,
     normalize_op_code,
     numbers_are_codes,
     parse_part,
     parse_refs,
     parse_time,
+    shortened,
     split_list,
 )
 from assemplanner.knowledge.readers.naming import clean_kind, family_kind, product_key, split_name
@@ -556,7 +558,6 @@ class Namer:
 
     def line(self, text: str, line: Optional[int] = None, location: Optional[str] = None, heading: bool = False,
              note_location: Optional[str] = None) -> None:
-        from assemplanner.knowledge.readers.common import NOTE_LABEL
         from assemplanner.knowledge.readers.naming import name_line
 
         if not text.strip():
@@ -567,8 +568,7 @@ class Namer:
             self._unread_id(text, line, location)
             named = (self.strong is not None and not self.used) or self.weak is not None
             if self.keep_notes and named:
-                shown = " ".join(text.split())
-                shown = shown if len(shown) <= 80 else shown[:77] + "..."
+                shown = shortened(" ".join(text.split()))
                 where = note_location or location or (f"line {line}" if line else "")
                 self.pending_notes.append(f"cell {where} above the first step is read as a note, not a step: {shown!r}")
             if self.weak is not None and not self.weak_opens and not (self.keep_notes and NOTE_LABEL.match(text.strip())):
