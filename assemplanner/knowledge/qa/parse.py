@@ -370,7 +370,45 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     if parsed.intent == "step" and (asked := _asks_other_noun(low)) and not any(asked in k.split() for k in catalog.kinds):
         parsed.intent = "unsupported"  # "which station does step 2 run on": not a question about the step itself
         parsed.feature = asked
+    if parsed.intent == "unknown" and not (parsed.product or parsed.unknown_product) and _asks_where_used(low, ql, catalog):
+        parsed.intent = "products_requiring"  # the engine takes the one part or tool the question names
+        parsed.notes.append("read as: which products use the part or tool the question names")
     return parsed
+
+
+# Where a part or tool is used, in the words the grammar has no entry for: "where-used for p9103", "P6061 goes
+# into which assys", "which of our movements need the oiler", "hex key products", "what is the thread tape used on"
+_WHERE_USED = re.compile(
+    r"\bwhere[- ]?used\b|\bwhere\s+(?:all|else)\b|\bused\s+where\b|\bwhere\b.*\b(?:used|needed|required|consumed|fitted|goes|go)\b"
+    r"|\b(?:used|needed|required|fitted)\s+(?:on|in|for)\s*$|\bgo(?:es)?\s+into\s*$|\bproducts?\s*$"
+    r"|\bproducts?\s+(?:containing|that\s+contains?)\b")
+_WHICH_NOUN = re.compile(r"\b(?:which|what)\s+(?:of\s+(?:our|the|these|those)\s+|of\s+)?(?:[a-z-]+\s+)?(product's|products?|ones|[a-z-]{3,}s)\b")
+_NOT_PRODUCTS = frozenset({"steps", "ops", "operations", "stages", "tasks", "jobs", "tools", "parts", "components", "times",
+                           "seconds", "minutes", "things", "items", "numbers", "pieces", "bits", "materials", "consumables",
+                           "fixtures", "sizes", "values", "settings", "does", "goes", "is", "was", "this", "has", "gets"})
+_NOT_WHERE_USED = re.compile(r"\bhow\s+(?:many|much|long|often)\b|\bwhen\b|\b(?:step|op|operation|stage)\s*(?:number|no\.?|#|\d|$)"
+                             r"|\bwhat\s+(?:is|are)\s+(?:it|they|this|that)\b|\btime\b|\bseconds?\b")
+
+
+def _asks_where_used(low: str, message: str, catalog: Catalog) -> bool:
+    """Whether a question the grammar did not read asks which products use the part or tool it (or the message
+    around it: "where is the O-ring tool needed - which product?") names."""
+    if _NOT_WHERE_USED.search(low) or not (focus.named_things(low, catalog.names or ())
+                                           or focus.named_things(message, catalog.names or ())):
+        return False
+    if _WHERE_USED.search(low):
+        return True
+    for m in _WHICH_NOUN.finditer(low):
+        noun = m.group(1)
+        if noun in _NOT_PRODUCTS:
+            continue
+        kind_word = any(noun.rstrip("s") in k.split() for k in catalog.kinds)
+        # a product family the knowledge base has no word for, or any plural doing the using ("which of our
+        # movements need the oiler")
+        if (kind_word or noun in ("product's", "product", "products", "ones") or noun.rstrip("s") not in catalog.vocabulary()
+                or re.match(rf"\s+(?:{_VERBS}|call\s+for|take|list)\b", low[m.end():])):
+            return True
+    return False
 
 
 def _asks_other_attribute(low: str) -> Optional[str]:
@@ -529,23 +567,32 @@ def _find_product(low: str, catalog: Catalog, parsed: Parsed) -> None:
     # "The hinge" names the cabinet hinge the same way. A kind word followed by a word that is not
     # grammar ("the hinge cup") names a part, not the product.
     kinds = longest_first(catalog.kinds - _GENERIC_KINDS)
+    # "the rotor hub" for the centrifuge rotor hub, "the window frame" for the display window frame: a run of two
+    # or more of the kind's words, before its single words (whose neighbour may make them a part's name)
+    runs = longest_first({" ".join(k.split()[i:j]) for k in kinds for i in range(len(k.split()))
+                          for j in range(i + 2, len(k.split()) + 1)} - set(kinds))
     families = longest_first({w for k in kinds for w in k.split() if len(w) >= 4} - _GENERIC_KINDS - set(kinds))
-    for kind, whole in [(k, True) for k in kinds] + [(f, False) for f in families]:
+    for kind, whole in [(k, True) for k in kinds] + [(r, False) for r in runs] + [(f, False) for f in families]:
         if re.search(rf"\b(?:which|what)\s+{re.escape(kind)}\s+(?:steps?|ops?|operations?|tasks?|stages?|tools?|parts?|components?)\b", low):
-            owners = [pid for pid, k in catalog.products.items() if k and (k.lower() == kind if whole else kind in k.lower().split())]
+            owners = _kind_owners(catalog, kind, whole)
             if len(owners) == 1:
                 parsed.product, parsed.product_words = owners[0], kind
                 parsed.notes.append(f"the product is read from its kind (\"{kind}\": only {owners[0]} is one)")
                 return
         mentions = re.finditer(rf"(?<![\w-])(?<!which )(?<!what )(?<!any )(?<!every )(?<!each )(?<!all )(?<!no ){re.escape(kind)}(?![\w-])", low)
         if any(not catalog.names_part(kind, low[m.end():]) and not catalog.names_part_before(kind, low[:m.start()]) for m in mentions):
-            owners = [pid for pid, k in catalog.products.items()
-                      if k and (k.lower() == kind if whole else kind in k.lower().split())]
+            owners = _kind_owners(catalog, kind, whole)
             if len(owners) == 1:
                 parsed.product = owners[0]
                 parsed.product_words = kind
                 parsed.notes.append(f"the product is read from its kind (\"{kind}\": only {owners[0]} is one)")
             return
+
+
+def _kind_owners(catalog: Catalog, words: str, whole: bool) -> list[str]:
+    """The products whose kind is these words (whole) or holds them as a run of its words."""
+    return [pid for pid, k in catalog.products.items()
+            if k and (k.lower() == words if whole else f" {words} " in f" {k.lower()} ")]
 
 
 _GENERIC_KINDS = {"product", "assembly", "unit", "part", "module", "system", "item", "component"}
