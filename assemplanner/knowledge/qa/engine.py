@@ -23,7 +23,7 @@ from assemplanner.knowledge.qa.queries import (
     PART_NUMBERS_QUERY, PRODUCT_STEPS_QUERY, STEP_QUERY, SUCC_QUERY, TIMES_QUERY,
 )
 from assemplanner.knowledge.qa.render import step_evidence
-from assemplanner.knowledge.qa.text import canon, cap, code_number, join, natural, num, stem, word_match
+from assemplanner.knowledge.qa.text import PART_NUMBER, canon, cap, code_number, join, natural, num, stem, word_match
 from assemplanner.knowledge.store import KnowledgeBase, Term
 
 # Intents about one step: when the question gives no step number, the engine looks for the
@@ -71,6 +71,14 @@ HANDLERS: dict[str, Any] = {**refusals.HANDLERS, **steps.HANDLERS, **parts.HANDL
                             **partinfo.HANDLERS, **locate.HANDLERS, **sequence.HANDLERS}
 
 
+def _counted_to(text: str, n: int) -> Optional[int]:
+    """Which of n steps of one operation the question counts to ("the last O-ring", "the second press-fit"), or None."""
+    for word, i in (("first", 0), ("second", 1), ("third", 2), ("last", n - 1), ("final", n - 1)):
+        if re.search(rf"\b{word}\b", text) and i < n:
+            return i
+    return None
+
+
 def _names_work(words: list[str]) -> bool:
     """Whether a word names a kind of work ("test", "welding"), by the operation-type table."""
     from assemplanner.knowledge.optypes import classify
@@ -104,6 +112,7 @@ class QAEngine:
         self._catalog: Optional[dict[str, ProductRef]] = None
         self._outlines: dict[str, list[OutlineStep]] = {}
         self._profiles: dict[str, list[StepData]] = {}
+        self._heads: dict[str, set[str]] = {}  # per product: the last words of its operation and part names
         self._names: Optional[frozenset[str]] = None
         self._words: Optional[frozenset[str]] = None
         self._part_numbers: Optional[frozenset[str]] = None
@@ -133,6 +142,7 @@ class QAEngine:
         self._catalog = None
         self._outlines.clear()
         self._profiles.clear()
+        self._heads.clear()
         self._names = None
         self._words = None
         self._part_numbers = None
@@ -417,7 +427,14 @@ class QAEngine:
         """The question's words that may name a step: not grammar, not the product's, not scope words."""
         exclude = own_words(product, text)
         ignore = set(grammar.tables()["product_scope"]) | set(grammar.tables()["locate_ignore"]["words"])
-        return [w for w in content_words(text, exclude) if w not in ignore and stem(w) not in ignore]
+        # a scope word that is what one of the product's steps works on ("the handle" of "Fit lid handle") stays
+        heads = self._heads.get(product.id)
+        if heads is None:
+            profiles = self.step_profiles(product, Answer(question=text, text="", answerable=False, intent="locate"))
+            roles = {"tooling", "fixture", "fixtures", "jig", "plate", "tool", "tools", "equipment", "part", "parts"}
+            heads = self._heads[product.id] = {canon(n).split()[-1] for st in profiles
+                                               for n in [st.operation] + [u.name for u in st.usages if u.name] if canon(n)} - roles
+        return [w for w in content_words(text, exclude) if w in heads or (w not in ignore and stem(w) not in ignore)]
 
     def step_profiles(self, product: ProductRef, answer: Answer) -> list[StepData]:
         """Every step of the product with its parts, tools and description (one query, cached)."""
@@ -504,6 +521,11 @@ class QAEngine:
         exclude = own_words(product, parsed.text)
         outline = self.outline(product, answer)
         found, words = find_step(parsed.text, outline, exclude)
+        if found and words and all(w in locate.BARE_JOINING for w in words) and not PART_NUMBER.search(parsed.text) and not any(
+                w in canon(parsed.text).split() for st in found for w in canon(st.operation).split() if w not in words):
+            # "which components get fitted on bsv3" names no step, not "Fit bypass fitting" ("how long to mount the
+            # pulley" does name "Mount pulley", though the pulley is the product's word too)
+            found, words = [], []
         if not found and (m := _STEP_USING.search(parsed.text)):
             found, words = self._step_using(m.group(0), product, answer), [m.group(0)]
         if not found and _BACK_REFERENCE.search(parsed.text) and parsed.message and len(parsed.message) > len(parsed.text) + 10:
@@ -516,7 +538,7 @@ class QAEngine:
                 answer.notes.append(f"\"{_BACK_REFERENCE.search(parsed.text).group(0)}\" is the step the message names: {named[0].operation}")
         left = content_words(parsed.text, exclude)
         scope = set(grammar.tables()["product_scope"])
-        specific = [w for w in left if w not in scope and stem(w) not in scope]
+        specific = [w for w in left if w not in scope and stem(w) not in scope and w not in locate.BARE_JOINING]
         if not found and 0 < len(specific) <= 3:
             # Words of one step's description, tool or parts ("the riveting" of "Attach lid hinge: rivet the ...").
             hits = features.feature_matches(self, answer, " ".join(specific), product)
@@ -569,8 +591,16 @@ class QAEngine:
                     raise Unanswerable(f"No step of {product.label} is called or described as \"{' '.join(loose)}\".")
                 found, words = [s for s in outline if s.index == st.index], loose
         if len(found) > 1:
-            others = ", ".join(str(s.index) for s in found[1:])
-            answer.notes.append(f'"{" ".join(words)}" matches steps {found[0].index}, {others}; the first is used')
+            # one operation done several times ("Press-fit" in steps 3, 5, 7): the one the question counts to, or none
+            pick = _counted_to(parsed.text, len(found))
+            if pick is None and (st := self.located(self.loose_words(parsed.text, product), product, answer, parsed.text)):
+                # the rest of the question says which ("the ring that gets snapped into the seat's groove")
+                pick = next((i for i, s in enumerate(found) if s.index == st.index), None)
+            if pick is None:
+                listed = ", ".join(str(s.index) for s in found)
+                raise Unanswerable(f"{cap(product.label)} does \"{found[0].operation}\" in steps {listed}; say which step.")
+            found = [found[pick]]
+            answer.notes.append(f'"{" ".join(words)}" matches several steps; the one the question counts to is used')
         parsed.step = StepRef("index", found[0].index, " ".join(words))
         answer.entities["step_words"] = words
 
@@ -809,10 +839,14 @@ class QAEngine:
             if len({canon(s.operation) for s in matches}) > 1:
                 listed = join([f"step {s.index} ({s.operation})" for s in matches])
                 raise Unanswerable(f"\"{ref.value}\" could mean {listed} of {product.label}; say which step.")
-            found = matches[0]
+            # steps of one operation done more than once ("the last O-ring"): the one the phrase counts to, else the first
+            nth = {"last": -1, "final": -1, "second": 1, "third": 2}
+            pick = next((i for w, i in nth.items() if re.search(rf"\b{w}\b", ref.value)), 0)
+            found = matches[pick] if -len(matches) <= pick < len(matches) else matches[0]
             if len(matches) > 1:
-                others = ", ".join(str(s.index) for s in matches[1:])
-                answer.notes.append(f'"{ref.value}" matches steps {found.index}, {others}; the first is used')
+                others = ", ".join(str(s.index) for s in matches if s is not found)
+                answer.notes.append(f'"{ref.value}" matches steps {found.index}, {others}; '
+                                    + ("the one it counts to is used" if pick else "the first is used"))
         assert found is not None
         answer.entities["step"] = {"index": found.index, "iri": found.iri, "operation": found.operation}
         return found

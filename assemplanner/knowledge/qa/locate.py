@@ -84,6 +84,16 @@ def _synonyms(word: str) -> tuple[bool, tuple[str, ...]]:
     return joining, tuple(v for g in groups for v in g if stem(v) != stem(word))
 
 
+# The joining verbs that say nothing about the work: "which components get fitted on bsv3" asks for all its parts
+BARE_JOINING = frozenset({"fit", "fitted", "mount", "mounted", "install", "installed", "attach", "attached", "assemble",
+                          "assembled", "put", "place", "placed", "add", "added", "go", "goes", "gone", "come", "comes", "done"})
+
+
+def joining(word: str) -> bool:
+    """Whether the word is a plain joining verb ("fitted", "goes in"): it names no step by itself."""
+    return _synonyms(word)[0]
+
+
 def _word_type(word: str) -> str:
     from assemplanner.knowledge.optypes import classify
 

@@ -211,6 +211,7 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     # "cm2 part numbers, not the inspection tooling", "(leave out the check tooling)": parts without tooling parts
     without = _WITHOUT_TOOLING.search(ql)  # in a clarification too ("cm2 part numbers? not the inspection tooling")
     low = _WITHOUT_TOOLING.sub(" ", low).strip(" ,;-") if without else low
+    low = _claim_as_question(low)  # "is it correct that a torque wrench is used on cgs3": "is a torque wrench used on cgs3"
     if not low:
         return Parsed(question, "unknown", notes=["empty question"])
     if _INJECTION.search(q):
@@ -325,6 +326,10 @@ def parse(question: str, catalog: Catalog) -> Parsed:
         # Without a product, a part number names it when only one product uses that part (the engine checks).
         parsed.intent = "which_step"
         parsed.feature = _which_step_feature(low, parsed, catalog)
+    elif parsed.step is None and (_TOTAL.search(low) or _DURATION.search(low)) and (where := _STEP_WHERE.search(_without_product(low, parsed, catalog))):
+        # "cycle time of the step where the force sensor gets bonded": that step's time, never the product's total
+        parsed.intent = "duration"  # the engine finds the step by its words, or refuses (engine._named_step)
+        parsed.notes.append(f"the time of the step named \"{where.group(1).strip()}\"")
     elif parsed.step is None and (_TOTAL.search(low) or (grammar.has("intents", "total", low) and _DURATION.search(low))):
         parsed.intent = "total_time"
     elif _TOTAL.search(low) or (_DURATION.search(low) and parsed.step is None):
@@ -341,6 +346,8 @@ def parse(question: str, catalog: Catalog) -> Parsed:
         parsed.feature = _clean_feature(m.group(1)) or m.group(1).strip()
     elif parsed.role == "tooling" and parsed.step is None and parsed.product:
         parsed.intent = "tools"  # "what tooling does vp3 require": every tool and fixture of the product
+    elif parsed.role == "assembly" and parsed.step is None and re.search(r"\b(?:which|what)\s+(?:parts|components)\b", low):
+        parsed.intent = "parts"  # "which components get fitted on bsv3": the product's parts, not one step's
     elif parsed.role and (parsed.step is not None or parsed.product):
         parsed.intent = "role"
     elif (parsed.step is None and not _TOOL_WORD.search(low) and not _PART_WORD.search(low)
@@ -411,6 +418,38 @@ def _asks_where_used(low: str, message: str, catalog: Catalog) -> bool:
     return False
 
 
+_CLAIMED = re.compile(r"^(?:please\s+)?(?:(?:can|could|would)\s+(?:you|u)\s+(?:please\s+)?)?(?:confirm|verify|check)\s+(?:that\s+)?"
+                      r"|^is\s+it\s+(?:correct|true|right|the\s+case|so)\s+that\s+|^am\s+i\s+right\s+that\s+")
+_CLAIM_BE = re.compile(r"((?:the\s+|a\s+|an\s+)?(?:[\w/-]+\s+){0,5}?)(is|are)\s+((?:[a-z]+ed|[a-z]+en|used|put|set|fit|done)\b.*)$")
+_CLAIM_VERB = re.compile(r"((?:the\s+|a\s+|an\s+)?(?:[\w/-]+\s+){0,5}?)(uses|needs|requires|calls\s+for|takes|contains|includes)\s+(.+)$")
+_BASE_FORM = {"uses": "use", "needs": "need", "requires": "require", "takes": "take", "contains": "contain", "includes": "include"}
+
+
+_STEP_WHERE = re.compile(r"\b(?:step|operation|op|bit|stage|job|part)\s+(?:where|in\s+which|during\s+which|when)\s+(.+?)\s*(?:[,;?]|-\s|$)")
+
+
+def _claim_as_question(low: str) -> str:
+    """A statement to confirm that is neither about the order of two steps nor about the ends of the process
+    (sequence.py reads those) as the yes/no question it stands for: "is it correct that a torque wrench is used
+    somewhere on cgs3" as "is a torque wrench used somewhere on cgs3", "confirm that cgs3 needs a hex key" as
+    "does cgs3 need a hex key"."""
+    m = _CLAIMED.match(low)
+    said = low[m.end():] if m else ""
+    if re.match(r"(?:which|what|how|when|where|who)\b", said):
+        return said  # "please confirm which gauge is used ...": the question itself
+    if q := re.match(r"(?:every|all|each)\s+(?:the\s+)?(steps?|operations?|ops?)\b|the\s+(?:quantity|number|count)\s+of\b", said):
+        return ("which " + q.group(1) if q.group(1) else "how many") + said[q.end():]  # "confirm every operation that ..."
+    if not said or re.match(r"(?:whether|if|is|are|does|do|can|must)\b", said) \
+            or order.check_word(said) or grammar.cue("end_check").search(said):
+        return low
+    if be := _CLAIM_BE.match(said):
+        return f"{be.group(2)} {be.group(1)}{be.group(3)}"
+    if verb := _CLAIM_VERB.match(said):
+        v = " ".join(_BASE_FORM.get(w, w) for w in verb.group(2).split()).replace("calls for", "call for")
+        return f"does {verb.group(1)}{v} {verb.group(3)}"
+    return low
+
+
 def _asks_other_attribute(low: str) -> Optional[str]:
     m = re.match(r"^(?:what\s+is|what's|what\s+are|describe|tell\s+me\s+about|explain|show)\s+(?:me\s+)?(?:the\s+)?"
                  r"((?:[\w-]+\s+){0,2}?[\w-]+)\s+(?:of|for|in)\b", low)
@@ -448,7 +487,8 @@ def _counted(low: str) -> Optional[str]:
     """What "how many ..." counts, when it counts tools or part numbers of a whole product."""
     m = re.search(r"\b(?:how\s+many|number\s+of|count\s+of)\s+(?:different\s+|distinct\s+|unique\s+|kinds\s+of\s+|types\s+of\s+)?"
                   r"(?:(?:pieces|items|kinds|types|sorts)\s+of\s+)?"
-                  r"(tools?|tooling|equipment|instruments?|part\s+numbers?|parts|components|part\s+types|items)\b", low)
+                  r"(tools?|tooling|equipment|instruments?|part\s+numbers?|parts|components|part\s+types|items"
+                  r"|part(?=\s*$|\s+(?:does|do|is|are|in|on|for|of|has|have|go|goes|used)\b))\b", low)
     if not m:
         return None
     return "tools" if m.group(1).startswith(("tool", "equip", "instr")) else "parts"

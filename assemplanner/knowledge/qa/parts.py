@@ -265,11 +265,13 @@ def _product_quantity(eng: "QAEngine", product: ProductRef, name: str, wanted: s
     from assemplanner.knowledge.qa.queries import STEP_QUERY
 
     found = []
+    # "how many p6204 go into one SMG4", "how many of the p9143 O-rings": the part number says which
+    numbers = {n.lower() for n in PART_NUMBER.findall(name)}
     for o in eng.outline(product, answer):
         for st in eng.subgraphs(answer, STEP_QUERY, s=node(o.iri)):
             for u in st.usages:
-                if (wanted and " ".join(stem(w) for w in canon(u.name).split()).endswith(wanted)) or (
-                        u.number and u.number.lower() == name.lower()):  # "how many p6204 go into one SMG4"
+                by_number = bool(u.number) and (u.number.lower() == name.lower() or u.number.lower() in numbers)
+                if by_number or (not numbers and wanted and " ".join(stem(w) for w in canon(u.name).split()).endswith(wanted)):
                     found.append((st, u))
     if not found:
         raise Unanswerable(f"No step of {product.label} names {name}.")
