@@ -154,7 +154,9 @@ def _by_name(name: str, table: tuple[OpType, ...]) -> tuple[Optional[OpType], bo
         last = next((e for e in table if words[-1] in e.nouns), None)
         if last is not None:
             return last, False
-    verb = _leading(name, table)
+    # A lone word may be a noun as well as a verb ("wire", "plug", "drive"): only a word that
+    # leads a longer name is read as its verb; a lone word goes by the patterns alone.
+    verb = _leading(name, table) if len(words) > 1 else None
     if verb is None:
         # no verb first ("High-pressure air blow", "Carrier tape break-off"): any pattern says it
         matched = next((e for e in table if any(p.search(name) for p in e.patterns)), None)
