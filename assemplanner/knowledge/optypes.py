@@ -188,15 +188,15 @@ def _method(description: str, table: tuple[OpType, ...]) -> Optional[OpType]:
     return table[min(found)[2]] if found else None
 
 
-def _classify(text: str, description: str, table: tuple[OpType, ...]) -> Optional[str]:
-    entry, generic = _by_name(text, table)
-    if entry is None:
-        return None
-    if generic:
-        method = _method(description, table)
-        if method is not None:
-            return method.type
-    return entry.type
+def _by_description(description: str, table: tuple[OpType, ...]) -> Optional[OpType]:
+    """For a name that says nothing: the first clause's verb that names work, else a pattern of a
+    kind of work anywhere ("Balance rotor: ... on the balancing machine"), but not the generic
+    type's ("deburr both mounting holes" mounts nothing)."""
+    for clause in _CLAUSES.split(description):
+        e = _leading(clause, table)
+        if e is not None:
+            return (_method(description, table) or e) if e.generic else e
+    return next((e for e in table if not e.generic and any(p.search(description) for p in e.patterns)), None)
 
 
 def classify(operation: str, description: str = "", extra: Optional[str] = None) -> str:
@@ -206,14 +206,16 @@ def classify(operation: str, description: str = "", extra: Optional[str] = None)
         if e.user and any(p.search(operation) for p in e.patterns):
             return e.type
     own = tuple(e for e in table if not e.user)
-    found = _classify(operation, description, own)
-    if found is None and description.strip():
-        # The name says nothing about the work ("Balance rotor"): the description does.
-        for e in table:
-            if e.user and any(p.search(description) for p in e.patterns):
-                return e.type
-        found = _classify(description, description, own)
-    return found or "other"
+    entry, generic = _by_name(operation, own)
+    if entry is not None:
+        method = _method(description, own) if generic else None
+        return (method or entry).type
+    # The name says nothing about the work ("Prepare housing"): the description does.
+    for e in table:
+        if e.user and any(p.search(description) for p in e.patterns):
+            return e.type
+    found = _by_description(description, own)
+    return found.type if found is not None else "other"
 
 
 def label(op_type: str) -> str:
