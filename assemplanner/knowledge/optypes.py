@@ -9,12 +9,15 @@ A step is classified by what its operation name says, in this order:
 
 1. the name's last word, when it names the work ("Leak test", "Laser marking");
 2. the name's leading verb ("Clamp valve body", "Press bushing"), unless it only says that a
-   part goes in ("Install", "Fit", "Mount", ...: the generic type);
-3. a pattern anywhere in the name ("Install O-ring", "Install lock nut");
+   part goes in ("Install", "Fit", "Mount", ...: the generic type), or the part it names says
+   the work better ("Press in O-rings");
+3. after a generic verb, the part the name names, by its head word ("Install lock nut", but not
+   "Fit grease nipple"); a name without a verb first, by a pattern anywhere ("High-pressure air blow");
 4. for a name that only says a part goes in: the joining method its description states, by the
    leading verb of one of its clauses or a phrase ("... and drive in the two screws",
-   "... until it clicks"), else the generic type;
-5. for a name that says nothing about the work: its description, read the same way; else "other".
+   "... until it clicks", "... in the body fixture"), else the generic type;
+5. for a name that says nothing about the work: its description's first clause whose verb names
+   work, else a pattern of a kind of work anywhere in it; else "other".
 
 A word deep in a description never overrides a name that names the work: "Clamp valve body:
 ... then blow out the chips" is fixturing, not an air blow.
@@ -93,16 +96,19 @@ def load_entries(extra: Optional[str] = None) -> tuple[OpType, ...]:
     return tuple(entries)
 
 
-def load_table(extra: Optional[str] = None) -> tuple[tuple[str, str, tuple[re.Pattern[str], ...]], ...]:
-    """(type, label, patterns) in match order; `extra` is the path of a user table tried first."""
-    return tuple((e.type, e.label, e.patterns) for e in load_entries(extra))
-
-
 _WORD = re.compile(r"[a-z]+(?:-[a-z]+)*")
 # "Pre-tighten", "post-snap check", "re-check": the prefix says when, the verb says what.
 _PREFIX = re.compile(r"^(?:pre|post|re)-")
-# Clauses of a description: "Put the cover on, then drive in the screws; check it."
-_CLAUSES = re.compile(r"[,;:.]\s*(?:and\s+|then\s+)?|\s+(?:and|then)\s+", re.IGNORECASE)
+_CLAUSE_END = re.compile(r"[,;:.]\s*(?:and\s+|then\s+)?|\s+(?:and|then)\s+", re.IGNORECASE)
+
+
+def _clauses(text: str):
+    """(where, clause) of a description: "Put the cover on, | then drive in the screws; | check it."."""
+    at = 0
+    for m in _CLAUSE_END.finditer(text):
+        yield at, text[at:m.start()]
+        at = m.end()
+    yield at, text[at:]
 
 
 def _leading(text: str, table: tuple[OpType, ...]) -> Optional[OpType]:
@@ -120,7 +126,7 @@ def _leading(text: str, table: tuple[OpType, ...]) -> Optional[OpType]:
 
 # Words after which a name goes on to say where or with what: "Install O-ring on the stem".
 _PREPOSITIONS = {"on", "onto", "in", "into", "to", "over", "with", "at", "for", "from", "through", "under", "behind",
-                 "between", "inside", "against", "around", "across", "along", "below", "above", "onto", "by", "using"}
+                 "between", "inside", "against", "around", "across", "along", "below", "above", "by", "using"}
 
 
 def _heads(name: str) -> list[tuple[int, int]]:
@@ -173,10 +179,7 @@ def _by_name(name: str, table: tuple[OpType, ...]) -> tuple[Optional[OpType], bo
 def _method(description: str, table: tuple[OpType, ...]) -> Optional[OpType]:
     """The joining method a description states first: a phrase, or a clause's leading verb."""
     found: list[tuple[int, int, int]] = []  # (where, phrases before verbs, table order)
-    start = 0
-    for clause in _CLAUSES.split(description):
-        at = description.find(clause, start)
-        start = max(start, at)
+    for at, clause in _clauses(description):
         e = _leading(clause, table)
         if e is not None and e.method:
             found.append((at, 1, table.index(e)))
@@ -192,7 +195,7 @@ def _by_description(description: str, table: tuple[OpType, ...]) -> Optional[OpT
     """For a name that says nothing: the first clause's verb that names work, else a pattern of a
     kind of work anywhere ("Balance rotor: ... on the balancing machine"), but not the generic
     type's ("deburr both mounting holes" mounts nothing)."""
-    for clause in _CLAUSES.split(description):
+    for _at, clause in _clauses(description):
         e = _leading(clause, table)
         if e is not None:
             return (_method(description, table) or e) if e.generic else e
