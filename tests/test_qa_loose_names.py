@@ -5,7 +5,11 @@ on documents the test writes (qa/parse.py `_find_product`, `_asks_where_used`):
   where the same words also make a part's name ("rotor hub body");
 - "where-used for p9603", "hex key products", "P9603 GOES INTO WHICH ASSYS", "which of our units need the
   torque driver": the products that use the one part or tool named; a question that also asks how many or
-  when is not read that way.
+  when is not read that way;
+- claims to confirm ("is it correct that ...", "please confirm which ...") read as the question they stand for;
+- "the cycle time of the step where ..." is that step's time or a refusal, never the product's total;
+- a bare joining verb ("which components get fitted") names no step; an operation done twice is the one the
+  question counts to ("the last O-ring"), else refused.
 """
 
 from __future__ import annotations
@@ -36,6 +40,17 @@ _HUB = """# Assembly routing — centrifuge rotor hub RH3
 """
 
 
+_VALVE = """# Assembly routing — ball valve VB2
+
+| Step | Operation | Description | Tool | Parts | Time | After |
+|---|---|---|---|---|---|---|
+| 1 | Load body | Put the valve body in the nest. | valve nest | 1 valve body p9621 (base) | 10 s | |
+| 2 | Fit O-ring | Roll the small O-ring onto the stem. | cone A | 1 small O-ring p9622 | 20 s | 1 |
+| 3 | Fit O-ring | Roll the large O-ring onto the cap. | cone B | 1 large O-ring p9623 | 25 s | 2 |
+| 4 | Leak test | Pressurise and check for leaks. | leak tester | | 60 s | 3 |
+"""
+
+
 @pytest.fixture(scope="module")
 def engine(tmp_path_factory):
     folder = tmp_path_factory.mktemp("loose_names")
@@ -43,6 +58,7 @@ def engine(tmp_path_factory):
     docs.mkdir()
     (docs / "wf3.md").write_text(_FRAME, encoding="utf-8")
     (docs / "rh3.md").write_text(_HUB, encoding="utf-8")
+    (docs / "vb2.md").write_text(_VALVE, encoding="utf-8")
     with LocalKnowledgeBase(folder / "kb", write=True) as kb:
         results = ingest_paths(kb, [docs])
     assert all(r.status == "added" for r in results), [r.error for r in results]
@@ -63,6 +79,16 @@ def engine(tmp_path_factory):
     ("Which of our units need the torque driver?", ["WF3 (step 3)", "RH3 (step 3)"], []),
     ("What is the PU adhesive used on?", ["WF3 (step 2)"], ["RH3"]),
     ("Where is the arbor press needed - which product?", ["RH3 (step 2)"], ["WF3"]),
+    # claims to confirm
+    ("Is it correct that a torque driver is used somewhere on WF3?", ["Yes"], []),
+    ("Is it correct that a hex key is used on WF3?", ["No"], []),
+    ("Please confirm which tool is used on RH3 when the bearing is pressed into the hub.", ["arbor press"], ["torque driver"]),
+    ("Is it correct that RH3 is finished off with tightening the set screw?", ["Yes", "last step"], []),
+    # a step's time by its description, never the total
+    ("Cycle time of the step where the bearing gets pressed on RH3?", ["45 s"], ["total"]),
+    # a bare joining verb names no step; one operation done twice
+    ("Which components get fitted on RH3?", ["p9611", "p9612", "p9614"], []),
+    ("What tool is used for the last O-ring fitting on VB2?", ["cone B"], ["cone A"]),
 ])
 def test_loose_names(engine, question, must, must_not):
     a = engine.ask(question)
@@ -80,3 +106,12 @@ def test_loose_names(engine, question, must, must_not):
 def test_not_read_as_where_used(engine, question):
     a = engine.ask(question)
     assert a.intent != "products_requiring", (question, a.text)
+
+
+@pytest.mark.parametrize("question,must", [
+    ("Cycle time of the step where the lid gets painted on RH3?", "painted"),  # no such step: refused, not the total
+    ("What tool is used for the O-ring fitting on VB2?", "say which step"),  # steps 2 and 3 alike
+])
+def test_refused_not_guessed(engine, question, must):
+    a = engine.ask(question)
+    assert not a.answerable and must in a.text, (question, a.text)

@@ -521,7 +521,7 @@ class QAEngine:
         exclude = own_words(product, parsed.text)
         outline = self.outline(product, answer)
         found, words = find_step(parsed.text, outline, exclude)
-        if found and words and all(w in locate.BARE_JOINING for w in words) and not PART_NUMBER.search(parsed.text) and not any(
+        if found and one_operation(found) and words and all(w in locate.BARE_JOINING for w in words) and not PART_NUMBER.search(parsed.text) and not any(
                 w in canon(parsed.text).split() for st in found for w in canon(st.operation).split() if w not in words):
             # "which components get fitted on bsv3" names no step, not "Fit bypass fitting" ("how long to mount the
             # pulley" does name "Mount pulley", though the pulley is the product's word too)
@@ -593,9 +593,8 @@ class QAEngine:
         if len(found) > 1:
             # one operation done several times ("Press-fit" in steps 3, 5, 7): the one the question counts to, or none
             pick = _counted_to(parsed.text, len(found))
-            if pick is None and (st := self.located(self.loose_words(parsed.text, product), product, answer, parsed.text)):
-                # the rest of the question says which ("the ring that gets snapped into the seat's groove")
-                pick = next((i for i, s in enumerate(found) if s.index == st.index), None)
+            if pick is None:
+                pick = self._told_apart(found, parsed, product, answer)
             if pick is None:
                 listed = ", ".join(str(s.index) for s in found)
                 raise Unanswerable(f"{cap(product.label)} does \"{found[0].operation}\" in steps {listed}; say which step.")
@@ -603,6 +602,12 @@ class QAEngine:
             answer.notes.append(f'"{" ".join(words)}" matches several steps; the one the question counts to is used')
         parsed.step = StepRef("index", found[0].index, " ".join(words))
         answer.entities["step_words"] = words
+
+    def _told_apart(self, steps: list[OutlineStep], parsed: Parsed, product: ProductRef, answer: Answer) -> Optional[int]:
+        """Which of several steps of one operation the rest of the question describes ("the large O-ring"), or None."""
+        profiles = {st.index: st for st in self.step_profiles(product, answer)}
+        st = locate.told_apart(self.loose_words(parsed.text, product), [profiles[s.index] for s in steps if s.index in profiles], parsed.text)
+        return next((i for i, s in enumerate(steps) if st is not None and s.index == st.index), None)
 
     def _filler(self, words: list[str], text: str, product: ProductRef, answer: Answer) -> bool:
         """Whether the words are context, not a step: none is in the product's vocabulary, none names work
@@ -839,14 +844,18 @@ class QAEngine:
             if len({canon(s.operation) for s in matches}) > 1:
                 listed = join([f"step {s.index} ({s.operation})" for s in matches])
                 raise Unanswerable(f"\"{ref.value}\" could mean {listed} of {product.label}; say which step.")
-            # steps of one operation done more than once ("the last O-ring"): the one the phrase counts to, else the first
-            nth = {"last": -1, "final": -1, "second": 1, "third": 2}
-            pick = next((i for w, i in nth.items() if re.search(rf"\b{w}\b", ref.value)), 0)
-            found = matches[pick] if -len(matches) <= pick < len(matches) else matches[0]
+            # one operation done more than once ("the last O-ring"): the one the phrase counts to or the question
+            # describes, else refused
+            found = matches[0]
             if len(matches) > 1:
-                others = ", ".join(str(s.index) for s in matches if s is not found)
-                answer.notes.append(f'"{ref.value}" matches steps {found.index}, {others}; '
-                                    + ("the one it counts to is used" if pick else "the first is used"))
+                pick = _counted_to(ref.value, len(matches))
+                if pick is None:
+                    pick = self._told_apart(matches, parsed, product, answer)
+                if pick is None:
+                    listed = ", ".join(str(s.index) for s in matches)
+                    raise Unanswerable(f"{cap(product.label)} does \"{found.operation}\" in steps {listed}; say which step.")
+                found = matches[pick]
+                answer.notes.append(f'"{ref.value}" matches several steps; the one the question counts to or describes is used')
         assert found is not None
         answer.entities["step"] = {"index": found.index, "iri": found.iri, "operation": found.operation}
         return found

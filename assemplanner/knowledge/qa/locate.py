@@ -204,6 +204,15 @@ def locate(words: list[str], steps: list[StepData], text: str = "") -> Optional[
     return Located(best[1], best[2], best[0])
 
 
+def told_apart(words: list[str], steps: list[StepData], text: str = "") -> Optional[StepData]:
+    """Of steps of one operation ("Fit O-ring" twice), the one the words fit clearly better than the others, or None."""
+    types = {w: _word_type(w) for w in words}
+    scored = sorted(((s[0] if (s := _score(words, st, types, text)) else 0.0, st) for st in steps), key=lambda x: -x[0])
+    if len(scored) > 1 and scored[0][0] > 0 and scored[0][0] - scored[1][0] >= MARGIN:
+        return scored[0][1]
+    return None
+
+
 def located_step(eng: "QAEngine", parsed: "Parsed", answer: "Answer") -> None:
     """"Which step puts the nozzle on": the one step the loose words name, described."""
     from assemplanner.knowledge.qa.facts import Unanswerable

@@ -43,7 +43,16 @@ def match_operation(phrase: str, outline: list[OutlineStep]) -> list[OutlineStep
         things = [w for w in content_words(phrase) if classify(w) == "other"]
         others = [s for s in outline if s not in typed]
         elsewhere = any(_in_operations(w, others) for w in things) and not any(_in_operations(w, typed) for w in things)
-        return [] if elsewhere else typed
+        if elsewhere:
+            return []
+        # of the steps of that kind, the ones the phrase's other words name ("the valve sleeve is pressed in": not
+        # every press-fit step)
+        named = [s for s in typed if any(_in_operations(w, [s]) for w in things)]
+        if len(named) > 1:
+            # what is worked on, not where it goes ("the valve sleeve is pressed into the main valve seat")
+            moved = [w for w in content_words(re.split(r"\b(?:into|onto|inside|in|on|to|over)\b", phrase)[0]) if w in things]
+            named = [s for s in named if any(_in_operations(w, [s]) for w in moved)] or named
+        return named or typed
     return []
 
 
