@@ -303,6 +303,11 @@ class QAEngine:
 
     def _part_question(self, parsed: Parsed, answer: Answer) -> None:
         """A question about one part number and nothing else is about that part (partinfo.py)."""
+        if claim := partinfo.NAME_CLAIM.match(parsed.text):
+            # "is p203 the valve body", "is it correct that p9002 is the lever handle": the part's name, yes or no
+            parsed.intent, parsed.step = "part_profile", None
+            answer.entities["part_number"], answer.entities["claimed_name"] = claim.group(1), claim.group(2).strip()
+            return
         takes = parsed.intent in partinfo.TAKES_OVER or (
             parsed.intent in ("which_step", "step") and partinfo.ALSO_ABOUT_PART.search(parsed.text))
         if not takes or (parsed.step is not None and parsed.step.kind != "name"):

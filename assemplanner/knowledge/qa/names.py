@@ -146,7 +146,15 @@ def own_words(product: ProductRef, text: str = "") -> set[str]:
     noun right after "the <ID>" names it too ("the GTM4 tuner", "the dbk2 caliper")."""
     from assemplanner.knowledge.qa.grammar import generic
 
-    own = set(canon(product.kind).split()) | {product.id.lower()}
+    kind = canon(product.kind).split()
+    own = set(kind) | {product.id.lower()}
+    # a kind's word in the plural beside another of its words ("the splice kit for the mounting rails" of a mounting
+    # rail splice kit; "the cells are in the holder" still names "Insert cells" of the cell holder module)
+    words = canon(text).split()
+    for i, w in enumerate(words):
+        if w.endswith("s") and w not in own and (w[:-1] in own or w[:-2] in own) and (
+                (i > 0 and words[i - 1] in own) or (i + 1 < len(words) and words[i + 1] in own)):
+            own.add(w)
     if text and (m := re.search(rf"\b(?:the|a|an|this|our|one)\s+{re.escape(product.id.lower())}\s+([a-z]{{3,}})\b(?!\s+(?:step|operation|op)\b)", text)):
         if m.group(1) not in generic() and not re.search(r"(?:ing|ed)$", m.group(1)):
             own.add(m.group(1))

@@ -835,8 +835,8 @@ _WHICH_STEP = grammar.cue("which_step")
 # "How many positioning springs are installed in step 2?"
 _WITHOUT_TOOLING = re.compile(
     r"[,(;-]?\s*\(?\b(?:not|no|without|excluding|except(?:\s+for)?|leave\s+out|leaving\s+out|minus|not\s+counting|but\s+not)\s+"
-    r"(?:any\s+|the\s+)?(?:inspection\s+|check\s+|test\s+|claw\s+check\s+)?(?:tooling|fixtures?|jigs?|plates?)(?:\s+parts?)?(?:\s*,\s*no\s+(?:press|tools?))?"
-    r"(?:\s+(?:or|and|nor)\s+(?:any\s+|the\s+)?(?:inspection\s+|check\s+|test\s+|claw\s+check\s+)?(?:tooling|fixtures?|jigs?|plates?))?\)?"
+    r"(?:any\s+|the\s+)?(?:inspection\s+|check\s+|test\s+|claw\s+check\s+|foolproof\s+|positioning\s+)?(?:tooling|fixtures?|jigs?|plates?)(?:\s+parts?)?(?:\s*,\s*no\s+(?:press|tools?))?"
+    r"(?:\s+(?:or|and|nor)\s+(?:any\s+|the\s+)?(?:inspection\s+|check\s+|test\s+|claw\s+check\s+|foolproof\s+|positioning\s+)?(?:tooling|fixtures?|jigs?|plates?))?\)?"
     r"|[,(;-]?\s*\b(?:leave|leaving|setting|putting)\s+(?:the\s+|any\s+)?(?:inspection\s+|check\s+|test\s+)?(?:tooling|fixtures?|jigs?|plates?)\s+(?:out|aside)\b")
 _QUANTITY = re.compile(r"\bhow\s+many\s+(?:of\s+(?:the\s+)?)?(?!(?:work\s+steps|process\s+steps|assembly\s+steps|steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types)\b)"
                        r"([a-z][a-z0-9 -]*?)\s+(?:are|is|get|gets|do|does|did|will|go|goes|fit|fits|come|comes|hold|holds|secure|secures|per|in\s+total|total|needed|used|required|on|in|into|for)\b|"

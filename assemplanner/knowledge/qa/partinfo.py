@@ -18,7 +18,7 @@ from assemplanner.knowledge.qa.facts import Unanswerable
 from assemplanner.knowledge.qa.parse import Parsed
 from assemplanner.knowledge.qa.queries import PROFILE_QUERY
 from assemplanner.knowledge.qa.render import ROLE_SHORT
-from assemplanner.knowledge.qa.text import join, natural, num
+from assemplanner.knowledge.qa.text import canon, join, natural, num, stem
 
 if TYPE_CHECKING:
     from assemplanner.knowledge.qa.engine import QAEngine
@@ -45,6 +45,10 @@ ALSO_ABOUT_PART = re.compile(r"\bwhat\s+(?:is|part|component|products?)\b|\bhow\
 
 
 _WORD = re.compile(r"[a-z0-9][a-z0-9'/-]*")
+# "is p203 the valve body", "is it correct that p9002 is the lever handle": whether the part is the thing named
+NAME_CLAIM = re.compile(r"^(?:is|are)\s+(?:it\s+(?:correct|true|right|the\s+case)\s+that\s+)?(?:part\s+)?(p-?\d+)\s+(?:is\s+)?"
+                        r"(?:the|a|an)\s+((?!base\b|reference\b|assembly\b|tooling\b|carrier\b|datum\b)[a-z][a-z -]*?)"
+                        r"(?:\s+(?:part|one))?\s*$")
 
 
 def part_question(text: str, part_ids: set[str], product_words: set[str], name_words: set[str] = frozenset()) -> Optional[str]:
@@ -92,6 +96,13 @@ def part_profile(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     what = f" ({' / '.join(names)})" if names else ""
     answer.text = f"Part {pn}{what} is used by {join(uses)}."
     answer.answerable = True
+    if claimed := answer.entities.get("claimed_name"):
+        said = [stem(w) for w in canon(claimed).split()]
+        fits = any(all(w in [stem(x) for x in canon(n).split()] for w in said) for n in names)
+        if not names:
+            raise Unanswerable(f"The documents give no name for that part number, so they cannot say whether it is the {claimed}.")
+        answer.text = (f"Yes: part {pn} is the {' / '.join(names)}. " if fits else
+                       f"No: part {pn} is the {' / '.join(names)}, not the {claimed}. ") + answer.text
 
 
 HANDLERS = {"part_profile": part_profile}
