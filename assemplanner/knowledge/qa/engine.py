@@ -83,7 +83,8 @@ def _names_work(words: list[str]) -> bool:
     """Whether a word names a kind of work ("test", "welding"), by the operation-type table."""
     from assemplanner.knowledge.optypes import classify
 
-    return any(classify(w) not in ("other", "insertion") for w in words)
+    # a gerund names work too ("setting the square stop - how long" is no total)
+    return any(classify(w) not in ("other", "insertion") or (w.endswith("ing") and len(w) > 5) for w in words)
 
 
 class QAEngine:
@@ -533,14 +534,17 @@ class QAEngine:
             found, words = [], []
         if not found and (m := _STEP_USING.search(parsed.text)):
             found, words = self._step_using(m.group(0), product, answer), [m.group(0)]
-        if not found and _BACK_REFERENCE.search(parsed.text) and parsed.message and len(parsed.message) > len(parsed.text) + 10:
+        # "MGH2, setting the square stop - how long": a time asked of the step the message names
+        bare = parsed.intent == "duration" and not content_words(parsed.text, exclude | set(grammar.tables()["product_scope"]))
+        if not found and (_BACK_REFERENCE.search(parsed.text) or bare) and parsed.message and len(parsed.message) > len(parsed.text) + 10:
             # "the worm shaft goes in early on. How much time is allowed for that?": the step the context names by its
             # operation's words ("that" may also be the product: "I'm setting up the cm13 cell. Which tools have to be there?")
             context = parsed.message.replace(parsed.text, " ")
             named, context_words = find_step(context, outline, exclude)
             if one_operation(named):
                 found, words = named, context_words
-                answer.notes.append(f"\"{_BACK_REFERENCE.search(parsed.text).group(0)}\" is the step the message names: {named[0].operation}")
+                said = _BACK_REFERENCE.search(parsed.text)
+                answer.notes.append(f"\"{said.group(0) if said else parsed.text}\" is about the step the message names: {named[0].operation}")
         left = content_words(parsed.text, exclude)
         scope = set(grammar.tables()["product_scope"])
         specific = [w for w in left if w not in scope and stem(w) not in scope and w not in locate.BARE_JOINING]

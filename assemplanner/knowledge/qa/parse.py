@@ -437,6 +437,8 @@ def _claim_as_question(low: str) -> str:
     said = low[m.end():] if m else ""
     if re.match(r"(?:which|what|how|when|where|who)\b", said):
         return said  # "please confirm which gauge is used ...": the question itself
+    if m and (w := re.match(r"(?:whether|if)\s+", said)) and low.startswith(("confirm", "please", "can", "could", "would", "verify", "check")):
+        said = said[w.end():]  # "confirm whether a torque driver is needed anywhere in idc9": the claim itself
     if q := re.match(r"(?:every|all|each)\s+(?:the\s+)?(steps?|operations?|ops?)\b|the\s+(?:quantity|number|count)\s+of\b", said):
         return ("which " + q.group(1) if q.group(1) else "how many") + said[q.end():]  # "confirm every operation that ..."
     if not said or re.match(r"(?:whether|if|is|are|does|do|can|must)\b", said) \

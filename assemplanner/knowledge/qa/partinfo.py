@@ -38,7 +38,7 @@ how many much pieces piece pcs quantity qty per single one each unit units total
 role roles base assembly tooling reference carrier play plays take takes taken actually built
 again exactly denote denotes designated designation assigned call calls quantity quantities component components
 fits fitting per have has build builds unit units process routing line else
-refer refers stand stands mean means thing things them they these those
+refer refers stand stands mean means thing things them they these those sorry exactly again just
 """.split())
 # A step question about a part that also asks what the part is, how many or its role: the profile answers all of it.
 ALSO_ABOUT_PART = re.compile(r"\bwhat\s+(?:is|part|component|products?)\b|\bhow\s+many\b|\brole\b|\bwhich\s+products?\b")
