@@ -9,7 +9,8 @@ on documents the test writes (qa/parse.py `_find_product`, `_asks_where_used`):
 - claims to confirm ("is it correct that ...", "please confirm which ...") read as the question they stand for;
 - "the cycle time of the step where ..." is that step's time or a refusal, never the product's total;
 - a bare joining verb ("which components get fitted") names no step; an operation done twice is the one the
-  question counts to ("the last O-ring"), else refused.
+  question counts to ("the last O-ring"), else refused;
+- "is p9612 the ball bearing": yes or no, with the part's names.
 """
 
 from __future__ import annotations
@@ -89,6 +90,11 @@ def engine(tmp_path_factory):
     # a bare joining verb names no step; one operation done twice
     ("Which components get fitted on RH3?", ["p9611", "p9612", "p9614"], []),
     ("What tool is used for the last O-ring fitting on VB2?", ["cone B"], ["cone A"]),
+    # a part's name claimed
+    ("Quick check: is p9612 the ball bearing?", ["Yes", "ball bearing"], []),
+    ("is p9612 the cover?", ["No", "ball bearing, not the cover"], []),
+    # a kind's word in the plural beside another of its words is the product's, not a step's
+    ("What tools do I need to put together the WF3 display window frames?", ["3 tools"], []),
 ])
 def test_loose_names(engine, question, must, must_not):
     a = engine.ask(question)
