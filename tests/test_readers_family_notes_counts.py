@@ -233,3 +233,15 @@ def test_the_rule_itself():
     assert parse_part("1 a spacer p12", counted=True).name == "a spacer"  # the article, as before
     assert counts_before_units(["1 bar clamp block p6074", "1 clamp screw p6075", "subassembly from Process 2"])
     assert not counts_before_units(["1 clamp screw p6075", "2 springs p3"])  # nothing to decide
+
+
+def test_markdown_free_text_line_above_the_table_is_kept_as_a_note():
+    # A line between the title and the table was dropped unsaid; the other readers keep theirs as a note.
+    from assemplanner.knowledge.readers import markdown
+
+    text = ("# Assembly routing — meter terminal cover XT7\n\nRevision B. Terminal cover for the smart meter.\n\n"
+            "| Step | Operation | Parts | Time |\n|---|---|---|---|\n| 1 | Load cover | 1 cover p1 (base) | 20 s |\n")
+    (p,) = markdown.read(text, "xt7.md")
+    assert p.id == "XT7" and len(p.steps) == 1
+    assert p.notes == ["line 3 above the first step is read as a note, not a step: "
+                       "'Revision B. Terminal cover for the smart meter.'"]

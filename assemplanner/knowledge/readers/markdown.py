@@ -68,7 +68,7 @@ def _cells(line: str) -> list[str]:
 def read(text: str, source: str) -> list[Product]:
     lines = text.splitlines()
     products: list[Product] = []
-    namer = Namer(source)
+    namer = Namer(source, keep_notes=True)
     # A document with a step table may hold other tables too (a revision history, a parts list):
     # those are skipped with a note. With no step table at all, the first table's error stands.
     starts = [k for k in range(len(lines) - 1) if _table_start(lines[k], lines[k + 1])]

@@ -538,8 +538,9 @@ class Namer:
 
     def __init__(self, source: str, file_default: bool = True, keep_notes: bool = False):
         self.source = source
-        # keep_notes (the workbook reader): a row between the product's name and its table that names nothing
-        # ('Note: flush the rig first.') is kept as a note of the product, as the numbered reader keeps such a line.
+        # keep_notes (the workbook and Markdown readers): a row or line between the product's name and its table that
+        # names nothing ('Note: flush the rig first.', 'Revision B. Terminal cover for ...') is kept as a note of the
+        # product, as the numbered reader keeps such a line: never dropped unsaid.
         self.keep_notes = keep_notes
         self.pending_notes: list[str] = []
         self.strong: Optional[Context] = None
@@ -567,10 +568,10 @@ class Namer:
             self.seen_text = True
             self._unread_id(text, line, location)
             named = (self.strong is not None and not self.used) or self.weak is not None
-            if self.keep_notes and named:
+            if self.keep_notes and named and not heading and not text.lstrip().startswith("#"):  # a section title is no note
                 shown = shortened(" ".join(text.split()))
-                where = note_location or location or (f"line {line}" if line else "")
-                self.pending_notes.append(f"cell {where} above the first step is read as a note, not a step: {shown!r}")
+                where = f"cell {note_location or location}" if (note_location or location) else (f"line {line}" if line else "a line")
+                self.pending_notes.append(f"{where} above the first step is read as a note, not a step: {shown!r}")
             if self.weak is not None and not self.weak_opens and not (self.keep_notes and NOTE_LABEL.match(text.strip())):
                 self.weak = None  # (a labelled note between a title row and its table keeps the title, as in numbered)
             return
