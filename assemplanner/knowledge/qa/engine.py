@@ -71,6 +71,10 @@ HANDLERS: dict[str, Any] = {**refusals.HANDLERS, **steps.HANDLERS, **parts.HANDL
                             **partinfo.HANDLERS, **locate.HANDLERS, **sequence.HANDLERS}
 
 
+# Last words of names that say what a thing is for, not what it is ("claw check tooling"): no step's object
+_ROLE_HEADS = frozenset({"tooling", "fixture", "fixtures", "jig", "plate", "tool", "tools", "equipment", "part", "parts"})
+
+
 def _counted_to(text: str, n: int) -> Optional[int]:
     """Which of n steps of one operation the question counts to ("the last O-ring", "the second press-fit"), or None."""
     for word, i in (("first", 0), ("second", 1), ("third", 2), ("last", n - 1), ("final", n - 1)):
@@ -437,9 +441,8 @@ class QAEngine:
         heads = self._heads.get(product.id)
         if heads is None:
             profiles = self.step_profiles(product, Answer(question=text, text="", answerable=False, intent="locate"))
-            roles = {"tooling", "fixture", "fixtures", "jig", "plate", "tool", "tools", "equipment", "part", "parts"}
             heads = self._heads[product.id] = {canon(n).split()[-1] for st in profiles
-                                               for n in [st.operation] + [u.name for u in st.usages if u.name] if canon(n)} - roles
+                                               for n in [st.operation] + [u.name for u in st.usages if u.name] if canon(n)} - _ROLE_HEADS
         return [w for w in content_words(text, exclude) if w in heads or (w not in ignore and stem(w) not in ignore)]
 
     def step_profiles(self, product: ProductRef, answer: Answer) -> list[StepData]:
@@ -527,15 +530,17 @@ class QAEngine:
         exclude = own_words(product, parsed.text)
         outline = self.outline(product, answer)
         found, words = find_step(parsed.text, outline, exclude)
+        scope = set(grammar.tables()["product_scope"])
+        asked = canon(parsed.text).split()
         if found and one_operation(found) and words and all(w in locate.BARE_JOINING for w in words) and not PART_NUMBER.search(parsed.text) and not any(
-                w in canon(parsed.text).split() for st in found for w in canon(st.operation).split() if w not in words):
+                w in asked for st in found for w in canon(st.operation).split() if w not in words):
             # "which components get fitted on bsv3" names no step, not "Fit bypass fitting" ("how long to mount the
             # pulley" does name "Mount pulley", though the pulley is the product's word too)
             found, words = [], []
         if not found and (m := _STEP_USING.search(parsed.text)):
             found, words = self._step_using(m.group(0), product, answer), [m.group(0)]
         # "MGH2, setting the square stop - how long": a time asked of the step the message names
-        bare = parsed.intent == "duration" and not content_words(parsed.text, exclude | set(grammar.tables()["product_scope"]))
+        bare = parsed.intent == "duration" and not content_words(parsed.text, exclude | scope)
         if not found and (_BACK_REFERENCE.search(parsed.text) or bare) and parsed.message and len(parsed.message) > len(parsed.text) + 10:
             # "the worm shaft goes in early on. How much time is allowed for that?": the step the context names by its
             # operation's words ("that" may also be the product: "I'm setting up the cm13 cell. Which tools have to be there?")
@@ -546,7 +551,6 @@ class QAEngine:
                 said = _BACK_REFERENCE.search(parsed.text)
                 answer.notes.append(f"\"{said.group(0) if said else parsed.text}\" is about the step the message names: {named[0].operation}")
         left = content_words(parsed.text, exclude)
-        scope = set(grammar.tables()["product_scope"])
         specific = [w for w in left if w not in scope and stem(w) not in scope and w not in locate.BARE_JOINING]
         if not found and 0 < len(specific) <= 3:
             # Words of one step's description, tool or parts ("the riveting" of "Attach lid hinge: rivet the ...").
@@ -600,23 +604,25 @@ class QAEngine:
                     raise Unanswerable(f"No step of {product.label} is called or described as \"{' '.join(loose)}\".")
                 found, words = [s for s in outline if s.index == st.index], loose
         if len(found) > 1:
-            # one operation done several times ("Press-fit" in steps 3, 5, 7): the one the question counts to, or none
-            pick = _counted_to(parsed.text, len(found))
-            if pick is None:
-                pick = self._told_apart(found, parsed, product, answer)
-            if pick is None:
-                listed = ", ".join(str(s.index) for s in found)
-                raise Unanswerable(f"{cap(product.label)} does \"{found[0].operation}\" in steps {listed}; say which step.")
-            found = [found[pick]]
-            answer.notes.append(f'"{" ".join(words)}" matches several steps; the one the question counts to is used')
+            found = [self._one_of(found, parsed.text, parsed, product, answer)]
         parsed.step = StepRef("index", found[0].index, " ".join(words))
         answer.entities["step_words"] = words
 
-    def _told_apart(self, steps: list[OutlineStep], parsed: Parsed, product: ProductRef, answer: Answer) -> Optional[int]:
-        """Which of several steps of one operation the rest of the question describes ("the large O-ring"), or None."""
-        profiles = {st.index: st for st in self.step_profiles(product, answer)}
-        st = locate.told_apart(self.loose_words(parsed.text, product), [profiles[s.index] for s in steps if s.index in profiles], parsed.text)
-        return next((i for i, s in enumerate(steps) if st is not None and s.index == st.index), None)
+    def _one_of(self, steps: list[OutlineStep], phrase: str, parsed: Parsed, product: ProductRef, answer: Answer) -> OutlineStep:
+        """Of several steps of one operation ("Press-fit" in steps 3, 5, 7), the one the phrase counts to ("the last
+        O-ring") or the rest of the question describes clearly better ("the large O-ring"); none is guessed."""
+        pick = _counted_to(phrase, len(steps))
+        if pick is None:
+            profiles = {st.index: st for st in self.step_profiles(product, answer)}
+            st = locate.told_apart(self.loose_words(parsed.text, product),
+                                   [profiles[s.index] for s in steps if s.index in profiles], parsed.text)
+            pick = next((i for i, s in enumerate(steps) if st is not None and s.index == st.index), None)
+        listed = ", ".join(str(s.index) for s in steps)
+        if pick is None:
+            raise Unanswerable(f"{cap(product.label)} does \"{steps[0].operation}\" in steps {listed}; say which step.")
+        answer.notes.append(f"steps {listed} are all \"{steps[0].operation}\"; step {steps[pick].index} is the one the "
+                            "question counts to or describes")
+        return steps[pick]
 
     def _filler(self, words: list[str], text: str, product: ProductRef, answer: Answer) -> bool:
         """Whether the words are context, not a step: none is in the product's vocabulary, none names work
@@ -853,18 +859,7 @@ class QAEngine:
             if len({canon(s.operation) for s in matches}) > 1:
                 listed = join([f"step {s.index} ({s.operation})" for s in matches])
                 raise Unanswerable(f"\"{ref.value}\" could mean {listed} of {product.label}; say which step.")
-            # one operation done more than once ("the last O-ring"): the one the phrase counts to or the question
-            # describes, else refused
-            found = matches[0]
-            if len(matches) > 1:
-                pick = _counted_to(ref.value, len(matches))
-                if pick is None:
-                    pick = self._told_apart(matches, parsed, product, answer)
-                if pick is None:
-                    listed = ", ".join(str(s.index) for s in matches)
-                    raise Unanswerable(f"{cap(product.label)} does \"{found.operation}\" in steps {listed}; say which step.")
-                found = matches[pick]
-                answer.notes.append(f'"{ref.value}" matches several steps; the one the question counts to or describes is used')
+            found = matches[0] if len(matches) == 1 else self._one_of(matches, ref.value, parsed, product, answer)
         assert found is not None
         answer.entities["step"] = {"index": found.index, "iri": found.iri, "operation": found.operation}
         return found

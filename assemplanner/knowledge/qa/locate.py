@@ -89,11 +89,6 @@ BARE_JOINING = frozenset({"fit", "fitted", "mount", "mounted", "install", "insta
                           "assembled", "put", "place", "placed", "add", "added", "go", "goes", "gone", "come", "comes", "done"})
 
 
-def joining(word: str) -> bool:
-    """Whether the word is a plain joining verb ("fitted", "goes in"): it names no step by itself."""
-    return _synonyms(word)[0]
-
-
 def _word_type(word: str) -> str:
     from assemplanner.knowledge.optypes import classify
 
