@@ -383,6 +383,10 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     return parsed
 
 
+# "the cycle time of the step where the force sensor gets bonded": a step named by what happens in it
+_STEP_WHERE = re.compile(r"\b(?:step|operation|op|bit|stage|job|part)\s+(?:where|in\s+which|during\s+which|when)\s+(.+?)\s*(?:[,;?]|-\s|$)")
+
+
 # Where a part or tool is used, in the words the grammar has no entry for: "where-used for p9103", "P6061 goes
 # into which assys", "which of our movements need the oiler", "hex key products", "what is the thread tape used on"
 _WHERE_USED = re.compile(
@@ -423,9 +427,6 @@ _CLAIMED = re.compile(r"^(?:please\s+)?(?:(?:can|could|would)\s+(?:you|u)\s+(?:p
 _CLAIM_BE = re.compile(r"((?:the\s+|a\s+|an\s+)?(?:[\w/-]+\s+){0,5}?)(is|are)\s+((?:[a-z]+ed|[a-z]+en|used|put|set|fit|done)\b.*)$")
 _CLAIM_VERB = re.compile(r"((?:the\s+|a\s+|an\s+)?(?:[\w/-]+\s+){0,5}?)(uses|needs|requires|calls\s+for|takes|contains|includes)\s+(.+)$")
 _BASE_FORM = {"uses": "use", "needs": "need", "requires": "require", "takes": "take", "contains": "contain", "includes": "include"}
-
-
-_STEP_WHERE = re.compile(r"\b(?:step|operation|op|bit|stage|job|part)\s+(?:where|in\s+which|during\s+which|when)\s+(.+?)\s*(?:[,;?]|-\s|$)")
 
 
 def _claim_as_question(low: str) -> str:

@@ -97,10 +97,10 @@ def part_profile(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     answer.text = f"Part {pn}{what} is used by {join(uses)}."
     answer.answerable = True
     if claimed := answer.entities.get("claimed_name"):
-        said = [stem(w) for w in canon(claimed).split()]
-        fits = any(all(w in [stem(x) for x in canon(n).split()] for w in said) for n in names)
         if not names:
             raise Unanswerable(f"The documents give no name for that part number, so they cannot say whether it is the {claimed}.")
+        said = {stem(w) for w in canon(claimed).split()}
+        fits = any(said <= {stem(x) for x in canon(n).split()} for n in names)
         answer.text = (f"Yes: part {pn} is the {' / '.join(names)}. " if fits else
                        f"No: part {pn} is the {' / '.join(names)}, not the {claimed}. ") + answer.text
 
