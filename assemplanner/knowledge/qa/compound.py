@@ -48,6 +48,49 @@ def split(question: str, product_id: Optional[str]) -> Optional[tuple[str, str]]
     return one, two
 
 
+def per_product(question: str, ids: list[str], kinds: dict[str, str]) -> list[str]:
+    """One question for each product a question names by ID ("how many steps does CPL3 have, and how many does
+    CCB8", "the opening operation of each (TBP8, DCH4)"): the other products' IDs, and their kinds where written
+    out, replaced by this one's, so each question names one product in the words of the whole."""
+    asked = []
+    for pid in ids:
+        q = question
+        for other in ids:
+            if other == pid:
+                continue
+            q = re.sub(rf"(?<![\w-]){re.escape(other)}(?![\w-])", pid, q, flags=re.I)
+            kind = kinds.get(other) or ""
+            if kind and kind.lower() not in (kinds.get(pid) or "").lower():
+                q = re.sub(rf"\b{re.escape(kind)}\b", kinds.get(pid) or pid, q, flags=re.I)
+        # "which of CPL3 and CCB8 uses a torque driver": does each
+        q = re.sub(rf"\bwhich\s+(?:one\s+)?of\s+(?:the\s+)?({re.escape(pid)})\s+(use|need|require|take|have)s?\b", r"does \1 \2", _once(q, pid), flags=re.I)
+        asked.append(q)
+    return asked
+
+
+def _once(question: str, pid: str) -> str:
+    """The question with the product named once: "on DCH4 and on DCH4" → "on DCH4"; "how many steps does CPL3 have,
+    and how many does CPL3 have" → its first half, when the second repeats its words."""
+    q = re.sub(rf"(?<![\w-])({re.escape(pid)})(?:\s*(?:,|and|&|or|as\s+well\s+as|plus)\s*(?:(?:on|for|of|in|to)\s+)?(?:the\s+)?{re.escape(pid)}(?![\w-]))+",
+               r"\1", question, flags=re.I)
+    if (m := _SECOND.match(q)) and set(_words(m.group("b"))) <= set(_words(m.group("a"))) | {"also"}:
+        return m.group("a").strip(" ,;") + "?"
+    return q
+
+
+def _words(text: str) -> list[str]:
+    return re.findall(r"[a-z0-9]+", text.lower())
+
+
+# "what is different between km4 and ek2", "which tools do they share": the products compared, which no answer
+# about each of them in turn answers
+CONTRASTED = re.compile(r"\b(?:differ\w*|difference|in\s+common|share[ds]?|sharing|same|similar\w*|unlike|whereas|more|fewer|less|longer|shorter|faster|slower)\b", re.I)
+
+
+# "the combined work content of the two", "how many steps between them": the figures added up
+SUMMED = re.compile(r"\b(?:combined|together|altogether|in\s+total|total\s+of\s+(?:both|the\s+two)|between\s+them|sum|summed|add(?:ed)?\s+up|all\s+told|in\s+all)\b", re.I)
+
+
 def _singular(text: str) -> str:
     """"the first operations", "times for op 10": one step's words."""
     text = re.sub(r"\b(operations|steps|ops|tasks)\b", lambda w: w.group(1)[:-1], text, count=1)

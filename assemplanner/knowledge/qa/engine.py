@@ -71,6 +71,16 @@ HANDLERS: dict[str, Any] = {**refusals.HANDLERS, **steps.HANDLERS, **parts.HANDL
                             **partinfo.HANDLERS, **locate.HANDLERS, **sequence.HANDLERS}
 
 
+# Families whose answer lists products ("which products use the force gauge, DCH4 or LRT2"): asked once, not per product
+_MANY_PRODUCTS = frozenset({"products_requiring", "catalog", "rejected"})
+
+
+def _about(answer: Answer) -> Optional[str]:
+    """The product an answer is about."""
+    product = answer.entities.get("product")
+    return product.get("id") if isinstance(product, dict) else product
+
+
 # Last words of names that say what a thing is for, not what it is ("claw check tooling"): no step's object
 _ROLE_HEADS = frozenset({"tooling", "fixture", "fixtures", "jig", "plate", "tool", "tools", "equipment", "part", "parts"})
 
@@ -207,21 +217,59 @@ class QAEngine:
     # -- the embedded path
 
     def _embedded(self, question: str) -> Answer:
-        """The answer; a question that asks two (compound.py) gets both answers when the engine has both."""
+        """The answer; a question that asks two (compound.py) gets both answers when the engine has both, and one
+        about several products (compound.per_product) an answer for each."""
         whole = self._embedded_one(question)
-        if compound.split(question, None) is None:  # the common case, without parsing the question again
-            return whole
-        halves = compound.split(question, parse(question, self._catalog_for_parse()).product)
+        ids = self._products_named(question)
+        several = len(ids) > 1 and whole.intent not in _MANY_PRODUCTS and not compound.CONTRASTED.search(question)
+        if several and (each := self._each_product(question, ids)):
+            return each
+        both = self._both_halves(question, whole) if compound.split(question, None) else None  # parsed again only then
+        if several and not both:
+            whole.text = (f"The question names {len(ids)} products ({join(ids)}); the embedded engine could not answer it "
+                          "for each of them alike: ask about one product at a time.")
+            whole.answerable, whole.intent = False, "ambiguous"
+        return both or whole
+
+    def _both_halves(self, question: str, whole: Answer) -> Optional[Answer]:
+        halves = compound.split(question, None)
+        if halves and not self._products_named(halves[1]):  # "... and which tool does it use": the product carried over
+            halves = compound.split(question, parse(question, self._catalog_for_parse()).product)
         if halves is None or whole.intent in ("part_profile", "summed_time", "order_check"):
-            return whole  # "what is p72 and where does it go", "op 20 and op 30 together": one family answers both
+            return None  # "what is p72 and where does it go", "op 20 and op 30 together": one family answers both
         one, two = (self._embedded_one(h) for h in halves)
         if not (one.answerable and two.answerable):
-            # a half the engine cannot read alone ("for cm8 what press"): the question as a whole, as read before
-            return whole
+            return None  # a half the engine cannot read alone ("for cm8 what press"): the question as a whole, as read before
         return Answer(question=question, text=f"{one.text} {two.text}", answerable=True, intent="two_questions",
                       entities={"questions": [one.entities, two.entities]}, queries=one.queries + two.queries,
                       evidence=one.evidence + two.evidence,
                       notes=[f"two questions in one, asked one by one: \"{halves[0]}\" and \"{halves[1]}\""] + one.notes + two.notes)
+
+    def _products_named(self, question: str) -> list[str]:
+        """The products the question names by ID, in the order it names them."""
+        catalog = self._catalog_for_parse()
+        found = (catalog.find(t.rstrip(".,;:")) for t in re.findall(r"[a-z0-9][a-z0-9._/-]*", parse(question, catalog).message))
+        return list(dict.fromkeys(pid for pid in found if pid))
+
+    def _each_product(self, question: str, ids: list[str]) -> Optional[Answer]:
+        """A question about several products ("how many steps does CPL3 have, and how many does CCB8", "the last
+        operation on DCH4 and on LRT2"), asked of each in turn; answered only when every one is, as the same kind of
+        question about that product (else refused: an answer about one of them answers another question)."""
+        catalog = self.catalog()
+        asked = compound.per_product(question, ids, {pid: catalog[pid].kind for pid in ids})
+        each = [self._embedded_one(q) for q in asked]
+        if not all(a.answerable and a.intent == each[0].intent and _about(a) == pid for a, pid in zip(each, ids)):
+            return None
+        text = " ".join(a.text for a in each)
+        figures = [a.entities.get("figure") for a in each]
+        if compound.SUMMED.search(question) and all(f is not None for f in figures):
+            unit = " s" if each[0].intent == "total_time" else ""
+            text += f" Together: {num(sum(figures))}{unit}."
+        return Answer(question=question, text=text, answerable=True, intent=each[0].intent,
+                      entities={"products": ids, "questions": [a.entities for a in each]},
+                      queries=[q for a in each for q in a.queries], evidence=[e for a in each for e in a.evidence],
+                      notes=[f"{len(ids)} products, asked one by one: " + "; ".join(f'"{q}"' for q in asked)]
+                      + [n for a in each for n in a.notes])
 
     def _catalog_for_parse(self) -> Catalog:
         if self._parse_catalog is None:

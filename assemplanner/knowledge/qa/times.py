@@ -36,6 +36,7 @@ def count(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     answer.evidence.append(Evidence(product.iri, "ap:hasStep", f"{n} steps", v.document_name_from_graph(product.graph)))
     answer.text = f"{cap(product.label)} has {n} step{'s' if n != 1 else ''}."
     answer.answerable = True
+    answer.entities["figure"] = n
 
 
 def _tool_or_part_named(eng: "QAEngine", parsed: Parsed, product: ProductRef, answer: Answer) -> list[str]:
@@ -134,6 +135,7 @@ def total_time(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         return
     answer.text = f"The total assembly time of {product.label} is {num(total)} s over its {n} steps."
     answer.answerable = True
+    answer.entities["figure"] = total
 
 
 
