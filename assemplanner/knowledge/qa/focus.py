@@ -111,6 +111,9 @@ _CLAIM_VERB = re.compile(r"\b(?:is|are|was|were|gets?|goes|go|comes?|happens?|do
                          r"has|have|fitted|installed|pressed)\b")
 # "everything that has to be done before X?", "steps done after the test?": a list asked for, not a claim
 _LISTING = re.compile(r"\b(?:everything|anything|all|whatever|something|nothing|steps|operations|ops|jobs|tasks|things|stuff)\b")
+# "SBV3: step done just before the leak test?": which step, not a claim about one
+_BARE_STEP = re.compile(r"(?:[a-z]+-?\d+\s*[:,-]?\s*)?(?:the\s+)?(?:step|op|operation|task|stage|job)\s+(?:done|performed|carried\s+out|made|needed)?\s*"
+                        r"(?:just|right|directly|immediately|straight)?\s*")
 _WH = re.compile(r"\b(?:what|which|where|when|how|who|why|whether)\b")
 
 
@@ -135,7 +138,7 @@ def claim(question: str) -> Optional[str]:
     # a statement asked with a question mark: only the order of two steps ("the test is made before the air blow?")
     m = re.search(r"\b(?:before|after)\b", said)
     if (body.endswith("?") and m and _CLAIM_VERB.search(said[:m.start()]) and re.search(r"[a-z]{3,}", said[m.end():])
-            and not _LISTING.search(said[:m.start()])):
+            and not _LISTING.search(said[:m.start()]) and not _BARE_STEP.fullmatch(said[:m.start()])):
         return f"is it correct that {said}"
     return None
 

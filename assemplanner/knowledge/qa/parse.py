@@ -391,7 +391,8 @@ _STEP_WHERE = re.compile(r"\b(?:step|operation|op|bit|stage|job|part)\s+(?:where
 # into which assys", "which of our movements need the oiler", "hex key products", "what is the thread tape used on"
 _WHERE_USED = re.compile(
     r"\bwhere[- ]?used\b|\bwhere\s+(?:all|else)\b|\bused\s+where\b|\bwhere\b.*\b(?:used|needed|required|consumed|fitted|goes|go)\b"
-    r"|\b(?:used|needed|required|fitted)\s+(?:on|in|for)\s*$|\bgo(?:es)?\s+into\s*$|\bproducts?\s*$"
+    r"|\b(?:used|needed|required|fitted)\s+(?:on|in|for|by)\s*(?:what|which)?\s*$|\bgo(?:es)?\s+into\s*(?:what|which)?\s*$|\bproducts?\s*$"
+    r"|\b(?:every|each|all|any)\s+(?:the\s+)?products?\s+(?:in|on|for|with|where|that|which|using)\b"
     r"|\bproducts?\s+(?:containing|that\s+contains?)\b")
 _WHICH_NOUN = re.compile(r"\b(?:which|what)\s+(?:of\s+(?:our|the|these|those)\s+|of\s+)?(?:[a-z-]+\s+)?(product's|products?|ones|[a-z-]{3,}s)\b")
 _NOT_PRODUCTS = frozenset({"steps", "ops", "operations", "stages", "tasks", "jobs", "tools", "parts", "components", "times",

@@ -59,11 +59,20 @@ def _count_using(eng: "QAEngine", name: str, product: ProductRef, answer: Answer
     answer.answerable = True
 
 
+# A wait the material needs ("how long must the glue cure before the grip test", "drying time of the paint"): not
+# the time of the step that applies it, unless a step's own words are the wait ("Cure adhesive", "dwell 30 s")
+_WAIT = re.compile(r"\b(?:cur(?:e|es|ed|ing)|dr(?:y|ies|ied|ying)|harden\w*|dwell\w*|settl\w+|soak\w*)\b")
+
+
 def duration(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     product = eng.product(parsed, answer)
     sentences = []
     known = False
-    for st in eng.targets(parsed, product, answer):
+    found = eng.targets(parsed, product, answer)
+    if (m := _WAIT.search(parsed.text)) and not any(_WAIT.search(f"{st.operation} {st.description}".lower()) for st in found):
+        raise Unanswerable(f"The documents state no {m.group(0)} time for {product.label}: the step times they state are "
+                           "the times of the operations, not of what the material needs afterwards.")
+    for st in found:
         if st.duration is None:
             sentences.append(f"The document does not state the duration of {step_head(st, product)}.")
         else:
