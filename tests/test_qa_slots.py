@@ -77,8 +77,14 @@ def test_a_loose_word_that_fits_no_step_is_refused(engine, question):
 
 
 def test_two_steps_alike_are_refused_not_guessed(engine):
-    a = engine.ask("bv7 where does the spindle go")  # Fit spindle and Grease spindle
+    a = engine.ask("bv7 which step is the spindle one")  # Fit spindle and Grease spindle
     assert not a.answerable and "could mean" in a.text
+
+
+def test_a_joining_verb_is_not_said_of_other_work(engine):
+    # "goes" places the spindle: Fit spindle, not Grease spindle (locate.VERB_MISMATCH)
+    a = engine.ask("bv7 where does the spindle go")
+    assert a.answerable and "Fit spindle" in a.text and "Grease spindle" not in a.text, a.text
 
 
 @pytest.mark.parametrize("question, want, not_want", [

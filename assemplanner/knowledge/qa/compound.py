@@ -69,10 +69,12 @@ def per_product(question: str, ids: list[str], kinds: dict[str, str]) -> list[st
 
 
 def _once(question: str, pid: str) -> str:
-    """The question with the product named once: "on DCH4 and on DCH4" → "on DCH4"; "how many steps does CPL3 have,
-    and how many does CPL3 have" → its first half, when the second repeats its words."""
-    q = re.sub(rf"(?<![\w-])({re.escape(pid)})(?:\s*(?:,|and|&|or|as\s+well\s+as|plus)\s*(?:(?:on|for|of|in|to)\s+)?(?:the\s+)?{re.escape(pid)}(?![\w-]))+",
-               r"\1", question, flags=re.I)
+    """The question with the product named once: "on DCH4 and on DCH4" → "on DCH4", "the GTP4 routing and the GTP4
+    routing" → "the GTP4 routing", "both" dropped; "how many steps does CPL3 have, and how many does CPL3 have" →
+    its first half, when the second repeats its words."""
+    q = re.sub(rf"(?<![\w-])({re.escape(pid)})((?:\s+[a-z]+)?)(?:\s*(?:,|and|&|or|as\s+well\s+as|plus)\s*(?:(?:on|for|of|in|to|with)\s+)?"
+               rf"(?:(?:the|one|a|an)\s+)?{re.escape(pid)}\2(?![\w-]))+", r"\1\2", question, flags=re.I)
+    q = re.sub(r"\bboth\s+", "", q, flags=re.I)
     if (m := _SECOND.match(q)) and set(_words(m.group("b"))) <= set(_words(m.group("a"))) | {"also"}:
         return m.group("a").strip(" ,;") + "?"
     return q
@@ -82,9 +84,12 @@ def _words(text: str) -> list[str]:
     return re.findall(r"[a-z0-9]+", text.lower())
 
 
-# "what is different between km4 and ek2", "which tools do they share": the products compared, which no answer
-# about each of them in turn answers
-CONTRASTED = re.compile(r"\b(?:differ\w*|difference|in\s+common|share[ds]?|sharing|same|similar\w*|unlike|whereas|more|fewer|less|longer|shorter|faster|slower)\b", re.I)
+# "what is different between km4 and ek2", "which is longer": the products compared, which no answer about each of
+# them in turn answers
+CONTRASTED = re.compile(r"\b(?:differ\w*|difference|same|similar\w*|unlike|whereas|more|fewer|less|longer|shorter|faster|slower)\b", re.I)
+# "which tools are common to both", "the parts SPC2 has in common with LMP7", "tools that show up in both routings":
+# what every one of them has
+COMMON = re.compile(r"\b(?:in\s+common|common\s+to|common|shared?|shares|sharing|(?:in|on|by|for|across)\s+both|both\s+(?:use|need|have|require|take|call\s+for))\b", re.I)
 
 
 # "the combined work content of the two", "how many steps between them": the figures added up

@@ -81,6 +81,13 @@ def _about(answer: Answer) -> Optional[str]:
     return product.get("id") if isinstance(product, dict) else product
 
 
+def _alone(kind: list[str], words: list[str], pid: str, named: set[str]) -> set[str]:
+    """The kind's words the question uses away from the product's other words and that a step's names hold."""
+    own = set(kind) | {pid}
+    return {w for i, w in enumerate(words) if w in kind and w in named
+            and not (i > 0 and words[i - 1] in own) and not (i + 1 < len(words) and words[i + 1] in own)}
+
+
 # Last words of names that say what a thing is for, not what it is ("claw check tooling"): no step's object
 _ROLE_HEADS = frozenset({"tooling", "fixture", "fixtures", "jig", "plate", "tool", "tools", "equipment", "part", "parts"})
 
@@ -222,6 +229,11 @@ class QAEngine:
         whole = self._embedded_one(question)
         ids = self._products_named(question)
         several = len(ids) > 1 and whole.intent not in _MANY_PRODUCTS and not compound.CONTRASTED.search(question)
+        halves = compound.split(question, None) if several else None
+        # "what goes first on SPC2, and what's the final step on LMP7": two questions, one product each
+        apart = halves and all(len(set(self._products_named(h))) == 1 for h in halves) and self._both_halves(question, whole)
+        if apart:
+            return apart
         if several and (each := self._each_product(question, ids)):
             return each
         both = self._both_halves(question, whole) if compound.split(question, None) else None  # parsed again only then
@@ -260,6 +272,8 @@ class QAEngine:
         each = [self._embedded_one(q) for q in asked]
         if not all(a.answerable and a.intent == each[0].intent and _about(a) == pid for a, pid in zip(each, ids)):
             return None
+        if compound.COMMON.search(question) and each[0].intent != "requires":  # "do CPL3 and CCB8 both use X": each
+            return self._in_common(question, ids, asked, each)
         text = " ".join(a.text for a in each)
         figures = [a.entities.get("figure") for a in each]
         if compound.SUMMED.search(question) and all(f is not None for f in figures):
@@ -270,6 +284,25 @@ class QAEngine:
                       queries=[q for a in each for q in a.queries], evidence=[e for a in each for e in a.evidence],
                       notes=[f"{len(ids)} products, asked one by one: " + "; ".join(f'"{q}"' for q in asked)]
                       + [n for a in each for n in a.notes])
+
+    def _in_common(self, question: str, ids: list[str], asked: list[str], each: list[Answer]) -> Optional[Answer]:
+        """The tools or part numbers every one of the products has ("which tools are common to both LMP7 and SPC2")."""
+        key = {"tools": "tools", "parts": "parts"}.get(each[0].intent)
+        if key is None or not all(isinstance(a.entities.get(key), (list, dict)) for a in each):
+            return None  # "which steps do they share": no list to compare
+        lists = [a.entities[key] for a in each]
+        shared = [x for x in lists[0] if all(x in other for other in lists[1:])]
+        labels = [self.catalog()[pid].label for pid in ids]
+        noun = "tool" if key == "tools" else "numbered part"
+        if not shared:
+            text = f"No {noun} is common to {join(labels)}."
+        else:
+            names = shared if key == "tools" else [f"{pn} {lists[0][pn]}".strip() for pn in shared]
+            text = f"{len(shared)} {noun}{'s' if len(shared) != 1 else ''} common to {join(labels)}: {join(names)}."
+        return Answer(question=question, text=text, answerable=True, intent=f"common_{key}",
+                      entities={"products": ids, key: shared}, queries=[q for a in each for q in a.queries],
+                      evidence=[e for a in each for e in a.evidence],
+                      notes=[f"{len(ids)} products, asked one by one and compared: " + "; ".join(f'"{q}"' for q in asked)])
 
     def _catalog_for_parse(self) -> Catalog:
         if self._parse_catalog is None:
@@ -483,14 +516,16 @@ class QAEngine:
 
     def loose_words(self, text: str, product: ProductRef) -> list[str]:
         """The question's words that may name a step: not grammar, not the product's, not scope words."""
-        exclude = own_words(product, text)
         ignore = set(grammar.tables()["product_scope"]) | set(grammar.tables()["locate_ignore"]["words"])
-        # a scope word that is what one of the product's steps works on ("the handle" of "Fit lid handle") stays
-        heads = self._heads.get(product.id)
-        if heads is None:
+        if product.id not in self._heads:
             profiles = self.step_profiles(product, Answer(question=text, text="", answerable=False, intent="locate"))
-            heads = self._heads[product.id] = {canon(n).split()[-1] for st in profiles
-                                               for n in [st.operation] + [u.name for u in st.usages if u.name] if canon(n)} - _ROLE_HEADS
+            names = [canon(n).split() for st in profiles for n in [st.operation] + [u.name for u in st.usages if u.name] if canon(n)]
+            self._heads[product.id] = ({n[-1] for n in names} - _ROLE_HEADS, {w for n in names for w in n})
+        heads, named = self._heads[product.id]
+        # a kind's word standing alone where a step's operation or part holds it names that thing ("put the ball
+        # into the socket" on the tripod ball head: "Insert ball stud"), not the product
+        exclude = own_words(product, text) - _alone(canon(product.kind).split(), canon(text).split(), product.id.lower(), named)
+        # a scope word that is what one of the product's steps works on ("the handle" of "Fit lid handle") stays
         return [w for w in content_words(text, exclude) if w in heads or (w not in ignore and stem(w) not in ignore)]
 
     def step_profiles(self, product: ProductRef, answer: Answer) -> list[StepData]:

@@ -66,6 +66,7 @@ def _fields(st: StepData) -> list[tuple[float, list[str]]]:
 
 SYNONYM_WEIGHT = 1.5  # a verb of the operation's synonym group ("hook up" for "Connect hose")
 HEAD_BONUS = 0.5  # the operation's last word is what it works on
+VERB_MISMATCH = 2.0  # a joining verb said of a step whose operation is another kind of work
 
 
 def _groups() -> list[list[str]]:
@@ -131,6 +132,8 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str) -> 
             alone = alone and not joining
         elif t != JOINING and not joining and w not in PLACE_WORDS:
             loose.append(i)
+    if _other_verb(words, types, op_words, st.op_type, text):
+        total -= VERB_MISMATCH
     # One unaccounted word may modify the name that follows it ("pressure relief valve" for the relief valve),
     # when the step is named strongly without it; any other unaccounted word ("paints the jaw plates") names no step.
     if loose and not (len(loose) == 1 and loose[0] + 1 < len(words) and words[loose[0] + 1] in named
@@ -144,6 +147,19 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str) -> 
     # "where the software goes on" for "Flash firmware": a short operation named by a synonym alone
     strong = strong or (by_synonym and alone and not loose and len(op_words) <= 2 and len(words) <= 2)
     return (total, named) if strong else None
+
+
+def _other_verb(words: list[str], types: dict[str, str], op_words: list[str], op_type: Optional[str], text: str) -> bool:
+    """Whether the question's verbs are plain joining ones and the step's operation is a kind of work none of its
+    words names ("when we put the ball into the socket" is not "Grease ball socket", though both words are its)."""
+    verb = op_words[0] if op_words else ""
+    if not verb or _word_type(verb) in ("other", JOINING) or op_type in (None, "other", JOINING):
+        return False
+    said = canon(text).split()
+    if not any(w in BARE_JOINING or _synonyms(w)[0] for w in said):
+        return False
+    return not any(_word_type(w) == op_type or word_match(w, verb) or any(word_match(v, verb) for v in _synonyms(w)[1])
+                   for w in said)
 
 
 def _field_words(st: StepData) -> list[str]:

@@ -88,6 +88,7 @@ def product_parts(eng: "QAEngine", product: ProductRef, answer: Answer, without_
         for pn, idx in sorted(numbers.items(), key=lambda kv: natural(kv[0]))
     ]
     answer.text = f"{cap(product.label)} uses {len(numbers)} numbered parts: {join(listed)}."
+    answer.entities["parts"] = {pn: names.get(pn, "") for pn in sorted(numbers, key=natural)}
     if left_out:
         answer.text += f" Left out as tooling: {len(left_out)} part number{'s' if len(left_out) != 1 else ''}."
     if skip_steps:
