@@ -22,6 +22,7 @@ from functools import lru_cache
 from typing import TYPE_CHECKING, Optional
 
 from assemplanner.knowledge.qa.facts import StepData
+from assemplanner.knowledge.qa.names import placed_words
 from assemplanner.knowledge.qa.text import canon, stem, word_match
 
 if TYPE_CHECKING:
@@ -67,6 +68,7 @@ def _fields(st: StepData) -> list[tuple[float, list[str]]]:
 SYNONYM_WEIGHT = 1.5  # a verb of the operation's synonym group ("hook up" for "Connect hose")
 HEAD_BONUS = 0.5  # the operation's last word is what it works on
 VERB_MISMATCH = 2.0  # a joining verb said of a step whose operation is another kind of work
+PLACED_HEAD = 2.0  # what the operation works on is where the question puts something
 
 
 def _groups() -> list[list[str]]:
@@ -134,6 +136,8 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str) -> 
             loose.append(i)
     if _other_verb(words, types, op_words, st.op_type, text):
         total -= VERB_MISMATCH
+    if len(op_words) > 1 and op_head and any(word_match(p, op_head[0]) for p in placed_words(text)):
+        total -= PLACED_HEAD  # "the stem is slid up through the bearings": not "Press stem bearings"
     # One unaccounted word may modify the name that follows it ("pressure relief valve" for the relief valve),
     # when the step is named strongly without it; any other unaccounted word ("paints the jaw plates") names no step.
     if loose and not (len(loose) == 1 and loose[0] + 1 < len(words) and words[loose[0] + 1] in named

@@ -94,6 +94,11 @@ def find_step(text: str, outline: list[OutlineStep], exclude: set[str] = frozens
             scored.append(((len(hit), len(hit) / len(op_words)), s, hit))
     if not scored:
         return [], asked
+    # "when the stem is slid up through the bearings": the bearings are where the stem goes, so "Press stem
+    # bearings", whose operation works on the bearings, is not the step named while another step is
+    placed = placed_words(text)
+    kept = [x for x in scored if not _works_on(x[1].operation, placed)]
+    scored = kept or scored
     most = max(k[0] for k, _, _ in scored)
     top = [(k, s, h) for k, s, h in scored if k[0] == most]
     whole = [(k, s, h) for k, s, h in top if k[1] == 1.0]
@@ -114,6 +119,22 @@ def find_step(text: str, outline: list[OutlineStep], exclude: set[str] = frozens
         if not (verb in top[0][2] and len({canon(s.operation) for s in same}) == 1 and len(verb) >= 4):
             return [], asked
     return [s for _, s, _ in top], top[0][2]
+
+
+_PLACE = re.compile(r"\b(?:through|into|onto|inside|under|underneath|over|against|between|in|on|to)\s+(?:the\s+|a\s+|an\s+|its\s+|their\s+|both\s+|each\s+)?"
+                    r"([a-z][a-z-]*)(?:\s+([a-z][a-z-]*))?")
+
+
+def placed_words(text: str) -> set[str]:
+    """The words naming where something goes ("through the bearings", "into the housing"): the one or two
+    words after a place preposition."""
+    return {w for m in _PLACE.finditer(canon(text)) for w in m.groups() if w and w not in STOP}
+
+
+def _works_on(operation: str, placed: set[str]) -> bool:
+    """Whether what the operation works on (its last word: "Press stem bearings") is a place in the question."""
+    words = [w for w in canon(operation).split() if w not in STOP]
+    return len(words) > 1 and any(word_match(p, words[-1]) for p in placed)
 
 
 def _object_words(operation: str) -> list[str]:
@@ -147,7 +168,8 @@ def own_words(product: ProductRef, text: str = "") -> set[str]:
     from assemplanner.knowledge.qa.grammar import generic
 
     kind = canon(product.kind).split()
-    own = set(kind) | {product.id.lower()}
+    # "the OTR4 rail" of an opener t-rail: the word of a hyphened kind word names it too
+    own = set(kind) | {product.id.lower()} | {p for w in kind if "-" in w for p in w.split("-") if len(p) >= 3}
     # a kind's word in the plural beside another of its words ("the splice kit for the mounting rails" of a mounting
     # rail splice kit; "the cells are in the holder" still names "Insert cells" of the cell holder module)
     words = canon(text).split()

@@ -224,6 +224,10 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     if not (parsed.product or parsed.unknown_product or excluded):
         _find_product(ql.rstrip(" ?.!"), catalog, parsed)  # named in the context, or in words a rewrite took
     asked = grammar.unsupported(low)
+    if (unit := _IN_UNIT.search(low)) and not _DURATION.search(low):
+        # "what tension should the cable be set to, in newtons": a physical value (refusals._stated_value), whatever noun it has
+        parsed.intent, parsed.feature = "unsupported", next(k for k, u in _UNITS.items() if re.fullmatch(u, unit.group(1)))
+        return parsed
     if asked and asked.startswith("how many") and PART_NUMBER.search(low):
         asked = None  # "p3423 ... how many per unit": the quantity of a part, not a throughput
     # "torque driver" is a tool, not a torque value; "what torque setting is specified for the torque driver" asks the value
@@ -400,6 +404,12 @@ _NOT_PRODUCTS = frozenset({"steps", "ops", "operations", "stages", "tasks", "job
                            "fixtures", "sizes", "values", "settings", "does", "goes", "is", "was", "this", "has", "gets"})
 _NOT_WHERE_USED = re.compile(r"\bhow\s+(?:many|much|long|often)\b|\bwhen\b|\b(?:step|op|operation|stage)\s*(?:number|no\.?|#|\d|$)"
                              r"|\bwhat\s+(?:is|are)\s+(?:it|they|this|that)\b|\btime\b|\bseconds?\b")
+
+
+# A value asked in its unit, and the stated_values entry of that unit
+_UNITS = {"force": r"newtons?|kn", "torque": r"n\s*[-·.]?\s*m|nm|newton[\s-]?met(?:er|re)s?", "pressure": r"bar|psi|kpa|mpa",
+          "distance": r"mm|millimet(?:er|re)s?", "temperature": r"degrees?(?:\s+c(?:elsius)?)?|°\s*c|celsius", "voltage": r"volts?|kv"}
+_IN_UNIT = re.compile(r"\b(?:in|as|how\s+many)\s+(" + "|".join(_UNITS.values()) + r")(?![\w-])")
 
 
 def _asks_where_used(low: str, message: str, catalog: Catalog) -> bool:
@@ -717,6 +727,11 @@ def _step_ref(low: str) -> Optional[StepRef]:
     return StepRef(ref.kind, ref.value, ref.text, transitive(rel, text))
 
 
+# "the cable ends", "the shaft end" (on): the end of a thing, not of the process
+_NOUN_END = re.compile(r"\b(?:the|its|their|both|two|each|all|either|these|those)\s+(?!process\b|assembly\b|build\b|routing\b|job\b|sequence\b|line\b|work\b|product\b|unit\b)"
+                       r"[a-z-]+\s+ends?(?:\s+on)?\s*$")
+
+
 _ONCE = re.compile(
     r"^(?:what|which)\b(?:\s+(?:steps?|operations?|tasks?|work|one|ones))?\s+(?:can|could|may|might|will|is\s+allowed\s+to|comes?|is)\s+"
     r"(?:start|begin|be\s+started|be\s+done|follow|happen|proceed|go\s+ahead|next)\b.*?"
@@ -775,6 +790,8 @@ def _base_ref(text: str) -> Optional[_Base]:
     # "which operation finishes the valve"), unless the question is about steps around another one.
     if not re.search(r"\b(?:before|after|prior\s+to|following|preceding|once|as\s+soon\s+as|until)\b", text):
         last = grammar.pattern("slots", "last").search(text)
+        if last and _NOUN_END.search(text[:last.end()]) and re.match(r"ends?\b", last.group(0).strip()):
+            last = None  # "squeeze the clamps onto the cable ends", "over the shaft end on rcd3": a thing's end
         first = grammar.pattern("slots", "first").search(text)
         if last and not first:
             return _Base("last", None, last.group(0).strip(), last.span())
