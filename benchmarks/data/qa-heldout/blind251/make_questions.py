@@ -98,7 +98,7 @@ Q = [
      {"pattern": prods("CNF8", "SBP3"), "none": ["HOB5"]}),
     ("products_using", "The leak test tank is leaking itself, ha. Which products will be held up if it's "
      "out of service?", {"pattern": prods("CNF8", "SBP3"), "none": ["HOB5"]}),
-    ("products_using", "Which products is the O-ring built into?", {"pattern": prods("CNF8", "HOB5", "SBP3")}),
+    ("products_using", "I want to swap suppliers for O-ring p3186. Which products is it built into?", {"pattern": prods("CNF8", "HOB5", "SBP3")}),
     ("products_using", "Which products use the M4 screws?", {"pattern": prods("CNF8", "SBP3"), "none": ["HOB5"]}),
     ("products_using", "If the filter fixture breaks, which products can't be started?",
      {"pattern": prods("CNF8", "HOB5"), "none": ["SBP3"]}),
