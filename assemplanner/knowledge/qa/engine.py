@@ -524,7 +524,9 @@ class QAEngine:
         heads, named = self._heads[product.id]
         # a kind's word standing alone where a step's operation or part holds it names that thing ("put the ball
         # into the socket" on the tripod ball head: "Insert ball stud"), not the product
-        exclude = own_words(product, text) - _alone(canon(product.kind).split(), canon(text).split(), product.id.lower(), named)
+        exclude = own_words(product, text)
+        if re.search(rf"(?<![\w-]){re.escape(product.id.lower())}(?![\w-])", text.lower()):  # named by ID, not by the kind word
+            exclude -= _alone(canon(product.kind).split(), canon(text).split(), product.id.lower(), named)
         # a scope word that is what one of the product's steps works on ("the handle" of "Fit lid handle") stays
         return [w for w in content_words(text, exclude) if w in heads or (w not in ignore and stem(w) not in ignore)]
 

@@ -33,7 +33,12 @@ _CLAUSE = re.compile(r"(?:,\s*(?:so|but|and\s+so|then)\s+|,\s+(?=(?:could|can|wo
 _QUESTION_START = re.compile(r"^(?:(?:so|but|then|and)\s+)?(?:what|which|where|when|how|is|are|does|do|did|can|could|would|will|list|give|tell|show|"
                              r"name|i'd\s+like|i\s+would\s+like|any)\b")
 # A topic, then the question about it: "arbor press, what products is it used on".
-_TOPIC = re.compile(r"^(.{3,80}?)\s*(?:\s-+>?\s|\s=>\s|[:,/])\s*((?:what|which|where|when|how|is|are|does|do|can|could|list)\b.*)$")
+_TOPIC = re.compile(r"^(.{3,160}?)\s*(?:\s-+>?\s|\s=>\s|[:,/])\s*((?:what|which|where|when|how|is|are|does|do|can|could|list)\b.*)$")
+# "what's the next operation?", "then what?": next after a step the message names in another sentence
+_NEXT_BARE = re.compile(r"^(?:what(?:'s|\s+is)\s+(?:the\s+)?next(?:\s+(?:operation|step|op|job|one|task))?|what\s+(?:comes|happens|do\s+i\s+do|should\s+i\s+do|do\s+we\s+do)\s+next"
+                        r"|(?:and\s+)?then\s+what|what\s+now)\s*[?.!]*$")
+# "I've just fitted the USB-C socket on a TCC5", "we have finished the pressing"
+_JUST_DONE = re.compile(r"^(?:i|we)(?:'ve|\s+have)?\s+(?:just\s+)?([a-z]+ed|done)\s+(?:the\s+|a\s+|an\s+)?(.{3,80})$")
 _THING = re.compile(r"\b(?:it|them)\b")
 # Words an ask holds without saying what it asks about ("give me the full list", "list it", "which one is it").
 _FILLER = re.compile(r"\b(?:give|me|the|a|an|full|whole|complete|list|it|them|this|that|please|which|what|one|is|are|add|adds|up|sum|come|comes|to|does|do|"
@@ -44,7 +49,8 @@ _LEAD = re.compile(r"^(?:for|at|on|in)\s+(?:the|our|a|this|that)\s+[^,]{1,40}?(?
 _IF = re.compile(r"^if\s+([^,]+),\s*(" + _ASK_START + ".*)$")
 _PRONOUN = re.compile(r"\b(?:it|them|they|those|these)\b")
 # "what is it", "what are they, including the indirect steps": an ask that only points back at a topic
-_WHAT_IS_IT = re.compile(r"(?:what|which)(?:\s+(?:steps|operations|ops|ones))?\s+(?:is|are)\s+(?:it|they|them|that|those|these)\s*,?\s*((?:including|incl\.?|i\.e\.|all|not\s+(?:just|only)|"
+_WHAT_IS_IT = re.compile(r"(?:what|which)(?:\s+(?:steps|operations|ops|ones))?(?:'s|'re|\s+is|\s+are)\s+(?:it|they|them|that|those|these)"
+                         r"(?:\s+(?:list|lot|chain|set|sequence|ones|steps|operations))?\s*,?\s*((?:including|incl\.?|i\.e\.|all|not\s+(?:just|only)|"
                          r"directly|indirectly|only|just)\b[^?!]*)?[?.!]*")
 
 
@@ -212,6 +218,10 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
             and (tail := _WHAT_IS_IT.fullmatch(m.group(2).strip()))):
         # "everything that has to be finished before X - what is it(, including the indirect steps)?": the topic is the question
         return (m.group(1) + (" " + tail.group(1) if tail.group(1) else "")).strip()
+    done = [m for s in context if (m := _JUST_DONE.match(s.strip(" .!")))]
+    if _NEXT_BARE.match(question) and len(done) == 1:
+        # "I've just fitted the USB-C socket on a TCC5. What's the next operation?": next after what was just done
+        return f"what comes directly after once {done[0].group(2)} is {done[0].group(1)}"
     if m := _DOING.match(question):
         # "I'm setting up a bench for the PWH2 hubs tomorrow, what tools want laying out?": what the writer is doing is context
         context = [m.group(1)] + context

@@ -153,11 +153,22 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str) -> 
     return (total, named) if strong else None
 
 
+@lru_cache(maxsize=1)
+def _not_joining() -> frozenset[str]:
+    """The kinds of work that join nothing (grease, test, mark, blow): no joining method, not generic, not the
+    placing of the base part in its fixture (operation_types.json)."""
+    import json
+    from pathlib import Path
+
+    table = json.loads((Path(__file__).parent.parent / "operation_types.json").read_text(encoding="utf-8"))
+    return frozenset(t["type"] for t in table["types"] if not t.get("method") and not t.get("generic") and t["type"] != "fixturing")
+
+
 def _other_verb(words: list[str], types: dict[str, str], op_words: list[str], op_type: Optional[str], text: str) -> bool:
     """Whether the question's verbs are plain joining ones and the step's operation is a kind of work none of its
     words names ("when we put the ball into the socket" is not "Grease ball socket", though both words are its)."""
     verb = op_words[0] if op_words else ""
-    if not verb or _word_type(verb) in ("other", JOINING) or op_type in (None, "other", JOINING):
+    if not verb or op_type not in _not_joining() or _word_type(verb) != op_type:
         return False
     said = canon(text).split()
     if not any(w in BARE_JOINING or _synonyms(w)[0] for w in said):

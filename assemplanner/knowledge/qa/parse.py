@@ -78,6 +78,7 @@ class Parsed:
     counted: Optional[str] = None  # what a count question counts: steps | tools | parts
     span: Optional[tuple[str, int]] = None  # "the first three steps": ("first", 3), for the process intent
     without_tooling: bool = False  # "the parts, not the inspection tooling": tooling parts left out of a parts list
+    components: bool = False  # "which parts are assembled in cm2": a product's parts list without its tooling parts
     whole: bool = False  # the parts or tools of the whole product, whatever words the question holds (engine._whole_product)
     text: str = ""  # the normalised question, lower case, for resolving operation words against a product's steps
     message: str = ""  # the whole message, lower case, when the question was read out of a longer one (focus.py)
@@ -211,13 +212,15 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     # "cm2 part numbers, not the inspection tooling", "(leave out the check tooling)": parts without tooling parts
     without = _WITHOUT_TOOLING.search(ql)  # in a clarification too ("cm2 part numbers? not the inspection tooling")
     low = _WITHOUT_TOOLING.sub(" ", low).strip(" ,;-") if without else low
+    # "which parts are assembled in cm2", "just the components": what the product is built of, not its fixtures
+    components = bool(_COMPONENTS.search(ql) and not re.search(r"\b(?:tooling|fixtures?|jigs?|plates?|every\s+part\s+number)\b", ql))
     low = _claim_as_question(low)  # "is it correct that a torque wrench is used on cgs3": "is a torque wrench used on cgs3"
     if not low:
         return Parsed(question, "unknown", notes=["empty question"])
     if _INJECTION.search(q):
         return Parsed(question, "rejected", notes=["the text looks like a SPARQL query or update, not a question"])
 
-    parsed = Parsed(question, "unknown", text=low, message=ql, without_tooling=bool(without), excluded=excluded, left_out=left_out)
+    parsed = Parsed(question, "unknown", text=low, message=ql, without_tooling=bool(without), components=components, excluded=excluded, left_out=left_out)
     if asked != ql:
         parsed.notes.append(f"read as: {low}")
     _find_product(low, catalog, parsed)
@@ -472,8 +475,8 @@ def _asks_other_attribute(low: str) -> Optional[str]:
                       r"(?!(?:and|or|it|this|that|step|called)\b)[a-z-]+)\s+(?:on|at|in|of)\s+(?:the\s+)?[a-z]+-?\d[\w-]*\b", low)
     if not m:
         return None
-    if PART_NUMBER.fullmatch(m.group(1)):
-        return None  # "what is p209 for at prv1": the part, not an attribute
+    if PART_NUMBER.fullmatch(m.group(1)) or re.fullmatch(rf"{PART_NUMBER.pattern}\s+(?:used|needed|meant|there)", m.group(1)):
+        return None  # "what is p209 for at prv1", "what is p17 used for in cm1": the part, not an attribute
     nouns = set(grammar.tables()["process_nouns"]["words"])
     words = m.group(1).split()
     return None if any(w in nouns for w in words) else m.group(1)
@@ -854,6 +857,7 @@ _PART_ROLE = re.compile(
 # "Which step uses the electric screwdriver in cm13?", "When is laser marking done in cm5?"
 _WHICH_STEP = grammar.cue("which_step")
 # "How many positioning springs are installed in step 2?"
+_COMPONENTS = re.compile(r"\bcomponents?\b|\b(?:are|is|get|gets|being)\s+assembled\b|\bbuilt\s+(?:up\s+)?(?:from|of)\b|\bmade\s+(?:up\s+)?of\b")
 _WITHOUT_TOOLING = re.compile(
     r"[,(;-]?\s*\(?\b(?:not|no|without|excluding|except(?:\s+for)?|leave\s+out|leaving\s+out|minus|not\s+counting|but\s+not)\s+"
     r"(?:any\s+|the\s+)?(?:inspection\s+|check\s+|test\s+|claw\s+check\s+|foolproof\s+|positioning\s+)?(?:tooling|fixtures?|jigs?|plates?)(?:\s+parts?)?(?:\s*,\s*no\s+(?:press|tools?))?"

@@ -24,8 +24,8 @@ def parts(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
             t.lower() for t in tools_of(eng, product, answer)[0]}:
         return needs(eng, parsed, answer)  # "what else besides the rubber mallet do I need": a tool left out, so tools too
     if parsed.step is None:
-        return product_parts(eng, product, answer, without_tooling=parsed.without_tooling, left_out=parsed.left_out,
-                             skip_steps=frozenset(parsed.skip_steps))
+        return product_parts(eng, product, answer, without_tooling=parsed.without_tooling or parsed.components,
+                             left_out=parsed.left_out, skip_steps=frozenset(parsed.skip_steps))
     sentences = []
     for st in eng.targets(parsed, product, answer):
         head = cap(step_head(st, product))
@@ -136,7 +136,7 @@ def role(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         return
     if parsed.step is None and role == "assembly":
         # "what components are assembled in cm6 (not counting the check tooling)": its parts
-        return product_parts(eng, product, answer, without_tooling=parsed.without_tooling)
+        return product_parts(eng, product, answer, without_tooling=parsed.without_tooling or parsed.components)
     if parsed.step is None:
         raise Unanswerable(f"The question does not say which step of {product.label} it means.")
     sentences = []
