@@ -640,6 +640,9 @@ class QAEngine:
         if not found and 0 < len(specific) <= 3:
             # Words of one step's description, tool or parts ("the riveting" of "Attach lid hinge: rivet the ...").
             hits = features.feature_matches(self, answer, " ".join(specific), product)
+            by_index = {s.index: s for s in outline}
+            # "when we put the ball into the socket": not "Grease ball socket", whose work joins nothing
+            hits = [h for h in hits if not ((st := by_index.get(h["index"])) and locate.other_verb(st.operation, st.op_type, parsed.text))]
             if len({h["index"] for h in hits}) == 1 and hits[0]["how"] != "operation type":
                 found, words = [s for s in outline if s.index == hits[0]["index"]], specific
                 answer.notes.append(f"the step is the one of {product.id} whose {hits[0]['how']} names {' '.join(specific)}")

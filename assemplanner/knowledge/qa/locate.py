@@ -134,7 +134,7 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str) -> 
             alone = alone and not joining
         elif t != JOINING and not joining and w not in PLACE_WORDS:
             loose.append(i)
-    if _other_verb(words, types, op_words, st.op_type, text):
+    if other_verb(st.operation, st.op_type, text):
         total -= VERB_MISMATCH
     if len(op_words) > 1 and op_head and any(word_match(p, op_head[0]) for p in placed_words(text)):
         total -= PLACED_HEAD  # "the stem is slid up through the bearings": not "Press stem bearings"
@@ -164,9 +164,11 @@ def _not_joining() -> frozenset[str]:
     return frozenset(t["type"] for t in table["types"] if not t.get("method") and not t.get("generic") and t["type"] != "fixturing")
 
 
-def _other_verb(words: list[str], types: dict[str, str], op_words: list[str], op_type: Optional[str], text: str) -> bool:
-    """Whether the question's verbs are plain joining ones and the step's operation is a kind of work none of its
-    words names ("when we put the ball into the socket" is not "Grease ball socket", though both words are its)."""
+def other_verb(operation: str, op_type: Optional[str], text: str) -> bool:
+    """Whether the question's verbs are plain joining ones and the step's operation is a kind of work that joins
+    nothing and none of its words names ("when we put the ball into the socket" is not "Grease ball socket", though
+    both nouns are its)."""
+    op_words = canon(operation).split()
     verb = op_words[0] if op_words else ""
     if not verb or op_type not in _not_joining() or _word_type(verb) != op_type:
         return False

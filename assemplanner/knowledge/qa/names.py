@@ -99,6 +99,11 @@ def find_step(text: str, outline: list[OutlineStep], exclude: set[str] = frozens
     placed = placed_words(text)
     kept = [x for x in scored if not _works_on(x[1].operation, placed)]
     scored = kept or scored
+    # "when we put the ball into the socket": not "Grease ball socket", whose work joins nothing (locate.other_verb)
+    from assemplanner.knowledge.qa.locate import other_verb
+
+    kept = [x for x in scored if not other_verb(x[1].operation, x[1].op_type, text)]
+    scored = kept or scored
     most = max(k[0] for k, _, _ in scored)
     top = [(k, s, h) for k, s, h in scored if k[0] == most]
     whole = [(k, s, h) for k, s, h in top if k[1] == 1.0]
