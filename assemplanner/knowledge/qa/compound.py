@@ -92,6 +92,19 @@ CONTRASTED = re.compile(r"\b(?:differ\w*|difference|same|similar\w*|unlike|where
 COMMON = re.compile(r"\b(?:in\s+common|common\s+to|common|shared?|shares|sharing|(?:in|on|by|for|across)\s+both|both\s+(?:use|need|have|require|take|call\s+for))\b", re.I)
 
 
+# "which tools does the KPD7 need that the LCY4 doesn't use", "parts of cm2 but not cm3": what the others lack
+EXCEPT = re.compile(r"\b(?:that|which)\s+(?:the\s+)?(?P<a>[\w-]+)\s+(?:doesn'?t|does\s+not|don'?t|do\s+not|never|lacks?)\b"
+                    r"|\bbut\s+not\s+(?:on\s+|in\s+|for\s+|by\s+|with\s+)?(?:the\s+)?(?P<b>[\w-]+)"
+                    r"|\bnot\s+(?:used|needed|required|found)\s+(?:on|in|by|for)\s+(?:the\s+)?(?P<c>[\w-]+)", re.I)
+
+
+def excepted(question: str, ids: list[str]) -> Optional[str]:
+    """The product a question subtracts ("that the LCY4 doesn't use": LCY4), or None."""
+    m = EXCEPT.search(question)
+    said = next((g for g in m.groups() if g), "") if m else ""
+    return next((pid for pid in ids if pid.lower() == said.lower()), None)
+
+
 # "the combined work content of the two", "how many steps between them": the figures added up
 SUMMED = re.compile(r"\b(?:combined|together|altogether|in\s+total|total\s+of\s+(?:both|the\s+two)|between\s+them|sum|summed|add(?:ed)?\s+up|all\s+told|in\s+all)\b", re.I)
 

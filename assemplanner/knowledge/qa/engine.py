@@ -272,8 +272,10 @@ class QAEngine:
         each = [self._embedded_one(q) for q in asked]
         if not all(a.answerable and a.intent == each[0].intent and _about(a) == pid for a, pid in zip(each, ids)):
             return None
+        if (minus := compound.excepted(question, ids)) is not None:
+            return self._compared(question, ids, asked, each, minus)
         if compound.COMMON.search(question) and each[0].intent != "requires":  # "do CPL3 and CCB8 both use X": each
-            return self._in_common(question, ids, asked, each)
+            return self._compared(question, ids, asked, each)
         text = " ".join(a.text for a in each)
         figures = [a.entities.get("figure") for a in each]
         if compound.SUMMED.search(question) and all(f is not None for f in figures):
@@ -285,23 +287,31 @@ class QAEngine:
                       notes=[f"{len(ids)} products, asked one by one: " + "; ".join(f'"{q}"' for q in asked)]
                       + [n for a in each for n in a.notes])
 
-    def _in_common(self, question: str, ids: list[str], asked: list[str], each: list[Answer]) -> Optional[Answer]:
-        """The tools or part numbers every one of the products has ("which tools are common to both LMP7 and SPC2")."""
+    def _compared(self, question: str, ids: list[str], asked: list[str], each: list[Answer], minus: Optional[str] = None) -> Optional[Answer]:
+        """The tools or part numbers every one of the products has ("which tools are common to both LMP7 and SPC2"),
+        or, with `minus`, those the others have and that product lacks ("which tools does KPD7 need that LCY4
+        doesn't use")."""
         key = {"tools": "tools", "parts": "parts"}.get(each[0].intent)
         if key is None or not all(isinstance(a.entities.get(key), (list, dict)) for a in each):
             return None  # "which steps do they share": no list to compare
-        lists = [a.entities[key] for a in each]
-        shared = [x for x in lists[0] if all(x in other for other in lists[1:])]
-        labels = [self.catalog()[pid].label for pid in ids]
+        lists = dict(zip(ids, (a.entities[key] for a in each)))
+        catalog = self.catalog()
         noun = "tool" if key == "tools" else "numbered part"
-        if not shared:
-            text = f"No {noun} is common to {join(labels)}."
+        if minus is None:
+            first, *others = lists.values()
+            found = [x for x in first if all(x in other for other in others)]
+            said = f"common to {join([catalog[pid].label for pid in ids])}"
         else:
-            names = shared if key == "tools" else [f"{pn} {lists[0][pn]}".strip() for pn in shared]
-            text = f"{len(shared)} {noun}{'s' if len(shared) != 1 else ''} common to {join(labels)}: {join(names)}."
-        return Answer(question=question, text=text, answerable=True, intent=f"common_{key}",
-                      entities={"products": ids, key: shared}, queries=[q for a in each for q in a.queries],
-                      evidence=[e for a in each for e in a.evidence],
+            kept = [pid for pid in ids if pid != minus]
+            found = list(dict.fromkeys(x for pid in kept for x in lists[pid] if x not in lists[minus]))
+            said = f"of {join([catalog[pid].label for pid in kept])} that {catalog[minus].label} does not use"
+            first = {x: n for pid in kept for x, n in (lists[pid].items() if isinstance(lists[pid], dict) else ((t, "") for t in lists[pid]))}
+        names = found if key == "tools" else [f"{pn} {(first if isinstance(first, dict) else {}).get(pn, '')}".strip() for pn in found]
+        text = (f"No {noun} {said}." if not found
+                else f"{len(found)} {noun}{'s' if len(found) != 1 else ''} {said}: {join(names)}.")
+        return Answer(question=question, text=text, answerable=True, intent=f"{'common' if minus is None else 'only'}_{key}",
+                      entities={"products": ids, key: found, **({"minus": minus} if minus else {})},
+                      queries=[q for a in each for q in a.queries], evidence=[e for a in each for e in a.evidence],
                       notes=[f"{len(ids)} products, asked one by one and compared: " + "; ".join(f'"{q}"' for q in asked)])
 
     def _catalog_for_parse(self) -> Catalog:

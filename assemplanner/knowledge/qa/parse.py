@@ -684,7 +684,7 @@ def _kind_around(kind: str) -> tuple[str, str]:
 
 
 _BOTH_REACH = re.compile(
-    r"\bdirect(?:ly)?\s*,?\s*(?:and|or|&|\+|as\s+well\s+as)\s+(?:indirect(?:ly)?|not|further|through|via|transitively|otherwise|later|earlier|all\s+the\s+way|down\s+the\s+line|further\s+down)\b"
+    r"\bdirect(?:ly)?\s*,?\s*(?:and|or|&|\+|as\s+well\s+as)\s+(?:indirect(?:ly)?|not|further|through|via|transitive(?:ly)?|otherwise|later|earlier|all\s+the\s+way|down\s+the\s+line|further\s+down)\b"
     r"|\bnot\s+(?:just|only)\s+(?:the\s+)?(?:direct|next|immediate)\b")
 
 
