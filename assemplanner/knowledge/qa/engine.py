@@ -513,9 +513,21 @@ class QAEngine:
 
     def located(self, words: list[str], product: ProductRef, answer: Answer, text: str = "") -> Optional[StepData]:
         """The one step of the product the loose words name (locate.py), None; two alike are refused."""
+        steps = self.step_profiles(product, answer)
+        tie = None
         try:
-            found = locate.locate(words, self.step_profiles(product, answer), text)
-        except locate.Tie as tie:
+            found = locate.locate(words, steps, text)
+        except locate.Tie as exc:
+            found, tie = None, exc
+        # a kind word kept because a step's names hold it ("the ball" of the tripod ball head) may name the product
+        # after all ("controller - when does the battery go in"): the words without it
+        fewer = [w for w in words if w not in set(canon(product.kind).split())]
+        if found is None and fewer and len(fewer) < len(words):
+            try:
+                found = locate.locate(fewer, steps, text)
+            except locate.Tie:
+                found = None
+        if found is None and tie is not None:
             listed = join([f"step {s.index} ({s.operation})" for s in tie.steps])
             raise Unanswerable(f"\"{' '.join(words)}\" could mean {listed} of {product.label}; say which step.") from None
         if found is not None:
@@ -534,9 +546,7 @@ class QAEngine:
         heads, named = self._heads[product.id]
         # a kind's word standing alone where a step's operation or part holds it names that thing ("put the ball
         # into the socket" on the tripod ball head: "Insert ball stud"), not the product
-        exclude = own_words(product, text)
-        if re.search(rf"(?<![\w-]){re.escape(product.id.lower())}(?![\w-])", text.lower()):  # named by ID, not by the kind word
-            exclude -= _alone(canon(product.kind).split(), canon(text).split(), product.id.lower(), named)
+        exclude = own_words(product, text) - _alone(canon(product.kind).split(), canon(text).split(), product.id.lower(), named)
         # a scope word that is what one of the product's steps works on ("the handle" of "Fit lid handle") stays
         return [w for w in content_words(text, exclude) if w in heads or (w not in ignore and stem(w) not in ignore)]
 

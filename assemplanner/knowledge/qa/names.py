@@ -126,7 +126,8 @@ def find_step(text: str, outline: list[OutlineStep], exclude: set[str] = frozens
     return [s for _, s, _ in top], top[0][2]
 
 
-_PLACE = re.compile(r"\b(?:through|into|onto|inside|under|underneath|over|against|between|in|on|to)\s+(?:the\s+|a\s+|an\s+|its\s+|their\s+|both\s+|each\s+)?"
+# ("in", "on" and "to" are left out: "pressing in the guide bushing", "clipping on the cover", "up to spec torque")
+_PLACE = re.compile(r"\b(?:through|into|onto|inside|under|underneath|over|against|between)\s+(?:the\s+|a\s+|an\s+|its\s+|their\s+|both\s+|each\s+)?"
                     r"([a-z][a-z-]*)(?:\s+([a-z][a-z-]*))?")
 
 

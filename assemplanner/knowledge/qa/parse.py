@@ -731,7 +731,8 @@ def _step_ref(low: str) -> Optional[StepRef]:
 
 
 # "the cable ends", "the shaft end" (on): the end of a thing, not of the process
-_NOUN_END = re.compile(r"\b(?:the|its|their|both|two|each|all|either|these|those)\s+(?!process\b|assembly\b|build\b|routing\b|job\b|sequence\b|line\b|work\b|product\b|unit\b)"
+_NOUN_END = re.compile(r"\b(?:the|its|their|both|two|each|all|either|these|those)\s+(?!(?:process|procedure|assembly|build|routing|job|sequence|line|work|product|unit|sheet|"
+                       r"instructions?|document|list|card|plan|operation|recipe)\b)"
                        r"[a-z-]+\s+ends?(?:\s+on)?\s*$")
 
 
