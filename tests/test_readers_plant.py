@@ -356,7 +356,10 @@ def test_header_row_below_a_title_block_total_row_and_blank_rows(tmp_path):
     assert (p.id, p.kind) == ("HC2", "hydraulic cylinder")
     assert graph(p)[1] == [(1, "op 10", "Insert rod", 10, ("press",)), (2, "op 20", "Fit seal", 12, ("hand",)),
                            (3, "op 30", "Close", 5, ("wrench",))]
-    assert p.precedence() == [(1, 2), (2, 3)] and p.notes == []
+    # The 'Date:' line between the product's name and the header is kept as a note, as in Markdown; the bare
+    # document label 'ROUTING SHEET' is none.
+    assert p.precedence() == [(1, 2), (2, 3)] and p.notes == [
+        "line 3 above the first step is read as a note, not a step: 'Date:,2026-12-01'"]
     wrong = one(write(tmp_path / "hc3.csv", "Operation,Time\nA,10\nB,12\nTotal time:,30\n"))
     assert len(wrong.steps) == 2 and "Total row" in wrong.notes[0] and "30 s" in wrong.notes[0] and "22 s" in wrong.notes[0]
     md = one(write(tmp_path / "hc4.md", "# HC4\n\n| Operation | Time |\n|---|---|\n| A | 10 |\n| **Total** | 10 |\n"))

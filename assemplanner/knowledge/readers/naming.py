@@ -235,6 +235,14 @@ def name_line(line: str, heading: bool = False) -> Optional[Name]:
     return Name(pid, kind, title, strong, notes)
 
 
+def is_label(text: str) -> bool:
+    """Whether a text is a label of a name by itself ('Routing sheet', 'Product', 'Product family', 'Work instruction'):
+    a cell that holds it and a cell beside it that holds the value read as 'label: value'."""
+    label = " ".join(re.sub(r"[.#]", " ", text.strip().rstrip(":\uff1a").lower()).split())
+    return bool(label) and (label in PRODUCT_LABELS or label in FAMILY_LABELS
+                            or bool(re.fullmatch(rf"(?:{_DOC_WORDS})", label, re.IGNORECASE)))
+
+
 def _title_length(s: str) -> bool:
     """Whether a plain line is short enough for a title: the name, and a description after a dash.
 

@@ -3,8 +3,11 @@
 The product comes from a product column (its cells split into kind and ID: 'ball valve bv40'),
 else from the lines above the header row, read like headings (naming.py: '# Assembly process
 for pump pm2', 'Hydraulic cylinder HC2' over 'Product family: hydraulic cylinders',
-'Product:,HC2'), else from the file name ('prv1.csv', 'ball_valve_bv40.csv'). List cells
-separate items with ';'. The delimiter (',', ';', tab) is detected from the header line.
+'Product:,HC2', 'Routing sheet,Ball valve BV40': a first cell that is a label reads as 'label: value'),
+else from the file name ('prv1.csv', 'ball_valve_bv40.csv'). Any other line above the header
+('Note: wear gloves.', 'Line 2 - hub cell') is kept as a note of the table's products, a warning
+with its line, as Markdown keeps one. List cells separate items with ';'. The delimiter (',', ';',
+tab) is detected from the header line.
 """
 
 from __future__ import annotations
@@ -14,7 +17,7 @@ import io
 
 from assemplanner.errors import InputError
 from assemplanner.knowledge.model import Product
-from assemplanner.knowledge.readers.tabular import Namer, Row, column_key, group_products, is_header, map_header, read_header
+from assemplanner.knowledge.readers.tabular import Namer, Row, column_key, group_products, is_header, map_header, read_header, row_line
 
 NAME = "table"
 _DELIMITERS = ("\t", ";", ",")
@@ -39,7 +42,7 @@ def _header_delimiter(line: str):
 
 def read(text: str, source: str) -> list[Product]:
     lines = text.splitlines()
-    namer = Namer(source)
+    namer = Namer(source, keep_notes=True, unnamed_notes=True)
     start = None
     delim = None
     for i, line in enumerate(lines):
@@ -67,7 +70,7 @@ def read(text: str, source: str) -> list[Product]:
     # Lines above the header: a heading, a title, 'Product:,HC2', 'Product family;hydraulic cylinders'.
     for i in range(start):
         cells = [c.strip() for c in next(csv.reader([lines[i]], delimiter=delim), [])] if lines[i].strip() else []
-        namer.line(" ".join(c for c in cells if c) if len(cells) > 1 else lines[i], line=i + 1)
+        namer.line(row_line(cells) if len(cells) > 1 else lines[i], line=i + 1, as_written=lines[i].strip().rstrip(delim).strip())
     body = "\n".join(lines[start:])
     reader = csv.reader(io.StringIO(body), delimiter=delim)
     try:

@@ -504,7 +504,10 @@ def group_products(
     for key, prow in groups.items():
         pid = ids[key]
         is_default = key == default_key
-        notes = (list(context.notes) if is_default else []) + table_notes
+        # The context's notes are its product's; a context that names no product (only notes above the table) and a
+        # file name that names none of the table's products give theirs to every product of the table.
+        shared = context.id is None or (context.origin == "file" and default_key not in groups)
+        notes = (list(context.notes) if is_default or shared else []) + table_notes
         if unnamed_heading and len(groups) == 1:
             notes.append(
                 f"the heading {context.title or context.id!r} names {context.id}, but the product column names {pid}; "
@@ -536,13 +539,17 @@ class Namer:
     file name can name the product ('bv40.md', 'ball_valve_bv40.xlsx').
     """
 
-    def __init__(self, source: str, file_default: bool = True, keep_notes: bool = False):
+    def __init__(self, source: str, file_default: bool = True, keep_notes: bool = False, unnamed_notes: bool = False):
         self.source = source
+        # unnamed_notes (the CSV reader): such a line is a note also where no line above names the product (the
+        # product column or the file name does): the few lines above a routing sheet's header are its preamble.
+        self.unnamed_notes = unnamed_notes
         # keep_notes (the workbook and Markdown readers): a row or line between the product's name and its table that
         # names nothing ('Note: flush the rig first.', 'Revision B. Terminal cover for ...') is kept as a note of the
         # product, as the numbered reader keeps such a line: never dropped unsaid.
         self.keep_notes = keep_notes
         self.pending_notes: list[str] = []
+        self.pending_texts: list[str] = []  # the lines of pending_notes, as the Namer read them
         self.strong: Optional[Context] = None
         self.strong_heading = False
         self.used = True
@@ -558,8 +565,8 @@ class Namer:
                 self.fallback = Context(id=named[1], kind=named[0], origin="file")
 
     def line(self, text: str, line: Optional[int] = None, location: Optional[str] = None, heading: bool = False,
-             note_location: Optional[str] = None) -> None:
-        from assemplanner.knowledge.readers.naming import name_line
+             note_location: Optional[str] = None, as_written: Optional[str] = None) -> None:
+        from assemplanner.knowledge.readers.naming import is_label, name_line
 
         if not text.strip():
             return
@@ -567,11 +574,13 @@ class Namer:
         if name is None:
             self.seen_text = True
             self._unread_id(text, line, location)
-            named = (self.strong is not None and not self.used) or self.weak is not None
-            if self.keep_notes and named and not heading and not text.lstrip().startswith("#"):  # a section title is no note
-                shown = shortened(" ".join(text.split()))
+            named = (self.strong is not None and not self.used) or self.weak is not None or self.unnamed_notes
+            # A section title is no note, nor a bare label that names the document ('ROUTING SHEET', 'Work instruction').
+            if self.keep_notes and named and not heading and not text.lstrip().startswith("#") and not is_label(text):
+                shown = shortened(" ".join((as_written or text).split()))  # the line as written, its commas kept
                 where = f"cell {note_location or location}" if (note_location or location) else (f"line {line}" if line else "a line")
                 self.pending_notes.append(f"{where} above the first step is read as a note, not a step: {shown!r}")
+                self.pending_texts.append(" ".join(text.split()))
             if self.weak is not None and not self.weak_opens and not (self.keep_notes and NOTE_LABEL.match(text.strip())):
                 self.weak = None  # (a labelled note between a title row and its table keeps the title, as in numbered)
             return
@@ -625,6 +634,9 @@ class Namer:
             if ctx is not None and self.unread is not None:
                 # Two readings: a line above the table holds an ID, but the file name named the product.
                 text, where, token = self.unread
+                # That note says what the line is; it is not noted twice.
+                kept = [(n, t) for n, t in zip(self.pending_notes, self.pending_texts) if t != text]
+                self.pending_notes, self.pending_texts = [n for n, _ in kept], [t for _, t in kept]
                 ctx = Context(**{**ctx.__dict__, "notes": list(ctx.notes) + [
                     f"{text!r} ({where}) holds {token} but was not read as the product's name; "
                     f"the file name names product {ctx.id}"]})
@@ -635,9 +647,11 @@ class Namer:
             kind, notes = (self.family, []) if ctx.origin == "file" else family_kind(ctx.kind, self.family, ctx.title,
                                                                                       self.family_at)
             ctx = Context(**{**ctx.__dict__, "kind": kind, "notes": list(ctx.notes) + notes})
+        if ctx is None and self.pending_notes:
+            ctx = Context(notes=[])  # no line names the product: the notes go to the table's products
         if ctx is not None and self.pending_notes:
             ctx = Context(**{**ctx.__dict__, "notes": list(ctx.notes) + self.pending_notes})
-        self.pending_notes = []
+        self.pending_notes, self.pending_texts = [], []
         self.used = True
         self.weak = None
         self.family = None
@@ -749,7 +763,23 @@ def _joined(cells: list[str]) -> str:
         c = " ".join(c.split())
         if c and (not out or out[-1] != c):
             out.append(c)
-    return " ".join(out)
+    return row_line(out)
+
+
+def row_line(cells: list[str]) -> str:
+    """The filled cells of a row above a step table as one line for the Namer.
+
+    A first cell that is a label by itself and a second that is its value ('Routing sheet' | 'Ball valve
+    BV40', 'Product' | 'HC2', 'Product family' | 'hydraulic cylinders') read as 'label: value', as the
+    label written with its colon would: the label is no part of the product's kind. Other cells
+    ('Ball valve' | 'BV40', 'Routing sheet RS-311' | 'clean room line 2') are one line, joined by spaces.
+    """
+    from assemplanner.knowledge.readers.naming import is_label
+
+    cells = [" ".join(c.split()) for c in cells if c and c.strip()]
+    if len(cells) >= 2 and is_label(cells[0]) and not re.search(r"[:\uff1a]$", cells[0]):
+        return f"{cells[0]}: {' '.join(cells[1:])}"
+    return " ".join(cells)
 
 
 def _first_filled(cells: list[str]) -> int:
