@@ -59,3 +59,56 @@ def test_csv_note_line_above_the_header_is_kept_as_a_note(tmp_path):
     p = one(write(tmp_path / "pm3.csv", "Spring-loaded cup mount, station 3\nOperation,Time (s)\nLoad body,20\n"))
     assert p.id == "pm3" and p.notes == [
         "line 1 above the first step is read as a note, not a step: 'Spring-loaded cup mount, station 3'"]
+
+
+# ---------------------------------------------------------------------------- prose layout (blind208)
+
+PROSE_TITLE = "Assembly process for roof rail splice kit RSK6\n\n"
+
+
+def test_prose_time_sentence_is_the_steps_time(tmp_path):
+    p = one(write(tmp_path / "r.txt", PROSE_TITLE
+                  + "Position rails: lay rail section p1 and rail section p2 on the bench. Time: 45 s.\n"
+                  + "Fit plate: place splice plate p3 over the joint. Duration: 1.5 min. The rail is the base part.\n"
+                  + "Tighten bolts: tighten 4 bolts p4 with a torque wrench.\nTime: 30 s\n"))
+    assert [s.duration for s in p.steps] == [45, 90, 30]
+    assert p.steps[0].description == "lay rail section p1 and rail section p2 on the bench."
+    assert len(p.steps) == 3 and p.steps[2].operation == "Tighten bolts"  # the Time line is no step of its own
+
+
+def test_prose_unreadable_time_is_an_error_with_its_line(tmp_path):
+    import pytest
+
+    from assemplanner.errors import InputError
+
+    with pytest.raises(InputError) as err:
+        one(write(tmp_path / "r.txt", PROSE_TITLE + "Position rails: lay rail p1. Time: a while.\n"))
+    assert err.value.where.endswith("r.txt:3") and "time" in err.value.message
+
+
+def test_prose_tools_and_after_sentences_are_read(tmp_path):
+    p = one(write(tmp_path / "r.txt", PROSE_TITLE + "Position rails: lay rail p1 on the bench.\n"
+                  + "Check joint: check the joint p1. Tools: feeler gauge and square. After: 1.\n"))
+    assert p.steps[1].tools == ["feeler gauge", "square"] and p.steps[1].predecessors == [1]
+
+
+def test_prose_introductory_sentence_is_a_note_not_step_1(tmp_path):
+    p = one(write(tmp_path / "r.txt", PROSE_TITLE
+                  + "Two rail sections are joined on the bench before the kit goes out to the roof crew.\n"
+                  + "Position rails: lay rail section p1 and rail section p2 on the bench.\nLaser marking.\n"))
+    assert [s.operation for s in p.steps] == ["Position rails", "Laser marking"]
+    assert p.notes == ["line 3 above the first step is read as a note, not a step: "
+                       "'Two rail sections are joined on the bench before the kit goes out to the roof...'"]
+    # An operation's name without a colon is still a step, also the first one (the paper's cm17 'Laser marking.').
+    p = one(write(tmp_path / "s.txt", PROSE_TITLE + "Laser marking.\nPosition rails: lay rail p1 on the bench.\n"))
+    assert [s.operation for s in p.steps] == ["Laser marking", "Position rails"] and p.notes == []
+
+
+def test_prose_tool_list_with_and(tmp_path):
+    p = one(write(tmp_path / "r.txt", PROSE_TITLE
+                  + "Check joint: check the joint using a straightedge and make sure the rail faces are flush.\n"
+                  + "Tighten bolts: tighten 4 bolts p4 with a torque wrench and a hex key.\n"
+                  + "Fit plate: using a hex key, a mallet and a torque wrench, fit splice plate p3.\n"
+                  + "Seat plate: place the plate in the assembly fixture and the press.\n"))
+    assert [s.tools for s in p.steps] == [["straightedge"], ["torque wrench", "hex key"],
+                                          ["hex key", "mallet", "torque wrench"], ["assembly fixture", "press"]]

@@ -31,6 +31,15 @@ screws p3709" is 4 of "M4 x 12 Torx screws", "100 mm cutting blade p3766" has no
 fitting verb that opens a clause ("install", "assemble", "press-fit": "and assemble stainless steel
 I hexagon nuts", "press-fit two M5 square nuts") is a part usage without an ID; the work piece, the
 product and a pronoun are none. Nothing is invented: a role the text does not state stays None.
+
+A sentence that opens with a field's label is that field, as in the numbered layout: "Time: 45 s."
+(or "Duration: 1.5 min.") is the step's time, "Tools: hex key and mallet." its tools, "After: 2." its
+predecessors; such a sentence on a line of its own belongs to the step above it, and an unreadable
+time is an error with its line. A tool list runs over "A, B and C" and ends where a clause begins
+("using a straightedge and make sure the faces are flush" names one tool). Above a product's first
+"Operation: ..." step, a sentence that is no operation's name ("Two rail sections are joined on the
+bench before ...": longer than a title or with a finite verb, and not opened by an instruction verb)
+is kept as a note with a warning, not read as step 1.
 """
 
 from __future__ import annotations
@@ -41,8 +50,9 @@ from typing import Optional
 from assemplanner.errors import InputError
 from assemplanner.knowledge.model import PartUsage, Product, Step
 from assemplanner.knowledge.optypes import classify
-from assemplanner.knowledge.readers.common import NOTE_LABEL, _COUNT_WORDS, is_count, number_value, shortened, split_count
-from assemplanner.knowledge.readers.naming import family_kind, name_line
+from assemplanner.knowledge.readers.common import (NOTE_LABEL, _COUNT_WORDS, is_count, number_value, parse_refs, parse_time,
+                                                   shortened, split_count)
+from assemplanner.knowledge.readers.naming import MAX_TITLE_WORDS, family_kind, name_line
 
 NAME = "prose"
 
@@ -188,8 +198,34 @@ def _prose_step_like(line: str) -> bool:
     return bool(_OPERATION_COLON.match(line) or PART_ID.search(line))
 
 
-def read(text: str, source: str) -> list[Product]:
-    """The products of a prose document; InputError(where=source:line) when there is none."""
+def _line_at(lineno: int) -> str:
+    return f"line {lineno}"
+
+
+# Words of a sentence that no operation's name holds: "Two rail sections are joined on the bench ...".
+_FINITE = re.compile(r"\b(?:is|are|was|were|will|must|should|shall|can|may|has|have|does|do)\b", re.IGNORECASE)
+
+
+def _intro_sentence(line: str) -> bool:
+    """A line with no 'Operation:' colon and no part ID that reads as a sentence, not as an operation's name
+    ('Laser marking.', 'High-pressure air blow.'): longer than a title, or with a finite verb, and not opened by an
+    instruction verb ('Blow the housing clean before assembly.' is a step)."""
+    if _OPERATION_COLON.match(line) or PART_ID.search(line):
+        return False
+    words = line.split()
+    first = re.sub(r"^[\W_]+|[\W_]+$", "", words[0]) if words else ""
+    if not first or _verb(first):
+        return False
+    return len(words) > _NAME_WORDS or bool(_FINITE.search(line))
+
+
+_NAME_WORDS = MAX_TITLE_WORDS  # an operation's name is no longer than a title
+
+
+def read(text: str, source: str, at=_line_at) -> list[Product]:
+    """The products of a prose document; InputError(where=source:line) when there is none.
+
+    `at` says where a line is in a note ('line 12'; the office readers: 'paragraph 12', 'page 2 line 7')."""
     text = text.lstrip("\ufeff")
     products: list[Product] = []
     current: Optional[Product] = None
@@ -203,7 +239,7 @@ def read(text: str, source: str) -> list[Product]:
         if name is not None and name.family:
             if current is not None and not current.steps:
                 # The name's own kind wins; a family naming another kind is noted (naming.family_kind).
-                kind, notes = family_kind(named_kind, name.kind, current.title, f"line {lineno}")
+                kind, notes = family_kind(named_kind, name.kind, current.title, at(lineno))
                 current.kind = kind or "product"
                 current.notes += notes
             continue
@@ -218,17 +254,33 @@ def read(text: str, source: str) -> list[Product]:
             continue
         if NOTE_LABEL.match(line):
             shown = shortened(line)
-            current.notes.append(f"line {lineno} is read as a note, not a step: {shown!r}")
+            current.notes.append(f"{at(lineno)} is read as a note, not a step: {shown!r}")
             continue
         # A bulleted list ("- Install ...", "• Install ...") is the same list of steps.
         body = re.sub(r"^(?:[-*\u2022\u2013]\s+)", "", line)
+        if _FIELD_LINE.match(line):
+            # "Time: 45 s." on a line of its own: a field of the step above it, never a step named "Time".
+            if not current.steps:
+                raise InputError(f"a field line before the first step of {current.id} (expected a step such as "
+                                 f"'Fit seal: ...' above it): {shortened(line, 60)!r}", f"{source}:{lineno}")
+            last = current.steps[-1]
+            joined = last.text if re.search(r"[.;:]$", last.text) else last.text + "."
+            step = _step(last.index, re.sub(r"^(?:[-*\u2022\u2013]\s+)", "", joined) + " " + body, last.line or lineno,
+                         joined + " " + line, source)
+            current.steps[-1] = step
+            continue
         if not _has_words(body):
             shown = line if len(line) <= 40 else line[:37] + "..."
             raise InputError(
                 f"this line has nothing of a step in it (no operation, part, tool or sentence): {shown!r}",
                 f"{source}:{lineno}",
             )
-        current.steps.append(_step(len(current.steps) + 1, body, lineno, line))
+        if not current.steps and _intro_sentence(body) and any(_prose_step_like(ln) for ln in lines[lineno:]):
+            # "Two rail sections are joined on the bench before ...": a sentence above the first "Operation: ..." step
+            # that is no operation's name is a note, as the numbered reader keeps one (a warning, never a step).
+            current.notes.append(f"{at(lineno)} above the first step is read as a note, not a step: {shortened(line)!r}")
+            continue
+        current.steps.append(_step(len(current.steps) + 1, body, lineno, line, source))
     if not products:
         first = next((i for i, ln in enumerate(text.splitlines(), start=1) if ln.strip()), 1)
         raise InputError(
@@ -271,24 +323,66 @@ def _has_words(line: str) -> bool:
 # ---------------------------------------------------------------------------- headings and steps
 
 
-def _step(index: int, line: str, lineno: int, raw: Optional[str] = None) -> Step:
+# A field written as a sentence of a step: "Time: 45 s.", "Duration: 1.5 min.", "Tools: hex key, mallet.", "After: 2."
+_FIELD_SENTENCE = re.compile(r"^(?P<key>time|duration|tools?|after|predecessors?)\s*[:\uff1a]\s*(?P<value>\S.*)$", re.IGNORECASE)
+
+
+def _step(index: int, line: str, lineno: int, raw: Optional[str] = None, source: str = "") -> Step:
     colon = re.search(r"[:\uff1a]", line)  # ':' or the full-width '：' of CJK text
     if colon:
         operation, description = line[: colon.start()].strip(), line[colon.end():].strip()
     else:
         operation, description = line.rstrip(". ").strip(), ""
+    description, fields = _fields(description)
+    where = f"{source}:{lineno}"
     body = description or ""
     parts, tools = _parts_and_tools(body, operation)
+    for value in fields.get("tool", []):
+        for item in re.split(r"\s*(?:[,;]|\band\b)\s*", value):
+            _add_tool(tools, re.sub(r"^(?:an?|the)\s+", "", item.strip(), flags=re.IGNORECASE))
+    duration = None
+    for value in fields.get("time", []):  # a time given twice adds up, as a numbered step's sub-step times do
+        seconds = parse_time(value, where)
+        duration = seconds if duration is None else duration + (seconds or 0)
+    predecessors = None
+    if "after" in fields:
+        predecessors = []
+        for value in fields["after"]:
+            for ref in parse_refs(value, where):
+                if not ref.isdigit():
+                    raise InputError(f"predecessor {ref!r} is not a step number", where)
+                predecessors.append(int(ref))
     return Step(
         index=index,
         operation=operation,
         description=description,
         op_type=classify(operation, description),
+        duration=duration,
+        predecessors=predecessors,
         tools=tools,
         parts=parts,
         line=lineno,
         text=raw if raw is not None else line,
     )
+
+
+def _fields(description: str) -> tuple[str, dict[str, list[str]]]:
+    """(the description without its field sentences, the fields' values by key): 'Time: 45 s.' is the step's time.
+
+    The prose layout names a step's parts and tools in its sentences; a sentence that opens with a field's label
+    (Time, Duration, Tool(s), After, Predecessors) is that field, read as the numbered layout reads it, not text.
+    """
+    kept: list[str] = []
+    fields: dict[str, list[str]] = {}
+    for sentence in SENTENCE_END.split(description):
+        m = _FIELD_SENTENCE.match(sentence.strip())
+        if not m:
+            kept.append(sentence)
+            continue
+        key = m.group("key").lower().rstrip("s")
+        key = {"duration": "time", "predecessor": "after"}.get(key, key)
+        fields.setdefault(key, []).append(m.group("value").strip().rstrip(".").strip())
+    return " ".join(kept).strip(), fields
 
 
 def _sentences(text: str) -> list[str]:
@@ -361,6 +455,10 @@ def _parts_and_tools(body: str, operation: str) -> tuple[list[PartUsage], list[s
             on_a = m.group("prep").lower() == "on" and m.group("det").lower() != "the"
             if on_a or items[0].split()[-1].lower() in _TOOL_NOUNS:
                 _add_tool(tools, items[0])
+                # "with a torque wrench and a hex key": an item after it that a tool's noun ends is a tool too.
+                for item in items[1:]:
+                    if not PART_ID.search(item) and item.split()[-1].lower() in _TOOL_NOUNS:
+                        _add_tool(tools, item)
 
     # "install 2 screws p84 and assemble stainless steel I hexagon nuts": a part the step fits without an ID.
     for sentence in plain:
@@ -546,7 +644,7 @@ def _items(body: str) -> list[str]:
     begins: "using a hex key and slide the drawer onto the runners" names one tool.
     """
     body = _PAREN.sub("", body).strip()
-    body = re.split(r",", body)[0]
+    body = _comma_list(body)
     out = []
     for k, piece in enumerate(re.split(r"\s+and\s+", body)):
         if k and _opens_clause(piece):
@@ -574,6 +672,23 @@ def _verb(word: str) -> bool:
     return False
 
 
+def _comma_list(body: str) -> str:
+    """The list a comma does not end: "a hex key, a mallet and a torque wrench, fit ..." -> "a hex key and a mallet and a
+    torque wrench"; else the text up to the first comma ("a hex key, then fit ...")."""
+    pieces = body.split(",")
+    for j in range(1, len(pieces)):
+        piece = re.split(r"\s+(?:and|or)\s+", re.sub(r"^\s*(?:and|or)\s+", "", pieces[j]).strip())[0]
+        if not piece or _opens_clause(piece) or _verb(piece.split()[0]) or re.match(r"^\d", piece):
+            break
+        if re.search(r"\s(?:and|or)\s", " " + pieces[j] + " "):  # the list's last item: "..., a mallet and a wrench"
+            return " and ".join(re.sub(r"^\s*(?:and|or)\s+", "", p).strip() for p in pieces[: j + 1])
+    return pieces[0]
+
+
+# Words that do not stand inside a tool's name, after its first word: "make sure the rail faces are flush" is a clause.
+_INSIDE_CLAUSE = {"the", "a", "an", "it", "them", "its", "their", "this", "that", "is", "are", "be", "was", "were"}
+
+
 def _opens_clause(piece: str) -> bool:
     """Whether a piece after "and" in a list is a new clause ("slide the drawer onto the runners"), not an item.
 
@@ -583,6 +698,8 @@ def _opens_clause(piece: str) -> bool:
     "press fit tool", "crimping pliers").
     """
     words = piece.split()
+    if len(words) >= 3 and any(w.lower() in _INSIDE_CLAUSE for w in words[1:]):
+        return True  # "make sure the rail faces are flush": a determiner or a verb inside is no tool's name
     if len(words) < 2 or not _verb(words[0]):
         return False
     if words[1].lower() in _CLAUSE_OBJECT:
