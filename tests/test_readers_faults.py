@@ -112,3 +112,30 @@ def test_prose_tool_list_with_and(tmp_path):
                   + "Seat plate: place the plate in the assembly fixture and the press.\n"))
     assert [s.tools for s in p.steps] == [["straightedge"], ["torque wrench", "hex key"],
                                           ["hex key", "mallet", "torque wrench"], ["assembly fixture", "press"]]
+
+
+# ---------------------------------------------------------------------------- prose parts (blind169, 211, 217)
+
+
+def test_prose_two_parts_named_with_numbers_joined_by_and(tmp_path):
+    """The paper's cm16 step 23: 'install pin insulator terminal 1 into the pin part and terminal 2 into the pin part'."""
+    p = one(write(tmp_path / "r.txt", "Assembly process for connector cx1\n\n"
+                  "Install socket insulator: install pin insulator terminal 1 into the pin part and terminal 2 into the pin part.\n"
+                  "Install contact: install terminal 1 and terminal 2 into the housing.\n"
+                  "Install spring: install the spring into the housing and the cover.\n"
+                  "Install bearing: install the bearing and press it home.\n"))
+    assert [[u.name for u in s.parts] for s in p.steps] == [
+        ["pin insulator terminal 1", "terminal 2"], ["terminal 1", "terminal 2"], ["spring"], ["bearing"]]
+
+
+def test_prose_part_number_with_a_count_and_no_name(tmp_path):
+    """'2 x p1234' is 2 of part p1234 (named by its number), not a part named 'x'; a role sentence that names the
+    one part the step names only by its number names that part, not another one without an ID."""
+    p = one(write(tmp_path / "r.txt", "Assembly process for widget wg3\n\n"
+                  "Fit screws: fit 2 x p1234 into the housing. The housing is the base part.\n"
+                  "Fit pins: fit 3 pcs p77 into housing p9. The housing is the base part, and the pins are the assembly part.\n"))
+    first, second = p.steps
+    assert [(u.name, u.part_number, u.quantity, u.role) for u in first.parts] == [
+        ("p1234", "p1234", 2, None), ("housing", None, None, "base")]
+    assert [(u.name, u.part_number, u.quantity, u.role) for u in second.parts] == [
+        ("pins", "p77", 3, "assembly"), ("housing", "p9", None, "base")]

@@ -467,6 +467,7 @@ def _parts_and_tools(body: str, operation: str) -> tuple[list[PartUsage], list[s
                 usages.append(PartUsage(name=name, quantity=qty))
 
     # Role sentences are the document's own word and override the "using" default.
+    plain_words = {_singular(w) for w in re.findall(r"[^\W\d_][\w-]*", " ".join(plain).lower())}
     for sentence in role_sentences:
         for clause in _clauses(sentence):
             found = _role_of(clause)
@@ -475,6 +476,13 @@ def _parts_and_tools(body: str, operation: str) -> tuple[list[PartUsage], list[s
             subject, role = found
             for name in _subjects(subject):
                 target = _match_usage(name, usages)
+                nameless = [u for u in usages if u.part_number and u.name.lower() == u.part_number and u.role is None]
+                if (target is None and len(nameless) == 1 and not PART_ID.search(name) and not _idless_name(name)
+                        and _singular(name.split()[-1].lower()) not in plain_words):
+                    # "fit 2 x p1234 ... The screws are the assembly part.": the one part the step names only by its
+                    # number is the one the sentence names, not another part without an ID.
+                    target = nameless[0]
+                    target.name = name
                 if target is None:
                     target = _idless_usage(name)
                     usages.append(target)
@@ -498,8 +506,8 @@ def _name_before(prefix: str, op_words: set[str]) -> tuple[str, Optional[float]]
             number = number_value(low)
             qty = int(number) if number.is_integer() else number  # "6 springs" stays 6 in JSON, not 6.0
             at_clause_start = False
-            while len(out) > 1 and out[-1].lower() in _COUNT_WORDS:
-                out.pop()  # "4 x M4 screws", "3 pcs washers"
+            while out and out[-1].lower() in _COUNT_WORDS:
+                out.pop()  # "4 x M4 screws", "3 pcs washers"; "2 x p1234" names no part: named by its number
             break
         if low == "single":  # "single locking plate p30": one, as the document says
             qty = 1
@@ -543,37 +551,71 @@ def _idless_objects(sentence: str) -> list[tuple[str, Optional[int]]]:
     The object runs from the verb (past a quantity or an article) to the first word that ends a
     noun phrase (_BOUNDARY, 'using'); an object that a part ID ends or that holds one is read by
     its ID, and the work piece or the product ('the product', 'the previous step assembly') is no part.
+    The verb may have several objects joined by "and": "install terminal 1 and terminal 2", and "install
+    terminal 1 into the pin part and terminal 2 into the pin part" (each object followed by its place);
+    an "and" before a verb ("and press it home") opens a new clause instead.
     """
     out = []
     for m in _FIT_OBJECT.finditer(sentence):
         words = m.group("rest").split()
-        qty: Optional[int] = None
-        if words:
-            low = words[0].lower()
-            count, rest = split_count(" ".join(words))
-            if count is not None:
-                qty = int(count) if count.is_integer() else count  # a count, as _name_before keeps it
-                words = rest.split()
-            elif low in ("the", "a", "an", "single"):
-                qty = 1 if low == "single" else None
-                words = words[1:]
-        name: list[str] = []
-        for word in words:
-            bare = word.strip("\"'.")
-            low = bare.lower()
-            if PART_ID.fullmatch(bare):
-                name = []  # the object has an ID: read by it
+        pos, need_place = 0, False
+        while pos < len(words):
+            name, qty, stop, has_id = _object(words, pos)
+            ends = stop < len(words) and words[stop - 1].endswith(".")
+            placed = stop < len(words) and words[stop].lower() in _CLAUSE_PLACE
+            text = " ".join(name)
+            if need_place and not placed:
+                break  # "... into the housing and the cover": the cover is the place's, not a second object
+            if has_id:
+                break  # an object with an ID is read by its ID (and so are the rest of its clause's)
+            if name and not _NOT_A_PART.match(text) and not _verb(name[0]) and re.search(r"[^\W\d_]{3,}", text):
+                out.append((text, qty))
+            if ends or stop >= len(words):
                 break
-            if (low in _BOUNDARY and bare != "A") or low == "using" or not bare or (name and _ADVERB.match(low)):
+            if words[stop].lower() == "and":
+                pos, need_place = stop + 1, False  # "terminal 1 and terminal 2 ..."
+            elif placed:
+                # "terminal 1 into the pin part and terminal 2 into the pin part": the next "and" of the clause
+                nxt = next((k for k in range(stop + 1, len(words)) if words[k].lower() == "and"), None)
+                if nxt is None or any(w.endswith(".") for w in words[stop:nxt]):
+                    break
+                pos, need_place = nxt + 1, True
+            else:
                 break
-            name.append(bare)
-            if word.endswith("."):
-                break
-        text = " ".join(name)
-        if not name or _NOT_A_PART.match(text) or _verb(name[0]) or not re.search(r"[^\W\d_]{3,}", text):
-            continue
-        out.append((text, qty))
+            if pos >= len(words) or _verb(words[pos].strip("\"'.,")) or words[pos].lower() in _CLAUSE_OBJECT - {"the", "a", "an"}:
+                break  # "and press it home": a new clause
     return out
+
+
+def _object(words: list[str], pos: int) -> tuple[list[str], Optional[float], int, bool]:
+    """(name words, quantity, index of the word that ends it, whether it holds a part ID) of the object at words[pos]."""
+    qty: Optional[float] = None
+    k = pos
+    if k < len(words):
+        low = words[k].lower()
+        count, _ = split_count(" ".join(words[k:]))
+        if count is not None:
+            qty = int(count) if count.is_integer() else count  # a count, as _name_before keeps it
+            k += 1
+            if k < len(words) - 1 and words[k].lower() in _COUNT_WORDS and not re.match(r"^\d+[x×]$", words[k - 1], re.I):
+                k += 1  # "2 x spring", "3 pcs washer"
+        elif low in ("the", "a", "an", "single"):
+            qty = 1 if low == "single" else None
+            k += 1
+    name: list[str] = []
+    while k < len(words):
+        word = words[k]
+        bare = word.strip("\"'.")
+        low = bare.lower()
+        if PART_ID.fullmatch(bare):
+            return [], qty, k, True
+        if (low in _BOUNDARY and bare != "A") or low == "using" or not bare or (name and _ADVERB.match(low)):
+            break
+        name.append(bare)
+        k += 1
+        if word.endswith("."):
+            return name, qty, k, False
+    return name, qty, k, False
 
 
 def _name_after(suffix: str) -> str:
@@ -629,6 +671,12 @@ def _match_usage(name: str, usages: list[PartUsage]) -> Optional[PartUsage]:
     if len(longer) == 1:
         return longer[0]
     return None
+
+
+def _idless_name(name: str) -> bool:
+    """Whether a role sentence's subject is the work piece or the product, not a part ('the previous step assembly')."""
+    return bool(re.fullmatch(r"(?:the\s+)?previous(?:\s+step)?\s+assembl(?:y|ies)", name, re.IGNORECASE)
+                or _NOT_A_PART.match(name))
 
 
 def _idless_usage(name: str) -> PartUsage:
