@@ -29,8 +29,10 @@ ROWS = [
     [50, "Screw cover", "Tighten the cover to torque.", "thread tightening tool; torque wrench", "1 cover p4; 4 screws p5", 21, "30, 40"],
 ]
 
+# A reading note says where a line of the document was kept as a note ('paragraph 3 above the first step ...'):
+# provenance too (the docx and PDF have a line between the title and the table that the others have not).
 PROVENANCE = {f"{v.NS}sourceLine", f"{v.NS}sourceLocation", f"{v.NS}sourceText", f"{v.NS}reader", f"{v.NS}sha256",
-              f"{v.NS}documentName", f"{v.DCTERMS}source"}
+              f"{v.NS}documentName", f"{v.DCTERMS}source", f"{v.NS}readingNote"}
 
 
 def _text(value) -> str:

@@ -157,7 +157,8 @@ def test_xlsx_note_cell_is_the_first_filled_one_and_matches_the_word_reader(tmp_
     d.save(tmp_path / "spv2.docx")
     word = one(tmp_path / "spv2.docx")
     # The same shape of warning: where, 'above the first step is read as a note, not a step:', the text.
-    assert word.notes == [f"line 2 above the first step is read as a note, not a step: {NOTE!r}"]
+    # ... with the place as the document has it: the second paragraph, not a line (blind210, blind221).
+    assert word.notes == [f"paragraph 2 above the first step is read as a note, not a step: {NOTE!r}"]
 
 
 def test_xlsx_labelled_note_keeps_a_title_row_below_a_letterhead(tmp_path):

@@ -139,3 +139,55 @@ def test_prose_part_number_with_a_count_and_no_name(tmp_path):
         ("p1234", "p1234", 2, None), ("housing", None, None, "base")]
     assert [(u.name, u.part_number, u.quantity, u.role) for u in second.parts] == [
         ("pins", "p77", 3, "assembly"), ("housing", "p9", None, "base")]
+
+
+# ---------------------------------------------------------------------------- office documents (blind210, 221)
+
+
+def test_docx_note_names_its_paragraph(tmp_path):
+    """The note of a Word document says 'paragraph 2', as the document counts, not 'line 2' of the reader's text."""
+    import docx
+
+    d = docx.Document()
+    d.add_heading("Seat damper SDS2", 1)
+    d.add_paragraph("Note: check the rivet press setting first.")
+    d.add_paragraph("1. Load frame: put frame p1 into the fixture. Tool: fixture.")
+    d.save(tmp_path / "sds2.docx")
+    p = one(tmp_path / "sds2.docx")
+    # (a one-step numbered list under a note is the numbered layout: the note is no unnumbered step)
+    assert p.location == "paragraph 1" and p.steps[0].location == "paragraph 3" and p.steps[0].operation == "Load frame"
+    assert p.notes == ["paragraph 2 above the first step is read as a note, not a step: 'Note: check the rivet press setting first.'"]
+
+
+def test_docx_and_pdf_line_between_title_and_step_table_is_kept_as_a_note(tmp_path):
+    """As Markdown and the workbook keep it: a Word paragraph or a PDF line between the title and the table."""
+    import docx
+    from fpdf import FPDF
+
+    rows = [["Operation", "Tools", "Time (s)"], ["Load frame", "fixture", "10"], ["Rivet plate", "rivet press", "20"]]
+    d = docx.Document()
+    d.add_heading("Seat damper SDS3", 1)
+    d.add_paragraph("Note: check the rivet press setting first.")
+    table = d.add_table(rows=3, cols=3)
+    for r, row in enumerate(rows):
+        for c, value in enumerate(row):
+            table.cell(r, c).text = value
+    d.save(tmp_path / "sds3.docx")
+    p = one(tmp_path / "sds3.docx")
+    assert len(p.steps) == 2
+    assert p.notes == ["paragraph 2 above the first step is read as a note, not a step: 'Note: check the rivet press setting first.'"]
+    pdf = FPDF()
+    pdf.add_page()
+    pdf.set_font("Helvetica", "B", 16)
+    pdf.cell(0, 10, "Seat damper SDS4", new_x="LMARGIN", new_y="NEXT")
+    pdf.set_font("Helvetica", size=9)
+    pdf.cell(0, 8, "Note: check the rivet press setting first.", new_x="LMARGIN", new_y="NEXT")
+    with pdf.table() as t:
+        for row in rows:
+            cells = t.row()
+            for value in row:
+                cells.cell(value)
+    pdf.output(str(tmp_path / "sds4.pdf"))
+    p = one(tmp_path / "sds4.pdf")
+    assert len(p.steps) == 2
+    assert p.notes == ["page 1 line 2 above the first step is read as a note, not a step: 'Note: check the rivet press setting first.'"]

@@ -146,7 +146,13 @@ def _strong(line: str):
     return name if name is not None and name.strong else None
 
 
-def read(text: str, source: str) -> list[Product]:
+def _line_at(lineno: int) -> str:
+    return f"line {lineno}"
+
+
+def read(text: str, source: str, at=_line_at) -> list[Product]:
+    """The products of a numbered document. `at` says where a line is in a note ('line 12'; the office readers give
+    'paragraph 12' or 'page 2 line 7')."""
     products: list[Product] = []
     current: Product | None = None
     pending: list[tuple[int, int, str, bool]] = []  # (line, number, text, op code) of the current product's steps
@@ -176,7 +182,7 @@ def read(text: str, source: str) -> list[Product]:
         if name is not None and name.family:
             if current is not None and not pending:
                 # The name's own kind wins; a family naming another kind is noted (naming.family_kind).
-                current.kind, notes = family_kind(named_kind, name.kind, current.title, f"line {lineno}")
+                current.kind, notes = family_kind(named_kind, name.kind, current.title, at(lineno))
                 current.kind = current.kind or "product"
                 current.notes += notes
             continue
@@ -199,7 +205,7 @@ def read(text: str, source: str) -> list[Product]:
         if m:
             pending.append((lineno, m[0], m[1], m[2]))
         elif TOTAL.match(line):
-            total = _total_note(line, lineno, pending, source)
+            total = _total_note(line, lineno, pending, source, at)
             if total:
                 current.notes.append(total)
         elif pending:
@@ -215,7 +221,7 @@ def read(text: str, source: str) -> list[Product]:
             ln, n, body, op = pending[-1]
             if re.match(r"^\d+\.\d+(?:\.\d+)*[.)]?\s+\S", line):
                 shown = shortened(line, 60)
-                current.notes.append(f"line {lineno} is a sub-step, read as part of step {n}: {shown!r}")
+                current.notes.append(f"{at(lineno)} is a sub-step, read as part of step {n}: {shown!r}")
                 # Its text joins the step's description (before the step's fields), its fields the step's fields.
                 sub = FIELD.search(line)
                 text, fields = (line[: sub.start()], line[sub.start():]) if sub else (line, "")
@@ -248,7 +254,7 @@ def read(text: str, source: str) -> list[Product]:
             )
         elif _is_note(line):
             shown = shortened(line)
-            current.notes.append(f"line {lineno} above the first step is read as a note, not a step: {shown!r}")
+            current.notes.append(f"{at(lineno)} above the first step is read as a note, not a step: {shown!r}")
         else:
             raise InputError("expected a numbered step such as '1. Install O-ring: ...'", f"{source}:{lineno}")
     flush()
@@ -332,17 +338,17 @@ def _step(number: int, body: str, line: int, source: str, code: str | None = Non
     return step
 
 
-def _total_note(line: str, lineno: int, pending: list, source: str):
+def _total_note(line: str, lineno: int, pending: list, source: str, at=_line_at):
     """A 'Total: 245 s' line is no step; a total that is not the sum of the steps' times is noted."""
     m = TOTAL.match(line)
     try:
         total = parse_time(m.group(1), f"{source}:{lineno}")
         steps = [_step(n, body, ln, source) for ln, n, body, _ in pending]
     except InputError:
-        return f"line {lineno} is read as a total, not a step: {line!r}"
+        return f"{at(lineno)} is read as a total, not a step: {line!r}"
     times = [st.duration for st in steps]
     if total is not None and times and None not in times and abs(sum(times) - total) > 0.5:
-        return f"the total at line {lineno} says {total:g} s, but the steps' times add up to {sum(times):g} s"
+        return f"the total at {at(lineno)} says {total:g} s, but the steps' times add up to {sum(times):g} s"
     return None
 
 

@@ -2,7 +2,7 @@
 
 Word paragraphs and PDF text lines become one text line each; the numbered or prose reader
 (whichever fits better) reads them, and every line number it reports (in a step, a product
-or an error) is turned back into the place in the document ('paragraph 12', 'page 2 line 7').
+an error or a note) is turned back into the place in the document ('paragraph 12', 'page 2 line 7').
 """
 
 from __future__ import annotations
@@ -30,8 +30,11 @@ def read_lines(lines: list[tuple[str, str]], source: str, what: str) -> list[Pro
             "step table); name the product in a heading, e.g. 'Assembly process for ball valve bv40', above its steps",
             f"{source}:{first}" if first else source,
         )
+    def at(lineno: int) -> str:  # a line as a note names it: the place in the document ('paragraph 2'), not a line
+        return _at(lineno, locations) or f"line {lineno}"
+
     try:
-        products = modules[best].read(text, source)
+        products = modules[best].read(text, source, at)
     except InputError as exc:
         raise InputError(exc.message, _relocate(exc.where, source, locations)) from None
     for product in products:

@@ -117,7 +117,7 @@ def _read(pdf, pages, source: str) -> list[Product]:
         if _has_step_table(aligned):
             content = aligned
     if _has_step_table(content):
-        return grid_products(_table_blocks(content), source, Namer(source))
+        return grid_products(_table_blocks(content), source, Namer(source, keep_notes=True))
     return read_lines(_paragraphs(content), source, "PDF")
 
 

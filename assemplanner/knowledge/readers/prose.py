@@ -168,7 +168,8 @@ def detect(text: str) -> float:
             return 0.0
         weak = True
     else:
-        steps = [ln for ln, h in zip(lines, heads) if h is None]
+        # A labelled note ('Note: wear gloves.') is no step of either layout: it does not count towards unnumbered steps.
+        steps = [ln for ln, h in zip(lines, heads) if h is None and not NOTE_LABEL.match(ln.strip())]
     if not steps:
         return 0.2
     numbered = sum(1 for ln in steps if NUMBERED.match(ln))

@@ -565,7 +565,7 @@ class Namer:
                 self.fallback = Context(id=named[1], kind=named[0], origin="file")
 
     def line(self, text: str, line: Optional[int] = None, location: Optional[str] = None, heading: bool = False,
-             note_location: Optional[str] = None, as_written: Optional[str] = None) -> None:
+             note_location: Optional[str] = None, as_written: Optional[str] = None, note_at: Optional[str] = None) -> None:
         from assemplanner.knowledge.readers.naming import is_label, name_line
 
         if not text.strip():
@@ -578,7 +578,8 @@ class Namer:
             # A section title is no note, nor a bare label that names the document ('ROUTING SHEET', 'Work instruction').
             if self.keep_notes and named and not heading and not text.lstrip().startswith("#") and not is_label(text):
                 shown = shortened(" ".join((as_written or text).split()))  # the line as written, its commas kept
-                where = f"cell {note_location or location}" if (note_location or location) else (f"line {line}" if line else "a line")
+                where = note_at or (f"cell {note_location or location}" if (note_location or location)
+                                    else (f"line {line}" if line else "a line"))
                 self.pending_notes.append(f"{where} above the first step is read as a note, not a step: {shown!r}")
                 self.pending_texts.append(" ".join(text.split()))
             if self.weak is not None and not self.weak_opens and not (self.keep_notes and NOTE_LABEL.match(text.strip())):
@@ -697,7 +698,7 @@ def grid_products(blocks: list, source: str, namer: Namer) -> list[Product]:
     for block in blocks:
         if block[0] == "line":
             _, text, location, heading = block
-            namer.line(text, location=location, heading=heading)
+            namer.line(text, location=location, heading=heading, note_at=location)  # 'paragraph 2', 'page 1 line 3'
             continue
         grid: Grid = block[1]
         rows = grid.cells

@@ -123,7 +123,7 @@ def read(data: bytes, source: str) -> list[Product]:
     blocks = _blocks(data, source)
     step_tables = [b for b in blocks if b[0] == "table" and any(is_header(r) for r in b[1])]
     if step_tables:
-        namer = Namer(source)
+        namer = Namer(source, keep_notes=True)
         seq = []
         for b in blocks:
             if b[0] == "paragraph":
