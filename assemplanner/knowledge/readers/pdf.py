@@ -4,7 +4,8 @@ Pages are read in order with pdfplumber. Ruled tables whose first row is a step 
 (tabular.py) are step tables, named like Markdown ones by the text above them (a large-print
 title counts as a heading: 'Ball valve bv40 (rev. C)', 'Product: HC2', 'Product family: ...'),
 by a product column, or by the file name; a table that goes on over the next page without a
-header goes on as the same table; a cell's wrapped text is one cell. When there is no ruled step
+header goes on as the same table; a cell's wrapped text is one cell; a line between the title and
+the table is kept as a note with a warning ('page 1 line 2 above the first step ...'). When there is no ruled step
 table, tables aligned by whitespace are tried. A PDF without step tables is read as text: lines
 are joined into paragraphs again (a line that runs to the right margin goes on in the next one,
 unless the next one starts a step or a heading) and read by the numbered or the prose reader.

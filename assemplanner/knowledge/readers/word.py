@@ -3,11 +3,12 @@
 A document with a step table (a header row with an Operation column and another known column)
 is read like a Markdown work instruction: each table's product is named by the headings and
 paragraphs above it ('Ball valve bv40 (rev. C)', 'Product: HC2', 'Product family: ...'),
-by a product column, or by the file name; merged cells count in every cell they cover. A
-document without step tables is read as text, one paragraph a line, by the numbered or the
+by a product column, or by the file name; merged cells count in every cell they cover; a
+paragraph between the product's name and its table ('Note: wear gloves.') is kept as a note with a
+warning. A document without step tables is read as text, one paragraph a line, by the numbered or the
 prose reader; Word's automatic list numbering is written out ('1. Install ...'), and heading
 styles mark headings. Provenance is 'table 1 row 3' or 'paragraph 12' (tables and paragraphs
-counted from the top of the body). python-docx is imported only here.
+counted from the top of the body); a note names the paragraph too. python-docx is imported only here.
 """
 
 from __future__ import annotations
