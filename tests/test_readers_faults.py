@@ -191,3 +191,30 @@ def test_docx_and_pdf_line_between_title_and_step_table_is_kept_as_a_note(tmp_pa
     p = one(tmp_path / "sds4.pdf")
     assert len(p.steps) == 2
     assert p.notes == ["page 1 line 2 above the first step is read as a note, not a step: 'Note: check the rivet press setting first.'"]
+
+
+# ---------------------------------------------------------------------------- names and kinds (blind189, 213, 43)
+
+
+def test_kind_with_a_word_that_looks_like_a_revision(tmp_path):
+    """'Quick-release wheel axle QRA5': '-release wheel' is no revision ('release 2', 'rev. A' are)."""
+    steps = "\n1. Fit axle: fit axle p1. Time: 5 s.\n"
+    assert one(write(tmp_path / "a.txt", "Quick-release wheel axle QRA5\n" + steps)).kind == "quick-release wheel axle"
+    p = one(write(tmp_path / "b.md", "# Quick-release wheel axle QRA5 rev. A\n\n| Operation | Time |\n|---|---|\n| Fit | 5 |\n"))
+    assert (p.id, p.kind) == ("QRA5", "quick-release wheel axle")
+    p = one(write(tmp_path / "c.md", "# Wheel axle QRA6 release 2\n\n| Operation | Time |\n|---|---|\n| Fit | 5 |\n"))
+    assert (p.id, p.kind) == ("QRA6", "wheel axle")
+
+
+def test_kind_keeps_a_capital_letter_that_names_a_shape(tmp_path):
+    p = one(write(tmp_path / "a.md", "# T-track fence lock TFL7\n\n| Operation | Time |\n|---|---|\n| Fit | 5 |\n"))
+    assert p.kind == "T-track fence lock"
+
+
+def test_prose_name_after_a_count_keeps_a_word_that_is_also_a_verb(tmp_path):
+    """'install 2 grease nipples p4728' names 'grease nipples' ('grease' is a verb elsewhere)."""
+    p = one(write(tmp_path / "a.txt", "Assembly process for grease unit GU1\n\n"
+                  "Fit nipples: install 2 grease nipples p4728 into the housing.\n"
+                  "Fit seal: grease seal p12 and fit it.\n"))
+    assert [(u.name, u.quantity) for u in p.steps[0].parts] == [("grease nipples", 2)]
+    assert [u.name for u in p.steps[1].parts] == ["seal"]

@@ -69,11 +69,13 @@ _REFERENCE_LEAD = {
 # Decoration around a name: "(rev. C)", "[draft]", "rev. C", "version 2.1", "2026-03-01", "page 1 of 3".
 _DECORATION = [
     re.compile(r"\([^()]*\)|\[[^\[\]]*\]|\{[^{}]*\}"),
-    re.compile(r"\b(?:rev(?:ision)?|ver(?:sion)?|issue|edition|release)\b\.?\s*[:#]?\s*[\w.]+", re.IGNORECASE),
+    # (a word of a name is no revision: 'Quick-release wheel axle'; a revision is a letter or two or holds a digit)
+    re.compile(r"(?<![\w-])(?:rev(?:ision)?|ver(?:sion)?|issue|edition|release)\b\.?\s*[:#]?\s*"
+               r"(?:[A-Za-z]{1,2}\b(?!-)|[\w.]*\d[\w.]*)", re.IGNORECASE),
     re.compile(r"\bpage\s+\d+(?:\s+of\s+\d+)?", re.IGNORECASE),
     re.compile(r"\b\d{4}-\d{1,2}-\d{1,2}\b|\b\d{1,2}[./]\d{1,2}[./]\d{2,4}\b"),
-    re.compile(r"\b(?:draft|final|approved|released|obsolete|copy)\b", re.IGNORECASE),
-    re.compile(r"\b(?:variant|var\.|option|configuration|config|model\s+year)\s*[:#]?\s*\w[\w.]*", re.IGNORECASE),
+    re.compile(r"(?<![\w-])(?:draft|final|approved|released|obsolete|copy)\b(?!-)", re.IGNORECASE),
+    re.compile(r"(?<![\w-])(?:variant|var\.|option|configuration|config|model\s+year)\s*[:#]?\s*\w[\w.]*", re.IGNORECASE),
 ]
 # A rating after a kind ("safety relay, 24 V DC", "room thermostat – 230 V", "valve DN 15, PN 16, IP65"): no kind.
 # A bare AC or DC before a word of the kind is the kind's own word ("DC isolator switch", "AC motor").
@@ -348,7 +350,9 @@ def _lower_kind(kind: str) -> str:
     words = kind.split()
     if len(words) > 1 and not any(c.islower() for c in kind):
         return kind.lower()
-    return " ".join(w if _ACRONYM.fullmatch(w) and not w.isdigit() else w.lower() for w in words)
+    # A capital letter that names a shape keeps its case: 'T-track', 'O-ring', 'U-bolt'.
+    return " ".join(w if (_ACRONYM.fullmatch(w) and not w.isdigit()) or re.fullmatch(r"[A-Z]-[^\W\d_][\w-]*", w)
+                    else w.lower() for w in words)
 
 
 

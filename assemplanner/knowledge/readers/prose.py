@@ -523,7 +523,8 @@ def _name_before(prefix: str, op_words: set[str]) -> tuple[str, Optional[float]]
     # Only a phrase that opens its clause can start with the instruction's verb
     # ("press-fit positioning plate p45"); after "into" a verb-like word is part of the
     # name ("into screw bottoming tooling p65").
-    if at_clause_start or qty is not None:
+    # The words after a count are the name: "2 grease nipples" (a verb before the count is not collected).
+    if at_clause_start and qty is None:
         while len(out) > 1 and out[0].lower() in _VERBS | op_words:
             out.pop(0)
     return " ".join(out).strip(), qty
