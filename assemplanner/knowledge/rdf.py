@@ -204,12 +204,13 @@ A_READER = f"<{v.NS}reader>"
 
 
 PRODUCT_QUERY = v.SPARQL_PREFIXES + """
-SELECT ?pid ?kind ?title ?line ?src ?doc ?step ?index ?op ?desc ?code ?type ?dur ?sline ?text ?g WHERE {
+SELECT ?pid ?kind ?title ?line ?loc ?src ?doc ?step ?index ?op ?desc ?code ?type ?dur ?sline ?sloc ?text ?g WHERE {
   GRAPH ?g {
     ?p a ap:Product ; ap:productId ?pid .
     OPTIONAL { ?p ap:productKind ?kind }
     OPTIONAL { ?p dcterms:title ?title }
     OPTIONAL { ?p ap:sourceLine ?line }
+    OPTIONAL { ?p ap:sourceLocation ?loc }
     OPTIONAL { ?p ap:precedenceSource ?src }
     ?p ap:hasStep ?step . ?step ap:stepIndex ?index ; ap:operationName ?op .
     OPTIONAL { ?step dcterms:description ?desc }
@@ -217,6 +218,7 @@ SELECT ?pid ?kind ?title ?line ?src ?doc ?step ?index ?op ?desc ?code ?type ?dur
     OPTIONAL { ?step ap:operationType ?type }
     OPTIONAL { ?step ap:duration ?dur }
     OPTIONAL { ?step ap:sourceLine ?sline }
+    OPTIONAL { ?step ap:sourceLocation ?sloc }
     OPTIONAL { ?step ap:sourceText ?text }
   }
   FILTER(LCASE(STR(?pid)) = LCASE(STR(?wanted)))

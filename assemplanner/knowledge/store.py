@@ -283,7 +283,11 @@ class KnowledgeBase:
             kind=first["kind"].value if first.get("kind") else "product",
             title=first["title"].value if first.get("title") else None,
             line=first["line"].python() if first.get("line") else None,
+            location=first["loc"].value if first.get("loc") else None,
         )
+        product.notes = sorted(r["note"].value for r in self.select(
+            v.SPARQL_PREFIXES + "SELECT ?note WHERE { GRAPH ?g { ?p a ap:Product ; ap:readingNote ?note } }",
+            g=Term("uri", graph)))
         steps: dict[str, Step] = {}
         for r in rows:
             if r["step"].value in steps:
@@ -296,6 +300,7 @@ class KnowledgeBase:
                 op_type=r["type"].value if r.get("type") else "other",
                 duration=r["dur"].python() if r.get("dur") else None,
                 line=r["sline"].python() if r.get("sline") else None,
+                location=r["sloc"].value if r.get("sloc") else None,
                 text=r["text"].value if r.get("text") else "",
             )
         for r in self.select(
