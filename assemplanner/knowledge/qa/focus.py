@@ -72,7 +72,7 @@ _THAT_STEP = re.compile(r"\b(?:that|this|the\s+same)\s+(?:step|station|operation
 # "Which operation is that?", "what is that operation called?": the step the context describes is the question
 _WHICH_IS_THAT = re.compile(r"^(?:which|what)\s+(?:step|operation|op)(?:\s+number)?\s+(?:is|was)\s+(?:that|this|it)\b"
                             r"|^what\s+is\s+(?:that|this)\s+(?:step|operation)(?:\s+called)?\b")
-_WHERE_STEP = re.compile(r"\b(?:step|station|stage|operation|bit|point|place|workstation)\s+(?:where|in\s+which|during\s+which)\s+(.+?)"
+_WHERE_STEP = re.compile(r"\b(?:step|station|stage|operation|bit|part|point|place|workstation)\s+(?:where|in\s+which|during\s+which)\s+(.+?)"
                          r"(?=\s+(?:is\s+being|are\s+being|has|have|had|keeps?|needs?|was|were|gets?\s+a)\b|\s*[,;.!?]|$)")
 
 
@@ -83,6 +83,9 @@ _THAT_ONE = re.compile(r"\b(?:that|this)\s+(?:one|step|operation|op)\b")
 # "Found a bag of p7809 on the floor, what are they?": what a part number of the message is
 _IT_IS = re.compile(r"\bwhat\s+(?:is|are|'s)\s+(?:it|they|that|those|these|this)\s*(?:for)?\s*[?.!]*$|\bwhat\s+(?:it\s+is|they\s+are)(?:\s+for)?\s*[?.!]*$")
 # A question relayed from somebody else: "Customer asks: ...", "Question from the dealer - ...", "Purchasing forwarded this: ..."
+_RELAYED_ON = re.compile(r"^(?:(?:a|the|our|one)\s+)?(?:installer|technician|tech|fitter|operator|mechanic|customer|caller|colleague|he|she|they)\s+"
+                         r"(?:on|for|at|with|building)\s+(?:a\s+|an\s+|the\s+|our\s+)?([a-z]+-?\d+[a-z0-9-]*)\s+"
+                         r"(?:asks|asked|is\s+asking|wants\s+to\s+know|writes|says)\s*[:,-]?\s*(\S.*?)[?.!]*$")
 _RELAYED = re.compile(r"^(?:(?:a|the|our|one)\s+)?(?:customer|client|dealer|field\s+rep|rep|caller|plant|purchasing|supplier|planner|planning|"
                       r"quality|qa|engineering|sales|service|support|production|buyer|auditor|line\s+lead|foreman|supervisor)\s+"
                       r"(?:asks|asked|is\s+asking|forwarded\s+this|writes|wrote|says|sent\s+this)\s*(?:about\s+(?=the\b))?\s*[:,-]?\s*"
@@ -166,6 +169,7 @@ def _asking(parts: list[str]) -> list[str]:
 def focus(low: str, names: Iterable[str] = ()) -> str:
     """The question part of a lower-case message, with a pronoun resolved from the dropped context."""
     low = _GREETING.sub("", low)
+    low = _RELAYED_ON.sub(r"\2 on \1", low)  # "installer on a cfm8 asks: does X wait for Y": the question, on cfm8
     low = _RELAYED.sub("", low).strip(" '\"\u2018\u2019\u201c\u201d")  # "Customer asks: 'we are quoting ...'"
     low = re.sub(r"^(.*?)['\"\u2018\u2019\u201c\u201d]+\s*$", r"\1", low) if low.count("'") % 2 or re.search(r"[\"\u201d]\s*$", low) else low
     parts = [_WITH_NUMBERS.sub("", _WANTS.sub("give me ", p)) for p in sentences(low)]
@@ -271,6 +275,10 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
             question = _PRONOUN.sub(f"the step where {where[0]}", question, count=1)  # "which tool is specified for it"
         else:
             question = question.rstrip("?.! ") + f" in the step where {where[0]}"
+    elif ((m := _TOPIC.match(question)) and re.search(r"\b(?:step|bit|part|stage|point|job|operation|op)\s+where\b", m.group(1))
+          and re.search(r"\b(?:that|it|this)\b", m.group(2))):
+        # "CFM8, the part where the big housing is lowered over the windings: how long should that take?"
+        question = re.sub(r"\b(?:that|it|this)\b", m.group(1).strip(), m.group(2), count=1)
     elif ((m := _TOPIC.match(question)) and not _CONTEXT.search(m.group(1)) and _THING.search(m.group(2))
           and not re.search(r"\b(?:it|them)\s+(?:off|out|up)\b", m.group(2))  # "which task closes it out": an idiom
           and not re.fullmatch(r"[a-z]+-?\d+[a-z0-9]*", m.group(1).strip())  # "bsd7: ... before them": them are no product

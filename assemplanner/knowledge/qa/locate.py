@@ -68,6 +68,7 @@ def _fields(st: StepData) -> list[tuple[float, list[str]]]:
 SYNONYM_WEIGHT = 1.5  # a verb of the operation's synonym group ("hook up" for "Connect hose")
 HEAD_BONUS = 0.5  # the operation's last word is what it works on
 VERB_MISMATCH = 2.0  # a joining verb said of a step whose operation is another kind of work
+_FINAL = re.compile(r"\b(?:final|finally|full|fully|last)\b")
 PLACED_HEAD = 2.0  # what the operation works on is where the question puts something
 
 
@@ -134,6 +135,8 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str) -> 
             alone = alone and not joining
         elif t != JOINING and not joining and w not in PLACE_WORDS:
             loose.append(i)
+    if _FINAL.search(text) and re.search(r"\bpre-?\w", st.operation.lower()):
+        return None  # "the final tightening of the bonnet" is not "Pre-tighten bonnet"
     if other_verb(st.operation, st.op_type, text):
         total -= VERB_MISMATCH
     if len(op_words) > 1 and op_head and any(word_match(p, op_head[0]) for p in placed_words(text)):

@@ -731,7 +731,7 @@ def _step_ref(low: str) -> Optional[StepRef]:
 
 
 # "the cable ends", "the shaft end" (on): the end of a thing, not of the process
-_NOUN_END = re.compile(r"\b(?:the|its|their|both|two|each|all|either|these|those)\s+(?!(?:process|procedure|assembly|build|routing|job|sequence|line|work|product|unit|sheet|"
+_NOUN_END = re.compile(r"\b(?:the|its|their|both|two|each|all|either|these|those|a|an|one|this|that|our|your)\s+(?:[a-z0-9-]+\s+)?(?!(?:process|procedure|assembly|build|routing|job|sequence|line|work|product|unit|sheet|"
                        r"instructions?|document|list|card|plan|operation|recipe)\b)"
                        r"[a-z-]+\s+ends?(?:\s+on)?\s*$")
 
@@ -792,7 +792,7 @@ def _base_ref(text: str) -> Optional[_Base]:
         return _Base("code", f"op {int(m.group(1))}", m.group(0).strip(), m.span())
     # The first or last operation in other words ("what do you do first", "how does it end",
     # "which operation finishes the valve"), unless the question is about steps around another one.
-    if not re.search(r"\b(?:before|after|prior\s+to|following|preceding|once|as\s+soon\s+as|until)\b", text):
+    if not re.search(r"\b(?:before|after|prior\s+to|following|preceding|once|as\s+soon\s+as|until|depends?|depending|waits?|relies|rely)\b", text):
         last = grammar.pattern("slots", "last").search(text)
         if last and _NOUN_END.search(text[:last.end()]) and re.match(r"ends?\b", last.group(0).strip()):
             last = None  # "squeeze the clamps onto the cable ends", "over the shaft end on rcd3": a thing's end
