@@ -131,10 +131,15 @@ _PLACE = re.compile(r"\b(?:through|into|onto|inside|under|underneath|over|agains
                     r"([a-z][a-z-]*)(?:\s+([a-z][a-z-]*))?")
 
 
+# "put the diaphragm on the stem assembly": "on" and "in" place a thing only after the thing itself
+_PLACE_AFTER_OBJECT = re.compile(r"\b(?:the|a|an|its|their)\s+[a-z][a-z-]*\s+(?:on|in)\s+(?:the|a|an|its|their)\s+([a-z][a-z-]*)(?:\s+([a-z][a-z-]*))?")
+
+
 def placed_words(text: str) -> set[str]:
-    """The words naming where something goes ("through the bearings", "into the housing"): the one or two
-    words after a place preposition."""
-    return {w for m in _PLACE.finditer(canon(text)) for w in m.groups() if w and w not in STOP}
+    """The words naming where something goes ("through the bearings", "into the housing", "the diaphragm on the
+    stem assembly"): the one or two words after a place preposition."""
+    said = canon(text)
+    return {w for pattern in (_PLACE, _PLACE_AFTER_OBJECT) for m in pattern.finditer(said) for w in m.groups() if w and w not in STOP}
 
 
 def _works_on(operation: str, placed: set[str]) -> bool:
