@@ -49,7 +49,7 @@ _LEAD = re.compile(r"^(?:for|at|on|in)\s+(?:the|our|a|this|that)\s+[^,]{1,40}?(?
 _IF = re.compile(r"^if\s+([^,]+),\s*(" + _ASK_START + ".*)$")
 _PRONOUN = re.compile(r"\b(?:it|them|they|those|these)\b")
 # "what is it", "what are they, including the indirect steps": an ask that only points back at a topic
-_WHAT_IS_IT = re.compile(r"(?:what|which)(?:\s+(?:steps|operations|ops|ones))?(?:'s|'re|\s+is|\s+are)\s+(?:it|they|them|that|those|these)"
+_WHAT_IS_IT = re.compile(r"(?:what|which)(?:\s+(?:steps|operations|ops|ones))?(?:'s|'re|\s+is|\s+are)\s+(?:(?:on|in)\s+)?(?:it|they|them|that|those|these)"
                          r"(?:\s+(?:list|lot|chain|set|sequence|ones|steps|operations))?\s*,?\s*((?:including|incl\.?|i\.e\.|all|not\s+(?:just|only)|"
                          r"directly|indirectly|only|just)\b[^?!]*)?[?.!]*")
 
@@ -276,7 +276,8 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
         else:
             question = question.rstrip("?.! ") + f" in the step where {where[0]}"
     elif ((m := _TOPIC.match(question)) and re.search(r"\b(?:step|bit|part|stage|point|job|operation|op)\s+where\b", m.group(1))
-          and re.search(r"\b(?:that|it|this)\b", m.group(2))):
+          and re.search(r"\b(?:that|it|this)\b(?!\s+(?:step|station|operation|stage|point|workstation|op|one|bit|job)\b)", m.group(2))
+          and not _THAT_STEP.search(m.group(2)) and not _WHICH_IS_THAT.match(m.group(2))):
         # "CFM8, the part where the big housing is lowered over the windings: how long should that take?"
         question = re.sub(r"\b(?:that|it|this)\b", m.group(1).strip(), m.group(2), count=1)
     elif ((m := _TOPIC.match(question)) and not _CONTEXT.search(m.group(1)) and _THING.search(m.group(2))

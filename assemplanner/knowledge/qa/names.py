@@ -97,8 +97,9 @@ def find_step(text: str, outline: list[OutlineStep], exclude: set[str] = frozens
     # "when the stem is slid up through the bearings": the bearings are where the stem goes, so "Press stem
     # bearings", whose operation works on the bearings, is not the step named while another step is
     placed = placed_words(text)
-    kept = [x for x in scored if not _works_on(x[1].operation, placed)]
-    scored = kept or scored
+    scored = [x for x in scored if not _works_on(x[1].operation, placed)]
+    if not scored:
+        return [], asked  # "the connectors on the motor wires": "Seat motor" works on where they go
     # "when we put the ball into the socket": not "Grease ball socket", whose work joins nothing (locate.other_verb)
     from assemplanner.knowledge.qa.locate import other_verb
 

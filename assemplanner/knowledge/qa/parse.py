@@ -794,7 +794,8 @@ def _base_ref(text: str) -> Optional[_Base]:
     # "which operation finishes the valve"), unless the question is about steps around another one.
     if not re.search(r"\b(?:before|after|prior\s+to|following|preceding|once|as\s+soon\s+as|until|depends?|depending|waits?|relies|rely)\b", text):
         last = grammar.pattern("slots", "last").search(text)
-        if last and _NOUN_END.search(text[:last.end()]) and re.match(r"ends?\b", last.group(0).strip()):
+        if (last and _NOUN_END.search(text[:last.end()]) and re.match(r"ends?\b", last.group(0).strip())
+                and not re.search(r"\bhow\s+(?:does|do|did|will|should)\s+(?:the\s+)?(?:[\w-]+\s+){0,3}ends?\b", text)):  # "how does the pressure gauge end"
             last = None  # "squeeze the clamps onto the cable ends", "over the shaft end on rcd3": a thing's end
         first = grammar.pattern("slots", "first").search(text)
         if last and not first:
