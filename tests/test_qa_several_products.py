@@ -114,3 +114,22 @@ def test_end_to_end_is_the_whole_build_and_a_things_end_is_no_last_step(engine):
     assert a.answerable and "230 s" in a.text, a.text
     a = engine.ask("on CPL3, what tool is used when the screws are driven into the cover ends?")
     assert "force tester" not in a.text, a.text
+
+
+def test_what_one_product_has_and_another_lacks_is_the_difference(engine):
+    a = engine.ask("Which tools does the CCB8 need that the CPL3 doesn't use?")
+    assert a.answerable and a.intent == "only_tools", a.text
+    assert "leak tester" in a.text and "torque driver" not in a.text and "pin press" not in a.text, a.text
+    a = engine.ask("which parts are in CPL3 but not in CCB8")
+    assert a.answerable and "p5901" in a.text and "p5905" not in a.text, a.text
+
+
+@pytest.mark.parametrize("question, want", [
+    ("Add up the CPL3 step times for me.", "285 s"),
+    ("sum of time for CCB8", "230 s"),
+    ("What's the CPL3 total, from loading the housing to the pull test?", "285 s"),
+    ("Adding everything up, how long does it take to assemble a CCB8?", "230 s"),
+])
+def test_a_total_in_other_words(engine, question, want):
+    a = engine.ask(question)
+    assert a.answerable and want in a.text, a.text
