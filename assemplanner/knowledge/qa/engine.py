@@ -253,7 +253,12 @@ class QAEngine:
             return None  # "what is p72 and where does it go", "op 20 and op 30 together": one family answers both
         one, two = (self._embedded_one(h) for h in halves)
         if not (one.answerable and two.answerable):
-            return None  # a half the engine cannot read alone ("for cm8 what press"): the question as a whole, as read before
+            if whole.answerable and any(h.answerable and h.text == whole.text for h in (one, two)):
+                # "for cm8, what press and what inspection tooling": the whole read as its one readable half
+                whole.answerable, whole.intent = False, "ambiguous"
+                whole.text = (f"The question asks two things (\"{halves[0]}\" and \"{halves[1]}\"); the embedded engine "
+                              "can answer only one of them: ask each on its own.")
+            return None  # a half the engine cannot read alone: the question as a whole, as read before
         return Answer(question=question, text=f"{one.text} {two.text}", answerable=True, intent="two_questions",
                       entities={"questions": [one.entities, two.entities]}, queries=one.queries + two.queries,
                       evidence=one.evidence + two.evidence,

@@ -124,6 +124,13 @@ def find_step(text: str, outline: list[OutlineStep], exclude: set[str] = frozens
         same = [s for s in outline if canon(s.operation).split()[:1] and word_match(verb, canon(s.operation).split()[0])]
         if not (verb in top[0][2] and len({canon(s.operation) for s in same}) == 1 and len(verb) >= 4):
             return [], asked
+        # nor when another word of the question names another step's verb by its synonyms ("loading the software":
+        # "Flash firmware", not "Load front bezel")
+        from assemplanner.knowledge.qa.locate import _synonyms
+
+        heads = {canon(s.operation).split()[0] for s in outline if s is not top[0][1] and canon(s.operation)}
+        if any(word_match(v, h) for w in asked if w not in top[0][2] for v in _synonyms(w)[1] for h in heads):
+            return [], asked
     return [s for _, s, _ in top], top[0][2]
 
 
