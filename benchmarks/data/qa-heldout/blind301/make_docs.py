@@ -4,7 +4,7 @@
 
 Writes docs/epd6-assembly.docx (python-docx, heading and numbered paragraphs, no times, no
 predecessors: the steps run in document order). The Markdown table (pba8), the CSV routing
-sheet (hpc2) and the numbered plain-text instruction (plk3) in docs/ are written by hand.
+sheet (hpc2) and the numbered plain-text instruction (plu7) in docs/ are written by hand.
 """
 
 from pathlib import Path
