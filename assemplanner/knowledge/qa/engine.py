@@ -573,7 +573,9 @@ class QAEngine:
         if parsed.product in self.catalog():
             # an order word of the product's kind says no direction ("snatch blocks snb4: what comes last"); blanked, positions kept
             kind = set(canon(self.catalog()[parsed.product].kind).split())
-            text = re.sub(r"[a-z0-9-]+", lambda m: " " * len(m.group(0)) if (m.group(0) in kind or m.group(0).rstrip("s") in kind)
+            # ("feed into" stays an order word even of the feed dog carrier)
+            text = re.sub(r"[a-z0-9-]+(?!\s+(?:directly\s+|straight\s+|right\s+)?(?:into|to)\b)",
+                          lambda m: " " * len(m.group(0)) if (m.group(0) in kind or m.group(0).rstrip("s") in kind)
                           and (order.words_pattern().fullmatch(m.group(0)) or _ORDER_WORDS.fullmatch(m.group(0))) else m.group(0), text)
         if parsed.step is not None and parsed.step.relation:
             # The grammar read a direction; order words that say only the other one make it unsure.

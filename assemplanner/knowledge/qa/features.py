@@ -126,8 +126,14 @@ def products_requiring(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         label = f"{kinds[pid]} {pid}" if kinds[pid] and kinds[pid] != "product" else pid
         items.append(f"{label} (step{'s' if len(idx) > 1 else ''} {', '.join(str(i) for i in idx)})")
     n = len(items)
+    said = feature
+    if PART_NUMBER.fullmatch(feature):
+        # "found a bin of p10329 - what is it and what product is it for": the part by its names too
+        named = sorted({u.name for pid in by_product for st in eng.step_profiles(eng.catalog()[pid], answer) for u in st.usages
+                        if u.number and u.number.lower() == feature.lower() and u.name and u.name.lower() != feature.lower()})
+        said = f"{feature} ({join(named)})" if named else feature
     answer.text = ("Yes: " if _asks_yes_no(parsed) else "") + (
-        f"{n} {family if n != 1 else family.rstrip('s')}{besides} require{'s' if n == 1 else ''} {feature}: {join(items)}.")
+        f"{n} {family if n != 1 else family.rstrip('s')}{besides} require{'s' if n == 1 else ''} {said}: {join(items)}.")
     answer.entities["products"] = sorted(by_product, key=natural)
     answer.answerable = True
 
