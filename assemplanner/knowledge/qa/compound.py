@@ -64,7 +64,8 @@ def per_product(question: str, ids: list[str], kinds: dict[str, str]) -> list[st
                 q = re.sub(rf"\b{re.escape(kind)}\b", kinds.get(pid) or pid, q, flags=re.I)
         # "which of CPL3 and CCB8 uses a torque driver": does each
         q = re.sub(rf"\bwhich\s+(?:one\s+)?of\s+(?:the\s+)?({re.escape(pid)})\s+(use|need|require|take|have)s?\b", r"does \1 \2", _once(q, pid), flags=re.I)
-        asked.append(q)
+        # "what's the combined time" of one of them is its total
+        asked.append(re.sub(r"\b(?:the\s+)?combined\s+(?:assembly\s+|build\s+|work\s+)?time\b", "the total time", q, flags=re.I))
     return asked
 
 

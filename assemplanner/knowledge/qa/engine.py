@@ -75,6 +75,10 @@ HANDLERS: dict[str, Any] = {**refusals.HANDLERS, **steps.HANDLERS, **parts.HANDL
 _MANY_PRODUCTS = frozenset({"products_requiring", "catalog", "rejected"})
 
 
+# What a half asks about its step rather than a thing ("what's that step called", "which step number")
+_ASKED_ABOUT = frozenset({"called", "named", "name", "number", "numbers", "step", "steps", "operation", "operations", "op", "ops"})
+
+
 def _about(answer: Answer) -> Optional[str]:
     """The product an answer is about."""
     product = answer.entities.get("product")
@@ -253,7 +257,11 @@ class QAEngine:
             return None  # "what is p72 and where does it go", "op 20 and op 30 together": one family answers both
         one, two = (self._embedded_one(h) for h in halves)
         if not (one.answerable and two.answerable):
-            if whole.answerable and any(h.answerable and h.text == whole.text for h in (one, two)):
+            failed = halves[1] if one.answerable else halves[0]
+            said = whole.text.lower()
+            # a thing the unread half asks for that the answer does not hold ("what press": no press in it)
+            missing = [w for w in content_words(failed) if w not in _ASKED_ABOUT and not re.search(rf"\b{re.escape(stem(w))}", said)]
+            if whole.answerable and missing and any(h.answerable and h.text == whole.text for h in (one, two)):
                 # "for cm8, what press and what inspection tooling": the whole read as its one readable half
                 whole.answerable, whole.intent = False, "ambiguous"
                 whole.text = (f"The question asks two things (\"{halves[0]}\" and \"{halves[1]}\"); the embedded engine "

@@ -129,7 +129,8 @@ def find_step(text: str, outline: list[OutlineStep], exclude: set[str] = frozens
         from assemplanner.knowledge.qa.locate import _synonyms
 
         heads = {canon(s.operation).split()[0] for s in outline if s is not top[0][1] and canon(s.operation)}
-        if any(word_match(v, h) for w in asked if w not in top[0][2] for v in _synonyms(w)[1] for h in heads):
+        others = [w for w in asked if not any(word_match(w, h) or word_match(h, w) for h in top[0][2]) and not _synonyms(w)[0]]
+        if any(word_match(v, h) for w in others for v in _synonyms(w)[1] for h in heads):
             return [], asked
     return [s for _, s, _ in top], top[0][2]
 
