@@ -133,3 +133,13 @@ def test_what_one_product_has_and_another_lacks_is_the_difference(engine):
 def test_a_total_in_other_words(engine, question, want):
     a = engine.ask(question)
     assert a.answerable and want in a.text, a.text
+
+
+def test_a_part_asked_by_number_is_named_where_it_is_used(engine):
+    a = engine.ask("Found a bin of p5913 on the floor - what is it and what product is it for?")
+    assert a.answerable and "swivel stem" in a.text and "CCB8" in a.text, a.text
+
+
+def test_the_final_step_before_the_product_is_done_is_the_last_step(engine):
+    a = engine.ask("What is the final step before a CPL3 latch is done?")
+    assert a.answerable and "Pull test" in a.text and "Screw cover" not in a.text, a.text
