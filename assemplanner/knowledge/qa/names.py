@@ -132,6 +132,11 @@ def find_step(text: str, outline: list[OutlineStep], exclude: set[str] = frozens
         others = [w for w in asked if not any(word_match(w, h) or word_match(h, w) for h in top[0][2]) and not _synonyms(w)[0]]
         if any(word_match(v, h) for w in others for v in _synonyms(w)[1] for h in heads):
             return [], asked
+        # nor a test's verb said as joining ("the sleeve gets pushed into the bore" is no "Push-out force test")
+        from assemplanner.knowledge.qa.locate import _not_joining
+
+        if top[0][1].op_type in _not_joining() and re.search(r"\b(?:into|onto|in|on)\b", canon(text)) and not re.search(r"\b(?:test|check|inspect)", canon(text)):
+            return [], asked
     return [s for _, s, _ in top], top[0][2]
 
 
