@@ -17,7 +17,7 @@ from assemplanner.knowledge.qa import compound, features, grammar, locate, order
 from assemplanner.knowledge.qa.answer import Answer, Evidence, QueryRun
 from assemplanner.knowledge.qa.facts import NoSuchNeighbour, OutlineStep, ProductRef, StepData, Unanswerable, Usage
 from assemplanner.knowledge.qa.names import content_words, find_step, match_operation, names_all, one_operation, own_words
-from assemplanner.knowledge.qa.parse import Catalog, left_out_items, parse, Parsed, StepRef, transitive
+from assemplanner.knowledge.qa.parse import Catalog, left_out_items, message, parse, Parsed, StepRef, transitive
 from assemplanner.knowledge.qa.queries import (
     AFTER_ALL_QUERY, BEFORE_ALL_QUERY, CATALOG_QUERY, node, PART_ID, OUTLINE_QUERY, PART_OWNERS_QUERY, NAMES_QUERY, PRED_QUERY, PROFILE_QUERY, DESCRIPTIONS_QUERY,
     PART_NUMBERS_QUERY, PRODUCT_STEPS_QUERY, STEP_QUERY, SUCC_QUERY, TIMES_QUERY,
@@ -235,23 +235,21 @@ class QAEngine:
         whole = self._embedded_one(question)
         ids = self._products_named(question)
         several = len(ids) > 1 and whole.intent not in _MANY_PRODUCTS and not compound.CONTRASTED.search(question)
-        halves = compound.split(question, None) if several else None
-        # "what goes first on SPC2, and what's the final step on LMP7": two questions, one product each
-        apart = halves and all(len(set(self._products_named(h))) == 1 for h in halves) and self._both_halves(question, whole)
-        if apart:
-            return apart
-        if several and (each := self._each_product(question, ids)):
-            return each
-        both = self._both_halves(question, whole) if compound.split(question, None) else None  # parsed again only then
-        if several and not both:
-            whole.text = (f"The question names {len(ids)} products ({join(ids)}); the embedded engine could not answer it "
-                          "for each of them alike: ask about one product at a time.")
-            whole.answerable, whole.intent = False, "ambiguous"
+        halves = compound.split(question, None)
+        both = self._both_halves(question, whole, halves) if halves else None  # the question parsed again only then
+        if several:
+            if both and all(len(set(self._products_named(h))) == 1 for h in halves):
+                return both  # "what goes first on SPC2, and what's the final step on LMP7": two questions, one product each
+            if each := self._each_product(question, ids):
+                return each
+            if not both:
+                whole.text = (f"The question names {len(ids)} products ({join(ids)}); the embedded engine could not answer it "
+                              "for each of them alike: ask about one product at a time.")
+                whole.answerable, whole.intent = False, "ambiguous"
         return both or whole
 
-    def _both_halves(self, question: str, whole: Answer) -> Optional[Answer]:
-        halves = compound.split(question, None)
-        if halves and not self._products_named(halves[1]):  # "... and which tool does it use": the product carried over
+    def _both_halves(self, question: str, whole: Answer, halves: tuple[str, str]) -> Optional[Answer]:
+        if not self._products_named(halves[1]):  # "... and which tool does it use": the product carried over
             halves = compound.split(question, parse(question, self._catalog_for_parse()).product)
         if halves is None or whole.intent in ("part_profile", "summed_time", "order_check"):
             return None  # "what is p72 and where does it go", "op 20 and op 30 together": one family answers both
@@ -275,7 +273,7 @@ class QAEngine:
     def _products_named(self, question: str) -> list[str]:
         """The products the question names by ID, in the order it names them."""
         catalog = self._catalog_for_parse()
-        found = (catalog.find(t.rstrip(".,;:")) for t in re.findall(r"[a-z0-9][a-z0-9._/-]*", parse(question, catalog).message))
+        found = (catalog.find(t.rstrip(".,;:")) for t in re.findall(r"[a-z0-9][a-z0-9._/-]*", message(question, catalog)))
         return list(dict.fromkeys(pid for pid in found if pid))
 
     def _each_product(self, question: str, ids: list[str]) -> Optional[Answer]:
@@ -309,7 +307,7 @@ class QAEngine:
         key = {"tools": "tools", "parts": "parts"}.get(each[0].intent)
         if key is None or not all(isinstance(a.entities.get(key), (list, dict)) for a in each):
             return None  # "which steps do they share": no list to compare
-        lists = dict(zip(ids, (a.entities[key] for a in each)))
+        lists = dict(zip(ids, (a.entities[key] for a in each)))  # tool names, or part numbers with their names
         catalog = self.catalog()
         noun = "tool" if key == "tools" else "numbered part"
         if minus is None:
@@ -320,8 +318,11 @@ class QAEngine:
             kept = [pid for pid in ids if pid != minus]
             found = list(dict.fromkeys(x for pid in kept for x in lists[pid] if x not in lists[minus]))
             said = f"of {join([catalog[pid].label for pid in kept])} that {catalog[minus].label} does not use"
-            first = {x: n for pid in kept for x, n in (lists[pid].items() if isinstance(lists[pid], dict) else ((t, "") for t in lists[pid]))}
-        names = found if key == "tools" else [f"{pn} {(first if isinstance(first, dict) else {}).get(pn, '')}".strip() for pn in found]
+        if key == "tools":
+            names = found
+        else:  # a number with its name in the product(s) the answer lists it for
+            named = {pn: name for pid in (ids[:1] if minus is None else kept) for pn, name in lists[pid].items()}
+            names = [f"{pn} {named.get(pn, '')}".strip() for pn in found]
         text = (f"No {noun} {said}." if not found
                 else f"{len(found)} {noun}{'s' if len(found) != 1 else ''} {said}: {join(names)}.")
         return Answer(question=question, text=text, answerable=True, intent=f"{'common' if minus is None else 'only'}_{key}",
@@ -536,7 +537,8 @@ class QAEngine:
             found, tie = None, exc
         # a kind word kept because a step's names hold it ("the ball" of the tripod ball head) may name the product
         # after all ("controller - when does the battery go in"): the words without it
-        fewer = [w for w in words if w not in set(canon(product.kind).split())]
+        kind = set(canon(product.kind).split())
+        fewer = [w for w in words if w not in kind]
         if found is None and fewer and len(fewer) < len(words):
             try:
                 found = locate.locate(fewer, steps, text)

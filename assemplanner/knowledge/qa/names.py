@@ -100,9 +100,10 @@ def find_step(text: str, outline: list[OutlineStep], exclude: set[str] = frozens
     scored = [x for x in scored if not _works_on(x[1].operation, placed)]
     if not scored:
         return [], asked  # "the connectors on the motor wires": "Seat motor" works on where they go
-    # "when we put the ball into the socket": not "Grease ball socket", whose work joins nothing (locate.other_verb)
-    from assemplanner.knowledge.qa.locate import other_verb
+    # (locate imports this module: its helpers are imported here, when a question is read)
+    from assemplanner.knowledge.qa.locate import _not_joining, _synonyms, other_verb
 
+    # "when we put the ball into the socket": not "Grease ball socket", whose work joins nothing (locate.other_verb)
     kept = [x for x in scored if not other_verb(x[1].operation, x[1].op_type, text)]
     scored = kept or scored
     most = max(k[0] for k, _, _ in scored)
@@ -126,16 +127,13 @@ def find_step(text: str, outline: list[OutlineStep], exclude: set[str] = frozens
             return [], asked
         # nor when another word of the question names another step's verb by its synonyms ("loading the software":
         # "Flash firmware", not "Load front bezel")
-        from assemplanner.knowledge.qa.locate import _synonyms
-
         heads = {canon(s.operation).split()[0] for s in outline if s is not top[0][1] and canon(s.operation)}
         others = [w for w in asked if not any(word_match(w, h) or word_match(h, w) for h in top[0][2]) and not _synonyms(w)[0]]
         if any(word_match(v, h) for w in others for v in _synonyms(w)[1] for h in heads):
             return [], asked
         # nor a test's verb said as joining ("the sleeve gets pushed into the bore" is no "Push-out force test")
-        from assemplanner.knowledge.qa.locate import _not_joining
-
-        if top[0][1].op_type in _not_joining() and re.search(r"\b(?:into|onto|in|on)\b", canon(text)) and not re.search(r"\b(?:test|check|inspect)", canon(text)):
+        words = canon(text)
+        if top[0][1].op_type in _not_joining() and re.search(r"\b(?:into|onto|in|on)\b", words) and not re.search(r"\b(?:test|check|inspect)", words):
             return [], asked
     return [s for _, s, _ in top], top[0][2]
 

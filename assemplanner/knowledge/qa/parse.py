@@ -202,9 +202,15 @@ def normalise(question: str) -> str:
     return re.sub(r"\s+", " ", q).strip()
 
 
+def message(question: str, catalog: Catalog) -> str:
+    """The whole message in the words the parser reads: normalised, lower case, spoken numbers and IDs as plants
+    write them joined ("cm nineteen", "op ninety", "CM-19", "cm 13")."""
+    return _split_ids(_spoken_numbers(normalise(question).lower(), catalog), catalog)
+
+
 def parse(question: str, catalog: Catalog) -> Parsed:
     q = normalise(question)
-    ql = _split_ids(_spoken_numbers(q.lower(), catalog), catalog)  # "cm nineteen", "op ninety", "CM-19", "cm 13"
+    ql = message(question, catalog)
     asked = spelling.correct(focus.focus(ql, catalog.names or ()), catalog.vocabulary())
     asked = focus.claim(asked) or asked  # "so the seal goes in before the blade, right?"
     asked, excluded, left_out = _besides(asked.rstrip(" ?.!"), catalog)  # before the rewrites, which drop a lead phrase
