@@ -85,13 +85,16 @@ def _about(answer: Answer) -> Optional[str]:
     return product.get("id") if isinstance(product, dict) else product
 
 
+# "on the valve", "for the pump": the product named by its kind
+_SCOPE = frozenset({"on", "for", "of", "at", "in", "to", "with", "about", "from"})
+
+
 def _alone(kind: list[str], words: list[str], pid: str, named: set[str]) -> set[str]:
     """The kind's words the question uses away from the product's other words and that a step's names hold."""
     own = set(kind) | {pid}
-    scope = {"on", "for", "of", "at", "in", "to", "with", "about", "from"}  # "on the valve": the product named by its kind
     return {w for i, w in enumerate(words) if w in kind and w in named
             and not (i > 0 and words[i - 1] in own) and not (i + 1 < len(words) and words[i + 1] in own)
-            and not (i > 0 and words[i - 1] in scope) and not (i > 1 and words[i - 1] in ("the", "a", "an", "our", "this") and words[i - 2] in scope)}
+            and not (i > 0 and words[i - 1] in _SCOPE) and not (i > 1 and words[i - 1] in ("the", "a", "an", "our", "this") and words[i - 2] in _SCOPE)}
 
 
 # Last words of names that say what a thing is for, not what it is ("claw check tooling"): no step's object
