@@ -13,7 +13,7 @@ import time
 from typing import Any, Optional
 
 from assemplanner.knowledge import vocab as v
-from assemplanner.knowledge.qa import compound, features, grammar, locate, order, partinfo, parts, refusals, sequence, steps, times
+from assemplanner.knowledge.qa import claims, compound, features, grammar, locate, order, partinfo, parts, refusals, sequence, steps, times
 from assemplanner.knowledge.qa.answer import Answer, Evidence, QueryRun
 from assemplanner.knowledge.qa.facts import NoSuchNeighbour, OutlineStep, ProductRef, StepData, Unanswerable, Usage
 from assemplanner.knowledge.qa.names import content_words, find_step, match_operation, names_all, one_operation, own_words
@@ -235,6 +235,8 @@ class QAEngine:
     def _embedded(self, question: str) -> Answer:
         """The answer; a question that asks two (compound.py) gets both answers when the engine has both, and one
         about several products (compound.per_product) an answer for each."""
+        if claim := claims.checked(question, message(question, self._catalog_for_parse()), self._embedded_one):
+            return claim  # "does HJK4 consist of five steps", "is the total time of HJT9 570 seconds"
         whole = self._embedded_one(question)
         ids = self._products_named(question)
         several = len(ids) > 1 and whole.intent not in _MANY_PRODUCTS and not compound.CONTRASTED.search(question)

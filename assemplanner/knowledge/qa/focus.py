@@ -22,7 +22,7 @@ _SENTENCE_END = re.compile(r"(?<=[?!])\s+|(?<!\bno\.)(?<!\bop\.)(?<!\bnr\.)(?<!e
 # A clause, not a topic: a leading piece with a subject or a finite verb ("i'm setting up ...", "the bolts are on
 # back-order") is context; a bare topic ("electric screwdriver - which products") is part of the question.
 _CONTEXT = re.compile(r"\b(?:i|i'm|i've|i'd|we|we're|we've|we'd|you|sorry|if|since|because|as|is|are|was|were|am|have|has|had|got|"
-                      r"need|needs|want|wants|think|setting|trying|working)\b")
+                      r"need|needs|want|wants|think|setting|trying|working|getting|preparing|prepping)\b")
 _ASKS = re.compile(
     r"\?\s*$|^(?:what|which|where|when|how|who|is|are|does|do|did|can|could|would|will|should|list|give|tell|show|name|"
     r"i'd\s+like|i\s+would\s+like|i\s+need\s+to\s+know|i\s+want\s+to\s+know|any\s+idea)\b"
@@ -39,7 +39,7 @@ _NEXT_BARE = re.compile(r"^(?:what(?:'s|\s+is)\s+(?:the\s+)?next(?:\s+(?:operati
                         r"|(?:and\s+)?then\s+what|what\s+now)\s*[?.!]*$")
 # "I've just fitted the USB-C socket on a TCC5", "we have finished the pressing"
 _JUST_DONE = re.compile(r"^(?:i|we)(?:'ve|\s+have)?\s+(?:just\s+)?([a-z]+ed|done)\s+(?:the\s+|a\s+|an\s+)?(.{3,80})$")
-_THING = re.compile(r"\b(?:it|them)\b")
+_THING = re.compile(r"\b(?:it|them)\b|\bthat\b(?=\s+(?:[a-z]+ed|used|needed|put|set|fit)\s+(?:on|in|into|for|with|at|by)\b)")  # "which connectors is that checked on"
 # Words an ask holds without saying what it asks about ("give me the full list", "list it", "which one is it").
 _FILLER = re.compile(r"\b(?:give|me|the|a|an|full|whole|complete|list|it|them|this|that|please|which|what|one|is|are|add|adds|up|sum|come|comes|to|does|do|"
                      r"show|tell|name|all|of|step|steps|for|us|can|you|could|would|i|need|want|get|just)\b|[?.!,]")
@@ -49,7 +49,8 @@ _LEAD = re.compile(r"^(?:for|at|on|in)\s+(?:the|our|a|this|that)\s+[^,]{1,40}?(?
 _IF = re.compile(r"^if\s+([^,]+),\s*(" + _ASK_START + ".*)$")
 _PRONOUN = re.compile(r"\b(?:it|them|they|those|these)\b")
 # "what is it", "what are they, including the indirect steps": an ask that only points back at a topic
-_WHAT_IS_IT = re.compile(r"(?:what|which)(?:\s+(?:steps|operations|ops|ones))?(?:'s|'re|\s+is|\s+are)\s+(?:(?:on|in)\s+)?(?:it|they|them|that|those|these)"
+_WHAT_IS_IT = re.compile(r"(?:what|which)\s+(?:steps|operations|ops)\s*[?.!]*|"  # "everything before the spin test - which operations?"
+                         r"(?:what|which)(?:\s+(?:steps|operations|ops|ones))?(?:'s|'re|\s+is|\s+are)\s+(?:(?:on|in)\s+)?(?:it|they|them|that|those|these)"
                          r"(?:\s+(?:list|lot|chain|set|sequence|ones|steps|operations))?\s*,?\s*((?:including|incl\.?|i\.e\.|all|not\s+(?:just|only)|"
                          r"directly|indirectly|only|just)\b[^?!]*)?[?.!]*")
 
@@ -161,14 +162,20 @@ def _asking(parts: list[str]) -> list[str]:
     """The sentences that ask, the ones a reader takes for the question first: ending with a question mark,
     then starting like a question, then holding a question word ("I need to estimate how many ... ." is context)."""
     asking = [s for s in parts if _ASKS.search(s)]
+    # "getting the mpi4 station ready - list every tool i need there": a clause after the context asks
+    asking = asking or [s for s in parts if any(_QUESTION_START.match(c.strip()) for c in _CLAUSE.split(s)[1:])]
     marked = [s for s in asking if s.rstrip().endswith("?")]
     started = [s for s in asking if _QUESTION_START.match(s)]
     return marked or started or asking
 
 
+_WAITING = re.compile(r"\s+(?:is|are)\s+(?:waiting|held\s+up|blocked|stuck)(?=\s*(?:-|:|\u2014)\s)")
+
+
 def focus(low: str, names: Iterable[str] = ()) -> str:
     """The question part of a lower-case message, with a pronoun resolved from the dropped context."""
     low = _GREETING.sub("", low)
+    low = _WAITING.sub("", low)  # "the lid seal is waiting - which steps need to be complete before it": the seal is the topic
     low = _RELAYED_ON.sub(r"\2 on \1", low)  # "installer on a cfm8 asks: does X wait for Y": the question, on cfm8
     low = _RELAYED.sub("", low).strip(" '\"\u2018\u2019\u201c\u201d")  # "Customer asks: 'we are quoting ...'"
     low = re.sub(r"^(.*?)['\"\u2018\u2019\u201c\u201d]+\s*$", r"\1", low) if low.count("'") % 2 or re.search(r"[\"\u201d]\s*$", low) else low
@@ -280,14 +287,21 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
           and not _THAT_STEP.search(m.group(2)) and not _WHICH_IS_THAT.match(m.group(2))):
         # "CFM8, the part where the big housing is lowered over the windings: how long should that take?"
         question = re.sub(r"\b(?:that|it|this)\b", m.group(1).strip(), m.group(2), count=1)
-    elif ((m := _TOPIC.match(question)) and not _CONTEXT.search(m.group(1)) and _THING.search(m.group(2))
+    elif ((m := _TOPIC.match(question)) and not _CONTEXT.search(topic := _product_last(m.group(1).strip())) and _THING.search(m.group(2))
           and not re.search(r"\b(?:it|them)\s+(?:off|out|up)\b", m.group(2))  # "which task closes it out": an idiom
-          and not re.fullmatch(r"[a-z]+-?\d+[a-z0-9]*", m.group(1).strip())  # "bsd7: ... before them": them are no product
-          and not re.match(r"(?:on|in|at|for|with|from|to|by|of|during)\b", m.group(1))):
+          and not re.fullmatch(r"[a-z]+-?\d+[a-z0-9]*", topic)  # "bsd7: ... before them": them are no product
+          and not re.match(r"(?:on|in|at|for|with|from|to|by|of|during)\b", topic)):
         # "join seat to base on och4 - which ops come before it": "it" stands for the topic ("on the wiper motor, ...
         # before they mount": a place is no topic, and "they" are the people)
-        question = _THING.sub(m.group(1).strip(), m.group(2), count=1)
+        question = _THING.sub(topic, m.group(2), count=1)
     return question.strip()
+
+
+def _product_last(topic: str) -> str:
+    """"pfh3: the lid seal", "on mpi4, the magnet ring bonding": the topic, on its product ("the lid seal on pfh3")."""
+    if lead := re.match(r"(?:(?:on|for|in)\s+(?:the\s+)?)?([a-z]+-?\d+[a-z0-9-]*)\s*[:,]\s*(.+)$", topic):
+        return f"{lead.group(2)} on {lead.group(1)}"
+    return topic
 
 
 def _named_number(question: str, context: str) -> Optional[tuple[str, str]]:

@@ -70,6 +70,13 @@ HEAD_BONUS = 0.5  # the operation's last word is what it works on
 VERB_MISMATCH = 2.0  # a joining verb said of a step whose operation is another kind of work
 _FINAL = re.compile(r"\b(?:final|finally|full|fully|last)\b")
 PLACED_HEAD = 2.0  # what the operation works on is where the question puts something
+RELAXED_TOTAL = 5.0  # a step named this strongly (an operation word and a part word) may leave one word unaccounted
+RELAXED_MARGIN = 2.0  # ... when it is this far ahead of every other step
+# Words that ask something of the step rather than describe it ("is followed by", "already done by the time",
+# "how far", "in feet"): never the one word let pass
+NEVER_RELAXED = frozenset({"follow", "follows", "followed", "following", "already", "time", "wait", "waits", "waiting",
+                           "depend", "depends", "feed", "feeds", "lead", "leads", "straight", "direct", "chain", "begun",
+                           "far", "feet", "foot", "inch", "inches", "deep", "wide", "high", "tall", "thick", "size"})
 
 
 def _groups() -> list[list[str]]:
@@ -107,8 +114,10 @@ def _modifier(word: str, following: str, text: str) -> bool:
     return re.search(rf"\b{re.escape(word)}[\s-]+{re.escape(following)}\b", text) is not None
 
 
-def _score(words: list[str], st: StepData, types: dict[str, str], text: str) -> Optional[tuple[float, list[str]]]:
-    """(score, the words it matched by name) when every word is accounted for by the step, else None."""
+def _score(words: list[str], st: StepData, types: dict[str, str], text: str,
+           relax: bool = False) -> Optional[tuple[float, list[str]]]:
+    """(score, the words it matched by name) when every word is accounted for by the step, else None.
+    With `relax`, one word may fit nothing when the others name the step strongly by its operation."""
     fields = _fields(st)
     total, named, strong, loose, by_synonym, alone = 0.0, [], False, [], False, True
     op_words = fields[0][1]  # the operation's words (_fields puts them first)
@@ -145,7 +154,10 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str) -> 
     # when the step is named strongly without it; any other unaccounted word ("paints the jaw plates") names no step.
     if loose and not (len(loose) == 1 and loose[0] + 1 < len(words) and words[loose[0] + 1] in named
                       and total >= 1.5 * WEIGHTS["operation"] and _modifier(words[loose[0]], words[loose[0] + 1], text)):
-        return None
+        if not (relax and len(loose) == 1 and len(named) >= 2 and total >= RELAXED_TOTAL and types[words[loose[0]]] == "other"
+                and words[loose[0]] not in _unsupported() and words[loose[0]] not in NEVER_RELAXED
+                and any(word_match(w, o) for w in named for o in op_words)):
+            return None
     # Named by description words alone: three of them ("checking the spray pattern"), or every word of the question ("the ptfe tape").
     strong = strong or (len(named) >= 3 and total >= 3 * WEIGHTS["description"]) or (len(named) >= 2 and not loose and len(named) == len(words))
     # "which step does the pressure check" for "Leak and stroke test: pressurise the valve": the operation's verb
@@ -154,6 +166,21 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str) -> 
     # "where the software goes on" for "Flash firmware": a short operation named by a synonym alone
     strong = strong or (by_synonym and alone and not loose and len(op_words) <= 2 and len(words) <= 2)
     return (total, named) if strong else None
+
+
+@lru_cache(maxsize=1)
+def _unsupported() -> frozenset[str]:
+    """The words of things no document states ("supplier", "temperature"): never let pass unaccounted."""
+    from assemplanner.knowledge.qa.grammar import tables
+
+    return frozenset(tables()["unsupported"]["words"])
+
+
+@lru_cache(maxsize=1)
+def _order_words() -> "re.Pattern[str]":
+    from assemplanner.knowledge.qa.order import words_pattern
+
+    return words_pattern()
 
 
 @lru_cache(maxsize=1)
@@ -215,11 +242,15 @@ def locate(words: list[str], steps: list[StepData], text: str = "") -> Optional[
     if not words or not steps:
         return None
     types = {w: _word_type(w) for w in words}
-    scored = []
-    for st in steps:
-        s = _score(words, st, types, text)
-        if s is not None:
-            scored.append((s[0], st, s[1]))
+    scored = [(s[0], st, s[1]) for st in steps if (s := _score(words, st, types, text)) is not None]
+    if not scored and len(words) >= 3 and not _order_words().search(text):
+        # one word fits nothing ("the part where they tweak the speed valve", "the spring is squeezed into the
+        # housing"): the step the other words name by its operation and a part, far ahead of any other, or none.
+        # Not in a question about order, whose order words ("waits on", "is followed by") are no step's words.
+        relaxed = sorted(((s[0], st, s[1]) for st in steps if (s := _score(words, st, types, text, relax=True))),
+                         key=lambda x: -x[0])
+        if relaxed and (len(relaxed) == 1 or relaxed[0][0] - relaxed[1][0] >= RELAXED_MARGIN):
+            return Located(relaxed[0][1], relaxed[0][2], relaxed[0][0])
     if not scored:
         return None
     scored.sort(key=lambda x: -x[0])

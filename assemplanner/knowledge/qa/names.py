@@ -43,6 +43,10 @@ def match_operation(phrase: str, outline: list[OutlineStep]) -> list[OutlineStep
         things = [w for w in content_words(phrase) if classify(w) == "other"]
         others = [s for s in outline if s not in typed]
         elsewhere = any(_in_operations(w, others) for w in things) and not any(_in_operations(w, typed) for w in things)
+        # "the latch bolt is slid in" is no snap-fit step when "Insert latch bolt" holds every word the type came from
+        typing = [w for w in content_words(phrase) if w not in things]
+        elsewhere = elsewhere or (bool(typing) and any(all(_in_operations(w, [o]) for w in typing) for o in others)
+                                  and not any(_in_operations(w, typed) for w in typing + things))
         if elsewhere:
             return []
         # of the steps of that kind, the ones the phrase's other words name ("the valve sleeve is pressed in": not

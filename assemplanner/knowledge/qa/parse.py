@@ -868,12 +868,12 @@ _WHICH_STEP = grammar.cue("which_step")
 # "How many positioning springs are installed in step 2?"
 _COMPONENTS = re.compile(r"\bcomponents?\b|\b(?:are|is|get|gets|being)\s+assembled\b|\bbuilt\s+(?:up\s+)?(?:from|of)\b|\bmade\s+(?:up\s+)?of\b")
 _WITHOUT_TOOLING = re.compile(
-    r"[,(;-]?\s*\(?\b(?:not|no|without|excluding|except(?:\s+for)?|leave\s+out|leaving\s+out|minus|not\s+counting|but\s+not)\s+"
+    r"[,(;-]?\s*\(?\b(?:not|no|without|excluding|except(?:\s+for)?|leave\s+out|leaving\s+out|minus|not\s+counting|but\s+not|i\s+don'?t\s+mean|i\s+do\s+not\s+mean)\s+"
     r"(?:any\s+|the\s+)?(?:inspection\s+|check\s+|test\s+|claw\s+check\s+|foolproof\s+|positioning\s+)?(?:tooling|fixtures?|jigs?|plates?)(?:\s+parts?)?(?:\s*,\s*no\s+(?:press|tools?))?"
     r"(?:\s+(?:or|and|nor)\s+(?:any\s+|the\s+)?(?:inspection\s+|check\s+|test\s+|claw\s+check\s+|foolproof\s+|positioning\s+)?(?:tooling|fixtures?|jigs?|plates?))?\)?"
     r"|[,(;-]?\s*\b(?:leave|leaving|setting|putting)\s+(?:the\s+|any\s+)?(?:inspection\s+|check\s+|test\s+)?(?:tooling|fixtures?|jigs?|plates?)\s+(?:out|aside)\b")
 _QUANTITY = re.compile(r"\bhow\s+many\s+(?:of\s+(?:the\s+)?)?(?!(?:work\s+steps|process\s+steps|assembly\s+steps|steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types)\b)"
-                       r"([a-z][a-z0-9 -]*?)\s+(?:are|is|get|gets|do|does|did|will|go|goes|fit|fits|come|comes|hold|holds|secure|secures|per|in\s+total|total|needed|used|required|on|in|into|for)\b|"
+                       r"([a-z][a-z0-9 -]*?)\s+(?:(?:i|we|you|they)\s+)?(?:are|is|get|gets|do|does|did|will|go|goes|fit|fits|come|comes|hold|holds|secure|secures|per|in\s+total|total|needed|used|required|on|in|into|for)\b|"
                        r"\bhow\s+many\s+(?!(?:work\s+steps|process\s+steps|assembly\s+steps|steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types)\b)"
                        r"([a-z][a-z0-9-]*(?:\s+[a-z0-9-]+){0,2})$")  # "gearbox cover - how many m3 screws"
 # "Where is part p617 used in hc2?", "Where does the packing tool go?"
@@ -952,6 +952,7 @@ def _clean_feature(text: str) -> Optional[str]:
                   r"pressed(?:\s+in)?|built\s+in)\b\s*$", " ", text)
     text = re.sub(r"\s+(?:in|on|for|inside|into|of)\s+(?:it|them|this|that|there)\s*$", " ", text)
     text = re.sub(r"\s+(?:in|for|of|to|on|by|during|with)\s*$", " ", text)
+    text = re.sub(r"\s+(?:altogether|all\s+together|in\s+all|overall|in\s+total|total)\s*$", " ", text)  # "how many springs altogether"
     text = re.sub(r"\s+", " ", text).strip(" ,;:-")
     if not text or len(text) > 80:
         return None

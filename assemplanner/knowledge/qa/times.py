@@ -80,6 +80,8 @@ def duration(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
             sentences.append(f"{cap(step_head(st, product))} takes {num(st.duration)} s.")
     answer.text = " ".join(sentences)
     answer.answerable = known
+    if len(found) == 1 and known:
+        answer.entities["figure"] = found[0].duration
 
 
 # What a summed-time question says besides its two steps
@@ -155,6 +157,7 @@ def _count_tools(eng: "QAEngine", product: ProductRef, answer: Answer) -> None:
     n = len(tools)
     answer.text = f"{cap(product.label)} uses {n} different tool{'s' if n != 1 else ''}" + (f": {join(list(tools))}." if tools else ".")
     answer.answerable = True
+    answer.entities["figure"] = n
 
 
 def _count_parts(eng: "QAEngine", product: ProductRef, answer: Answer) -> None:
@@ -170,6 +173,8 @@ def _count_parts(eng: "QAEngine", product: ProductRef, answer: Answer) -> None:
     answer.text = (f"{cap(product.label)} uses {n} different part number{'s' if n != 1 else ''} "
                    f"({n} different part{'s' if n != 1 else ''}{extra}): {join(numbers)}.")
     answer.answerable = True
+    if pieces == n:  # else "5 parts" may count numbers or pieces: no one figure
+        answer.entities["figure"] = n
 
 
 def _count_in_step(eng: "QAEngine", parsed: Parsed, product: ProductRef, answer: Answer) -> None:
@@ -180,12 +185,15 @@ def _count_in_step(eng: "QAEngine", parsed: Parsed, product: ProductRef, answer:
         named = st.tools + [u.label() for u in st.usages if u.role == "tooling"]
         n = len(named)
         answer.text = f"{head} uses {n} tool{'s' if n != 1 else ''}" + (f": {join(named)}." if named else ".")
+        answer.entities["figure"] = n
     else:
         used = [u for u in st.usages if not u.previous and u.role != "tooling"]
         n = len(used)
         pieces = sum(u.quantity if u.quantity is not None else 1 for u in used)
         extra = f" ({num(pieces)} pieces)" if pieces != n else ""
         answer.text = f"{head} uses {n} different part{'s' if n != 1 else ''}{extra}" + (f": {join([u.label() for u in used])}." if used else ".")
+        if pieces == n:
+            answer.entities["figure"] = n
     answer.answerable = True
 
 
