@@ -13,6 +13,7 @@ from __future__ import annotations
 import re
 from typing import Callable, Optional
 
+from assemplanner.knowledge.qa import focus
 from assemplanner.knowledge.qa.answer import Answer
 from assemplanner.knowledge.qa.parse import CARDINALS
 
@@ -48,6 +49,7 @@ def _value(said: str) -> float:
 
 def checked(question: str, low: str, ask: Callable[[str], Answer]) -> Optional[Answer]:
     """The claim's answer, or None when `low` (the normalised question) claims no one figure the engine can check."""
+    low = focus.claim(low) or low  # "fitting the stem o-ring takes 124 s, right?"
     if not _YES_NO.match(low) or _VAGUE.search(low):
         return None
     claims = list(_CLAIM.finditer(low))

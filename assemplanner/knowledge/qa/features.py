@@ -67,6 +67,15 @@ def requires(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         answer.answerable = True
         return
     if not feature_known(eng, answer, feature):
+        if scope is None and feature.split()[-1] in TOOLISH and not feature_type(feature):
+            # "do we need a soldering iron anywhere on prv1": a tool no document names is not among the product's tools
+            from assemplanner.knowledge.qa.parts import tools_of
+
+            tools, _ = tools_of(eng, product, answer)
+            if tools:
+                answer.text = f"No, {where} does not require {feature}: its tools are {join(list(tools))}."
+                answer.answerable = True
+                return
         raise Unanswerable(
             f"The knowledge base does not mention \"{feature}\" in any process, so it cannot say whether {where} requires it."
         )

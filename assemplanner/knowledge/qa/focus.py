@@ -14,6 +14,7 @@ from __future__ import annotations
 import re
 from typing import Iterable, Optional
 
+from assemplanner.knowledge.qa import order
 from assemplanner.knowledge.qa.text import PART_NUMBER, canon, singular
 
 # A sentence ends at ? or !, or at a full stop after a word that is not an abbreviation ("no.", "op.").
@@ -172,12 +173,17 @@ def _asking(parts: list[str]) -> list[str]:
 _WAITING = re.compile(r"\s+(?:is|are)\s+(?:waiting|held\s+up|blocked|stuck)(?=\s*(?:-|:|\u2014)\s)")
 
 
+_HOW_MANY_BARE = re.compile(r"^how\s+many\s+((?:do|does|did|will|would|should)\s+(?:i|we|you|he|she|they)\s+(?:need|want|use|take|fit|order)\b.*)$")
+_ASKING_ABOUT = re.compile(r"^(?:[a-z]+\s+){1,3}(?:is\s+|are\s+)?(?:asking|asks|asked)\s+about\s+(?=(?:the|a|an|our)\s|[a-z]+-?\d)")
+
+
 def focus(low: str, names: Iterable[str] = ()) -> str:
     """The question part of a lower-case message, with a pronoun resolved from the dropped context."""
     low = _GREETING.sub("", low)
     low = _WAITING.sub("", low)  # "the lid seal is waiting - which steps need to be complete before it": the seal is the topic
     low = _RELAYED_ON.sub(r"\2 on \1", low)  # "installer on a cfm8 asks: does X wait for Y": the question, on cfm8
-    low = _RELAYED.sub("", low).strip(" '\"\u2018\u2019\u201c\u201d")  # "Customer asks: 'we are quoting ...'"
+    low = _RELAYED.sub("", low).strip(" '\"\u2018\u2019\u201c\u201d")
+    low = _ASKING_ABOUT.sub("", low)  # "fab shop asking about the wmt6 wedge mount: which tools ...": the question, on it  # "Customer asks: 'we are quoting ...'"
     low = re.sub(r"^(.*?)['\"\u2018\u2019\u201c\u201d]+\s*$", r"\1", low) if low.count("'") % 2 or re.search(r"[\"\u201d]\s*$", low) else low
     parts = [_WITH_NUMBERS.sub("", _WANTS.sub("give me ", p)) for p in sentences(low)]
     asking = _asking(parts)
@@ -233,6 +239,12 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
     if _NEXT_BARE.match(question) and len(done) == 1:
         # "I've just fitted the USB-C socket on a TCC5. What's the next operation?": next after what was just done
         return f"what comes directly after once {done[0].group(2)} is {done[0].group(1)}"
+    acts = [a for s in context if (a := _action(s.strip(" .!")))]
+    if (len(context) == 1 and len(acts) == 1 and order.words_pattern().search(question)
+            and (m := _BACK.search(question)) and not _WHICH_IS_THAT.match(question)):
+        # "Caller wants to fit the relief cartridge on his LCV7. What must be done before that step?", "the detent
+        # cap is on and tightened. What comes straight after that?": the step is what the context says is done
+        question = question[:m.start()] + f"the step where {acts[0]}" + question[m.end():]
     if m := _DOING.match(question):
         # "I'm setting up a bench for the PWH2 hubs tomorrow, what tools want laying out?": what the writer is doing is context
         context = [m.group(1)] + context
@@ -272,6 +284,11 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
         question = question.replace(hit[0], f"part {hit[1]}", 1)  # "on O-ring p1751 - where is that O-ring used?"
     elif context and _DEMONSTRATIVE.search(question) and len(numbers := named_things(" ".join(context), ())) == 1:
         question = _DEMONSTRATIVE.sub(f"part {numbers[0]}", question, count=1)  # "... for p5106 ... . what is that part?"
+    elif context and (m := _HOW_MANY_BARE.match(question)) and named and not PART_NUMBER.search(" ".join(named)):
+        # "customer lost the cap screws for the end cap on his lcv7. how many does he need?": of the first thing named
+        said = " ".join(context)
+        first = min(named, key=lambda n: (canon(said).find(n) if n in canon(said) else singular(said).find(n)) % 10_000)
+        question = f"how many {first} {m.group(1)}"
     elif context and _PRONOUN.search(question) and len(named) == 1:
         question = _PRONOUN.sub(named[0], question, count=1)
     elif (len(where) == 1 and re.fullmatch(r"(?:[\w-]+(?:\s+[\w-]+){0,2}\s*[:,-]\s*)?(?:the\s+)?(?:bit|step|station|stage|point|part)\s+where\s+.+",
@@ -295,6 +312,24 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
         # before they mount": a place is no topic, and "they" are the people)
         question = _THING.sub(topic, m.group(2), count=1)
     return question.strip()
+
+
+# What a context sentence says somebody is about to do or has just done ("wants to fit the relief cartridge",
+# "is about to put the wear strips on", "has just drilled the mounting holes", "the detent cap is on and tightened")
+_ACTS = (re.compile(r"\b(?:wants?|wanted|is\s+about|are\s+about|'s\s+about|is\s+going|are\s+going|needs?|has\s+to|have\s+to|"
+                    r"is\s+ready|are\s+ready)\s+to\s+([a-z].{3,80})$"),
+         re.compile(r"\bjust\s+((?:[a-z]+ed|put|set|fit|done)\b.{3,80})$"),
+         re.compile(r"^(?:[a-z]+-?\d+[a-z0-9-]*(?:\s+again)?\s*[:,-]\s*)?((?:the|a|an)\s+[a-z][a-z -]{2,40}?\s+(?:is|are)\s+(?:now\s+)?"
+                    r"(?:on|in|done|[a-z]+ed)\b.{0,60})$"))
+# What points back at that step in an order question: "before that step", "after that", "feed directly into that"
+_BACK = re.compile(r"\b(?:that|this)\s+(?:step|operation|op|job|one)\b|(?<=\s)(?:that|this|it)(?=\s*(?:,|\?|\.|!|$|\s+(?:all|to\s+the\s+end|is\s+done|gets\s+done)))")
+
+
+def _action(sentence: str) -> Optional[str]:
+    for pat in _ACTS:
+        if m := pat.search(sentence):
+            return re.sub(r"\s+(?:early|now|next|first|today|please)\s*$", "", m.group(1)).strip()
+    return None
 
 
 def _product_last(topic: str) -> str:

@@ -215,6 +215,8 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     asked = focus.claim(asked) or asked  # "so the seal goes in before the blade, right?"
     asked, excluded, left_out = _besides(asked.rstrip(" ?.!"), catalog)  # before the rewrites, which drop a lead phrase
     low = grammar.rewrite(asked).rstrip(" ?.!,")
+    if excluded is None and left_out is None and low != asked.rstrip(" ?.!,"):
+        low, excluded, left_out = _besides(low, catalog)  # "got the arbor press already, what other tools": a rewrite's "besides"
     # "cm2 part numbers, not the inspection tooling", "(leave out the check tooling)": parts without tooling parts
     without = _WITHOUT_TOOLING.search(ql)  # in a clarification too ("cm2 part numbers? not the inspection tooling")
     low = _WITHOUT_TOOLING.sub(" ", low).strip(" ,;-") if without else low
@@ -232,6 +234,10 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     _find_product(low, catalog, parsed)
     if not (parsed.product or parsed.unknown_product or excluded):
         _find_product(ql.rstrip(" ?.!"), catalog, parsed)  # named in the context, or in words a rewrite took
+    if not (parsed.product or parsed.unknown_product or excluded) and len(catalog.products) == 1 and _WHICH_STEP.search(low):
+        # "which op number is the one where the o-ring goes onto the stem": a step of the one product there is
+        parsed.product = next(iter(catalog.products))
+        parsed.notes.append(f"the knowledge base holds one product, {parsed.product}: the step is one of its steps")
     asked = grammar.unsupported(low)
     if (unit := _IN_UNIT.search(low)) and not _DURATION.search(low):
         # "what tension should the cable be set to, in newtons": a physical value (refusals._stated_value), whatever noun it has
@@ -805,6 +811,8 @@ def _base_ref(text: str) -> Optional[_Base]:
                 and not re.search(r"\bhow\s+(?:does|do|did|will|should)\s+(?:the\s+)?(?:[\w-]+\s+){0,3}ends?\b", text)):  # "how does the pressure gauge end"
             last = None  # "squeeze the clamps onto the cable ends", "over the shaft end on rcd3": a thing's end
         first = grammar.pattern("slots", "first").search(text)
+        # "how long does closing the cover take", "opening the valve": a verb with its object, no order word
+        last, first = (None if m and _GERUND_OBJECT.match(m.group(0).strip() + text[m.end():]) else m for m in (last, first))
         if last and not first:
             return _Base("last", None, last.group(0).strip(), last.span())
         if first and not last:
@@ -876,6 +884,7 @@ _QUANTITY = re.compile(r"\bhow\s+many\s+(?:of\s+(?:the\s+)?)?(?!(?:work\s+steps|
                        r"([a-z][a-z0-9 -]*?)\s+(?:(?:i|we|you|they)\s+)?(?:are|is|get|gets|do|does|did|will|go|goes|fit|fits|come|comes|hold|holds|secure|secures|per|in\s+total|total|needed|used|required|on|in|into|for)\b|"
                        r"\bhow\s+many\s+(?!(?:work\s+steps|process\s+steps|assembly\s+steps|steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types)\b)"
                        r"([a-z][a-z0-9-]*(?:\s+[a-z0-9-]+){0,2})$")  # "gearbox cover - how many m3 screws"
+_GERUND_OBJECT = re.compile(r"(?:closing|opening|ending|finishing|starting)\s+(?:the|a|an|its|their|this|that)\s+(?!(?:step|operation|op|task|job|stage|one)\b)[a-z]")
 # "Where is part p617 used in hc2?", "Where does the packing tool go?"
 _WHERE = grammar.cue("where")
 _YESNO = grammar.cue("yes_no")

@@ -91,9 +91,18 @@ _SUM_WORDS = re.compile(r"\b(?:both\s+(?:times|steps|operations|ops)|(?:the\s+)?
 _SUM_SPLIT = re.compile(r"\s*(?:,\s*)?(?:\bplus\b|\+|\band\b|\btogether\s+with\b)\s*")
 
 
+_NUMBERED_PAIR = re.compile(r"\(\s*(ops?|operations?|steps?)\s*(\d+)\s*(?:and|&|,|\+|plus)\s*(?:(?:ops?|operations?|steps?)\s*)?(\d+)\s*\)")
+
+
 def summed_time(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     """The times of two named steps added up; each side named as a yes/no order question names one (sequence.py)."""
     product = eng.product(parsed, answer)
+    if m := _NUMBERED_PAIR.search(parsed.text):
+        # "pre-tighten plus final torque on the bonnet (ops 60 and 70)": the numbers say which two
+        word = "op" if m.group(1).startswith("op") else "step"
+        steps = [step_named(eng, f"{word} {n}", product, answer, parsed.text) for n in (m.group(2), m.group(3))]
+        if steps[0].index != steps[1].index:
+            return _summed(eng, steps, product, answer)
     text = re.sub(rf"(?<![\w-]){re.escape(product.id.lower())}(?![\w-])", " ", parsed.text)
     text = re.sub(r"^\s*(?:on|for|in|at)\s+[,:]?|\s*[,:;]\s*(?:on|for|in|at)?\s*$", " ", _SUM_WORDS.sub(" ", text))
     sides = [s.strip(" ,;:-") for s in _SUM_SPLIT.split(text)]
