@@ -33,9 +33,10 @@ _HOW = {  # how the figure compares with the claimed one, by the words before it
 _HOW_WORDS = "|".join(sorted((re.escape(k).replace(r"\ ", r"\s+") for k in _HOW), key=len, reverse=True))
 _CLAIM = re.compile(
     rf"(?:\b(?:a|an|the)\s+(?:duration|time|cycle\s+time|total|length)\s+of\s+|\b(?:exactly|only|just|precisely)\s+|\b(?P<how>{_HOW_WORDS})\s+)?"
-    rf"\b{_NUMBER}\s*(?:(?P<unit>{'|'.join(sorted(_TIME_UNITS, key=len, reverse=True))})\b|(?P<counted>{_COUNTED})\b)")
+    rf"\b{_NUMBER}\s*(?:(?P<unit>{'|'.join(sorted(_TIME_UNITS, key=len, reverse=True))})\b|(?P<counted>{_COUNTED})\b"
+    rf"|(?P<thing>(?:[a-z][a-z-]*\s+){{0,2}}[a-z][a-z-]*s)\b)")
 _VAGUE = re.compile(r"\b(?:about|around|roughly|approximately|approx|nearly|almost|some|or\s+so)\s+(?:\d|[a-z]+\s+(?:s|sec|seconds|min|minutes|steps|tools|parts)\b)")
-_FIGURED = ("count", "duration", "total_time")
+_FIGURED = ("count", "duration", "total_time", "quantity")
 
 
 def _value(said: str) -> float:
@@ -60,6 +61,8 @@ def checked(question: str, low: str, ask: Callable[[str], Answer]) -> Optional[A
     rest = re.sub(r"\bis\s+it\s+(?:true|correct|right)\s+that\s+", "", rest)
     if m.group("unit"):
         claimed, inner = _value(m.group("n")) * _TIME_UNITS[m.group("unit")], f"how long {rest}?"
+    elif m.group("thing"):
+        claimed, inner = _value(m.group("n")), f"how many {m.group('thing')} {rest}?"  # "does cm12 require 12 positioning springs"
     else:
         counted = m.group("counted").split()[-1]
         counted = "parts" if counted in ("components", "numbers") else "steps" if counted in ("operations", "ops", "stages", "tasks") else counted

@@ -72,6 +72,10 @@ HANDLERS: dict[str, Any] = {**refusals.HANDLERS, **steps.HANDLERS, **parts.HANDL
 
 
 # Families whose answer lists products ("which products use the force gauge, DCH4 or LRT2"): asked once, not per product
+# How a step is done ("which way up", "how far", "how should I hold it"): the step's instruction says
+_HOW_DONE = re.compile(r"^(?:(?:and|so)\s+|(?:on|for|in|at|during|when)\s+[^,?]{1,70},\s*)?(?:which\s+way(?:\s+up|\s+round|\s+around)?|in\s+what\s+(?:way|direction|orientation|position)|"
+                       r"what\s+(?:way|direction|orientation|position)|how\s+(?:should|must|do|does|is|are|far|deep|tight)\b(?!\s+(?:long|many|much|often)\b))"
+                       r"|,\s*(?:which\s+way(?:\s+up)?|how\s+(?:far|deep|tight))\b")
 _MANY_PRODUCTS = frozenset({"products_requiring", "catalog", "rejected"})
 
 
@@ -362,7 +366,34 @@ class QAEngine:
             # A refusal names no part: echoing a part number back would read as an answer about it.
             answer.text = exc.text if exc.answerable else PART_ID.sub("that part", exc.text)
             answer.answerable = exc.answerable
+        if not answer.answerable and parsed.intent in ("unknown", "locate") and _HOW_DONE.search(parsed.text):
+            return self._how_done(parsed, answer)
         return answer
+
+    def _how_done(self, parsed: Parsed, answer: Answer) -> Answer:
+        """"When the diaphragm goes on, which way up does it have to sit?", "how should I hold the connector when
+        blowing it off": how a step is done is what its instruction says; the one step the words name, its
+        instruction quoted (refused as before when no step, or no instruction beyond its name)."""
+        text = re.sub(r"\b(?:which\s+way(?:\s+up|\s+round|\s+around)?|in\s+what\s+(?:way|direction|orientation|position)|what\s+(?:way|direction|"
+                      r"orientation|position)|how\s+(?:should|must|do|does|is|are|far|deep|tight)|far|deep|tight|hold|held|point|pointing|"
+                      r"sit|sits|up|down|face|facing|orientation|direction|supposed|final|last|first)\b", " ", parsed.text)
+        found = Answer(question=answer.question, text="", answerable=False, intent="how_done", entities=dict(answer.entities))
+        try:
+            product = self.product(parsed, found)
+            words = self.loose_words(text, product)
+            st = self.located(words, product, found, text) if words else None
+        except Unanswerable:
+            return answer
+        if st is None or len((st.description or "").split()) <= len(st.operation.split()) + 2:
+            return answer
+        from assemplanner.knowledge.qa.render import describe, step_evidence
+
+        found.entities["step"] = {"index": st.index, "iri": st.iri, "operation": st.operation}
+        found.evidence.extend(step_evidence(st))
+        found.text = describe(st, product, lead=f"How it is done is what the instruction of step {st.index} of {product.label} says:")
+        found.answerable = True
+        found.notes = answer.notes + found.notes
+        return found
 
     def _leave_out(self, parsed: Parsed, answer: Answer) -> bool:
         """A step the question leaves out ("not counting the pressure test, what's the last operation", "the total

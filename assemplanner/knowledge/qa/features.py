@@ -67,7 +67,10 @@ def requires(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         answer.answerable = True
         return
     if not feature_known(eng, answer, feature):
-        if scope is None and feature.split()[-1] in TOOLISH and not feature_type(feature):
+        if (scope is None and feature.split()[-1] in TOOLISH and not feature_type(feature) and len(feature.split()) <= 3
+                and re.fullmatch(r"[a-z][a-z0-9-]*(?:\s+[a-z0-9-]+)*", feature)
+                and not set(feature.split()) & {"is", "are", "there", "any", "which", "what", "that", "it", "tool", "tools", "tooling",
+                                                 "equipment", "device", "devices", "one", "ones", "other", "same"}):
             # "do we need a soldering iron anywhere on prv1": a tool no document names is not among the product's tools
             from assemplanner.knowledge.qa.parts import tools_of
 

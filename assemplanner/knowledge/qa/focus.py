@@ -23,7 +23,7 @@ _SENTENCE_END = re.compile(r"(?<=[?!])\s+|(?<!\bno\.)(?<!\bop\.)(?<!\bnr\.)(?<!e
 # A clause, not a topic: a leading piece with a subject or a finite verb ("i'm setting up ...", "the bolts are on
 # back-order") is context; a bare topic ("electric screwdriver - which products") is part of the question.
 _CONTEXT = re.compile(r"\b(?:i|i'm|i've|i'd|we|we're|we've|we'd|you|sorry|if|since|because|as|is|are|was|were|am|have|has|had|got|"
-                      r"need|needs|want|wants|think|setting|trying|working|getting|preparing|prepping)\b")
+                      r"need|needs|want|wants|think|setting|trying|working|getting|preparing|prepping|starting)\b")
 _ASKS = re.compile(
     r"\?\s*$|^(?:what|which|where|when|how|who|is|are|does|do|did|can|could|would|will|should|list|give|tell|show|name|"
     r"i'd\s+like|i\s+would\s+like|i\s+need\s+to\s+know|i\s+want\s+to\s+know|any\s+idea)\b"
@@ -46,7 +46,7 @@ _FILLER = re.compile(r"\b(?:give|me|the|a|an|full|whole|complete|list|it|them|th
                      r"show|tell|name|all|of|step|steps|for|us|can|you|could|would|i|need|want|get|just)\b|[?.!,]")
 _CONTENT = re.compile(r"[a-z0-9]{3,}")
 _ASK_START = r"(?:could|can|would|what|which|how|where|when|is|are|do|does|tell|list|give|name)\b"
-_LEAD = re.compile(r"^(?:for|at|on|in)\s+(?:the|our|a|this|that)\s+[^,]{1,40}?(?:station|trolley|cell|line|bench|card|sheet|list|audit|kit)\s*,\s*(?=" + _ASK_START + ")")
+_LEAD = re.compile(r"^(?:for|at|on|in)\s+(?:the|our|a|this|that)\s+[^,]{1,40}?(?:station|trolley|cell|line|bench|card|sheet|list|audit|kit|record|file|report)\s*[,:]\s*(?=" + _ASK_START + ")")
 _IF = re.compile(r"^if\s+([^,]+),\s*(" + _ASK_START + ".*)$")
 _PRONOUN = re.compile(r"\b(?:it|them|they|those|these)\b")
 # "what is it", "what are they, including the indirect steps": an ask that only points back at a topic
@@ -174,7 +174,8 @@ _WAITING = re.compile(r"\s+(?:is|are)\s+(?:waiting|held\s+up|blocked|stuck)(?=\s
 
 
 _HOW_MANY_BARE = re.compile(r"^how\s+many\s+((?:do|does|did|will|would|should)\s+(?:i|we|you|he|she|they)\s+(?:need|want|use|take|fit|order)\b.*)$")
-_ASKING_ABOUT = re.compile(r"^(?:[a-z]+\s+){1,3}(?:is\s+|are\s+)?(?:asking|asks|asked)\s+about\s+(?=(?:the|a|an|our)\s|[a-z]+-?\d)")
+_ASKING_ABOUT = re.compile(r"^(?:[a-z]+\s+){1,3}(?:is\s+|are\s+)?(?:asking|asks|asked)\s+about\s+(?=(?:the|a|an|our)\s|[a-z]+-?\d)"
+                           r"|^(?:[a-z]+\s+){1,2}on\s+the\s+(?:phone|line|radio|call)\s*[:,-]\s*|^(?:quick\s+(?:one|question|q)|question|q)\s*[:,-]\s*")
 
 
 def focus(low: str, names: Iterable[str] = ()) -> str:

@@ -32,6 +32,7 @@ if TYPE_CHECKING:
 
 WEIGHTS = {"operation": 3.0, "part": 2.0, "tool": 1.5, "description": 1.0}
 TYPE_WEIGHT = 1.5  # a verb of the step's operation type the documents do not use
+TYPE_AGREES = 1.0  # a verb the step's words hold, of the step's own operation type
 MARGIN = 1.0  # the best step must beat the second by this much
 JOINING = "insertion"  # the operation type of plain joining verbs: they fit any step
 # Where something goes: a word of the step's text when it has it, no word against a step that does not
@@ -128,6 +129,8 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str,
                     if any(word_match(w, f) for f in fw)), default=0.0)
         if best and op_head and word_match(w, op_head[0]):
             best += HEAD_BONUS  # "the motor is put in": "Install drive motor", not "Press motor bearing"
+        if best and verbish and st.op_type == types[w]:
+            best += TYPE_AGREES  # "the gear gets clipped": "Secure worm gear" (a snap fit) over "Place worm gear"
         if best:
             total += best
             named.append(w)

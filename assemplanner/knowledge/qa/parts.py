@@ -282,6 +282,7 @@ def _product_quantity(eng: "QAEngine", product: ProductRef, name: str, wanted: s
     where = join([f"{num(u.quantity)} {u.name}" + (f" {u.number}" if u.number else "") + f" in step {st.index} ({st.operation})" for st, u in found])
     answer.text = f"{cap(product.label)} uses {num(total)} {name}: {where}."
     answer.answerable = True
+    answer.entities["figure"] = total
 
 
 def tools_of(eng: "QAEngine", product: ProductRef, answer: Answer) -> tuple[dict[str, list[int]], dict[str, list[int]]]:
