@@ -164,7 +164,8 @@ def _asking(parts: list[str]) -> list[str]:
     then starting like a question, then holding a question word ("I need to estimate how many ... ." is context)."""
     asking = [s for s in parts if _ASKS.search(s)]
     # "getting the mpi4 station ready - list every tool i need there": a clause after the context asks
-    asking = asking or [s for s in parts if any(_QUESTION_START.match(c.strip()) for c in _CLAUSE.split(s)[1:])]
+    asking = asking or [s for s in parts if any(_QUESTION_START.match(c.strip()) and _CONTENT.search(re.sub(_FILLER, " ", c))
+                                                for c in _CLAUSE.split(s)[1:])]
     marked = [s for s in asking if s.rstrip().endswith("?")]
     started = [s for s in asking if _QUESTION_START.match(s)]
     return marked or started or asking
@@ -317,11 +318,12 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
 
 # What a context sentence says somebody is about to do or has just done ("wants to fit the relief cartridge",
 # "is about to put the wear strips on", "has just drilled the mounting holes", "the detent cap is on and tightened")
-_ACTS = (re.compile(r"\b(?:wants?|wanted|is\s+about|are\s+about|'s\s+about|is\s+going|are\s+going|needs?|has\s+to|have\s+to|"
-                    r"is\s+ready|are\s+ready)\s+to\s+([a-z].{3,80})$"),
+_ACTS = (re.compile(r"\b(?:wants?|wanted|want|is\s+about|are\s+about|'s\s+about|'m\s+about|am\s+about|is\s+going|are\s+going|'m\s+going|"
+                    r"needs?|has\s+to|have\s+to|is\s+ready|are\s+ready)\s+to\s+([a-z].{3,80})$"),
          re.compile(r"\bjust\s+((?:[a-z]+ed|put|set|fit|done)\b.{3,80})$"),
-         re.compile(r"^(?:[a-z]+-?\d+[a-z0-9-]*(?:\s+again)?\s*[:,-]\s*)?((?:the|a|an)\s+[a-z][a-z -]{2,40}?\s+(?:is|are)\s+(?:now\s+)?"
-                    r"(?:on|in|done|[a-z]+ed)\b.{0,60})$"))
+         re.compile(r"\b(?:finished|completed|done\s+with)\s+([a-z]+ing\b.{3,80})$"),
+         re.compile(r"^(?:(?:on|for|at)\s+(?:the\s+|a\s+|an\s+)?[a-z0-9-]+\s*,?\s+|[a-z]+-?\d+[a-z0-9-]*(?:\s+again)?\s*[:,-]\s*)?"
+                    r"((?:the|a|an)\s+[a-z][a-z -]{2,40}?\s+(?:is|are)\s+(?:now\s+)?(?:on|in|done|[a-z]+ed)\b.{0,60})$"))
 # What points back at that step in an order question: "before that step", "after that", "feed directly into that"
 _BACK = re.compile(r"\b(?:that|this)\s+(?:step|operation|op|job|one)\b|(?<=\s)(?:that|this|it)(?=\s*(?:,|\?|\.|!|$|\s+(?:all|to\s+the\s+end|is\s+done|gets\s+done)))")
 
@@ -329,7 +331,8 @@ _BACK = re.compile(r"\b(?:that|this)\s+(?:step|operation|op|job|one)\b|(?<=\s)(?
 def _action(sentence: str) -> Optional[str]:
     for pat in _ACTS:
         if m := pat.search(sentence):
-            return re.sub(r"\s+(?:early|now|next|first|today|please)\s*$", "", m.group(1)).strip()
+            said = re.sub(r"\s+and\s+(?:asked|asks|wants|wonders|needs)\b.*$", "", m.group(1))  # "... and asked what's next"
+            return re.sub(r"\s+(?:early|now|next|first|today|please)\s*$", "", said).strip()
     return None
 
 
