@@ -18,7 +18,7 @@ from assemplanner.knowledge.qa.answer import Answer
 from assemplanner.knowledge.qa.parse import CARDINALS
 
 _YES_NO = re.compile(r"^(?:(?:on|for|in)\s+[\w./-]+\s*,\s*|[\w./-]+\s*[:,-]\s*)?"
-                     r"(?:is\s+it\s+(?:true|correct|right)\s+that\s+|(?:does|do|did|is|are|has|have|will|would|can)\b)")
+                     r"(?:(?:is\s+it|am\s+i)\s+(?:true|correct|right)\s+(?:that|in\s+saying\s+that)\s+|(?:does|do|did|is|are|has|have|will|would|can)\b)")
 _NUMBER = r"(?P<n>\d+(?:[.,]\d+)?|" + "|".join(sorted(CARDINALS, key=len, reverse=True)) + r"|an?|half\s+an?)"
 _TIME_UNITS = {"s": 1, "sec": 1, "secs": 1, "second": 1, "seconds": 1, "min": 60, "mins": 60, "minute": 60, "minutes": 60,
                "h": 3600, "hr": 3600, "hrs": 3600, "hour": 3600, "hours": 3600}
@@ -33,8 +33,8 @@ _HOW = {  # how the figure compares with the claimed one, by the words before it
 _HOW_WORDS = "|".join(sorted((re.escape(k).replace(r"\ ", r"\s+") for k in _HOW), key=len, reverse=True))
 _CLAIM = re.compile(
     rf"(?:\b(?:a|an|the)\s+(?:duration|time|cycle\s+time|total|length)\s+of\s+|\b(?:exactly|only|just|precisely)\s+|\b(?P<how>{_HOW_WORDS})\s+)?"
-    rf"\b{_NUMBER}\s*(?:(?P<unit>{'|'.join(sorted(_TIME_UNITS, key=len, reverse=True))})\b|(?P<counted>{_COUNTED})\b"
-    rf"|(?P<thing>(?:[a-z][a-z-]*\s+){{0,2}}[a-z][a-z-]*s)\b)")
+    rf"\b{_NUMBER}(?:-step\b(?P<steps>)|\s*(?:(?P<unit>{'|'.join(sorted(_TIME_UNITS, key=len, reverse=True))})\b|(?P<counted>{_COUNTED})\b"
+    rf"|(?<=\d|[a-z])\s+(?P<thing>(?:[a-z][a-z-]*\s+){{0,2}}[a-z][a-z-]*s)\b))")
 _VAGUE = re.compile(r"\b(?:about|around|roughly|approximately|approx|nearly|almost|some|or\s+so)\s+(?:\d|[a-z]+\s+(?:s|sec|seconds|min|minutes|steps|tools|parts)\b)")
 _FIGURED = ("count", "duration", "total_time", "quantity")
 
@@ -51,6 +51,8 @@ def _value(said: str) -> float:
 def checked(question: str, low: str, ask: Callable[[str], Answer]) -> Optional[Answer]:
     """The claim's answer, or None when `low` (the normalised question) claims no one figure the engine can check."""
     low = focus.claim(low) or low  # "fitting the stem o-ring takes 124 s, right?"
+    if (focused := focus.focus(low)).startswith("is it correct that"):
+        low = focused  # "someone wrote 85 s for tightening the lock nut on prv1. is that right?"
     if not _YES_NO.match(low) or _VAGUE.search(low):
         return None
     claims = list(_CLAIM.finditer(low))
@@ -58,15 +60,27 @@ def checked(question: str, low: str, ask: Callable[[str], Answer]) -> Optional[A
         return None
     m = claims[0]
     rest = (low[:m.start()] + " " + low[m.end():]).strip(" ?.!")
-    rest = re.sub(r"\bis\s+it\s+(?:true|correct|right)\s+that\s+", "", rest)
+    rest = re.sub(r"\b(?:is\s+it|am\s+i)\s+(?:true|correct|right)\s+(?:that|in\s+saying\s+that)\s+", "", rest)
+    # "someone wrote 85 s for tightening the lock nut": what was written down is the claim
+    rest = re.sub(r"\b(?:someone|somebody|they|he|she|the\s+[a-z]+)\s+(?:wrote|writes|says|said|put|noted|has|had|entered)\s+(?:down\s+)?(?:for\s+)?", "", rest)
+    if m.group("steps") is not None:  # "is cn16 an 8-step process"
+        rest = re.sub(r"\b(?:an?|the)\s+(process|routing|build|assembly|job|sequence)\b", r"\1", rest)
+        claimed, inner = _value(m.group("n")), f"how many steps {rest}?"
+        return _compared(question, m, claimed, inner, ask)
     if m.group("unit"):
         claimed, inner = _value(m.group("n")) * _TIME_UNITS[m.group("unit")], f"how long {rest}?"
-    elif m.group("thing"):
+    elif m.group("thing") and m.group("n") not in ("a", "an") and not m.group("n").startswith("half"):
         claimed, inner = _value(m.group("n")), f"how many {m.group('thing')} {rest}?"  # "does cm12 require 12 positioning springs"
-    else:
+    elif m.group("counted"):
         counted = m.group("counted").split()[-1]
         counted = "parts" if counted in ("components", "numbers") else "steps" if counted in ("operations", "ops", "stages", "tasks") else counted
         claimed, inner = _value(m.group("n")), f"how many {counted} {rest}?"
+    else:
+        return None
+    return _compared(question, m, claimed, inner, ask)
+
+
+def _compared(question: str, m: re.Match[str], claimed: float, inner: str, ask: Callable[[str], Answer]) -> Optional[Answer]:
     found = ask(inner)
     figure = found.entities.get("figure")
     if not found.answerable or found.intent not in _FIGURED or figure is None:

@@ -358,6 +358,8 @@ class QAEngine:
             self._whole_product(parsed, answer)
             self._timed_step(parsed, answer)
             self._named_step(parsed, answer)
+            if parsed.product and parts.SEVERAL_STEPS.search(parsed.message):
+                parsed.intent = "tools_in_several"
             answer.intent = parsed.intent
             if self._leave_out(parsed, answer):
                 return answer

@@ -284,7 +284,12 @@ def which_step(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     codes = {s.index: s.code for s in eng.outline(product, answer) if s.code}  # "what's the op number": op 80 too
     listed = join([f"step {i} ({codes[i] + ', ' if i in codes else ''}{op})" for i, op in steps])
     answer.entities["steps"] = [i for i, _ in steps]
-    answer.text = f"{cap(product.label)} mentions {feature} in {listed}."
+    said = feature
+    if PART_NUMBER.fullmatch(feature):  # "in which prv1 operations is p203 used": p203 (valve body)
+        named = sorted({u.name for st in eng.step_profiles(product, answer) for u in st.usages
+                        if u.number and u.number.lower() == feature.lower() and u.name and u.name.lower() != feature.lower()})
+        said = f"{feature} ({join(named)})" if named else feature
+    answer.text = f"{cap(product.label)} mentions {said} in {listed}."
     answer.answerable = True
 
 

@@ -174,6 +174,9 @@ def _asking(parts: list[str]) -> list[str]:
 _WAITING = re.compile(r"\s+(?:is|are)\s+(?:waiting|held\s+up|blocked|stuck)(?=\s*(?:-|:|\u2014)\s)")
 
 
+_BARE_THAT = re.compile(r"\b(?:that|this|it)\b(?=\s+(?:take|takes|last|lasts|need|needs|use|uses|require|requires|involve)\b|\s*[?.!]*$)")
+_AFFECTED = re.compile(r"^(?:which|what)\s+(?:products?|ones?|assemblies|models|units|connectors|valves|builds)\s+(?:are|is|would\s+be|will\s+be|get|does\s+(?:that|this|it)|do\s+(?:they|those))\s+"
+                       r"(?:affected|hit|impacted|held\s+up|stopped|concerned)\b")
 _HOW_MANY_BARE = re.compile(r"^how\s+many\s+((?:do|does|did|will|would|should)\s+(?:i|we|you|he|she|they)\s+(?:need|want|use|take|fit|order)\b.*)$")
 _ASKING_ABOUT = re.compile(r"^(?:[a-z]+\s+){1,3}(?:is\s+|are\s+)?(?:asking|asks|asked)\s+about\s+(?=(?:the|a|an|our)\s|[a-z]+-?\d)"
                            r"|^(?:[a-z]+\s+){1,2}on\s+the\s+(?:phone|line|radio|call)\s*[:,-]\s*|^(?:quick\s+(?:one|question|q)|question|q)\s*[:,-]\s*")
@@ -185,7 +188,8 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
     low = _WAITING.sub("", low)  # "the lid seal is waiting - which steps need to be complete before it": the seal is the topic
     low = _RELAYED_ON.sub(r"\2 on \1", low)  # "installer on a cfm8 asks: does X wait for Y": the question, on cfm8
     low = _RELAYED.sub("", low).strip(" '\"\u2018\u2019\u201c\u201d")
-    low = _ASKING_ABOUT.sub("", low)  # "fab shop asking about the wmt6 wedge mount: which tools ...": the question, on it  # "Customer asks: 'we are quoting ...'"
+    low = _ASKING_ABOUT.sub("", low)
+    low = re.sub(r"^([a-z]{1,6}-?\d{1,5}[a-z0-9-]*)\s+(?:question|query|q)\s*([:,-])", r"\1\2", low)  # "pah6 question: the step where ..."  # "fab shop asking about the wmt6 wedge mount: which tools ...": the question, on it  # "Customer asks: 'we are quoting ...'"
     low = re.sub(r"^(.*?)['\"\u2018\u2019\u201c\u201d]+\s*$", r"\1", low) if low.count("'") % 2 or re.search(r"[\"\u201d]\s*$", low) else low
     parts = [_WITH_NUMBERS.sub("", _WANTS.sub("give me ", p)) for p in sentences(low)]
     asking = _asking(parts)
@@ -242,6 +246,8 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
         # "I've just fitted the USB-C socket on a TCC5. What's the next operation?": next after what was just done
         return f"what comes directly after once {done[0].group(2)} is {done[0].group(1)}"
     acts = [a for s in context if (a := _action(s.strip(" .!")))]
+    if len(context) == 1 and len(acts) == 1 and _NEXT_BARE.match(question):
+        return f"what comes directly after the step where {acts[0]}"  # "the lower burr screws are tight. what's the next operation?"
     if (len(context) == 1 and len(acts) == 1 and order.words_pattern().search(question)
             and (m := _BACK.search(question)) and not _WHICH_IS_THAT.match(question)):
         # "Caller wants to fit the relief cartridge on his LCV7. What must be done before that step?", "the detent
@@ -277,6 +283,11 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
         question = f"which step is where {said}"
     elif context and _THAT_ONE.search(question) and len(steps_named) == 1:
         question = _THAT_ONE.sub(steps_named[0], question, count=1)  # "... in step 6. Which steps feed directly into that one?"
+    elif context and len(steps_named) == 1 and _BARE_THAT.search(question) and not _step_mentions(question):
+        question = _BARE_THAT.sub(steps_named[0], question, count=1)  # "the tech is on step 3. how long should that take?"
+    elif context and _AFFECTED.match(question) and len({singular(n) for n in named}) == 1:
+        # "sealed ball bearings are on back order. which products are affected?": the products that use them
+        question = f"which products use {named[0]}"
     elif context and _THAT_STEP.search(question) and len(where) == 1:
         question = _THAT_STEP.sub(f"the step where {where[0]}", question, count=1)
     elif (context and re.search(r"\bthere\s*[?.!]*$", question) and len(where) == 1
@@ -323,9 +334,9 @@ _ACTS = (re.compile(r"\b(?:wants?|wanted|want|is\s+about|are\s+about|'s\s+about|
          re.compile(r"\bjust\s+((?:[a-z]+ed|put|set|fit|done)\b.{3,80})$"),
          re.compile(r"\b(?:finished|completed|done\s+with)\s+([a-z]+ing\b.{3,80})$"),
          re.compile(r"^(?:(?:on|for|at)\s+(?:the\s+|a\s+|an\s+)?[a-z0-9-]+\s*,?\s+|[a-z]+-?\d+[a-z0-9-]*(?:\s+again)?\s*[:,-]\s*)?"
-                    r"((?:the|a|an)\s+[a-z][a-z -]{2,40}?\s+(?:is|are)\s+(?:now\s+)?(?:on|in|done|[a-z]+ed)\b.{0,60})$"))
+                    r"((?:the|a|an)\s+[a-z][a-z -]{2,40}?\s+(?:is|are)\s+(?:now\s+)?(?:on|in|done|tight|in\s+place|[a-z]+ed)\b.{0,60})$"))
 # What points back at that step in an order question: "before that step", "after that", "feed directly into that"
-_BACK = re.compile(r"\b(?:that|this)\s+(?:step|operation|op|job|one)\b|(?<=\s)(?:that|this|it)(?=\s*(?:,|\?|\.|!|$|\s+(?:all|to\s+the\s+end|is\s+done|gets\s+done)))")
+_BACK = re.compile(r"\b(?:that|this)\s+(?:step|operation|op|job|one)\b|(?<=\s)(?:that|this|it)(?=\s*(?:,|\?|\.|!|$|\s+(?:all|to\s+the\s+end|is\s+done|gets\s+done|can\s+(?:happen|start|go|begin))))")
 
 
 def _action(sentence: str) -> Optional[str]:

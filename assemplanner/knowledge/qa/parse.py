@@ -806,13 +806,11 @@ def _base_ref(text: str) -> Optional[_Base]:
     # The first or last operation in other words ("what do you do first", "how does it end",
     # "which operation finishes the valve"), unless the question is about steps around another one.
     if not re.search(r"\b(?:before|after|prior\s+to|following|preceding|once|as\s+soon\s+as|until|depends?|depending|waits?|relies|rely)\b", text):
-        last = grammar.pattern("slots", "last").search(text)
+        last = _slot_word(grammar.pattern("slots", "last"), text)
         if (last and _NOUN_END.search(text[:last.end()]) and re.match(r"ends?\b", last.group(0).strip())
                 and not re.search(r"\bhow\s+(?:does|do|did|will|should)\s+(?:the\s+)?(?:[\w-]+\s+){0,3}ends?\b", text)):  # "how does the pressure gauge end"
             last = None  # "squeeze the clamps onto the cable ends", "over the shaft end on rcd3": a thing's end
-        first = grammar.pattern("slots", "first").search(text)
-        # "how long does closing the cover take", "opening the valve": a verb with its object, no order word
-        last, first = (None if m and _GERUND_OBJECT.match(m.group(0).strip() + text[m.end():]) else m for m in (last, first))
+        first = _slot_word(grammar.pattern("slots", "first"), text)
         if last and not first:
             return _Base("last", None, last.group(0).strip(), last.span())
         if first and not last:
@@ -884,6 +882,12 @@ _QUANTITY = re.compile(r"\bhow\s+many\s+(?:of\s+(?:the\s+)?)?(?!(?:work\s+steps|
                        r"([a-z][a-z0-9 -]*?)\s+(?:(?:i|we|you|they)\s+)?(?:are|is|get|gets|do|does|did|will|go|goes|fit|fits|come|comes|hold|holds|secure|secures|per|in\s+total|total|needed|used|required|on|in|into|for)\b|"
                        r"\bhow\s+many\s+(?!(?:work\s+steps|process\s+steps|assembly\s+steps|steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types)\b)"
                        r"([a-z][a-z0-9-]*(?:\s+[a-z0-9-]+){0,2})$")  # "gearbox cover - how many m3 screws"
+def _slot_word(pattern: "re.Pattern[str]", text: str) -> Optional["re.Match[str]"]:
+    """The first match of an order word that is one: "how long does closing the cover take", "starting a cm19 run,
+    what do i do first": a verb with its object is no order word."""
+    return next((m for m in pattern.finditer(text) if not _GERUND_OBJECT.match(m.group(0).strip() + text[m.end():])), None)
+
+
 _GERUND_OBJECT = re.compile(r"(?:closing|opening|ending|finishing|starting)\s+(?:the|a|an|its|their|this|that)\s+(?!(?:step|operation|op|task|job|stage|one)\b)[a-z]")
 # "Where is part p617 used in hc2?", "Where does the packing tool go?"
 _WHERE = grammar.cue("where")

@@ -27,7 +27,11 @@ def parts(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         return product_parts(eng, product, answer, without_tooling=parsed.without_tooling or parsed.components,
                              left_out=parsed.left_out, skip_steps=frozenset(parsed.skip_steps))
     sentences = []
-    for st in eng.targets(parsed, product, answer):
+    found = eng.targets(parsed, product, answer)
+    if _ASKS_NUMBER.search(parsed.text) and not any(u.number for st in found for u in st.usages):
+        # "what's the part number of the sensor cable that gets routed": the document gives none
+        raise Unanswerable(f"The document gives no part number for {join([step_head(st, product) for st in found])}.")
+    for st in found:
         head = cap(step_head(st, product))
         parts = [with_role(u) for u in st.usages if not (u.previous and not u.role)
                  and not (parsed.without_tooling and u.role == "tooling")]
@@ -39,6 +43,9 @@ def parts(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         sentences.append(text)
     answer.text = " ".join(sentences)
     answer.answerable = True
+
+
+_ASKS_NUMBER = re.compile(r"\bpart\s+(?:numbers?|no\.?|#|ids?|codes?)\b|\bp-?numbers?\b|\bpns?\b")
 
 
 def _named(phrase: str, name: str) -> bool:
@@ -116,6 +123,25 @@ def tools(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
             sentences.append(f"The document names no tool for {head}.")
     answer.text = " ".join(sentences)
     answer.answerable = any_tool
+
+
+# "on HBL7, which tool gets picked up in more than one step", "is there a tool on RTP4 used in more than one step"
+SEVERAL_STEPS = re.compile(r"\btools?\b.*\b(?:in|on|at|for|by)\s+(?:more\s+than\s+one|several|multiple|two\s+or\s+more)\s+(?:steps?|operations?|ops?|stations?)\b")
+
+
+def tools_in_several(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
+    """The tools of a product that more than one of its steps use."""
+    product = eng.product(parsed, answer)
+    tools, _ = tools_of(eng, product, answer)
+    if not tools:
+        raise Unanswerable(f"The document of {product.label} names no tools.")
+    several = {t: idx for t, idx in tools.items() if len(idx) > 1}
+    answer.entities["tools"] = list(several)
+    answer.text = (f"{len(several)} tool{'s' if len(several) != 1 else ''} of {product.label} "
+                   f"{'are' if len(several) != 1 else 'is'} used in more than one step: "
+                   + join([f"{t} ({_steps_note(idx)})" for t, idx in several.items()]) + "."
+                   if several else f"No tool of {product.label} is used in more than one step.")
+    answer.answerable = True
 
 
 def _asks_parts(text: str) -> bool:
@@ -352,4 +378,4 @@ def needs(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     answer.answerable = True
 
 
-HANDLERS = {"parts": parts, "tools": tools, "role": role, "part_role": part_role, "quantity": quantity, "needs": needs}
+HANDLERS = {"parts": parts, "tools": tools, "tools_in_several": tools_in_several, "role": role, "part_role": part_role, "quantity": quantity, "needs": needs}
