@@ -37,13 +37,13 @@ _QUESTION_START = re.compile(r"^(?:(?:so|but|then|and)\s+)?(?:what|which|where|w
 _TOPIC = re.compile(r"^(.{3,160}?)\s*(?:\s-+>?\s|\s=>\s|[:,/])\s*((?:what|which|where|when|how|is|are|does|do|can|could|list)\b.*)$")
 # "what's the next operation?", "then what?": next after a step the message names in another sentence
 _NEXT_BARE = re.compile(r"^(?:what(?:'s|\s+is)\s+(?:the\s+)?next(?:\s+(?:operation|step|op|job|one|task))?|what\s+(?:comes|happens|do\s+i\s+do|should\s+i\s+do|do\s+we\s+do)\s+next"
-                        r"|(?:and\s+)?then\s+what|what\s+now)\s*[?.!]*$")
+                        r"|(?:and\s+)?then\s+what|what\s+now|what\s+next|(?:and\s+)?now\s+what)\s*[?.!]*$")
 # "I've just fitted the USB-C socket on a TCC5", "we have finished the pressing"
 _JUST_DONE = re.compile(r"^(?:i|we)(?:'ve|\s+have)?\s+(?:just\s+)?([a-z]+ed|done)\s+(?:the\s+|a\s+|an\s+)?(.{3,80})$")
 _THING = re.compile(r"\b(?:it|them)\b|\bthat\b(?=\s+(?:[a-z]+ed|used|needed|put|set|fit)\s+(?:on|in|into|for|with|at|by)\b)")  # "which connectors is that checked on"
 # Words an ask holds without saying what it asks about ("give me the full list", "list it", "which one is it").
 _FILLER = re.compile(r"\b(?:give|me|the|a|an|full|whole|complete|list|it|them|this|that|please|which|what|one|is|are|add|adds|up|sum|come|comes|to|does|do|"
-                     r"show|tell|name|all|of|step|steps|for|us|can|you|could|would|i|need|want|get|just)\b|[?.!,]")
+                     r"show|tell|name|all|of|step|steps|for|us|can|you|could|would|i|need|want|get|just|him|her|say|should|answer)\b|[?.!,]")
 _CONTENT = re.compile(r"[a-z0-9]{3,}")
 _ASK_START = r"(?:could|can|would|what|which|how|where|when|is|are|do|does|tell|list|give|name)\b"
 _LEAD = re.compile(r"^(?:for|at|on|in)\s+(?:the|our|a|this|that)\s+[^,]{1,40}?(?:station|trolley|cell|line|bench|card|sheet|list|audit|kit|record|file|report)\s*[,:]\s*(?=" + _ASK_START + ")")
@@ -235,7 +235,8 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
     question = _LEAD.sub("", question)
     question = _LEAVES.sub(" at the end", question)
     if ((m := _IF.match(question)) and not re.search(r"\d", m.group(1)) and not named_things(m.group(1), names)
-            and not re.search(r"\b(?:add|adding|sum|summing|total)\b", m.group(1))):  # "if I add up every operation time": the ask
+            and not re.search(r"\b(?:add|adding|added|sum|summing|summed|total)\b", m.group(1))
+            and not re.search(r"\b(?:altogether|together|combined|in\s+total|both)\b", m.group(2))):  # "if I add up every operation time": the ask
         question = m.group(2)  # "if one person builds a whole speaker, how many seconds ...": the condition says nothing
     if ((m := _TOPIC.match(question)) and re.match(r"(?:everything|all|every|which|what)\b", m.group(1))
             and (tail := _WHAT_IS_IT.fullmatch(m.group(2).strip()))):

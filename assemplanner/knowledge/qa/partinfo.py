@@ -48,7 +48,7 @@ _WORD = re.compile(r"[a-z0-9][a-z0-9'/-]*")
 # "is p203 the valve body", "is it correct that p9002 is the lever handle": whether the part is the thing named
 NAME_CLAIM = re.compile(r"^(?:is|are)\s+(?:it\s+(?:correct|true|right|the\s+case)\s+that\s+)?(?:part\s+)?(p-?\d+)\s+(?:is\s+)?"
                         r"(?:the|a|an)\s+((?!base\b|reference\b|assembly\b|tooling\b|carrier\b|datum\b)[a-z][a-z -]*?)"
-                        r"(?:\s+(?:part|one))?\s*$")
+                        r"(?:\s+(?:part|one))?(?:\s+(?:of|in|on|for)\s+(?:the\s+|a\s+|an\s+)?(?:[a-z-]+\s+){0,3}?[a-z]+-?\d+[a-z0-9-]*(?:\s+[a-z-]+)?)?\s*$")
 
 
 def part_question(text: str, part_ids: set[str], product_words: set[str], name_words: set[str] = frozenset()) -> Optional[str]:

@@ -45,7 +45,7 @@ def parts(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     answer.answerable = True
 
 
-_ASKS_NUMBER = re.compile(r"\bpart\s+(?:numbers?|no\.?|#|ids?|codes?)\b|\bp-?numbers?\b|\bpns?\b")
+_ASKS_NUMBER = re.compile(r"^(?:what|which)(?:'s|\s+is|\s+are)?\s+(?:the\s+)?(?:part\s+(?:numbers?|no\.?|#|ids?|codes?)|p-?numbers?|pns?)\b")
 
 
 def _named(phrase: str, name: str) -> bool:
@@ -137,10 +137,11 @@ def tools_in_several(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         raise Unanswerable(f"The document of {product.label} names no tools.")
     several = {t: idx for t, idx in tools.items() if len(idx) > 1}
     answer.entities["tools"] = list(several)
-    answer.text = (f"{len(several)} tool{'s' if len(several) != 1 else ''} of {product.label} "
-                   f"{'are' if len(several) != 1 else 'is'} used in more than one step: "
-                   + join([f"{t} ({_steps_note(idx)})" for t, idx in several.items()]) + "."
-                   if several else f"No tool of {product.label} is used in more than one step.")
+    yes_no = re.match(r"(?:is|are|does|do|has|have)\b", parsed.text) is not None  # "is any tool used on more than one step?"
+    said = (f"{len(several)} tool{'s' if len(several) != 1 else ''} of {product.label} {'are' if len(several) != 1 else 'is'} "
+            "used in more than one step: " + join([f"{t} ({_steps_note(idx)})" for t, idx in several.items()]) + "."
+            if several else f"no tool of {product.label} is used in more than one step.")
+    answer.text = (("Yes: " if several else "No: ") + said) if yes_no else cap(said)
     answer.answerable = True
 
 
