@@ -34,7 +34,7 @@ _HOW_WORDS = "|".join(sorted((re.escape(k).replace(r"\ ", r"\s+") for k in _HOW)
 _CLAIM = re.compile(
     rf"(?:\b(?:a|an|the)\s+(?:duration|time|cycle\s+time|total|length)\s+of\s+|\b(?:exactly|only|just|precisely)\s+|\b(?P<how>{_HOW_WORDS})\s+)?"
     rf"\b{_NUMBER}(?:-step\b(?P<steps>)|\s*(?:(?P<unit>{'|'.join(sorted(_TIME_UNITS, key=len, reverse=True))})\b|(?P<counted>{_COUNTED})\b"
-    rf"|(?<=\d|[a-z])\s+(?P<thing>(?:[a-z][a-z-]*\s+){{0,2}}[a-z][a-z-]*s)\b))")
+    rf"|(?<=\d|[a-z])\s+(?P<thing>(?:[a-z][a-z0-9.-]*\s+){{0,2}}[a-z][a-z-]*s)\b))")
 _VAGUE = re.compile(r"\b(?:about|around|roughly|approximately|approx|nearly|almost|some|or\s+so)\s+(?:\d|[a-z]+\s+(?:s|sec|seconds|min|minutes|steps|tools|parts)\b)")
 _FIGURED = ("count", "duration", "total_time", "quantity")
 
