@@ -178,6 +178,7 @@ _BARE_THAT = re.compile(r"\b(?:that|this|it)\b(?=\s+(?:take|takes|last|lasts|nee
 _AFFECTED = re.compile(r"^(?:which|what)\s+(?:products?|ones?|assemblies|models|units|connectors|valves|builds)\s+(?:are|is|would\s+be|will\s+be|get|does\s+(?:that|this|it)|do\s+(?:they|those))\s+"
                        r"(?:affected|hit|impacted|held\s+up|stopped|concerned)\b")
 _HOW_MANY_BARE = re.compile(r"^how\s+many\s+((?:do|does|did|will|would|should)\s+(?:i|we|you|he|she|they)\s+(?:need|want|use|take|fit|order)\b.*)$")
+_THEN_WHAT = re.compile(r"^(.{4,90}?)\s*(?:,|\s-+)\s*(?:and\s+)?then\s+what(?:\s+(?:do\s+(?:we|i|you)\s+do|comes?\s+next|happens|is\s+next|now))?\s*[?.!]*$")
 _ASKING_ABOUT = re.compile(r"^(?:[a-z]+\s+){1,3}(?:is\s+|are\s+)?(?:asking|asks|asked)\s+about\s+(?=(?:the|a|an|our)\s|[a-z]+-?\d)"
                            r"|^(?:[a-z]+\s+){1,2}on\s+the\s+(?:phone|line|radio|call)\s*[:,-]\s*|^(?:quick\s+(?:one|question|q)|question|q)\s*[:,-]\s*")
 
@@ -185,7 +186,9 @@ _ASKING_ABOUT = re.compile(r"^(?:[a-z]+\s+){1,3}(?:is\s+|are\s+)?(?:asking|asks|
 def focus(low: str, names: Iterable[str] = ()) -> str:
     """The question part of a lower-case message, with a pronoun resolved from the dropped context."""
     low = _GREETING.sub("", low)
-    low = _WAITING.sub("", low)  # "the lid seal is waiting - which steps need to be complete before it": the seal is the topic
+    low = _WAITING.sub("", low)
+    if m := _THEN_WHAT.match(low):  # "mixing elbow: gasket is down, then what?": what comes after what is done
+        low = f"what comes directly after once {_product_last(m.group(1).strip(' ,'))}"  # "the lid seal is waiting - which steps need to be complete before it": the seal is the topic
     low = _RELAYED_ON.sub(r"\2 on \1", low)  # "installer on a cfm8 asks: does X wait for Y": the question, on cfm8
     low = _RELAYED.sub("", low).strip(" '\"\u2018\u2019\u201c\u201d")
     low = _ASKING_ABOUT.sub("", low)

@@ -77,7 +77,8 @@ RELAXED_MARGIN = 2.0  # ... when it is this far ahead of every other step
 # "how far", "in feet"): never the one word let pass
 NEVER_RELAXED = frozenset({"follow", "follows", "followed", "following", "already", "time", "wait", "waits", "waiting",
                            "depend", "depends", "feed", "feeds", "lead", "leads", "straight", "direct", "chain", "begun",
-                           "far", "feet", "foot", "inch", "inches", "deep", "wide", "high", "tall", "thick", "size"})
+                           "far", "feet", "foot", "inch", "inches", "deep", "wide", "high", "tall", "thick", "size",
+                           "bom", "pn", "pns", "list", "number", "numbers", "count", "quantity", "total", "name", "called"})
 
 
 def _groups() -> list[list[str]]:
