@@ -337,7 +337,8 @@ _ACTS = (re.compile(r"\b(?:wants?|wanted|want|is\s+about|are\s+about|'s\s+about|
                     r"needs?|has\s+to|have\s+to|is\s+ready|are\s+ready)\s+to\s+([a-z].{3,80})$"),
          re.compile(r"\bjust\s+((?:[a-z]+ed|put|set|fit|done)\b.{3,80})$"),
          re.compile(r"\b(?:finished|completed|done\s+with)\s+([a-z]+ing\b.{3,80})$"),
-         re.compile(r"^(?:(?:on|for|at)\s+(?:the\s+|a\s+|an\s+)?[a-z0-9-]+\s*,?\s+|[a-z]+-?\d+[a-z0-9-]*(?:\s+again)?\s*[:,-]\s*)?"
+         re.compile(r"^(?:(?:on|for|at)\s+(?:the\s+|a\s+|an\s+)?(?:[a-z0-9-]+\s+){0,4}[a-z0-9-]+\s*,\s*|(?:on|for|at)\s+(?:the\s+|a\s+|an\s+)?[a-z0-9-]+\s+|"
+                    r"[a-z]+-?\d+[a-z0-9-]*(?:\s+again)?\s*[:,-]\s*)?"
                     r"((?:the|a|an)\s+[a-z][a-z -]{2,40}?\s+(?:is|are)\s+(?:now\s+)?(?:on|in|done|tight|in\s+place|[a-z]+ed)\b.{0,60})$"))
 # What points back at that step in an order question: "before that step", "after that", "feed directly into that"
 _BACK = re.compile(r"\b(?:that|this)\s+(?:step|operation|op|job|one)\b|(?<=\s)(?:that|this|it)(?=\s*(?:,|\?|\.|!|$|\s+(?:all|to\s+the\s+end|is\s+done|gets\s+done|can\s+(?:happen|start|go|begin))))")

@@ -396,7 +396,8 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     if parsed.intent == "step" and (asked := _asks_other_noun(low)) and not any(asked in k.split() for k in catalog.kinds):
         parsed.intent = "unsupported"  # "which station does step 2 run on": not a question about the step itself
         parsed.feature = asked
-    if parsed.intent == "unknown" and not (parsed.product or parsed.unknown_product) and _asks_where_used(low, ql, catalog):
+    if (parsed.intent == "unknown" and not (parsed.product or parsed.unknown_product) and _asks_where_used(low, ql, catalog)
+            and not re.match(r"(?:which|what)\s+(?:step|operation|op|stage)\b(?!s)", low)):  # "which step fixes the bracket ...": a step, not products
         parsed.intent = "products_requiring"  # the engine takes the one part or tool the question names
         parsed.notes.append("read as: which products use the part or tool the question names")
     return parsed

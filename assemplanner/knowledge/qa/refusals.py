@@ -97,6 +97,16 @@ def _stated_value(eng: "QAEngine", parsed: Parsed, answer: Answer, asked: str) -
     if not stating:
         return False
     st = stating[0][0]
+    if len(steps) == 1:
+        # the one step that states a value is the step asked about only if the question names no other one ("what
+        # torque are the cap screws on the piston cover tightened to" is not the bypass valve's 20 Nm)
+        words = [w for w in eng.loose_words(parsed.text, product) if w not in asked.split()]
+        try:
+            other = locate.locate(words, eng.step_profiles(product, answer), parsed.text) if words else None
+        except locate.Tie:
+            other = None
+        if other is not None and other.step.iri != st.iri:
+            return False
     quoted = " ".join(s for _, s in stating)
     answer.entities["step"] = {"index": st.index, "iri": st.iri, "operation": st.operation}
     answer.evidence.extend(step_evidence(st))
