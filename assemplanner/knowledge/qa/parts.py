@@ -45,7 +45,7 @@ def parts(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     answer.answerable = True
 
 
-_ASKS_NUMBER = re.compile(r"^(?:what|which)(?:'s|\s+is|\s+are)?\s+(?:the\s+)?(?:part\s+(?:numbers?|no\.?|#|ids?|codes?)|p-?numbers?|pns?)\b")
+_ASKS_NUMBER = re.compile(r"^(?:(?:what|which)(?:'s|\s+is|\s+are)?\s+)?(?:the\s+)?(?:part\s+(?:numbers?|no\.?|#|ids?|codes?)|p-?numbers?|pns?)\b")
 
 
 def _named(phrase: str, name: str) -> bool:
