@@ -49,7 +49,7 @@ def _part_numbers(text: str) -> set[str]:
 
 _PENULTIMATE = re.compile(r"\b(?:before|next\s+to)\s+(?:the\s+)?(?:last|final)\b")
 # Words about the order of steps: a question holding one is about predecessors or successors.
-_ORDER_WORDS = re.compile(r"\b(?:predecessors?|preceding|precedes?|successors?|follows?|following|feeds?|feeding|(?<!\bthe\s)(?<!\ba\s)(?<!terminal\s)(?<!\s\s)blocks?(?!\s+(?:body|housing|plate))|blocked|held|(?:leads?|leading)(?=\s+(?:up\s+)?(?:to|into))|"
+_ORDER_WORDS = re.compile(r"\b(?:predecessors?|preceding|precedes?|successors?|follows?|following|feeds?|feeding|(?<!\bthe\s)(?<!\ba\s)(?<!terminal\s)(?<!\s\s)blocks?(?!\s+(?:body|housing|plate))|blocked|held|(?:leads?|leading)(?=\s+(?:up\s+|directly\s+|straight\s+|right\s+)?(?:to|into))|"
                           r"depends?|depending|downstream|upstream|prerequisites?|before|after|next|previous|prior)\b")
 
 def _continued(phrase: str, text: str) -> Optional[str]:

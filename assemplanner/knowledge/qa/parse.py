@@ -967,6 +967,8 @@ def _clean_feature(text: str) -> Optional[str]:
     text = re.sub(r"\s+(?:in|on|for|inside|into|of)\s+(?:it|them|this|that|there)\s*$", " ", text)
     text = re.sub(r"\s+(?:in|for|of|to|on|by|during|with)\s*$", " ", text)
     text = re.sub(r"\s+(?:altogether|all\s+together|in\s+all|overall|in\s+total|total)\s*$", " ", text)  # "how many springs altogether"
+    text = re.sub(r"\s+(?:am|are|do|does|will|shall|should|must)\s+(?:i|we|you|they)\b.*$", " ", text)  # "o-rings am i fitting in total"
+    text = re.sub(r"\s+(?:fitted|installed|mounted|used|needed|required|assembled)\s*$", " ", text.rstrip())  # "m8 hex bolts fitted (to)"
     text = re.sub(r"\s+", " ", text).strip(" ,;:-")
     if not text or len(text) > 80:
         return None

@@ -31,6 +31,10 @@ def parts(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     if _ASKS_NUMBER.search(parsed.text) and not any(u.number for st in found for u in st.usages):
         # "what's the part number of the sensor cable that gets routed": the document gives none
         raise Unanswerable(f"The document gives no part number for {join([step_head(st, product) for st in found])}.")
+    if ((m := _NUMBER_OF.search(parsed.text)) and (head := canon(m.group(1)).split()[-1:])
+            and not any(u.number and any(word_match(head[0], w) for w in canon(u.name or "").split()) for st in found for u in st.usages)):
+        # "what's the part number of the valve stem": no numbered part of the step is a stem (the step only mentions one)
+        raise Unanswerable(f"The documents give no part number for a {m.group(1)} of {product.label}.")
     for st in found:
         head = cap(step_head(st, product))
         parts = [with_role(u) for u in st.usages if not (u.previous and not u.role)
@@ -46,6 +50,11 @@ def parts(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
 
 
 _ASKS_NUMBER = re.compile(r"^(?:(?:what|which)(?:'s|\s+is|\s+are)?\s+)?(?:the\s+)?(?:part\s+(?:numbers?|no\.?|#|ids?|codes?)|p-?numbers?|pns?)\b")
+
+
+# "the part number of the valve stem in the tpv6": the thing whose number is asked
+_NUMBER_OF = re.compile(r"\bpart\s+(?:numbers?|no\.?|#|ids?|codes?)\s+(?:of|for)\s+(?:the\s+|a\s+|an\s+)?([a-z][a-z0-9 -]*?)"
+                        r"(?=\s+(?:in|on|of|for|used|that|which|at|during|from)\b|\s*[?.!]*$)")
 
 
 def _named(phrase: str, name: str) -> bool:
