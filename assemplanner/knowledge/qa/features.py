@@ -53,6 +53,12 @@ def requires(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     if parsed.step is not None:
         scope = eng.resolve_step(parsed, product, answer)
     hits = feature_matches(eng, answer, feature, product)
+    if not hits and not feature_known(eng, answer, feature) and (tool := _tool_named(feature)) != feature:
+        # "feeler gauge rail", "bearing press actually", "soldering iron on rotary": the tool is the words up to the
+        # first tool word, the rest is the question's own ("for the OTR4 rail", "is it actually needed")
+        feature = tool
+        answer.entities["feature"] = feature
+        hits = feature_matches(eng, answer, feature, product)
     if scope is not None:
         hits = [h for h in hits if h["s"] == scope.iri]
     where = f"step {scope.index} of {product.label}" if scope else product.label
@@ -69,8 +75,8 @@ def requires(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     if not feature_known(eng, answer, feature):
         if (scope is None and feature.split()[-1] in TOOLISH and not feature_type(feature) and len(feature.split()) <= 3
                 and re.fullmatch(r"[a-z][a-z0-9-]*(?:\s+[a-z0-9-]+)*", feature)
-                and not set(feature.split()) & {"is", "are", "there", "any", "which", "what", "that", "it", "tool", "tools", "tooling",
-                                                 "equipment", "device", "devices", "one", "ones", "other", "same"}):
+                and feature not in ("tool", "tools", "tooling", "equipment", "device", "devices")
+                and not set(feature.split()) & {"is", "are", "there", "any", "which", "what", "that", "it", "one", "ones", "other", "same"}):
             # "do we need a soldering iron anywhere on prv1": a tool no document names is not among the product's tools
             from assemplanner.knowledge.qa.parts import tools_of
 
@@ -86,6 +92,14 @@ def requires(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         "the step does not mention it." if scope is not None else "none of its steps mentions it."
     )
     answer.answerable = True
+
+
+def _tool_named(feature: str) -> str:
+    """The words of a feature up to its first tool word ("feeler gauge rail": "feeler gauge"), or the feature."""
+    lead = re.match(r"(?:to\s+)?(?:bring|take|have|get|use|grab|fetch|book\s+out)\s+(?:the\s+|a\s+|an\s+|my\s+|our\s+)?", feature)
+    words = feature[lead.end():].split() if lead else feature.split()  # "to bring arbor press": the arbor press
+    at = next((i for i, w in enumerate(words) if w in TOOLISH and i > 0), None)
+    return " ".join(words[:at + 1]) if at is not None else " ".join(words) if lead else feature
 
 
 def products_requiring(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
