@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING
 from assemplanner.knowledge.qa.answer import Answer
 from assemplanner.knowledge.qa.facts import Unanswerable
 from assemplanner.knowledge.qa.parse import Parsed
+from assemplanner.knowledge.qa.text import canon, word_match
 
 if TYPE_CHECKING:
     from assemplanner.knowledge.qa.engine import QAEngine
@@ -105,7 +106,9 @@ def _stated_value(eng: "QAEngine", parsed: Parsed, answer: Answer, asked: str) -
             other = locate.locate(words, eng.step_profiles(product, answer), parsed.text) if words else None
         except locate.Tie:
             other = None
-        if other is not None and other.step.iri != st.iri:
+        said = canon(f"{st.operation} {st.description or ''}").split()
+        if (other is not None and other.step.iri != st.iri and other.score >= 2 * locate.WEIGHTS["operation"]
+                and not any(word_match(w, x) for w in canon(other.step.operation).split() for x in said)):
             return False
     quoted = " ".join(s for _, s in stating)
     answer.entities["step"] = {"index": st.index, "iri": st.iri, "operation": st.operation}
