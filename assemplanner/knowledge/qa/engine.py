@@ -360,6 +360,10 @@ class QAEngine:
             self._named_step(parsed, answer)
             if parsed.product and parts.SEVERAL_STEPS.search(parsed.message):
                 parsed.intent = "tools_in_several"
+            if parsed.intent in ("tools", "parts", "several_steps", "unknown", "step", "ambiguous", "process") and (wanted := parts.step_set(self, parsed, answer)):
+                answer.intent = "step_set"  # "which tools are needed across ops 80 to 110", "just ops 10, 20 and 30"
+                parts.step_set_items(self, parsed, answer, wanted)
+                return answer
             answer.intent = parsed.intent
             if self._leave_out(parsed, answer):
                 return answer

@@ -178,6 +178,7 @@ _BARE_THAT = re.compile(r"\b(?:that|this|it)\b(?=\s+(?:take|takes|last|lasts|nee
 _AFFECTED = re.compile(r"^(?:which|what)\s+(?:products?|ones?|assemblies|models|units|connectors|valves|builds)\s+(?:are|is|would\s+be|will\s+be|get|does\s+(?:that|this|it)|do\s+(?:they|those))\s+"
                        r"(?:affected|hit|impacted|held\s+up|stopped|concerned)\b")
 _HOW_MANY_BARE = re.compile(r"^how\s+many\s+((?:do|does|did|will|would|should)\s+(?:i|we|you|he|she|they)\s+(?:need|want|use|take|fit|order)\b.*)$")
+_USED_ANYWHERE = re.compile(r"^(?:is|are)\s+(?:an?\s+|the\s+)?(.+?)\s+(?:used|needed)\s+anywhere\s*\?\s*(?:and\s+)?if\s+so\s*,?\s*(?:for|on|in|by)?\s*which\s+(?:products|ones|jobs)\b.*$")
 _THEN_WHAT = re.compile(r"^(.{4,90}?)\s*(?:,|\s-+)\s*(?:and\s+)?then\s+what(?:\s+(?:do\s+(?:we|i|you)\s+do|comes?\s+next|happens|is\s+next|now))?\s*[?.!]*$")
 _ASKING_ABOUT = re.compile(r"^(?:[a-z]+\s+){1,3}(?:is\s+|are\s+)?(?:asking|asks|asked)\s+about\s+(?=(?:the|a|an|our)\s|[a-z]+-?\d)"
                            r"|^(?:[a-z]+\s+){1,2}on\s+the\s+(?:phone|line|radio|call)\s*[:,-]\s*|^(?:quick\s+(?:one|question|q)|question|q)\s*[:,-]\s*")
@@ -187,6 +188,8 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
     """The question part of a lower-case message, with a pronoun resolved from the dropped context."""
     low = _GREETING.sub("", low)
     low = _WAITING.sub("", low)
+    if m := _USED_ANYWHERE.match(low):  # "is a spray gun used anywhere? if so, for which products?"
+        low = f"which products use {m.group(1)}"
     if m := _THEN_WHAT.match(low):  # "mixing elbow: gasket is down, then what?": what comes after what is done
         low = f"what comes directly after once {_product_last(m.group(1).strip(' ,'))}"  # "the lid seal is waiting - which steps need to be complete before it": the seal is the topic
     low = _RELAYED_ON.sub(r"\2 on \1", low)  # "installer on a cfm8 asks: does X wait for Y": the question, on cfm8
@@ -265,7 +268,8 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
     if len(pieces) > 1:
         # The last clause that starts like a question is the question; what stands before it is context.
         starts = [i for i, p in enumerate(pieces) if _QUESTION_START.match(p.strip())]
-        if starts and starts[-1] > 0 and _CONTEXT.search(" ".join(pieces[:starts[-1]])):
+        if (starts and starts[-1] > 0 and _CONTEXT.search(" ".join(pieces[:starts[-1]]))
+                and _CONTENT.search(re.sub(_FILLER, " ", " ".join(pieces[starts[-1]:])))):  # "..., can you give it?": the whole
             k = starts[-1]
             context = [" ".join(pieces[:k])] + context
             question = " ".join(pieces[k:])

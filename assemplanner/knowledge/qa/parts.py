@@ -9,10 +9,10 @@ from assemplanner.knowledge import vocab as v
 
 from assemplanner.knowledge.qa.answer import Answer, Evidence
 from assemplanner.knowledge.qa.facts import ProductRef, Unanswerable
-from assemplanner.knowledge.qa.parse import Parsed, ROLE_NAMES, left_out_items
+from assemplanner.knowledge.qa.parse import CARDINALS, Parsed, ROLE_NAMES, left_out_items
 from assemplanner.knowledge.qa.queries import node, PROCESS_QUERY, ROLES_QUERY, TOOLS_QUERY
 from assemplanner.knowledge.qa.render import step_head, with_role
-from assemplanner.knowledge.qa.text import PART_NUMBER, canon, cap, join, natural, num, stem, word_match
+from assemplanner.knowledge.qa.text import PART_NUMBER, canon, cap, code_number, join, natural, num, stem, word_match
 
 if TYPE_CHECKING:
     from assemplanner.knowledge.qa.engine import QAEngine
@@ -151,6 +151,64 @@ def tools_in_several(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
             "used in more than one step: " + join([f"{t} ({_steps_note(idx)})" for t, idx in several.items()]) + "."
             if several else f"no tool of {product.label} is used in more than one step.")
     answer.text = (("Yes: " if several else "No: ") + said) if yes_no else cap(said)
+    answer.answerable = True
+
+
+_STEP_WORD = r"(?:ops?|operations?|steps?)"
+# "ops 80 to 110", "steps 1 to 4", "from op 10 through op 80", "just ops 10, 20 and 30"
+_STEP_RANGE = re.compile(rf"\b(?P<w>{_STEP_WORD})\s*(?P<a>\d+)\s*(?:to|-|\u2013|through|thru|till|until)\s*(?:{_STEP_WORD}\s*)?(?P<b>\d+)\b")
+_STEP_LIST = re.compile(rf"\b(?P<w>{_STEP_WORD})\s*(?P<ns>\d+(?:\s*,\s*(?:{_STEP_WORD}\s*)?\d+)*\s*,?\s*(?:and|&)\s*(?:{_STEP_WORD}\s*)?\d+)\b")
+_STEP_ENDS = re.compile(r"\b(first|last|final)\s+(two|three|four|five|\d+)\s+(?:steps|operations|ops|stations)\b")
+_ASKS_TOOLS = re.compile(r"\b(?:tools?|tooling|equipment|kit|gear)\b")
+
+
+def step_set(eng: "QAEngine", parsed: Parsed, answer: Answer) -> Optional[list]:
+    """The steps a tool or part question names as a range or list of two or more ("which tools are needed across
+    ops 80 to 110"), or None."""
+    m = _STEP_RANGE.search(parsed.message) or _STEP_LIST.search(parsed.message)
+    ends = _STEP_ENDS.search(parsed.message)
+    if not (m or ends) or not parsed.product or not (_ASKS_TOOLS.search(parsed.message) or _asks_parts(parsed.message)):
+        return None
+    product = eng.product(parsed, answer)
+    outline = eng.outline(product, answer)
+    if not m:  # "the last two steps of SCX5": in document order
+        n = int(ends.group(2)) if ends.group(2).isdigit() else CARDINALS.get(ends.group(2), 0)
+        wanted = outline[:n] if ends.group(1) == "first" else outline[-n:] if n else []
+        return wanted if 2 <= len(wanted) < len(outline) else None
+    by_code = m.group("w").startswith("op") and any(o.code for o in outline)
+    key = (lambda o: code_number(o.code) if o.code else None) if by_code else (lambda o: o.index)
+    if "a" in m.groupdict() and m.groupdict().get("a") is not None:
+        lo, hi = int(m.group("a")), int(m.group("b"))
+        wanted = [o for o in outline if key(o) is not None and lo <= key(o) <= hi]
+    else:
+        numbers = {int(n) for n in re.findall(r"\d+", m.group("ns"))}
+        wanted = [o for o in outline if key(o) in numbers]
+        if len(wanted) != len(numbers):
+            raise Unanswerable(f"{cap(product.label)} has no {m.group('w').rstrip('s')} "
+                               f"{join(sorted(str(n) for n in numbers - {key(o) for o in wanted}))}.")
+    return wanted if len(wanted) >= 2 else None
+
+
+def step_set_items(eng: "QAEngine", parsed: Parsed, answer: Answer, wanted: list) -> None:
+    """The tools (or parts) of the steps of a range or list, each with the steps that use it."""
+    product = eng.product(parsed, answer)
+    profiles = {st.index: st for st in eng.step_profiles(product, answer)}
+    tools = _ASKS_TOOLS.search(parsed.message) is not None
+    items: dict[str, list[int]] = {}
+    for o in wanted:
+        st = profiles[o.index]
+        named = ([*st.tools, *(u.label() for u in st.usages if u.role == "tooling")] if tools else
+                 [f"{u.number} {u.name}" if u.number else u.name for u in st.usages if not u.previous and u.role != "tooling" and (u.number or u.name)])
+        for n in named:
+            items.setdefault(n, []).append(o.index)
+    codes = [o.code for o in wanted if o.code]
+    which = f"steps {join([str(o.index) for o in wanted])}" + (f" ({join(codes)})" if len(codes) == len(wanted) else "")
+    kind = "tools" if tools else "parts"
+    answer.entities["steps"] = [o.index for o in wanted]
+    answer.entities[kind] = list(items)
+    answer.text = (f"{cap(which)} of {product.label} use {len(items)} {kind if len(items) != 1 else kind.rstrip('s')}: "
+                   + join([f"{n} ({_steps_note(idx)})" for n, idx in items.items()]) + "." if items
+                   else f"{cap(which)} of {product.label} name no {kind}.")
     answer.answerable = True
 
 
