@@ -343,7 +343,9 @@ _ACTS = (re.compile(r"\b(?:wants?|wanted|want|is\s+about|are\s+about|'s\s+about|
          re.compile(r"\b(?:finished|completed|done\s+with)\s+([a-z]+ing\b.{3,80})$"),
          re.compile(r"^(?:(?:on|for|at)\s+(?:the\s+|a\s+|an\s+)?(?:[a-z0-9-]+\s+){0,4}[a-z0-9-]+\s*,\s*|(?:on|for|at)\s+(?:the\s+|a\s+|an\s+)?[a-z0-9-]+\s+|"
                     r"[a-z]+-?\d+[a-z0-9-]*(?:\s+again)?\s*[:,-]\s*)?"
-                    r"((?:the|a|an)\s+[a-z][a-z -]{2,40}?\s+(?:is|are)\s+(?:now\s+)?(?:on|in|done|tight|in\s+place|[a-z]+ed)\b.{0,60})$"))
+                    r"((?:the|a|an)\s+[a-z][a-z -]{2,40}?\s+(?:is|are)\s+(?:now\s+)?(?:on|in|done|tight|in\s+place|[a-z]+ed)\b.{0,60})$"),
+         # "working through a ctw3 wand: the ptfe liner has just gone in"
+         re.compile(r"^(?:[^:]{2,50}:\s*)?((?:the|a|an)\s+[a-z][a-z -]{2,40}?\s+(?:has|have)\s+(?:just\s+)?(?:gone|been|come)\s+(?:in|on|into|onto|[a-z]+ed)\b.{0,60})$"))
 # What points back at that step in an order question: "before that step", "after that", "feed directly into that"
 _BACK = re.compile(r"\b(?:that|this)\s+(?:step|operation|op|job|one)\b|(?<=\s)(?:that|this|it)(?=\s*(?:,|\?|\.|!|$|\s+(?:all|to\s+the\s+end|is\s+done|gets\s+done|can\s+(?:happen|start|go|begin))))")
 
