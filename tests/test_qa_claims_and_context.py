@@ -136,3 +136,12 @@ def test_a_part_number_asked_where_the_step_gives_none_is_refused(engine):
 def test_which_products_are_affected_by_the_thing_the_context_names(engine):
     a = engine.ask("Pivot pins are on back order. Which products are affected?")
     assert a.answerable and "REC5" in a.text and "SBG3" not in a.text, a.text
+
+
+@pytest.mark.parametrize("question", [
+    "p7705 how many needed",  # a quantity with no thing named raised TypeError (blind362, in the engine since before 2026-12-24)
+    "how many needed", "how many", "", "???", "then what?", "x, then what", "counting every", "if so, which products?",
+])
+def test_odd_questions_never_raise(engine, question):
+    a = engine.ask(question)
+    assert isinstance(a.text, str) and a.text, question

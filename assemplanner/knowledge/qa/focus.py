@@ -387,6 +387,8 @@ def _step_mentions(text: str) -> list[str]:
 
 def named_things(text: str, names: Iterable[str]) -> list[str]:
     """What a context clause names: its part numbers, else the knowledge base's names it contains (longest)."""
+    if not text:
+        return []
     numbers = list(dict.fromkeys(PART_NUMBER.findall(text)))
     if numbers:
         return numbers

@@ -325,7 +325,7 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     elif not counted and (m := _QUANTITY.search(low)) and (
             parsed.step is not None or parsed.product
             # "how many hanging lugs": no product named, but a part name the engine may find it by (engine._names_owner)
-            or (not parsed.unknown_product and focus.named_things(_clean_feature(m.group(1) or m.group(2)), catalog.names or ()))):
+            or (not parsed.unknown_product and focus.named_things(_clean_feature(m.group(1) or m.group(2)) or "", catalog.names or ()))):
         parsed.intent = "quantity"
         parsed.feature = _clean_feature(m.group(1) or m.group(2))
     elif _extreme(parsed, parsed.text):
