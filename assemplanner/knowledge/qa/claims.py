@@ -33,8 +33,9 @@ _HOW = {  # how the figure compares with the claimed one, by the words before it
 _HOW_WORDS = "|".join(sorted((re.escape(k).replace(r"\ ", r"\s+") for k in _HOW), key=len, reverse=True))
 _CLAIM = re.compile(
     rf"(?:\b(?:a|an|the)\s+(?:duration|time|cycle\s+time|total|length)\s+of\s+|\b(?:exactly|only|just|precisely)\s+|\b(?P<how>{_HOW_WORDS})\s+)?"
-    rf"\b{_NUMBER}(?:-step\b(?P<steps>)|\s*(?:(?P<unit>{'|'.join(sorted(_TIME_UNITS, key=len, reverse=True))})\b|(?P<counted>{_COUNTED})\b"
-    rf"|(?<=\d|[a-z])\s+(?P<thing>(?:[a-z][a-z0-9.-]*\s+){{0,2}}[a-z][a-z-]*s)\b))")
+    rf"(?<!step\s)(?<!op\s)(?<!operation\s)\b{_NUMBER}(?:-step\b(?P<steps>)|\s*(?:(?P<unit>{'|'.join(sorted(_TIME_UNITS, key=len, reverse=True))})\b|(?P<counted>{_COUNTED})\b"
+    rf"|(?<=\d|[a-z])\s+(?P<thing>(?!(?:of|for|in|on|to|at|and|or|the|a|an)\b)(?:[a-z][a-z0-9.-]*\s+){{0,2}}"
+    rf"(?!(?:takes|needs|uses|has|does|is|goes|gets|was|lasts)\b)[a-z][a-z-]*s)\b))")
 _VAGUE = re.compile(r"\b(?:about|around|roughly|approximately|approx|nearly|almost|some|or\s+so)\s+(?:\d|[a-z]+\s+(?:s|sec|seconds|min|minutes|steps|tools|parts)\b)")
 _FIGURED = ("count", "duration", "total_time", "quantity")
 
@@ -68,7 +69,11 @@ def checked(question: str, low: str, ask: Callable[[str], Answer]) -> Optional[A
         claimed, inner = _value(m.group("n")), f"how many steps {rest}?"
         return _compared(question, m, claimed, inner, ask)
     if m.group("unit"):
-        claimed, inner = _value(m.group("n")) * _TIME_UNITS[m.group("unit")], f"how long {rest}?"
+        claimed = _value(m.group("n")) * _TIME_UNITS[m.group("unit")]
+        if took := re.match(r"^(.+?)\s+(?:takes?|lasts?|needs?|is|are)\s*$", rest):  # "step 7 of obc4 takes (two minutes)"
+            inner = f"how long does {took.group(1)} take?"
+        else:
+            inner = f"how long {rest}?"
     elif m.group("thing") and m.group("n") not in ("a", "an") and not m.group("n").startswith("half"):
         claimed, inner = _value(m.group("n")), f"how many {m.group('thing')} {rest}?"  # "does cm12 require 12 positioning springs"
     elif m.group("counted"):

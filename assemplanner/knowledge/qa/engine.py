@@ -703,6 +703,17 @@ class QAEngine:
             # "which components get fitted on bsv3" names no step, not "Fit bypass fitting" ("how long to mount the
             # pulley" does name "Mount pulley", though the pulley is the product's word too)
             found, words = [], []
+        if found and one_operation(found) and words and all(locate._word_type(w) != "other" for w in words):
+            # named by its operation's verb alone ("what do you use to screw the wax element into the inlet" is not
+            # "Screw on bonnet" when the wax element and the inlet are another step's words): the step the other words
+            # name, or none
+            profile = {st.index: st for st in self.step_profiles(product, answer)}[found[0].index]
+            fields = [f for _, fw in locate._fields(profile) for f in fw]
+            others = [w for w in content_words(parsed.text, exclude) if w not in words and w not in scope
+                      and stem(w) not in scope and w not in locate.BARE_JOINING]
+            if len([w for w in others if not any(word_match(w, f) for f in fields)]) >= 2:
+                st = self.located(self.loose_words(parsed.text, product), product, answer, parsed.text)
+                found, words = ([s for s in outline if s.index == st.index], others) if st is not None else ([], [])
         if not found and (m := _STEP_USING.search(parsed.text)):
             found, words = self._step_using(m.group(0), product, answer), [m.group(0)]
         # "MGH2, setting the square stop - how long": a time asked of the step the message names

@@ -37,7 +37,8 @@ _QUESTION_START = re.compile(r"^(?:(?:so|but|then|and)\s+)?(?:what|which|where|w
 _TOPIC = re.compile(r"^(.{3,160}?)\s*(?:\s-+>?\s|\s=>\s|[:,/])\s*((?:what|which|where|when|how|is|are|does|do|can|could|list)\b.*)$")
 # "what's the next operation?", "then what?": next after a step the message names in another sentence
 _NEXT_BARE = re.compile(r"^(?:what(?:'s|\s+is)\s+(?:the\s+)?next(?:\s+(?:operation|step|op|job|one|task))?|what\s+(?:comes|happens|do\s+i\s+do|should\s+i\s+do|do\s+we\s+do)\s+next"
-                        r"|(?:and\s+)?then\s+what|what\s+now|what\s+next|(?:and\s+)?now\s+what)\s*[?.!]*$")
+                        r"|(?:and\s+)?then\s+what|what\s+now|what\s+next|(?:and\s+)?now\s+what"
+                        r"|what\s+(?:can|should|do|does|must)\s+(?:i|he|she|we|they|you)\s+(?:move\s+on\s+to|go\s+on\s+to|do|start(?:\s+on)?)\s+next)\s*[?.!]*$")
 # "I've just fitted the USB-C socket on a TCC5", "we have finished the pressing"
 _JUST_DONE = re.compile(r"^(?:i|we)(?:'ve|\s+have)?\s+(?:just\s+)?([a-z]+ed|done)\s+(?:the\s+|a\s+|an\s+)?(.{3,80})$")
 _THING = re.compile(r"\b(?:it|them)\b|\bthat\b(?=\s+(?:[a-z]+ed|used|needed|put|set|fit)\s+(?:on|in|into|for|with|at|by)\b)")  # "which connectors is that checked on"
@@ -305,6 +306,9 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
         question = question.replace(hit[0], f"part {hit[1]}", 1)  # "on O-ring p1751 - where is that O-ring used?"
     elif context and _DEMONSTRATIVE.search(question) and len(numbers := named_things(" ".join(context), ())) == 1:
         question = _DEMONSTRATIVE.sub(f"part {numbers[0]}", question, count=1)  # "... for p5106 ... . what is that part?"
+    elif context and re.match(r"how\s+many\s+(?:are\s+there|in\s+total|altogether|all\s+told)\b", question) and re.search(
+            r"\b(?:steps|operations|ops)\b", " ".join(context)):
+        question = "how many steps are there"  # "tech is counting the steps on the cm19 sheet ... how many are there?"
     elif context and (m := _HOW_MANY_BARE.match(question)) and named and not PART_NUMBER.search(" ".join(named)):
         # "customer lost the cap screws for the end cap on his lcv7. how many does he need?": of the first thing named
         said = " ".join(context)
@@ -331,7 +335,7 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
           and not re.match(r"(?:on|in|at|for|with|from|to|by|of|during)\b", topic)):
         # "join seat to base on och4 - which ops come before it": "it" stands for the topic ("on the wiper motor, ...
         # before they mount": a place is no topic, and "they" are the people)
-        question = _THING.sub(topic, m.group(2), count=1)
+        question = _THING.sub(topic, re.sub(r"\b(it|that)'s\b", r"\1 is", m.group(2)), count=1)
     return question.strip()
 
 
@@ -344,6 +348,8 @@ _ACTS = (re.compile(r"\b(?:wants?|wanted|want|is\s+about|are\s+about|'s\s+about|
          re.compile(r"^(?:(?:on|for|at)\s+(?:the\s+|a\s+|an\s+)?(?:[a-z0-9-]+\s+){0,4}[a-z0-9-]+\s*,\s*|(?:on|for|at)\s+(?:the\s+|a\s+|an\s+)?[a-z0-9-]+\s+|"
                     r"[a-z]+-?\d+[a-z0-9-]*(?:\s+again)?\s*[:,-]\s*)?"
                     r"((?:the|a|an)\s+[a-z][a-z -]{2,40}?\s+(?:is|are)\s+(?:now\s+)?(?:on|in|done|tight|in\s+place|[a-z]+ed)\b.{0,60})$"),
+         # "hpr4 lip seals are on"
+         re.compile(r"^[a-z]+-?\d+[a-z0-9-]*\s+((?!(?:is|are|has|have)\b)[a-z][a-z -]{2,40}?\s+(?:is|are)\s+(?:now\s+)?(?:on|in|done|tight|in\s+place|[a-z]+ed)\b.{0,60})$"),
          # "working through a ctw3 wand: the ptfe liner has just gone in"
          re.compile(r"^(?:[^:]{2,50}:\s*)?((?:the|a|an)\s+[a-z][a-z -]{2,40}?\s+(?:has|have)\s+(?:just\s+)?(?:gone|been|come)\s+(?:in|on|into|onto|[a-z]+ed)\b.{0,60})$"))
 # What points back at that step in an order question: "before that step", "after that", "feed directly into that"
@@ -360,6 +366,8 @@ def _action(sentence: str) -> Optional[str]:
 
 def _product_last(topic: str) -> str:
     """"pfh3: the lid seal", "on mpi4, the magnet ring bonding": the topic, on its product ("the lid seal on pfh3")."""
+    # "the lip seal fitting on hpr4 keeps running over": the trouble is context, the step is the topic
+    topic = re.sub(r"\s+(?:keeps?|is|are)\s+(?:running\s+over|running\s+late|taking\s+too\s+long|too\s+slow|slow|late|behind)\b.*$", "", topic)
     if lead := re.match(r"(?:(?:on|for|in)\s+(?:the\s+)?)?([a-z]+-?\d+[a-z0-9-]*)\s*[:,]\s*(.+)$", topic):
         return f"{lead.group(2)} on {lead.group(1)}"
     return topic

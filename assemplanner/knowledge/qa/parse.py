@@ -829,7 +829,7 @@ def _base_ref(text: str) -> Optional[_Base]:
         r"(?:\s+(?:step|operation|process))?(?:\s+(?:of|for|in|on)\s+.*)?$",
         text,
     )
-    d = re.search(r"^(?:what|which(?:\s+steps?|\s+operations?)?)\s+(?:does|do|did|will)\s+(?:the\s+)?(.+?)\s+(?:depend|rely|wait)\s+(?:on|upon|for)\b", text)
+    d = re.search(r"^(?:(?:on|for|in)\s+[a-z]+-?\d+[a-z0-9-]*\s*,?\s+)?(?:what|which(?:\s+steps?|\s+operations?)?)\s+(?:does|do|did|will)\s+(?:the\s+)?(.+?)\s+(?:depend|rely|wait)\s+(?:on|upon|for)\b", text)
     if d and not re.fullmatch(r"(?:it|that|this|them|step|operation)", d.group(1).strip()):
         return _Base("name", d.group(1).strip(), d.group(1).strip(), d.span(1), "previous")  # "what does the gasket install depend on"
     if m and m.group(2).strip() and not re.fullmatch(r"(?:it|that|this|them|assembly|which|in|on|of|for|at|to)", m.group(2).strip()):

@@ -54,7 +54,7 @@ _ASKS_NUMBER = re.compile(r"^(?:(?:what|which)(?:'s|\s+is|\s+are)?\s+)?(?:the\s+
 
 # "the part number of the valve stem in the tpv6": the thing whose number is asked
 _NUMBER_OF = re.compile(r"\bpart\s+(?:numbers?|no\.?|#|ids?|codes?)\s+(?:of|for)\s+(?:the\s+|a\s+|an\s+)?([a-z][a-z0-9 -]*?)"
-                        r"(?=\s+(?:in|on|of|for|used|that|which|at|during|from)\b|\s*[?.!]*$)")
+                        r"(?=\s+(?:in|on|of|for|used|that|which|at|during|from|the|a|an|we|you|they|gets?|is|are|being)\b|\s*[?.!]*$)")
 
 
 def _named(phrase: str, name: str) -> bool:
