@@ -274,6 +274,9 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
             k = starts[-1]
             context = [" ".join(pieces[:k])] + context
             question = " ".join(pieces[k:])
+    if context and re.search(r"\btool(?:s|ing)?\b", " ".join(context)) and re.match(
+            r"what\s+(?:does|do|will)\s+(?:the\s+)?(?:whole\s+|entire\s+|full\s+)?(?:routing|job|build|process|it|they)\s+need\b", question):
+        return "which tools does the whole routing need"  # "I'm pulling tools from the crib for an HKB5 - what does the whole routing need?"
     # a step by number before a name: "start the stem assembly install (op 110) earlier ... before it"
     named = (_step_mentions(" ".join(context)) or named_things(" ".join(context), names)) if context else []
     where = _WHERE_STEP.findall(" ".join(context)) if context else []

@@ -234,7 +234,8 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     _find_product(low, catalog, parsed)
     if not (parsed.product or parsed.unknown_product or excluded):
         _find_product(ql.rstrip(" ?.!"), catalog, parsed)  # named in the context, or in words a rewrite took
-    if not (parsed.product or parsed.unknown_product or excluded) and len(catalog.products) == 1 and _WHICH_STEP.search(low):
+    if (not (parsed.product or parsed.unknown_product or excluded) and len(catalog.products) == 1
+            and (_WHICH_STEP.search(low) or not re.search(r"\b(?:products?|which\s+(?:ones?|models?|assemblies|builds))\b", low))):
         # "which op number is the one where the o-ring goes onto the stem": a step of the one product there is
         parsed.product = next(iter(catalog.products))
         parsed.notes.append(f"the knowledge base holds one product, {parsed.product}: the step is one of its steps")

@@ -198,6 +198,10 @@ _END_WORDS = re.compile(r"\b(?:the\s+)?(?:very\s+)?(?:first|last|final|initial)\
                         r"\s+(?:off\s+|up\s+)?(?:by|with)\b|\b(?:work|assembly|the\s+build|the\s+process)\s+(?:on|of)\b")
 
 
+_LISTED = re.compile(r"\b(?:in|on)\s+the\s+(?:[a-z0-9-]+\s+)?(?:list|sheet|document|table|routing\s+sheet|listing)\b|\blisted\b"
+                     r"|\bdocument\s+order\b|\b(?:top|bottom)\s+of\s+the\s+(?:list|sheet|table|page)\b|\bas\s+written\b")
+
+
 def end_check(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     """"Is it correct that volume calibration is the last thing done on EPP4", "does work on IDR2 start by
     fitting the inner glass": the named step against the steps nothing waits for (last) or that wait for nothing (first)."""
@@ -207,7 +211,10 @@ def end_check(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     st = step_named(eng, _END_WORDS.sub(" ", low), product, answer, low)
     direct, _ = _ancestors(eng, product, answer)
     outline = eng.outline(product, answer)
-    if end == "first":
+    if _LISTED.search(parsed.message or parsed.text):
+        # "is apply torque the last step in the prv1 list": the document's own order, not the precedence graph
+        ends = [outline[0] if end == "first" else outline[-1]]
+    elif end == "first":
         ends = [s for s in outline if not direct.get(s.iri)]
     else:
         waited = {p for ps in direct.values() for p in ps}
