@@ -711,9 +711,14 @@ class QAEngine:
             fields = [f for _, fw in locate._fields(profile) for f in fw]
             others = [w for w in content_words(parsed.text, exclude) if w not in words and w not in scope
                       and stem(w) not in scope and w not in locate.BARE_JOINING]
-            if len([w for w in others if not any(word_match(w, f) for f in fields)]) >= 2:
+            missing = [w for w in others if not any(word_match(w, f) for f in fields)]
+            if len(missing) >= 2:
                 st = self.located(self.loose_words(parsed.text, product), product, answer, parsed.text)
-                found, words = ([s for s in outline if s.index == st.index], others) if st is not None else ([], [])
+                if st is not None and st.index != found[0].index:
+                    found, words = [s for s in outline if s.index == st.index], others
+                elif st is None and any(all(any(word_match(w, f) for _, fw in locate._fields(p) for f in fw) for w in missing)
+                                        for p in self.step_profiles(product, answer) if p.index != found[0].index):
+                    found, words = [], []  # the other words are all another step's: neither step is named for sure
         if not found and (m := _STEP_USING.search(parsed.text)):
             found, words = self._step_using(m.group(0), product, answer), [m.group(0)]
         # "MGH2, setting the square stop - how long": a time asked of the step the message names
