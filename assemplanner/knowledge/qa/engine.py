@@ -38,7 +38,7 @@ _STEP_USING = re.compile(
 # A question pointing back at a step of its message ("how much time is allowed for that", "how long does it take",
 # "the time for that step", "which part number is used there")
 _BACK_REFERENCE = re.compile(r"\b(?:for|of|in|at|during|with)\s+(?:that|this|it)(?:\s+(?:step|operation|station|one))?\s*$"
-                             r"|\b(?:does|did|will)\s+it\s+take\b|\b(?:that|this)\s+(?:step|operation|station)\b|\bthere\s*$|\bis\s+(?:that|this|it)\s*$")
+                             r"|\b(?:does|did|will)\s+it\s+take\b(?!\s+to\s+(?:build|make|assemble|put\s+together|produce))|\b(?:that|this)\s+(?:step|operation|station)\b|\bthere\s*$|\bis\s+(?:that|this|it)\s*$")
 _ONE_STEP = re.compile(r"\b(?:the|this|that|a|one)\s+(?:[\w-]+\s+){0,3}?(?:step|operation|task|stage)\b(?!s)")
 
 def _part_numbers(text: str) -> set[str]:

@@ -38,7 +38,8 @@ _TOPIC = re.compile(r"^(.{3,160}?)\s*(?:\s-+>?\s|\s=>\s|[:,/])\s*((?:what|which|
 # "what's the next operation?", "then what?": next after a step the message names in another sentence
 _NEXT_BARE = re.compile(r"^(?:what(?:'s|\s+is)\s+(?:the\s+)?next(?:\s+(?:operation|step|op|job|one|task))?|what\s+(?:comes|happens|do\s+i\s+do|should\s+i\s+do|do\s+we\s+do)\s+next"
                         r"|(?:and\s+)?then\s+what|what\s+now|what\s+next|(?:and\s+)?now\s+what"
-                        r"|what\s+(?:can|should|do|does|must)\s+(?:i|he|she|we|they|you)\s+(?:move\s+on\s+to|go\s+on\s+to|do|start(?:\s+on)?)\s+next)\s*[?.!]*$")
+                        r"|what\s+(?:can|should|do|does|must)\s+(?:i|he|she|we|they|you)\s+(?:move\s+on\s+to|go\s+on\s+to|do|start(?:\s+on)?)\s+next"
+                        r"|what(?:'s|\s+is)\s+(?:the\s+)?(?:very\s+)?next\s+(?:thing|job|step|operation|task)(?:\s+to\s+do)?)\s*[?.!]*$")
 # "I've just fitted the USB-C socket on a TCC5", "we have finished the pressing"
 _JUST_DONE = re.compile(r"^(?:i|we)(?:'ve|\s+have)?\s+(?:just\s+)?([a-z]+ed|done)\s+(?:the\s+|a\s+|an\s+)?(.{3,80})$")
 _THING = re.compile(r"\b(?:it|them)\b|\bthat\b(?=\s+(?:[a-z]+ed|used|needed|put|set|fit)\s+(?:on|in|into|for|with|at|by)\b)")  # "which connectors is that checked on"
@@ -182,7 +183,8 @@ _HOW_MANY_BARE = re.compile(r"^how\s+many\s+((?:do|does|did|will|would|should)\s
 _USED_ANYWHERE = re.compile(r"^(?:is|are)\s+(?:an?\s+|the\s+)?(.+?)\s+(?:used|needed)\s+anywhere\s*\?\s*(?:and\s+)?if\s+so\s*,?\s*(?:for|on|in|by)?\s*which\s+(?:products|ones|jobs)\b.*$")
 _THEN_WHAT = re.compile(r"^(.{4,90}?)\s*(?:,|\s-+)\s*(?:and\s+)?then\s+what(?:\s+(?:do\s+(?:we|i|you)\s+do|comes?\s+next|happens|is\s+next|now))?\s*[?.!]*$")
 _ASKING_ABOUT = re.compile(r"^(?:[a-z]+\s+){1,3}(?:is\s+|are\s+)?(?:asking|asks|asked)\s+about\s+(?=(?:the|a|an|our)\s|[a-z]+-?\d)"
-                           r"|^(?:[a-z]+\s+){1,2}on\s+the\s+(?:phone|line|radio|call)\s*[:,-]\s*|^(?:quick\s+(?:one|question|q)|question|q)\s*[:,-]\s*")
+                           r"|^(?:[a-z]+\s+){1,2}on\s+the\s+(?:phone|line|radio|call)\s*[:,-]\s*|^(?:quick\s+(?:one|question|q)|question|q)\s*[:,-]\s*"
+                           r"|^(?:[a-z]+\s+){1,3}(?:question|query)\s*[:,-]\s*")  # "tech support question: ..."
 
 
 def focus(low: str, names: Iterable[str] = ()) -> str:
@@ -346,11 +348,13 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
 # "is about to put the wear strips on", "has just drilled the mounting holes", "the detent cap is on and tightened")
 _ACTS = (re.compile(r"\b(?:wants?|wanted|want|is\s+about|are\s+about|'s\s+about|'m\s+about|am\s+about|is\s+going|are\s+going|'m\s+going|"
                     r"needs?|has\s+to|have\s+to|is\s+ready|are\s+ready)\s+to\s+([a-z].{3,80})$"),
-         re.compile(r"\bjust\s+((?:[a-z]+ed|put|set|fit|done)\b.{3,80})$"),
+         # "the diaphragm has just been laid on the seat": what was laid, and where
+         re.compile(r"(?:^|,\s*)((?:the|a|an)\s+[a-z][a-z0-9 -]{2,40}?\s+(?:has|have|is|are)\s+just\s+(?:been\s+)?(?:[a-z]+ed|put|set|fit|done|laid|placed|gone)\b.{0,60})$"),
+         re.compile(r"\bjust\s+(?:been\s+)?((?:[a-z]+ed|put|set|fit|done|laid|placed|gone)\b.{3,80})$"),
          re.compile(r"\b(?:finished|completed|done\s+with)\s+([a-z]+ing\b.{3,80})$"),
          re.compile(r"^(?:(?:on|for|at)\s+(?:the\s+|a\s+|an\s+)?(?:[a-z0-9-]+\s+){0,4}[a-z0-9-]+\s*,\s*|(?:on|for|at)\s+(?:the\s+|a\s+|an\s+)?[a-z0-9-]+\s+|"
                     r"[a-z]+-?\d+[a-z0-9-]*(?:\s+again)?\s*[:,-]\s*)?"
-                    r"((?:the|a|an)\s+[a-z][a-z -]{2,40}?\s+(?:is|are)\s+(?:now\s+)?(?:on|in|done|tight|in\s+place|[a-z]+ed)\b.{0,60})$"),
+                    r"((?:the|a|an)\s+[a-z][a-z0-9 -]{2,40}?\s+(?:is|are)\s+(?:now\s+)?(?:on|in|done|tight|in\s+place|(?:sitting|resting|lying)\s+(?:in|on)|[a-z]+ed)\b.{0,60})$"),
          # "hpr4 lip seals are on"
          re.compile(r"^[a-z]+-?\d+[a-z0-9-]*\s+((?!(?:is|are|has|have)\b)[a-z][a-z -]{2,40}?\s+(?:is|are)\s+(?:now\s+)?(?:on|in|done|tight|in\s+place|[a-z]+ed)\b.{0,60})$"),
          # "working through a ctw3 wand: the ptfe liner has just gone in"
