@@ -176,7 +176,7 @@ def _asking(parts: list[str]) -> list[str]:
 _WAITING = re.compile(r"\s+(?:is|are)\s+(?:waiting|held\s+up|blocked|stuck)(?=\s*(?:-|:|\u2014)\s)")
 
 
-_BARE_THAT = re.compile(r"\b(?:that|this|it)\b(?=\s+(?:take|takes|last|lasts|need|needs|use|uses|require|requires|involve)\b|\s*[?.!]*$)")
+_BARE_THAT = re.compile(r"\b(?:that|this|it)\b(?=\s+(?:take|takes|last|lasts|need|needs|use|uses|require|requires|involve|supposed|should|meant|going)\b|\s*[?.!]*$)")
 _AFFECTED = re.compile(r"^(?:which|what)\s+(?:products?|ones?|assemblies|models|units|connectors|valves|builds)\s+(?:are|is|would\s+be|will\s+be|get|does\s+(?:that|this|it)|do\s+(?:they|those))\s+"
                        r"(?:affected|hit|impacted|held\s+up|stopped|concerned)\b")
 _HOW_MANY_BARE = re.compile(r"^how\s+many\s+((?:do|does|did|will|would|should)\s+(?:i|we|you|he|she|they)\s+(?:need|want|use|take|fit|order)\b.*)$")
@@ -304,6 +304,9 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
         question = f"which products use {named[0]}"
     elif context and _THAT_STEP.search(question) and len(where) == 1:
         question = _THAT_STEP.sub(f"the step where {where[0]}", question, count=1)
+    elif context and len(where) == 1 and _BARE_THAT.search(question) and not _step_mentions(question):
+        # "on pck8 there's a step where the seal gets rolled onto the piston. how long is that supposed to take?"
+        question = _BARE_THAT.sub(f"the step where {where[0]}", question, count=1)
     elif (context and re.search(r"\bthere\s*[?.!]*$", question) and len(where) == 1
           and re.search(r"\bthere\s+is\s+(?:a|one)\s+(?:step|operation|station)\b", " ".join(context))):
         question = re.sub(r"\bthere(\s*[?.!]*)$", rf"in the step where {where[0]}\1", question)  # "... which part number is used there?"

@@ -44,6 +44,11 @@ def match_operation(phrase: str, outline: list[OutlineStep]) -> list[OutlineStep
         others = [s for s in outline if s not in typed]
         elsewhere = any(_in_operations(w, others) for w in things) and not any(_in_operations(w, typed) for w in things)
         # "the latch bolt is slid in" is no snap-fit step when "Insert latch bolt" holds every word the type came from
+        # "the sleeve gets coupled to the rod with the clips": a verb of another step's operation ("Couple sleeve to
+        # rod") is that step's, whatever type the other words give
+        verbs = [w for w in things if re.search(r"(?:ed|ing)$", w)]
+        if any(_in_operations(v, others) for v in verbs) and not any(_in_operations(v, typed) for v in verbs):
+            return []
         typing = [w for w in content_words(phrase) if w not in things]
         elsewhere = elsewhere or (bool(typing) and any(all(_in_operations(w, [o]) for w in typing) for o in others)
                                   and not any(_in_operations(w, typed) for w in typing + things))
