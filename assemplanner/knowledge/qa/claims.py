@@ -51,6 +51,8 @@ def _value(said: str) -> float:
 
 def checked(question: str, low: str, ask: Callable[[str], Answer]) -> Optional[Answer]:
     """The claim's answer, or None when `low` (the normalised question) claims no one figure the engine can check."""
+    low = re.sub(r"^(?:please\s+)?(?:confirm|verify|check)\s*(?:that|whether|if)?\s*[:,-]?\s*(?:is\s+it\s+(?:true|correct|right)\s+that\s+)?",
+                 "is it correct that ", low) if re.match(r"(?:please\s+)?(?:confirm|verify)\b", low) else low  # "please confirm: op 40 takes 94 s?"
     low = focus.claim(low) or low  # "fitting the stem o-ring takes 124 s, right?"
     if (focused := focus.focus(low)).startswith("is it correct that"):
         low = focused  # "someone wrote 85 s for tightening the lock nut on prv1. is that right?"

@@ -191,6 +191,7 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
     """The question part of a lower-case message, with a pronoun resolved from the dropped context."""
     low = _GREETING.sub("", low)
     low = _WAITING.sub("", low)
+    low = re.sub(r"\b(?:until|till|til)\s+it(?:'s|\s+is)\s+(?:finished|done|complete|completed|built)\b", "to the end", low)
     if m := _USED_ANYWHERE.match(low):  # "is a spray gun used anywhere? if so, for which products?"
         low = f"which products use {m.group(1)}"
     if m := _THEN_WHAT.match(low):  # "mixing elbow: gasket is down, then what?": what comes after what is done
@@ -258,11 +259,12 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
     acts = [a for s in context if (a := _action(s.strip(" .!")))]
     if len(context) == 1 and len(acts) == 1 and _NEXT_BARE.match(question):
         return f"what comes directly after the step where {acts[0]}"  # "the lower burr screws are tight. what's the next operation?"
-    if (len(context) == 1 and len(acts) == 1 and order.words_pattern().search(question)
+    if (len(context) == 1 and len(acts) == 1 and (order.words_pattern().search(question) or re.search(r"\b(?:left|remaining)\b", question))
             and (m := _BACK.search(question)) and not _WHICH_IS_THAT.match(question)):
         # "Caller wants to fit the relief cartridge on his LCV7. What must be done before that step?", "the detent
         # cap is on and tightened. What comes straight after that?": the step is what the context says is done
-        question = question[:m.start()] + f"the step where {acts[0]}" + question[m.end():]
+        lead = "after " if re.match(r"from\b", m.group(0)) else ""  # "what's left to do from here": after that step
+        question = question[:m.start()] + f"{lead}the step where {acts[0]}" + question[m.end():]
     if m := _DOING.match(question):
         # "I'm setting up a bench for the PWH2 hubs tomorrow, what tools want laying out?": what the writer is doing is context
         context = [m.group(1)] + context
@@ -356,14 +358,14 @@ _ACTS = (re.compile(r"\b(?:wants?|wanted|want|is\s+about|are\s+about|'s\s+about|
          re.compile(r"\bjust\s+(?:been\s+)?((?:[a-z]+ed|put|set|fit|done|laid|placed|gone)\b.{3,80})$"),
          re.compile(r"\b(?:finished|completed|done\s+with)\s+([a-z]+ing\b.{3,80})$"),
          re.compile(r"^(?:(?:on|for|at)\s+(?:the\s+|a\s+|an\s+)?(?:[a-z0-9-]+\s+){0,4}[a-z0-9-]+\s*,\s*|(?:on|for|at)\s+(?:the\s+|a\s+|an\s+)?[a-z0-9-]+\s+|"
-                    r"[a-z]+-?\d+[a-z0-9-]*(?:\s+again)?\s*[:,-]\s*)?"
+                    r"[a-z]+-?\d+[a-z0-9-]*(?:\s+again|(?:\s+[a-z-]+){1,4})?\s*[:,-]\s*)?"
                     r"((?:the|a|an)\s+[a-z][a-z0-9 -]{2,40}?\s+(?:is|are)\s+(?:now\s+)?(?:on|in|done|tight|in\s+place|(?:sitting|resting|lying)\s+(?:in|on)|[a-z]+ed)\b.{0,60})$"),
          # "hpr4 lip seals are on"
          re.compile(r"^[a-z]+-?\d+[a-z0-9-]*\s+((?!(?:is|are|has|have)\b)[a-z][a-z -]{2,40}?\s+(?:is|are)\s+(?:now\s+)?(?:on|in|done|tight|in\s+place|[a-z]+ed)\b.{0,60})$"),
          # "working through a ctw3 wand: the ptfe liner has just gone in"
          re.compile(r"^(?:[^:]{2,50}:\s*)?((?:the|a|an)\s+[a-z][a-z -]{2,40}?\s+(?:has|have)\s+(?:just\s+)?(?:gone|been|come)\s+(?:in|on|into|onto|[a-z]+ed)\b.{0,60})$"))
 # What points back at that step in an order question: "before that step", "after that", "feed directly into that"
-_BACK = re.compile(r"\b(?:that|this)\s+(?:step|operation|op|job|one)\b|(?<=\s)(?:that|this|it)(?=\s*(?:,|\?|\.|!|$|\s+(?:all|to\s+the\s+end|is\s+done|gets\s+done|can\s+(?:happen|start|go|begin))))")
+_BACK = re.compile(r"\b(?:that|this)\s+(?:step|operation|op|job|one)\b|\bfrom\s+(?:here|now|this\s+point)\b|(?<=\s)(?:that|this|it)(?=\s*(?:,|\?|\.|!|$|\s+(?:all|to\s+the\s+end|is\s+done|gets\s+done|can\s+(?:happen|start|go|begin))))")
 
 
 def _action(sentence: str) -> Optional[str]:

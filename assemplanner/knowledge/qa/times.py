@@ -31,6 +31,16 @@ def count(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         return _count_related(eng, parsed, product, answer)
     if parsed.step is None and len(named := _tool_or_part_named(eng, parsed, product, answer)) == 1:
         return _count_using(eng, named[0], product, answer)  # "in how many steps is the thread tightening tool used"
+    if (none := re.search(r"\b(?:no|without)\s+(?:any\s+)?(parts?|tools?)\b", parsed.text)) and parsed.step is None:
+        # "how many operations of prv1 list no parts at all": the steps that name none
+        tools = none.group(1).startswith("tool")
+        empty = [st for st in eng.step_profiles(product, answer)
+                 if not (st.tools if tools else [u for u in st.usages if not u.previous or u.role])]
+        answer.text = (f"{len(empty)} step{'s' if len(empty) != 1 else ''} of {product.label} name{'s' if len(empty) == 1 else ''} no "
+                       f"{'tool' if tools else 'part'}" + (f": {join([f'step {st.index} ({st.operation})' for st in empty])}." if empty else "."))
+        answer.entities["figure"] = len(empty)
+        answer.answerable = True
+        return
     rows = eng.select(answer, COUNT_QUERY, prod=node(product.iri))
     n = int(rows[0]["n"].value) if rows else 0
     answer.evidence.append(Evidence(product.iri, "ap:hasStep", f"{n} steps", v.document_name_from_graph(product.graph)))
