@@ -306,7 +306,8 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
         question = f"which products use {named[0]}"
     elif context and _THAT_STEP.search(question) and len(where) == 1:
         question = _THAT_STEP.sub(f"the step where {where[0]}", question, count=1)
-    elif context and len(where) == 1 and _BARE_THAT.search(question) and not _step_mentions(question):
+    elif (context and len(where) == 1 and _BARE_THAT.search(question) and not _step_mentions(question)
+          and re.search(r"\bhow\s+(?:long|much\s+time)\b|\btime\b", question)):
         # "on pck8 there's a step where the seal gets rolled onto the piston. how long is that supposed to take?"
         question = _BARE_THAT.sub(f"the step where {where[0]}", question, count=1)
     elif (context and re.search(r"\bthere\s*[?.!]*$", question) and len(where) == 1
@@ -354,7 +355,7 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
 _ACTS = (re.compile(r"\b(?:wants?|wanted|want|is\s+about|are\s+about|'s\s+about|'m\s+about|am\s+about|is\s+going|are\s+going|'m\s+going|"
                     r"needs?|has\s+to|have\s+to|is\s+ready|are\s+ready)\s+to\s+([a-z].{3,80})$"),
          # "the diaphragm has just been laid on the seat": what was laid, and where
-         re.compile(r"(?:^|,\s*)((?:the|a|an)\s+[a-z][a-z0-9 -]{2,40}?\s+(?:has|have|is|are)\s+just\s+(?:been\s+)?(?:[a-z]+ed|put|set|fit|done|laid|placed|gone)\b.{0,60})$"),
+         re.compile(r"(?:^|[,:;-]\s*)((?:the|a|an)\s+[a-z][a-z0-9 -]{2,40}?\s+(?:has|have|is|are)\s+just\s+(?:been\s+)?(?:[a-z]+ed|put|set|fit|done|laid|placed|gone)\b.{0,60})$"),
          re.compile(r"\bjust\s+(?:been\s+)?((?:[a-z]+ed|put|set|fit|done|laid|placed|gone)\b.{3,80})$"),
          re.compile(r"\b(?:finished|completed|done\s+with)\s+([a-z]+ing\b.{3,80})$"),
          re.compile(r"^(?:(?:on|for|at)\s+(?:the\s+|a\s+|an\s+)?(?:[a-z0-9-]+\s+){0,4}[a-z0-9-]+\s*,\s*|(?:on|for|at)\s+(?:the\s+|a\s+|an\s+)?[a-z0-9-]+\s+|"

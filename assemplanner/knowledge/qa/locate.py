@@ -70,7 +70,7 @@ SYNONYM_WEIGHT = 1.5  # a verb of the operation's synonym group ("hook up" for "
 HEAD_BONUS = 0.5  # the operation's last word is what it works on
 VERB_MISMATCH = 2.0  # a joining verb said of a step whose operation is another kind of work
 _FINAL = re.compile(r"\b(?:final|finally|full|fully|last)\b")
-PLACED_HEAD = 3.0  # what the operation works on is where the question puts something ("set the pawls onto the pivot pins")
+PLACED_HEAD = 2.0  # what the operation works on is where the question puts something
 RELAXED_TOTAL = 5.0  # a step named this strongly (an operation word and a part word) may leave one word unaccounted
 RELAXED_MARGIN = 2.0  # ... when it is this far ahead of every other step
 # Words that ask something of the step rather than describe it ("is followed by", "already done by the time",
