@@ -64,6 +64,9 @@ def per_product(question: str, ids: list[str], kinds: dict[str, str]) -> list[st
                 q = re.sub(rf"\b{re.escape(kind)}\b", kinds.get(pid) or pid, q, flags=re.I)
         # "which of CPL3 and CCB8 uses a torque driver": does each
         q = re.sub(rf"\bwhich\s+(?:one\s+)?of\s+(?:the\s+)?({re.escape(pid)})\s+(use|need|require|take|have)s?\b", r"does \1 \2", _once(q, pid), flags=re.I)
+        # "the two step hinges FSH62 (and SSH74) have in common": each one's own list ("which tools do FSH62 use")
+        q = re.sub(rf"\b(?:the\s+)?(?:two|both)\s+(?:[a-z-]+\s+){{0,3}}(?={re.escape(pid)}\b)", "", q, flags=re.I)
+        q = re.sub(r"\bhave\s+in\s+common\b|\b(?:share|shares)\b(?!\s+with)", "use", q, flags=re.I)
         # "what's the combined time" of one of them is its total
         asked.append(re.sub(r"\b(?:the\s+)?combined\s+(?:assembly\s+|build\s+|work\s+)?time\b", "the total time", q, flags=re.I))
     return asked
@@ -107,7 +110,7 @@ def excepted(question: str, ids: list[str]) -> Optional[str]:
 
 
 # "the combined work content of the two", "how many steps between them": the figures added up
-SUMMED = re.compile(r"\b(?:combined|together|altogether|in\s+total|total\s+of\s+(?:both|the\s+two)|between\s+them|sum|summed|add(?:ed)?\s+up|all\s+told|in\s+all)\b", re.I)
+SUMMED = re.compile(r"\b(?:combined|together|altogether|in\s+total|total\s+of\s+(?:both|the\s+two)|between\s+them|sum|summed|add(?:ed)?\s+up|all\s+told|in\s+all|plus)\b", re.I)
 
 
 def _singular(text: str) -> str:

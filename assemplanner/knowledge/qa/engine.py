@@ -296,7 +296,8 @@ class QAEngine:
             return None
         if (minus := compound.excepted(question, ids)) is not None:
             return self._compared(question, ids, asked, each, minus)
-        if compound.COMMON.search(question) and each[0].intent != "requires":  # "do CPL3 and CCB8 both use X": each
+        if (compound.COMMON.search(question) and each[0].intent != "requires"  # "do CPL3 and CCB8 both use X": each
+                and not compound.SUMMED.search(question)):  # "one cell for both locks, what tools in total": all of them
             return self._compared(question, ids, asked, each)
         text = " ".join(a.text for a in each)
         figures = [a.entities.get("figure") for a in each]
