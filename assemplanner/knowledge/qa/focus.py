@@ -67,7 +67,7 @@ _GREETING = re.compile(r"^(?:(?:dear|hi|hello|hey|hallo|greetings|morning|aftern
                        r"there|colleague|colleagues|folks|guys|[a-z]+))?\s*[,!:-]+\s*)")
 # An ask reported inside a sentence: "the incoming inspection asks what part p5116 is", "IT wants to know which tools".
 _REPORTED = re.compile(r"\b(?:asks?|asked|asking|wants?\s+to\s+know|would\s+like\s+to\s+know|needs?\s+to\s+know|wonders?|wondering)\s+"
-                       r"(?=(?:what|which|where|when|how|whether|if)\b)")
+                       r"(?=(?:(?:in|at|on|for|with|from|during)\s+)?(?:what|which|where|when|how|whether|if)\b)")
 # "that part", "this number": a demonstrative the context names (a part number or a name)
 _DEMONSTRATIVE = re.compile(r"\b(?:that|this)\s+(?:part(?:\s+number)?|number|item|component)\b")
 # "Which tool is used for that step?": the step a context sentence describes ("the station where the
@@ -259,11 +259,12 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
     acts = [a for s in context if (a := _action(s.strip(" .!")))]
     if len(context) == 1 and len(acts) == 1 and _NEXT_BARE.match(question):
         return f"what comes directly after the step where {acts[0]}"  # "the lower burr screws are tight. what's the next operation?"
-    if (len(context) == 1 and len(acts) == 1 and (order.words_pattern().search(question) or re.search(r"\b(?:left|remaining)\b", question))
+    if (len(context) == 1 and len(acts) == 1 and (order.words_pattern().search(question) or re.search(r"\b(?:left|remaining)\b|\bfinished\s+first\b", question))
             and (m := _BACK.search(question)) and not _WHICH_IS_THAT.match(question)):
         # "Caller wants to fit the relief cartridge on his LCV7. What must be done before that step?", "the detent
         # cap is on and tightened. What comes straight after that?": the step is what the context says is done
-        lead = "after " if re.match(r"from\b", m.group(0)) else ""  # "what's left to do from here": after that step
+        # "what's left to do from here": after that step; "the full chain that has to be finished first": before it
+        lead = "after " if re.match(r"from\b", m.group(0)) else "before " if m.group(0) == "first" else ""
         question = question[:m.start()] + f"{lead}the step where {acts[0]}" + question[m.end():]
     if m := _DOING.match(question):
         # "I'm setting up a bench for the PWH2 hubs tomorrow, what tools want laying out?": what the writer is doing is context
@@ -352,7 +353,8 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
 
 # What a context sentence says somebody is about to do or has just done ("wants to fit the relief cartridge",
 # "is about to put the wear strips on", "has just drilled the mounting holes", "the detent cap is on and tightened")
-_ACTS = (re.compile(r"\b(?:wants?|wanted|want|is\s+about|are\s+about|'s\s+about|'m\s+about|am\s+about|is\s+going|are\s+going|'m\s+going|"
+_ACTS = (re.compile(r"\b(?:can'?t|cannot|can\s+not)\s+([a-z].{3,80}?)\s+yet$"),  # "i can't connect the hoses on hqc6 yet"
+         re.compile(r"\b(?:wants?|wanted|want|is\s+about|are\s+about|'s\s+about|'m\s+about|am\s+about|is\s+going|are\s+going|'m\s+going|"
                     r"needs?|has\s+to|have\s+to|is\s+ready|are\s+ready)\s+to\s+([a-z].{3,80})$"),
          # "the diaphragm has just been laid on the seat": what was laid, and where
          re.compile(r"(?:^|[,:;-]\s*)((?:the|a|an)\s+[a-z][a-z0-9 -]{2,40}?\s+(?:has|have|is|are)\s+just\s+(?:been\s+)?(?:[a-z]+ed|put|set|fit|done|laid|placed|gone)\b.{0,60})$"),
@@ -366,7 +368,7 @@ _ACTS = (re.compile(r"\b(?:wants?|wanted|want|is\s+about|are\s+about|'s\s+about|
          # "working through a ctw3 wand: the ptfe liner has just gone in"
          re.compile(r"^(?:[^:]{2,50}:\s*)?((?:the|a|an)\s+[a-z][a-z -]{2,40}?\s+(?:has|have)\s+(?:just\s+)?(?:gone|been|come)\s+(?:in|on|into|onto|[a-z]+ed)\b.{0,60})$"))
 # What points back at that step in an order question: "before that step", "after that", "feed directly into that"
-_BACK = re.compile(r"\b(?:that|this)\s+(?:step|operation|op|job|one)\b|\bfrom\s+(?:here|now|this\s+point)\b|(?<=\s)(?:that|this|it)(?=\s*(?:,|\?|\.|!|$|\s+(?:all|to\s+the\s+end|is\s+done|gets\s+done|can\s+(?:happen|start|go|begin))))")
+_BACK = re.compile(r"\b(?:that|this)\s+(?:step|operation|op|job|one)\b|\bfrom\s+(?:here|now|this\s+point)\b|(?<=finished\s)first\b(?=\s*[?.!]*$)|(?<=\s)(?:that|this|it)(?=\s*(?:,|\?|\.|!|$|\s+(?:all|to\s+the\s+end|is\s+done|gets\s+done|can\s+(?:happen|start|go|begin))))")
 
 
 def _action(sentence: str) -> Optional[str]:

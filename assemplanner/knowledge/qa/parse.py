@@ -398,9 +398,13 @@ def parse(question: str, catalog: Catalog) -> Parsed:
         parsed.intent = "unsupported"  # "which station does step 2 run on": not a question about the step itself
         parsed.feature = asked
     if (parsed.intent == "unknown" and not (parsed.product or parsed.unknown_product) and _asks_where_used(low, ql, catalog)
-            and not re.match(r"(?:which|what)\s+(?:step|operation|op|stage)\b(?!s)", low)):  # "which step fixes the bracket ...": a step, not products
+            and not re.match(r"(?:which|what)\s+(?:step|operation|op|stage)\b(?!s)", low)
+            and not re.search(r"\b(?:before|after|already|first|next|wait|waits)\b", low)):  # "before I can put the spindle in, what ...": no products  # "which step fixes the bracket ...": a step, not products
         parsed.intent = "products_requiring"  # the engine takes the one part or tool the question names
         parsed.notes.append("read as: which products use the part or tool the question names")
+    if (parsed.intent == "products_requiring" and not parsed.product and order.words_pattern().search(low)
+            and not re.search(r"\bproducts?\b", low)):
+        parsed.intent = "unknown"  # "before I can put the winder spindle in, what has to be done already": a step's order, on no product named
     return parsed
 
 
@@ -874,7 +878,8 @@ _PART_ROLE = re.compile(
 # "Which step uses the electric screwdriver in cm13?", "When is laser marking done in cm5?"
 _WHICH_STEP = grammar.cue("which_step")
 # "How many positioning springs are installed in step 2?"
-_COMPONENTS = re.compile(r"\bcomponents?\b|\b(?:are|is|get|gets|being)\s+assembled\b|\bbuilt\s+(?:up\s+)?(?:from|of)\b|\bmade\s+(?:up\s+)?of\b")
+_COMPONENTS = re.compile(r"\bcomponents?\b|\b(?:are|is|get|gets|being)\s+assembled\b|\bbuilt\s+(?:up\s+)?(?:from|of)\b|\bmade\s+(?:up\s+)?of\b"
+                         r"|\b(?:go|goes|going)\s+into\b|\bmake\s+up\b|\bparts\s+list\b")  # tooling goes into no product
 _WITHOUT_TOOLING = re.compile(
     r"[,(;-]?\s*\(?\b(?:not|no|without|excluding|except(?:\s+for)?|leave\s+out|leaving\s+out|minus|not\s+counting|but\s+not|i\s+don'?t\s+mean|i\s+do\s+not\s+mean)\s+"
     r"(?:any\s+|the\s+)?(?:inspection\s+|check\s+|test\s+|claw\s+check\s+|foolproof\s+|positioning\s+)?(?:tooling|fixtures?|jigs?|plates?)(?:\s+parts?)?(?:\s*,\s*no\s+(?:press|tools?))?"
@@ -887,7 +892,9 @@ _QUANTITY = re.compile(r"\bhow\s+many\s+(?:of\s+(?:the\s+)?)?(?!(?:work\s+steps|
 def _slot_word(pattern: "re.Pattern[str]", text: str) -> Optional["re.Match[str]"]:
     """The first match of an order word that is one: "how long does closing the cover take", "starting a cm19 run,
     what do i do first": a verb with its object is no order word."""
-    return next((m for m in pattern.finditer(text) if not _GERUND_OBJECT.match(m.group(0).strip() + text[m.end():])), None)
+    return next((m for m in pattern.finditer(text) if not _GERUND_OBJECT.match(m.group(0).strip() + text[m.end():])
+                 # "which steps feed into X and have to be finished first": beforehand, not the first step
+                 and not (m.group(0).strip() == "first" and re.search(r"\b(?:finished|done|completed|ready|complete)\s+$", text[:m.start()]))), None)
 
 
 _GERUND_OBJECT = re.compile(r"(?:closing|opening|ending|finishing|starting)\s+(?:the|a|an|its|their|this|that)\s+(?!(?:step|operation|op|task|job|stage|one)\b)[a-z]")
