@@ -155,7 +155,6 @@ def test_message_forms(engine, question, must, must_not):
     "what is the leak test reject limit on cp9",  # a value of the step, not the step
     "which tool is used to laser-mark the serial number on the HS4 housing?",  # no step marks: not "Load housing base"
     "How long does the leak test on HS4 take?",  # no leak test on HS4: not its total time
-    "Which tools are needed across ops 20 to 40 on HS4?",  # a range of steps: not the whole product
     "What torque setting is specified for the torque wrench when the cover is bolted on HS4?",  # a value, not the step
     "What is the maximum permissible leak rate for cp9?",
     "HS4 - which tool is used when the dial is pushed onto the sensing element tube?",  # not "Insert sensing element"
@@ -164,6 +163,13 @@ def test_still_refused(engine, question):
     a = engine.ask(question)
     assert not a.answerable, (question, a.text)
     assert not re.search(r"\bp\d{4}\b", a.text), (question, a.text)
+
+
+def test_a_range_of_steps_is_answered_step_by_step(engine):
+    # a range of steps: those steps' tools, not the whole product's (this had been refused before 2026-12-24)
+    a = engine.ask("Which tools are needed across ops 20 to 40 on HS4?")
+    assert a.answerable and all(t in a.text for t in ("element gripper", "seal press", "dial press")), a.text
+    assert "housing nest" not in a.text and "soldering iron" not in a.text, a.text
 
 
 def test_a_stated_value_is_quoted_not_guessed(engine):
