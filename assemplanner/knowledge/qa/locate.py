@@ -251,7 +251,12 @@ def locate(words: list[str], steps: list[StepData], text: str = "") -> Optional[
         # one word fits nothing ("the part where they tweak the speed valve", "the spring is squeezed into the
         # housing"): the step the other words name by its operation and a part, far ahead of any other, or none.
         # Not in a question about order, whose order words ("waits on", "is followed by") are no step's words.
-        relaxed = sorted(((s[0], st, s[1]) for st in steps if (s := _score(words, st, types, text, relax=True))),
+        # (the word let pass is no other step's operation word: "when the dial is pushed onto the sensing element
+        # tube" names the dial's step, not "Insert sensing element")
+        op_words = {st.index: canon(st.operation).split() for st in steps}
+        relaxed = sorted(((s[0], st, s[1]) for st in steps if (s := _score(words, st, types, text, relax=True))
+                          and not any(w not in s[1] and any(word_match(w, o) for i, ws in op_words.items() if i != st.index for o in ws)
+                                      for w in words)),
                          key=lambda x: -x[0])
         if relaxed and (len(relaxed) == 1 or relaxed[0][0] - relaxed[1][0] >= RELAXED_MARGIN):
             return Located(relaxed[0][1], relaxed[0][2], relaxed[0][0])
