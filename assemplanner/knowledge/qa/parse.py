@@ -221,7 +221,8 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     without = _WITHOUT_TOOLING.search(ql)  # in a clarification too ("cm2 part numbers? not the inspection tooling")
     low = _WITHOUT_TOOLING.sub(" ", low).strip(" ,;-") if without else low
     # "which parts are assembled in cm2", "just the components": what the product is built of, not its fixtures
-    components = bool(_COMPONENTS.search(ql) and not re.search(r"\b(?:tooling|fixtures?|jigs?|plates?|every\s+part\s+number)\b", ql))
+    components = bool(_COMPONENTS.search(ql) and not re.search(r"\b(?:tooling|fixtures?|jigs?|plates?|every\s+part\s+number)\b"
+                                                                r"|\bpart\s+numbers?\s+(?:go|goes)\s+into\b", ql))
     low = _claim_as_question(low)  # "is it correct that a torque wrench is used on cgs3": "is a torque wrench used on cgs3"
     if not low:
         return Parsed(question, "unknown", notes=["empty question"])
@@ -894,7 +895,7 @@ def _slot_word(pattern: "re.Pattern[str]", text: str) -> Optional["re.Match[str]
     what do i do first": a verb with its object is no order word."""
     return next((m for m in pattern.finditer(text) if not _GERUND_OBJECT.match(m.group(0).strip() + text[m.end():])
                  # "which steps feed into X and have to be finished first": beforehand, not the first step
-                 and not (m.group(0).strip() == "first" and re.search(r"\b(?:finished|done|completed|ready|complete)\s+$", text[:m.start()]))), None)
+                 and not (m.group(0).strip() == "first" and re.search(r"\bbe\s+(?:finished|done|completed|ready|complete)\s+$", text[:m.start()]))), None)
 
 
 _GERUND_OBJECT = re.compile(r"(?:closing|opening|ending|finishing|starting)\s+(?:the|a|an|its|their|this|that)\s+(?!(?:step|operation|op|task|job|stage|one)\b)[a-z]")
