@@ -160,6 +160,7 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str,
                       and total >= 1.5 * WEIGHTS["operation"] and _modifier(words[loose[0]], words[loose[0] + 1], text)):
         if not (relax and len(loose) == 1 and len(named) >= 2 and total >= RELAXED_TOTAL and types[words[loose[0]]] == "other"
                 and words[loose[0]] not in _unsupported() and words[loose[0]] not in NEVER_RELAXED
+                and not _verb_like(words[loose[0]], text)
                 and any(word_match(w, o) for w in named for o in op_words)):
             return None
     # Named by description words alone: three of them ("checking the spray pattern"), or every word of the question ("the ptfe tape").
@@ -170,6 +171,17 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str,
     # "where the software goes on" for "Flash firmware": a short operation named by a synonym alone
     strong = strong or (by_synonym and alone and not loose and len(op_words) <= 2 and len(words) <= 2)
     return (total, named) if strong else None
+
+
+def _verb_like(word: str, text: str) -> bool:
+    """Whether the word stands as the question's verb ("which step paints the jaw plates", "the seal gets squeezed
+    in"): a kind of work no step does is never let pass, only a name the documents do not use ("the cushion")."""
+    if re.search(r"(?:ed|ing)$", word):
+        return True
+    if re.search(r"[^s]s$", word) and re.search(rf"\b{re.escape(word)}\s+(?:the|a|an|its|their|this|that|each|all|both|up|in|on)\b", text):
+        return True  # "which step of the vice paints the relief valve"
+    return re.search(rf"\b(?:step|steps|op|operation|that|which|who|to|gets?|got|is|are|be|been|being|they|we|you|i)\s+{re.escape(word)}\b",
+                     text) is not None
 
 
 @lru_cache(maxsize=1)
