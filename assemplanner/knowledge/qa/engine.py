@@ -71,11 +71,11 @@ HANDLERS: dict[str, Any] = {**refusals.HANDLERS, **steps.HANDLERS, **parts.HANDL
                             **partinfo.HANDLERS, **locate.HANDLERS, **sequence.HANDLERS}
 
 
-# Families whose answer lists products ("which products use the force gauge, DCH4 or LRT2"): asked once, not per product
 # How a step is done ("which way up", "how far", "how should I hold it"): the step's instruction says
 _HOW_DONE = re.compile(r"^(?:(?:and|so)\s+|(?:on|for|in|at|during|when)\s+[^,?]{1,70},\s*)?(?:which\s+way(?:\s+up|\s+round|\s+around)?|in\s+what\s+(?:way|direction|orientation|position)|"
                        r"what\s+(?:way|direction|orientation|position)|how\s+(?:should|must|do|does|is|are|far|deep|tight)\b(?!\s+(?:long|many|much|often)\b))"
                        r"|,\s*(?:which\s+way(?:\s+up)?|how\s+(?:far|deep|tight))\b")
+# Families whose answer lists products ("which products use the force gauge, DCH4 or LRT2"): asked once, not per product
 _MANY_PRODUCTS = frozenset({"products_requiring", "catalog", "rejected"})
 
 

@@ -143,7 +143,7 @@ def products_requiring(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     if not by_product:
         if not feature_known(eng, answer, feature):
             raise Unanswerable(f"The knowledge base does not mention \"{feature}\" in any process.")
-        answer.text = ("No, n" if _asks_yes_no(parsed) else "N") + f"o {family}{besides} in the knowledge base require {feature}."
+        answer.text = ("No, n" if asks_yes_no(parsed) else "N") + f"o {family}{besides} in the knowledge base require {feature}."
         answer.answerable = True
         return
     items = []
@@ -152,19 +152,24 @@ def products_requiring(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         label = f"{kinds[pid]} {pid}" if kinds[pid] and kinds[pid] != "product" else pid
         items.append(f"{label} (step{'s' if len(idx) > 1 else ''} {', '.join(str(i) for i in idx)})")
     n = len(items)
-    said = feature
-    if PART_NUMBER.fullmatch(feature):
-        # "found a bin of p10329 - what is it and what product is it for": the part by its names too
-        named = sorted({u.name for pid in by_product for st in eng.step_profiles(eng.catalog()[pid], answer) for u in st.usages
-                        if u.number and u.number.lower() == feature.lower() and u.name and u.name.lower() != feature.lower()})
-        said = f"{feature} ({join(named)})" if named else feature
-    answer.text = ("Yes: " if _asks_yes_no(parsed) else "") + (
+    # "found a bin of p10329 - what is it and what product is it for": the part by its names too
+    said = _with_names(eng, answer, feature, [eng.catalog()[pid] for pid in by_product])
+    answer.text = ("Yes: " if asks_yes_no(parsed) else "") + (
         f"{n} {family if n != 1 else family.rstrip('s')}{besides} require{'s' if n == 1 else ''} {said}: {join(items)}.")
     answer.entities["products"] = sorted(by_product, key=natural)
     answer.answerable = True
 
 
-def _asks_yes_no(parsed: Parsed) -> bool:
+def _with_names(eng: "QAEngine", answer: Answer, feature: str, products: list[ProductRef]) -> str:
+    """A part number with the names the products' steps give it ("p203 (valve body)"); any other feature as it is."""
+    if not PART_NUMBER.fullmatch(feature):
+        return feature
+    named = sorted({u.name for product in products for st in eng.step_profiles(product, answer) for u in st.usages
+                    if u.number and u.number.lower() == feature.lower() and u.name and u.name.lower() != feature.lower()})
+    return f"{feature} ({join(named)})" if named else feature
+
+
+def asks_yes_no(parsed: Parsed) -> bool:
     """"Do any products use a nut runner": the answer says yes or no before it lists them."""
     return re.match(r"^(?:do|does|is|are|will|can|has|have|did)\b", parsed.text) is not None
 
@@ -298,11 +303,7 @@ def which_step(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     codes = {s.index: s.code for s in eng.outline(product, answer) if s.code}  # "what's the op number": op 80 too
     listed = join([f"step {i} ({codes[i] + ', ' if i in codes else ''}{op})" for i, op in steps])
     answer.entities["steps"] = [i for i, _ in steps]
-    said = feature
-    if PART_NUMBER.fullmatch(feature):  # "in which prv1 operations is p203 used": p203 (valve body)
-        named = sorted({u.name for st in eng.step_profiles(product, answer) for u in st.usages
-                        if u.number and u.number.lower() == feature.lower() and u.name and u.name.lower() != feature.lower()})
-        said = f"{feature} ({join(named)})" if named else feature
+    said = _with_names(eng, answer, feature, [product])  # "in which prv1 operations is p203 used": p203 (valve body)
     answer.text = f"{cap(product.label)} mentions {said} in {listed}."
     answer.answerable = True
 

@@ -146,7 +146,9 @@ def tools_in_several(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         raise Unanswerable(f"The document of {product.label} names no tools.")
     several = {t: idx for t, idx in tools.items() if len(idx) > 1}
     answer.entities["tools"] = list(several)
-    yes_no = re.match(r"(?:is|are|does|do|has|have)\b", parsed.text) is not None  # "is any tool used on more than one step?"
+    from assemplanner.knowledge.qa.features import asks_yes_no
+
+    yes_no = asks_yes_no(parsed)  # "is any tool used on more than one step?"
     said = (f"{len(several)} tool{'s' if len(several) != 1 else ''} of {product.label} {'are' if len(several) != 1 else 'is'} "
             "used in more than one step: " + join([f"{t} ({_steps_note(idx)})" for t, idx in several.items()]) + "."
             if several else f"no tool of {product.label} is used in more than one step.")
@@ -177,7 +179,7 @@ def step_set(eng: "QAEngine", parsed: Parsed, answer: Answer) -> Optional[list]:
         return wanted if 2 <= len(wanted) < len(outline) else None
     by_code = m.group("w").startswith("op") and any(o.code for o in outline)
     key = (lambda o: code_number(o.code) if o.code else None) if by_code else (lambda o: o.index)
-    if "a" in m.groupdict() and m.groupdict().get("a") is not None:
+    if m.re is _STEP_RANGE:
         lo, hi = int(m.group("a")), int(m.group("b"))
         wanted = [o for o in outline if key(o) is not None and lo <= key(o) <= hi]
     else:
