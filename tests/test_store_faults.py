@@ -226,3 +226,29 @@ def test_statements_are_unique_without_a_final_pass(tmp_path):
     (statements,) = graphs.values()
     assert len(statements) == len(set(statements))
     assert statements == list(dict.fromkeys(document_triples(_doc)))
+
+
+def test_a_read_only_open_retries_when_a_writer_rotated_its_log_away(tmp_path):
+    """The race behind a once-flaky concurrent first use: a writer's open deletes the log a reader's open
+    listed a moment before, and RocksDB reports it as FileNotFoundError, not as corruption."""
+    import pyoxigraph as ox
+
+    from assemplanner.knowledge.store import _open_read_only
+
+    ingest(tmp_path / "kb", write(tmp_path / "pump.txt", PUMP))
+    where = str(tmp_path / "kb" / "store")
+    failures = [FileNotFoundError(f"IO error: No such file or directory: While opening a file for sequentially reading: {where}/000008.log: No such file or directory")]
+
+    class RacingOx:
+        class Store:
+            @staticmethod
+            def read_only(path):
+                if failures:
+                    raise failures.pop()
+                return ox.Store.read_only(path)
+
+    store = _open_read_only(RacingOx, where)
+    assert not failures and len(store) > 0
+    failures.extend([FileNotFoundError("IO error: No such file or directory")] * 5)
+    with pytest.raises(FileNotFoundError):
+        _open_read_only(RacingOx, where)

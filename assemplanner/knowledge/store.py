@@ -1019,14 +1019,15 @@ def _credentials(url: str) -> Optional[tuple[str, str]]:
 
 
 def _open_read_only(ox, where: str, attempts: int = 5):
-    """A read-only open, retried when a writer's background compaction removed a file the open was reading
-    (RocksDB reports "Corruption: IO error: No such file or directory" for a file that existed a moment ago)."""
+    """A read-only open, retried when a writer removed a file the open was reading: a compacted table
+    (RocksDB: RuntimeError "Corruption: IO error: No such file or directory") or the write-ahead log a
+    writer's own open rotates away (FileNotFoundError "IO error: ... 000008.log: No such file")."""
     import time
 
     for attempt in range(attempts):
         try:
             return ox.Store.read_only(where)
-        except RuntimeError as exc:
+        except (RuntimeError, FileNotFoundError) as exc:
             if "No such file or directory" not in str(exc) or attempt == attempts - 1:
                 raise
             time.sleep(0.05 * (attempt + 1))
