@@ -829,18 +829,20 @@ def _base_ref(text: str) -> Optional[_Base]:
         return _Base("name", phrase, phrase, m.span(), "next")
     # An operation named in words ("the laser marking", "after press-fit"): resolved
     # against the product's outline by the engine.
-    m = re.search(
+    # (not "all the way", the rewrites' word for a whole chain: "which operations follow all the way on tsw73 after X")
+    m = next((m for m in re.finditer(
         r"\b(after|before|following|preceding|prior\s+to|follows?|precedes?|succeeds?|downstream\s+(?:of|from)|upstream\s+(?:of|from)"
-        r"|(?:depends?|depending|rel(?:y|ies|ying))\s+(?:on|upon|for)|(?:waits?|waiting)\s+(?:on|upon|for|until|till))\s+(?:the\s+|a\s+|an\s+)?(.+?)"
+        r"|(?:depends?|depending|rel(?:y|ies|ying))\s+(?:(?:directly|immediately|right|straight)\s+)?(?:on|upon|for)|(?:waits?|waiting)\s+(?:(?:directly|immediately|right|straight)\s+)?(?:on|upon|for|until|till)"
+        r"|held\s+up\s+(?:(?:directly|immediately|right|straight)\s+)?(?:until|till|by))\s+(?:the\s+|a\s+|an\s+)?(.+?)"
         r"(?:\s+(?:step|operation|process))?(?:\s+(?:of|for|in|on)\s+.*)?$",
         text,
-    )
+    ) if not m.group(2).startswith("all the way")), None)
     d = re.search(r"^(?:(?:on|for|in)\s+[a-z]+-?\d+[a-z0-9-]*\s*,?\s+)?(?:what|which(?:\s+steps?|\s+operations?)?)\s+(?:does|do|did|will)\s+(?:the\s+)?(.+?)\s+(?:depend|rely|wait)\s+(?:on|upon|for)\b", text)
     if d and not re.fullmatch(r"(?:it|that|this|them|step|operation)", d.group(1).strip()):
         return _Base("name", d.group(1).strip(), d.group(1).strip(), d.span(1), "previous")  # "what does the gasket install depend on"
     if m and m.group(2).strip() and not re.fullmatch(r"(?:it|that|this|them|assembly|which|in|on|of|for|at|to)", m.group(2).strip()):
         phrase = re.sub(r"^(?:(?:right|directly|immediately|just|straight)\s+)?(?:after|before)\s+(?:the\s+)?", "", m.group(2).strip())
-        rel = "next" if m.group(1) in ("after", "following", "follows", "follow", "succeed", "succeeds") or m.group(1).startswith(("downstream", "depend", "wait", "rel")) else "previous"
+        rel = "next" if m.group(1) in ("after", "following", "follows", "follow", "succeed", "succeeds") or m.group(1).startswith(("downstream", "depend", "wait", "rel", "held")) else "previous"
         return _Base("name", phrase, phrase, (m.start(), m.end(2)), rel)
     m = re.search(r"\b(?:the|in|during|for|of)\s+((?:[a-z][a-z-]*\s+){0,5}?[a-z][a-z-]*)\s+(?:step|operation)\b", text)
     if m:
@@ -887,9 +889,9 @@ _WITHOUT_TOOLING = re.compile(
     r"(?:\s+(?:or|and|nor)\s+(?:any\s+|the\s+)?(?:inspection\s+|check\s+|test\s+|claw\s+check\s+|foolproof\s+|positioning\s+)?(?:tooling|fixtures?|jigs?|plates?))?\)?"
     r"|[,(;-]?\s*\b(?:leave|leaving|setting|putting)\s+(?:the\s+|any\s+)?(?:inspection\s+|check\s+|test\s+)?(?:tooling|fixtures?|jigs?|plates?)\s+(?:out|aside)\b")
 _QUANTITY = re.compile(r"\bhow\s+many\s+(?:of\s+(?:the\s+)?)?(?!(?:work\s+steps|process\s+steps|assembly\s+steps|steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types)\b)"
-                       r"([a-z][a-z0-9 -]*?)\s+(?:(?:i|we|you|they)\s+)?(?:are|is|get|gets|do|does|did|will|go|goes|fit|fits|come|comes|hold|holds|secure|secures|per|in\s+total|total|needed|used|required|on|in|into|for)\b|"
+                       r"([a-z](?:[a-z0-9 -]|\.(?=\d))*?)\s+(?:(?:i|we|you|they)\s+)?(?:are|is|get|gets|do|does|did|will|go|goes|fit|fits|come|comes|hold|holds|secure|secures|per|in\s+total|total|needed|used|required|on|in|into|for)\b|"
                        r"\bhow\s+many\s+(?!(?:work\s+steps|process\s+steps|assembly\s+steps|steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types)\b)"
-                       r"([a-z][a-z0-9-]*(?:\s+[a-z0-9-]+){0,2})$")  # "gearbox cover - how many m3 screws"
+                       r"([a-z](?:[a-z0-9-]|\.(?=\d))*(?:\s+[a-z0-9-]+){0,2})$")  # "gearbox cover - how many m3 screws", "st3.5 screws"
 def _slot_word(pattern: "re.Pattern[str]", text: str) -> Optional["re.Match[str]"]:
     """The first match of an order word that is one: "how long does closing the cover take", "starting a cm19 run,
     what do i do first": a verb with its object is no order word."""
