@@ -146,6 +146,8 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str,
             total += SYNONYM_WEIGHT
             by_synonym = True
             alone = alone and not joining
+        elif synonyms and not joining and st.description and any(word_match(v, d) for v in synonyms for d in fields[-1][1]):
+            total += WEIGHTS["description"]  # "the spring gets squeezed" for "Compress the return spring and set it over the rod"
         elif t != JOINING and not joining and w not in PLACE_WORDS:
             loose.append(i)
     if _FINAL.search(text) and re.search(r"\bpre-?\w", st.operation.lower()):

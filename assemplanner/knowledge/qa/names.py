@@ -152,8 +152,9 @@ _PLACE = re.compile(r"\b(?:through|into|onto|inside|under|underneath|over|agains
                     r"([a-z][a-z-]*)(?:\s+([a-z][a-z-]*))?")
 
 
-# "put the diaphragm on the stem assembly": "on" and "in" place a thing only after the thing itself
-_PLACE_AFTER_OBJECT = re.compile(r"\b(?:the|a|an|its|their)\s+[a-z][a-z-]*\s+(?:on|in)\s+(?:the|a|an|its|their)\s+([a-z][a-z-]*)(?:\s+([a-z][a-z-]*))?")
+# "put the diaphragm on the stem assembly", "the drum gets locked on the axle": "on" and "in" place a thing only
+# after the thing itself
+_PLACE_AFTER_OBJECT = re.compile(r"\b(?:the|a|an|its|their)\s+[a-z][a-z-]*\s+(?:(?:gets?|got|is|are|was|were|been)\s+[a-z]+ed\s+)?(?:on|in)\s+(?:the|a|an|its|their)\s+([a-z][a-z-]*)(?:\s+([a-z][a-z-]*))?")
 
 
 def placed_words(text: str) -> set[str]:

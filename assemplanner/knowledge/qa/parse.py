@@ -655,7 +655,7 @@ def _find_product(low: str, catalog: Catalog, parsed: Parsed) -> None:
                 parsed.product, parsed.product_words = owners[0], kind
                 parsed.notes.append(f"the product is read from its kind (\"{kind}\": only {owners[0]} is one)")
                 return
-        mentions = re.finditer(rf"(?<![\w-])(?<!which )(?<!what )(?<!any )(?<!every )(?<!each )(?<!all )(?<!no ){re.escape(kind)}(?![\w-])", low)
+        mentions = re.finditer(rf"(?<![\w-])(?<!\bwhich )(?<!\bwhat )(?<!\bany )(?<!\bevery )(?<!\beach )(?<!\ball )(?<!\bno ){re.escape(kind)}(?![\w-])", low)
         if any(not catalog.names_part(kind, low[m.end():]) and not catalog.names_part_before(kind, low[:m.start()]) for m in mentions):
             owners = _kind_owners(catalog, kind, whole)
             if len(owners) == 1:
@@ -753,7 +753,8 @@ def _step_ref(low: str) -> Optional[StepRef]:
 # "the cable ends", "the shaft end" (on): the end of a thing, not of the process
 _NOUN_END = re.compile(r"\b(?:the|its|their|both|two|each|all|either|these|those|a|an|one|this|that|our|your)\s+(?:[a-z0-9-]+\s+)?(?!(?:process|procedure|assembly|build|routing|job|sequence|line|work|product|unit|sheet|"
                        r"instructions?|document|list|card|plan|operation|recipe)\b)"
-                       r"[a-z-]+\s+ends?(?:\s+on)?\s*$")
+                       r"[a-z-]+\s+ends?(?:\s+on)?\s*$"
+                       r"|\b(?:into|onto|over|from|through|across)\s+(?:the|both|its|their|each|either)\s+ends?(?:\s+on)?\s*$")  # "pushed into the ends"
 
 
 _ONCE = re.compile(

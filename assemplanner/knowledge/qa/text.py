@@ -66,8 +66,9 @@ def word_match(asked: str, word: str) -> bool:
     if (asked.endswith("ing") and w == a + "er") or (word.endswith("ing") and a == w + "er"):
         return True  # "the felt lining" names the "flocking liner"
     short, long_ = sorted((a, w), key=len)
-    # a longer word it begins ("lubricat" of "lubrication"), not another word ("pressurised" is no "press")
-    return len(short) >= 4 and long_.startswith(short) and not long_[len(short):].startswith("ur")
+    # a longer word it begins ("lubricat" of "lubrication"), not another word ("pressurised" is no "press",
+    # "spindle" no "spin")
+    return len(short) >= 4 and long_.startswith(short) and not long_[len(short):].startswith(("ur", "dle"))
 
 
 def feature_words(feature: str) -> list[str]:
