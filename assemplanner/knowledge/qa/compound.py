@@ -14,7 +14,9 @@ from typing import Optional
 
 _SECOND = re.compile(r"^(?P<a>.{6,}?)\s*[,;]?\s+(?:and|&)\s+(?:also\s+)?(?P<b>(?:what|which|how|where|when|with\s+(?:what|which))\b.{4,})$", re.I)
 # "what tool is that and how long does it take": one step, described with both (parse.py answers it whole)
-_ONE_STEP = re.compile(r"\b(?:what|which)\s+tools?\b.*\band\s+how\s+long\b|\bhow\s+long\b.*\band\s+(?:what|which)\s+tools?\b", re.I)
+# one question with two answers per item: "what tools and how long", "which part numbers, and how many of each"
+_ONE_STEP = re.compile(r"\b(?:what|which)\s+tools?\b.*\band\s+how\s+long\b|\bhow\s+long\b.*\band\s+(?:what|which)\s+tools?\b"
+                       r"|\bhow\s+many\s+of\s+each\b", re.I)
 _ENDS = re.compile(r"\b(?:the\s+)?first\s+and\s+(?:the\s+)?(?:last|final)\b", re.I)
 _TWO_STEPS = re.compile(r"\b(?P<w>op|operation|step)s?\s*(?P<x>\d+)\s+and\s+(?:(?:op|operation|step)\s*)?(?P<y>\d+)\b", re.I)
 _PRONOUN = re.compile(r"\b(?:it|its|this\s+one|that\s+one|the\s+same\s+(?:product|connector|valve))\b", re.I)

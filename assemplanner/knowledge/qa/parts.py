@@ -24,8 +24,15 @@ def parts(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
             t.lower() for t in tools_of(eng, product, answer)[0]}:
         return needs(eng, parsed, answer)  # "what else besides the rubber mallet do I need": a tool left out, so tools too
     if parsed.step is None:
+        if (thing := _number_of_thing(parsed.text, product)) and not any(
+                u.number and any(word_match(thing[-1], w) for w in canon(u.name or "").split()[-1:])
+                for st in eng.step_profiles(product, answer) for u in st.usages):
+            # "what's the part number of the glue used on the QDV6": no numbered part of it is glue ("the clutch
+            # cable": "cable ferrules" are ferrules)
+            raise Unanswerable(f"No numbered part of {product.label} is called \"{' '.join(thing)}\".")
         return product_parts(eng, product, answer, without_tooling=parsed.without_tooling or parsed.components,
-                             left_out=parsed.left_out, skip_steps=frozenset(parsed.skip_steps))
+                             left_out=parsed.left_out, skip_steps=frozenset(parsed.skip_steps),
+                             with_quantities=bool(_WITH_QUANTITIES.search(parsed.message or parsed.text)))
     sentences = []
     found = eng.targets(parsed, product, answer)
     if _ASKS_NUMBER.search(parsed.text) and not any(u.number for st in found for u in st.usages):
@@ -57,6 +64,21 @@ _NUMBER_OF = re.compile(r"\bpart\s+(?:numbers?|no\.?|#|ids?|codes?)\s+(?:of|for)
                         r"(?=\s+(?:in|on|of|for|used|that|which|at|during|from|the|a|an|we|you|they|gets?|is|are|being)\b|\s*[?.!]*$)")
 
 
+_WHOLE = frozenset({"part", "parts", "component", "components", "item", "items", "each", "every", "all", "everything", "whole",
+                    "product", "assembly", "unit", "kit", "bom", "list", "build", "one"})
+
+
+def _number_of_thing(text: str, product: ProductRef) -> Optional[list[str]]:
+    """The words of the one thing whose part number a product-wide question asks ("the glue"), None when it asks
+    for the product's parts ("the part numbers for cfk8", "of each part")."""
+    m = _NUMBER_OF.search(text)
+    words = canon(m.group(1)).split() if m and re.search(r"\sof\s", m.group(0)) else []  # "part numbers for ...": the product's
+    kind = set(canon(product.kind or "").split()) | {product.id.lower()}
+    if not words or any(w in _WHOLE or w == product.id.lower() for w in words) or all(w in kind for w in words):
+        return None
+    return words
+
+
 def _named(phrase: str, name: str) -> bool:
     """Whether a tool or part name is one that "besides X (and Y)" leaves out (every word of X in it: "the screws" of "M5 screws")."""
     words = canon(name).split()
@@ -71,8 +93,13 @@ def names_item(eng: "QAEngine", product: ProductRef, item: str, answer: Answer) 
     return all(one.lower() in numbers or any(_named(one, n) for n in [*tools, *tooling, *names]) for one in left_out_items(item))
 
 
+# "with quantities", "w/ qty", "and how many of each": each number's count in the product too
+_WITH_QUANTITIES = re.compile(r"\b(?:quantit(?:y|ies)|qty|qtys|qties|how\s+many\s+of\s+each|counts?\s+of\s+each)\b")
+
+
 def product_parts(eng: "QAEngine", product: ProductRef, answer: Answer, without_tooling: bool = False,
-                  left_out: Optional[str] = None, skip_steps: frozenset[int] = frozenset()) -> None:
+                  left_out: Optional[str] = None, skip_steps: frozenset[int] = frozenset(),
+                  with_quantities: bool = False) -> None:
     rows = eng.select(answer, PROCESS_QUERY, prod=node(product.iri))
     numbers: dict[str, list[int]] = {}
     for row in rows:
@@ -83,12 +110,16 @@ def product_parts(eng: "QAEngine", product: ProductRef, answer: Answer, without_
     # each number with the name its first step gives it ("p2407 sensor chamber (step 5)")
     names = {}
     roles: dict[str, set] = {}
+    counts: dict[str, Optional[float]] = {}  # a number's pieces over its steps; None where a step gives no count
     for st in eng.step_profiles(product, answer):
         for u in st.usages:
             if u.number and u.name and u.name.lower() != u.number.lower():
                 names.setdefault(u.number, u.name)
             if u.number:
                 roles.setdefault(u.number, set()).add(u.role)
+            if u.number and not u.previous and st.index not in skip_steps:
+                had = counts.get(u.number, 0.0)
+                counts[u.number] = None if had is None or u.quantity is None else had + u.quantity
     left_out_name, left_out = left_out, []
     if without_tooling:
         # a number used only as tooling is no part of the product ("not the inspection tooling")
@@ -99,8 +130,12 @@ def product_parts(eng: "QAEngine", product: ProductRef, answer: Answer, without_
         asked = {one.lower() for one in left_out_items(left_out_name)}
         besides = [pn for pn in numbers if pn.lower() in asked or (pn in names and _named(left_out_name, names[pn]))]
         numbers = {pn: idx for pn, idx in numbers.items() if pn not in besides}
+    def count(pn: str) -> str:
+        q = counts.get(pn)
+        return "" if not with_quantities else ", quantity not stated" if q is None else f", {num(q)} piece{'s' if q != 1 else ''}"
+
     listed = [
-        f"{pn}{' ' + names[pn] if pn in names else ''} (step{'s' if len(set(idx)) > 1 else ''} {', '.join(str(i) for i in sorted(set(idx)))})"
+        f"{pn}{' ' + names[pn] if pn in names else ''} (step{'s' if len(set(idx)) > 1 else ''} {', '.join(str(i) for i in sorted(set(idx)))}{count(pn)})"
         for pn, idx in sorted(numbers.items(), key=lambda kv: natural(kv[0]))
     ]
     answer.text = f"{cap(product.label)} uses {len(numbers)} numbered parts: {join(listed)}."

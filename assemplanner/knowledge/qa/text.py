@@ -48,8 +48,10 @@ ABBREVIATIONS = {"hex": "hexagon", "assy": "assembly", "conn": "connector", "ctr
 
 
 def singular(text: str) -> str:
-    """The canonical words with a plain plural "s" dropped ("clock springs" -> "clock spring", not "glass" or "bus")."""
-    return " ".join(w[:-1] if len(w) > 3 and w.endswith("s") and not w.endswith("ss") else w for w in canon(text).split())
+    """The canonical words with a plain plural dropped ("clock springs" -> "clock spring", "bushes" -> "bush", not
+    "glass" or "bus")."""
+    return " ".join(w[:-2] if len(w) > 4 and w.endswith(("ches", "shes", "sses", "xes", "zes"))
+                    else w[:-1] if len(w) > 3 and w.endswith("s") and not w.endswith("ss") else w for w in canon(text).split())
 
 
 def longest_first(words) -> list[str]:
