@@ -362,7 +362,7 @@ _ACTS = (re.compile(r"\b(?:can'?t|cannot|can\s+not)\s+([a-z].{3,80}?)\s+yet$"), 
          re.compile(r"\b(?:finished|completed|done\s+with)\s+([a-z]+ing\b.{3,80})$"),
          re.compile(r"^(?:(?:on|for|at)\s+(?:the\s+|a\s+|an\s+)?(?:[a-z0-9-]+\s+){0,4}[a-z0-9-]+\s*,\s*|(?:on|for|at)\s+(?:the\s+|a\s+|an\s+)?[a-z0-9-]+\s+|"
                     r"[a-z]+-?\d+[a-z0-9-]*(?:\s+again|(?:\s+[a-z-]+){1,4})?\s*[:,-]\s*)?"
-                    r"((?:the|a|an)\s+[a-z][a-z0-9 -]{2,40}?\s+(?:is|are)\s+(?:now\s+)?(?:on|in|done|tight|in\s+place|(?:sitting|resting|lying)\s+(?:in|on)|[a-z]+ed)\b.{0,60})$"),
+                    r"((?:the|a|an)\s+[a-z][a-z0-9 -]{2,40}?\s+(?:is|are|gets?)\s+(?:now\s+)?(?:on|in|done|tight|in\s+place|(?:sitting|resting|lying)\s+(?:in|on)|[a-z]+ed)\b.{0,60})$"),
          # "hpr4 lip seals are on"
          re.compile(r"^[a-z]+-?\d+[a-z0-9-]*\s+((?!(?:is|are|has|have)\b)[a-z][a-z -]{2,40}?\s+(?:is|are)\s+(?:now\s+)?(?:on|in|done|tight|in\s+place|[a-z]+ed)\b.{0,60})$"),
          # "working through a ctw3 wand: the ptfe liner has just gone in"

@@ -149,7 +149,9 @@ def find_step(text: str, outline: list[OutlineStep], exclude: set[str] = frozens
 
 # ("in", "on" and "to" are left out: "pressing in the guide bushing", "clipping on the cover", "up to spec torque")
 _PLACE = re.compile(r"\b(?:through|into|onto|inside|under|underneath|over|against|between)\s+(?:the\s+|a\s+|an\s+|its\s+|their\s+|both\s+|each\s+)?"
-                    r"([a-z][a-z-]*)(?:\s+([a-z][a-z-]*))?")
+                    r"([a-z][a-z-]*)(?:\s+(?!of\b)([a-z][a-z-]*))?"
+                    # "onto the foot of the base arm": the base arm is the place too
+                    r"(?:\s+of\s+(?:the\s+|a\s+|an\s+|its\s+|their\s+)?([a-z][a-z-]*)(?:\s+([a-z][a-z-]*))?)?")
 
 
 # "put the diaphragm on the stem assembly", "the drum gets locked on the axle": "on" and "in" place a thing only
