@@ -105,7 +105,7 @@ def find_step(text: str, outline: list[OutlineStep], exclude: set[str] = frozens
         return [], asked
     # "when the stem is slid up through the bearings": the bearings are where the stem goes, so "Press stem
     # bearings", whose operation works on the bearings, is not the step named while another step is
-    placed = placed_words(text)
+    placed = placed_words(text) - exclude  # "the cams are mounted on the cam cleat": the product is no place
     scored = [x for x in scored if not _works_on(x[1].operation, placed)]
     if not scored:
         return [], asked  # "the connectors on the motor wires": "Seat motor" works on where they go
