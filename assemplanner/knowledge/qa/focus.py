@@ -328,6 +328,8 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
         question = f"how many {first} {m.group(1)}"
     elif context and _PRONOUN.search(question) and len(named) == 1:
         question = _PRONOUN.sub(named[0], question, count=1)
+    elif context and _PRONOUN.search(question) and len(set(numbers := PART_NUMBER.findall(" ".join(context)))) == 1:
+        question = _PRONOUN.sub(f"part {numbers[0]}", question, count=1)  # "is the end cap p12467 shared? which products use it?"
     elif (len(where) == 1 and re.fullmatch(r"(?:[\w-]+(?:\s+[\w-]+){0,2}\s*[:,-]\s*)?(?:the\s+)?(?:bit|step|station|stage|point|part)\s+where\s+.+",
                                            context[0].strip())
           and not re.search(r"\b(?:step|operation|op)\s*\d", question)):
@@ -355,7 +357,7 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
 # "is about to put the wear strips on", "has just drilled the mounting holes", "the detent cap is on and tightened")
 _ACTS = (re.compile(r"\b(?:can'?t|cannot|can\s+not)\s+([a-z].{3,80}?)\s+yet$"),  # "i can't connect the hoses on hqc6 yet"
          re.compile(r"\b(?:wants?|wanted|want|is\s+about|are\s+about|'s\s+about|'m\s+about|am\s+about|is\s+going|are\s+going|'m\s+going|"
-                    r"needs?|has\s+to|have\s+to|is\s+ready|are\s+ready)\s+to\s+([a-z].{3,80})$"),
+                    r"needs?|has\s+to|have\s+to|is\s+ready|are\s+ready|'s\s+ready|'re\s+ready|'m\s+ready|am\s+ready)\s+to\s+([a-z].{3,80})$"),
          # "the diaphragm has just been laid on the seat": what was laid, and where
          re.compile(r"(?:^|[,:;-]\s*)((?:the|a|an)\s+[a-z][a-z0-9 -]{2,40}?\s+(?:has|have|is|are)\s+just\s+(?:been\s+)?(?:[a-z]+ed|put|set|fit|done|laid|placed|gone)\b.{0,60})$"),
          re.compile(r"\bjust\s+(?:been\s+)?((?:[a-z]+ed|put|set|fit|done|laid|placed|gone)\b.{3,80})$"),
@@ -368,7 +370,7 @@ _ACTS = (re.compile(r"\b(?:can'?t|cannot|can\s+not)\s+([a-z].{3,80}?)\s+yet$"), 
          # "working through a ctw3 wand: the ptfe liner has just gone in"
          re.compile(r"^(?:[^:]{2,50}:\s*)?((?:the|a|an)\s+[a-z][a-z -]{2,40}?\s+(?:has|have)\s+(?:just\s+)?(?:gone|been|come)\s+(?:in|on|into|onto|[a-z]+ed)\b.{0,60})$"))
 # What points back at that step in an order question: "before that step", "after that", "feed directly into that"
-_BACK = re.compile(r"\b(?:that|this)\s+(?:step|operation|op|job|one)\b|\bfrom\s+(?:here|now|this\s+point)\b|(?<=finished\s)first\b(?=\s*[?.!]*$)|(?<=\s)(?:that|this|it)(?=\s*(?:,|\?|\.|!|$|\s+(?:all|to\s+the\s+end|is\s+done|gets\s+done|can\s+(?:happen|start|go|begin))))")
+_BACK = re.compile(r"\b(?:that|this)\s+(?:step|operation|op|job|one)\b|\bfrom\s+(?:here|there|now|this\s+point|that\s+point)\b|(?<=finished\s)first\b(?=\s*[?.!]*$)|(?<=\s)(?:that|this|it)(?=\s*(?:,|\?|\.|!|$|\s+(?:all|to\s+the\s+end|is\s+done|gets\s+done|can\s+(?:happen|start|go|begin))))")
 
 
 def _action(sentence: str) -> Optional[str]:

@@ -698,7 +698,11 @@ def _kind_around(kind: str) -> tuple[str, str]:
     words = kind.split()
     if not words:
         return "product", ""
-    tails = "|".join(re.escape(t) for t in sorted({" ".join(words[i:]) for i in range(len(words))}, key=len, reverse=True))
+    # its last words, or any of its words before its head ("the HLD2 high-lift drum" of a high-lift cable drum)
+    from itertools import combinations
+
+    heads = {" ".join([*pick, words[-1]]) for n in range(len(words)) for pick in combinations(words[:-1][-3:], n)}
+    tails = "|".join(re.escape(t) for t in sorted(heads | {" ".join(words[i:]) for i in range(len(words))}, key=len, reverse=True))
     return tails, rf"(?:\s+(?:{tails})s?\b)?"
 
 

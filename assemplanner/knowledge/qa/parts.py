@@ -38,7 +38,7 @@ def parts(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     if _ASKS_NUMBER.search(parsed.text) and not any(u.number for st in found for u in st.usages):
         # "what's the part number of the sensor cable that gets routed": the document gives none
         raise Unanswerable(f"The document gives no part number for {join([step_head(st, product) for st in found])}.")
-    if ((m := _NUMBER_OF.search(parsed.text)) and (head := canon(m.group(1)).split()[-1:])
+    if ((m := _NUMBER_OF.search(parsed.text)) and (head := _thing_words(m.group(1))[-1:])
             and not any(u.number and any(word_match(head[0], w) for w in canon(u.name or "").split()) for st in found for u in st.usages)):
         # "what's the part number of the valve stem": no numbered part of the step is a stem (the step only mentions one)
         raise Unanswerable(f"The documents give no part number for a {m.group(1)} of {product.label}.")
@@ -68,11 +68,17 @@ _WHOLE = frozenset({"part", "parts", "component", "components", "item", "items",
                     "product", "assembly", "unit", "kit", "bom", "list", "build", "one"})
 
 
+def _thing_words(phrase: str) -> list[str]:
+    """A thing's words without a word that only says it is one ("the TPA piece": tpa)."""
+    words = canon(phrase).split()
+    return [w for w in words if w not in ("piece", "pieces", "bit", "bits", "thing", "things")] or words
+
+
 def _number_of_thing(text: str, product: ProductRef) -> Optional[list[str]]:
     """The words of the one thing whose part number a product-wide question asks ("the glue"), None when it asks
     for the product's parts ("the part numbers for cfk8", "of each part")."""
     m = _NUMBER_OF.search(text)
-    words = canon(m.group(1)).split() if m and re.search(r"\sof\s", m.group(0)) else []  # "part numbers for ...": the product's
+    words = _thing_words(m.group(1)) if m and re.search(r"\sof\s", m.group(0)) else []  # "part numbers for ...": the product's
     kind = set(canon(product.kind or "").split()) | {product.id.lower()}
     if not words or any(w in _WHOLE or w == product.id.lower() for w in words) or all(w in kind for w in words):
         return None
