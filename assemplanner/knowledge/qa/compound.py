@@ -69,6 +69,8 @@ def per_product(question: str, ids: list[str], kinds: dict[str, str]) -> list[st
         # "the two step hinges FSH62 (and SSH74) have in common": each one's own list ("which tools do FSH62 use")
         q = re.sub(rf"\b(?:the\s+)?(?:two|both)\s+(?:[a-z-]+\s+){{0,3}}(?={re.escape(pid)}\b)", "", q, flags=re.I)
         q = re.sub(r"\bhave\s+in\s+common\b|\b(?:share|shares)\b(?!\s+with)", "use", q, flags=re.I)
+        # "which tools are shared between PRM3 and RRC2", "the parts common to PCS4 and BFT7": each one's own list
+        q = re.sub(r"\b(?:are|is)\s+(?:shared|common)\s+(?:between|by|across|to)\b|\b(?:are|is)\s+common\s+to\b", "are used on", q, flags=re.I)
         # "what's the combined time" of one of them is its total
         asked.append(re.sub(r"\b(?:the\s+)?combined\s+(?:assembly\s+|build\s+|work\s+)?time\b", "the total time", q, flags=re.I))
     return asked

@@ -241,8 +241,14 @@ class QAEngine:
         about several products (compound.per_product) an answer for each."""
         if claim := claims.checked(question, message(question, self._catalog_for_parse()), self._embedded_one):
             return claim  # "does HJK4 consist of five steps", "is the total time of HJT9 570 seconds"
-        whole = self._embedded_one(question)
         ids = self._products_named(question)
+        if len(ids) < 2 and (by_id := self._kinds_as_ids(question)) and len(self._products_named(by_id)) > 1:
+            # "the opening operation for the bypass tray and for the paper cassette": two products named by kind
+            answer = self._embedded(by_id)
+            answer.question = question
+            answer.notes.insert(0, f"the products are read from their kinds: {by_id}")
+            return answer
+        whole = self._embedded_one(question)
         several = len(ids) > 1 and whole.intent not in _MANY_PRODUCTS and not compound.CONTRASTED.search(question)
         halves = compound.split(question, None)
         both = self._both_halves(question, whole, halves) if halves else None  # the question parsed again only then
@@ -278,6 +284,32 @@ class QAEngine:
                       entities={"questions": [one.entities, two.entities]}, queries=one.queries + two.queries,
                       evidence=one.evidence + two.evidence,
                       notes=[f"two questions in one, asked one by one: \"{halves[0]}\" and \"{halves[1]}\""] + one.notes + two.notes)
+
+    def _kinds_as_ids(self, question: str) -> Optional[str]:
+        """The question with each product it names by two or more words of its kind ("the paper cassette", "the
+        bypass tray" of a bypass feed tray) written as its ID, when those words name no other product; else None."""
+        from itertools import combinations
+
+        owners: dict[str, set[str]] = {}
+        for pid, ref in self.catalog().items():
+            words = canon(ref.kind or "").split()
+            if len(words) < 2:
+                continue
+            for n in range(2, len(words) + 1):  # the head and the words before it, in order
+                for pick in combinations(words[:-1], n - 1):
+                    owners.setdefault(" ".join([*pick, words[-1]]), set()).add(pid)
+        low, spans = question.lower(), []
+        for phrase in sorted(owners, key=len, reverse=True):
+            if len(owners[phrase]) != 1:
+                continue
+            for m in re.finditer(rf"(?<![\w-]){re.escape(phrase)}s?(?![\w-])", low):
+                if not any(a < m.end() and m.start() < b for a, b, _ in spans):
+                    spans.append((m.start(), m.end(), next(iter(owners[phrase]))))
+        if len({pid for _, _, pid in spans}) < 2:
+            return None
+        for a, b, pid in sorted(spans, reverse=True):
+            question = question[:a] + pid + question[b:]
+        return question
 
     def _products_named(self, question: str) -> list[str]:
         """The products the question names by ID, in the order it names them."""

@@ -717,7 +717,7 @@ def transitive(rel: Optional[str], low: str) -> Optional[str]:
     both = _BOTH_REACH.search(low)  # "directly or indirectly", "direct and indirect", "not just the direct ones"
     direct = grammar.has("slots", "direct", _BOTH_REACH.sub(" ", low))
     # "which steps come after step 2": plural steps with no "next"/"directly" ask for all of them
-    plural = re.search(r"\b(?:which|what|list|all|name)\s+(?:the\s+)?(?:steps|operations|ops|tasks|jobs)\s+(?:all\s+)?(?:come|are|happen|precede|must|have|can|get)\b", low) \
+    plural = re.search(r"\b(?:which|what|list|all|name)\s+(?:the\s+)?(?:steps|operations|ops|tasks|jobs)\s+(?:all\s+)?(?:come|are|happen|precede|must|have|can(?!\s+(?:start|begin|go|follow|be\s+started))|get)\b", low) \
         and not re.search(r"\b(?:next|previous|following|preceding|follow|follows|depend|depends|wait|waits|feed|feeds|straight|right)\b", low)
     if rel in ("next", "previous") and (both or plural or grammar.has("slots", "transitive", low)) and not direct:
         return "after_all" if rel == "next" else "before_all"
@@ -839,7 +839,8 @@ def _base_ref(text: str) -> Optional[_Base]:
         r"\b(after|before|following|preceding|prior\s+to|follows?|precedes?|succeeds?|downstream\s+(?:of|from)|upstream\s+(?:of|from)"
         r"|(?:depends?|depending|rel(?:y|ies|ying))\s+(?:(?:directly|immediately|right|straight)\s+)?(?:on|upon|for)|(?:waits?|waiting)\s+(?:(?:directly|immediately|right|straight)\s+)?(?:on|upon|for|until|till)"
         r"|held\s+up\s+(?:(?:directly|immediately|right|straight)\s+)?(?:until|till|by))\s+(?:the\s+|a\s+|an\s+)?(.+?)"
-        r"(?:\s+(?:step|operation|process))?(?:\s+(?:of|for|in|on)\s+.*)?$",
+        r"(?:\s+(?:step|operation|process))?(?:\s*,?\s*(?:(?:either\s+)?directly\s+or\s+(?:indirectly|all\s+the\s+way|not|further)|all\s+the\s+way|for\s+all\s+steps))?"
+        r"(?:\s+(?:of|for|in|on)\s+.*)?$",
         text,
     ) if not m.group(2).startswith("all the way")), None)
     d = re.search(r"^(?:(?:on|for|in)\s+[a-z]+-?\d+[a-z0-9-]*\s*,?\s+)?(?:what|which(?:\s+steps?|\s+operations?)?)\s+(?:does|do|did|will)\s+(?:the\s+)?(.+?)\s+(?:depend|rely|wait)\s+(?:on|upon|for)\b", text)
@@ -1005,7 +1006,7 @@ def _feature_after_verb(low: str, parsed: Parsed, catalog: Catalog) -> Optional[
     m = re.search(rf"\b(?:products?|ones?)\s+(?:is|are|was|were|do|does|will)\s+(.+?)\s+{_VERBS}(?:\s+(?:for|on|in|with|by|at|during|to))?\s*$", text)
     if m:
         return _clean_feature(m.group(1))
-    for m in re.finditer(rf"\b{_VERBS}\b\s+", text):
+    for m in re.finditer(rf"(?<![\w-]){_VERBS}\b\s+", text):  # not the "fit" of "the snap-fit press"
         rest = text[m.end():]
         if re.match(rf"{_VERBS}\b", rest):
             continue  # "what gets assembled with the pin press": the feature follows the last verb
