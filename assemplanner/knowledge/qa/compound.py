@@ -46,7 +46,8 @@ def split(question: str, product_id: Optional[str]) -> Optional[tuple[str, str]]
     if step and not re.search(r"\b(?:steps?|ops?|operations?)\b", two, re.I):
         two = f"{two.rstrip(' ?.!')} in {step.group(0)}"  # "step 3 of prv1 - how many seconds, and with what tool"
     if product_id and product_id.lower() not in two.lower():
-        two = _PRONOUN.sub(product_id, two, count=1) if _PRONOUN.search(two) else f"{two.rstrip(' ?.!')} of {product_id}"
+        link = "on" if re.match(r"how\s+many\b", two, re.I) else "of"  # "how many springs on LHJ5", not "springs of LHJ5"
+        two = _PRONOUN.sub(product_id, two, count=1) if _PRONOUN.search(two) else f"{two.rstrip(' ?.!')} {link} {product_id}"
     return one, two
 
 

@@ -279,6 +279,17 @@ class QAEngine:
                 whole.answerable, whole.intent = False, "ambiguous"
                 whole.text = (f"The question asks two things (\"{halves[0]}\" and \"{halves[1]}\"); the embedded engine "
                               "can answer only one of them: ask each on its own.")
+            read = one if one.answerable else two
+            if (whole.answerable and read.intent != whole.intent and read.text != whole.text
+                    and read.intent in ("tools", "parts", "duration", "quantity")):
+                # "LHJ5 hooking the springs into the plate - which tool and how many springs": the whole read as the
+                # half the engine could not read alone, the other half by itself
+                first, second = (read, whole) if one.answerable else (whole, read)
+                return Answer(question=question, text=f"{first.text} {second.text}", answerable=True, intent="two_questions",
+                              entities={"questions": [first.entities, second.entities]}, queries=first.queries + second.queries,
+                              evidence=first.evidence + second.evidence,
+                              notes=[f"two questions in one: \"{halves[0]}\" and \"{halves[1]}\", one read with the whole"]
+                              + first.notes + second.notes)
             return None  # a half the engine cannot read alone: the question as a whole, as read before
         return Answer(question=question, text=f"{one.text} {two.text}", answerable=True, intent="two_questions",
                       entities={"questions": [one.entities, two.entities]}, queries=one.queries + two.queries,

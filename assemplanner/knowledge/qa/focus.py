@@ -385,7 +385,7 @@ def _product_last(topic: str) -> str:
     """"pfh3: the lid seal", "on mpi4, the magnet ring bonding": the topic, on its product ("the lid seal on pfh3")."""
     # "the lip seal fitting on hpr4 keeps running over": the trouble is context, the step is the topic
     topic = re.sub(r"\s+(?:keeps?|is|are)\s+(?:running\s+over|running\s+late|taking\s+too\s+long|too\s+slow|slow|late|behind)\b.*$", "", topic)
-    if lead := re.match(r"(?:(?:on|for|in)\s+(?:the\s+)?)?([a-z]+-?\d+[a-z0-9-]*)\s*(?:[:,]|\s-+)\s*(.+)$", topic):
+    if lead := re.match(r"(?:(?:on|for|in)\s+(?:the\s+)?)?([a-z]+-?\d+[a-z0-9-]*)\s*(?:[:,]|\s-+|(?=\s+the\s+(?:step|bit|part|stage|point|operation|op)\s+where\b))\s*(.+)$", topic):
         return f"{lead.group(2)} on {lead.group(1)}"
     return topic
 

@@ -719,6 +719,7 @@ def transitive(rel: Optional[str], low: str) -> Optional[str]:
     # "which steps come after step 2": plural steps with no "next"/"directly" ask for all of them
     plural = re.search(r"\b(?:which|what|list|all|name)\s+(?:the\s+)?(?:steps|operations|ops|tasks|jobs)\s+(?:all\s+)?(?:come|are|happen|precede|must|have|can(?!\s+(?:start|begin|go|follow|be\s+started))|get)\b", low) \
         and not re.search(r"\b(?:next|previous|following|preceding|follow|follows|depend|depends|wait|waits|feed|feeds|straight|right)\b", low)
+    plural = plural or re.search(r"\b(?:which|what)\s+(?:steps|operations|ops|tasks|jobs)\s+all\b", low)  # "which steps all depend on X"
     if rel in ("next", "previous") and (both or plural or grammar.has("slots", "transitive", low)) and not direct:
         return "after_all" if rel == "next" else "before_all"
     return rel
@@ -903,10 +904,16 @@ def _slot_word(pattern: "re.Pattern[str]", text: str) -> Optional["re.Match[str]
     what do i do first": a verb with its object is no order word."""
     return next((m for m in pattern.finditer(text) if not _GERUND_OBJECT.match(m.group(0).strip() + text[m.end():])
                  # "which steps feed into X and have to be finished first": beforehand, not the first step
-                 and not (m.group(0).strip() == "first" and re.search(r"\bbe\s+(?:finished|done|completed|ready|complete)\s+$", text[:m.start()]))), None)
+                 and not (m.group(0).strip() == "first" and re.search(r"\bbe\s+(?:finished|done|completed|ready|complete)\s+$", text[:m.start()]))
+                 # "which tool closes the rivets": what a tool does, not the last step
+                 and not re.search(r"\b(?:which|what)\s+tools?\s+$", text[:m.start()])
+                 # "the step where the bolts are just started a couple of turns": a thing started, not the first step
+                 and not (re.match(r"(?:started|begun)\b", m.group(0).strip())
+                          and re.search(r"\b(?:is|are|was|were|gets?|got)\s+(?:just\s+|only\s+|first\s+)?$", text[:m.start()]))), None)
 
 
-_GERUND_OBJECT = re.compile(r"(?:closing|opening|ending|finishing|starting)\s+(?:the|a|an|its|their|this|that)\s+(?!(?:step|operation|op|task|job|stage|one)\b)[a-z]")
+_GERUND_OBJECT = re.compile(r"(?:closing|opening|ending|finishing|starting)(?:\s+(?:up|off|out|down))?\s+(?:the|a|an|its|their|this|that)\s+"
+                            r"(?!(?:step|operation|op|task|job|stage|one|build|assembly|process|routing|sequence)\b)[a-z]")  # "closing up the end cap"
 # "Where is part p617 used in hc2?", "Where does the packing tool go?"
 _WHERE = grammar.cue("where")
 _YESNO = grammar.cue("yes_no")
