@@ -33,7 +33,7 @@ _HOW = {  # how the figure compares with the claimed one, by the words before it
 _HOW_WORDS = "|".join(sorted((re.escape(k).replace(r"\ ", r"\s+") for k in _HOW), key=len, reverse=True))
 _CLAIM = re.compile(
     rf"(?:\b(?:a|an|the)\s+(?:duration|time|cycle\s+time|total|length)\s+of\s+|\b(?:exactly|only|just|precisely)\s+|\b(?P<how>{_HOW_WORDS})\s+)?"
-    rf"(?<!step\s)(?<!op\s)(?<!operation\s)\b{_NUMBER}(?:-step\b(?P<steps>)|\s*(?:(?P<unit>{'|'.join(sorted(_TIME_UNITS, key=len, reverse=True))})\b|(?P<counted>{_COUNTED})\b"
+    rf"(?<!step\s)(?<!op\s)(?<!operation\s)\b(?!as\b){_NUMBER}(?:-step\b(?P<steps>)|\s*(?:(?P<unit>{'|'.join(sorted(_TIME_UNITS, key=len, reverse=True))})\b|(?P<counted>{_COUNTED})\b"
     rf"|(?<=\d|[a-z])\s+(?P<thing>(?!(?:of|for|in|on|to|at|and|or|the|a|an)\b)(?:[a-z][a-z0-9.-]*\s+){{0,2}}"
     rf"(?!(?:takes|needs|uses|has|does|is|goes|gets|was|lasts)\b)[a-z][a-z-]*s)\b))")
 _VAGUE = re.compile(r"\b(?:about|around|roughly|approximately|approx|nearly|almost|some|or\s+so)\s+(?:\d|[a-z]+\s+(?:s|sec|seconds|min|minutes|steps|tools|parts)\b)")
@@ -66,6 +66,7 @@ def checked(question: str, low: str, ask: Callable[[str], Answer]) -> Optional[A
     rest = re.sub(r"\b(?:is\s+it|am\s+i)\s+(?:true|correct|right)\s+(?:that|in\s+saying\s+that)\s+", "", rest)
     # "someone wrote 85 s for tightening the lock nut": what was written down is the claim
     rest = re.sub(r"\b(?:someone|somebody|they|he|she|the\s+[a-z]+)\s+(?:wrote|writes|says|said|put|noted|has|had|entered)\s+(?:down\s+)?(?:for\s+)?", "", rest)
+    rest = re.sub(r"\s+(?:given|listed|stated|shown|specified|put\s+down|written|set|entered)\s+as\s*$", "", rest)  # "is step 2 given as 75 seconds"
     if m.group("steps") is not None:  # "is cn16 an 8-step process"
         rest = re.sub(r"\b(?:an?|the)\s+(process|routing|build|assembly|job|sequence)\b", r"\1", rest)
         claimed, inner = _value(m.group("n")), f"how many steps {rest}?"

@@ -30,7 +30,7 @@ _ASKS = re.compile(
     r"|\b(?:i'd\s+like\s+to\s+know|i\s+would\s+like\s+to\s+know|tell\s+me|which|what|whether|how\s+(?:many|long|much))\b"
 )
 # A context clause before the question: "I'm setting up a bench for X, so which tools ...", "... - which products ...".
-_CLAUSE = re.compile(r"(?:,\s*(?:so|but|and\s+so|then)\s+|,\s+(?=(?:could|can|would)\s+you\b)|\s+-+\s+|\s*;\s+|:\s+(?=(?:what|which|where|when|how|is|are|does|do|could|can)\b))")
+_CLAUSE = re.compile(r"(?:,\s*(?:so|but|and\s+so|then)\s+|,\s+(?=(?:could|can|would)\s+you\b)|,\s+(?=(?:list|give|tell|show|name)\s+(?:me\s+)?(?:all|every|the)\b)|\s+-+\s+|\s*;\s+|:\s+(?=(?:what|which|where|when|how|is|are|does|do|could|can)\b))")
 _QUESTION_START = re.compile(r"^(?:(?:so|but|then|and)\s+)?(?:what|which|where|when|how|is|are|does|do|did|can|could|would|will|list|give|tell|show|"
                              r"name|i'd\s+like|i\s+would\s+like|any)\b")
 # A topic, then the question about it: "arbor press, what products is it used on".
@@ -357,14 +357,16 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
 # "is about to put the wear strips on", "has just drilled the mounting holes", "the detent cap is on and tightened")
 _ACTS = (re.compile(r"\b(?:can'?t|cannot|can\s+not)\s+([a-z].{3,80}?)\s+yet$"),  # "i can't connect the hoses on hqc6 yet"
          re.compile(r"\b(?:wants?|wanted|want|is\s+about|are\s+about|'s\s+about|'m\s+about|am\s+about|is\s+going|are\s+going|'m\s+going|"
-                    r"needs?|has\s+to|have\s+to|is\s+ready|are\s+ready|'s\s+ready|'re\s+ready|'m\s+ready|am\s+ready)\s+to\s+([a-z].{3,80})$"),
+                    r"needs?|has\s+to|have\s+to|is\s+ready|are\s+ready|'s\s+ready|'re\s+ready|'m\s+ready|am\s+ready|"
+                    r"'m\s+waiting|am\s+waiting|is\s+waiting|are\s+waiting|'re\s+waiting)\s+to\s+([a-z].{3,80})$"),
          # "the diaphragm has just been laid on the seat": what was laid, and where
          re.compile(r"(?:^|[,:;-]\s*)((?:the|a|an)\s+[a-z][a-z0-9 -]{2,40}?\s+(?:has|have|is|are)\s+just\s+(?:been\s+)?(?:[a-z]+ed|put|set|fit|done|laid|placed|gone)\b.{0,60})$"),
          re.compile(r"\bjust\s+(?:been\s+)?((?:[a-z]+ed|put|set|fit|done|laid|placed|gone)\b.{3,80})$"),
          re.compile(r"\b(?:finished|completed|done\s+with)\s+([a-z]+ing\b.{3,80})$"),
          re.compile(r"^(?:(?:on|for|at)\s+(?:the\s+|a\s+|an\s+)?(?:[a-z0-9-]+\s+){0,4}[a-z0-9-]+\s*,\s*|(?:on|for|at)\s+(?:the\s+|a\s+|an\s+)?[a-z0-9-]+\s+|"
                     r"[a-z]+-?\d+[a-z0-9-]*(?:\s+again|(?:\s+[a-z-]+){1,4})?\s*[:,-]\s*)?"
-                    r"((?:the|a|an)\s+[a-z][a-z0-9 -]{2,40}?\s+(?:is|are|gets?)\s+(?:now\s+)?(?:on|in|done|tight|in\s+place|(?:sitting|resting|lying)\s+(?:in|on)|[a-z]+ed)\b.{0,60})$"),
+                    r"((?:the|a|an)\s+[a-z][a-z0-9 -]{2,40}?\s+(?:is|are|gets?)\s+(?:now\s+)?(?:on|in|done|tight|in\s+place|(?:sitting|resting|lying)\s+(?:in|on)|[a-z]+ed|"
+                    r"hung|set|put|laid|fit|stuck|shut|wound|bent|cut)\b.{0,60})$"),
          # "hpr4 lip seals are on"
          re.compile(r"^[a-z]+-?\d+[a-z0-9-]*\s+((?!(?:is|are|has|have)\b)[a-z][a-z -]{2,40}?\s+(?:is|are)\s+(?:now\s+)?(?:on|in|done|tight|in\s+place|[a-z]+ed)\b.{0,60})$"),
          # "working through a ctw3 wand: the ptfe liner has just gone in"

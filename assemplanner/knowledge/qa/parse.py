@@ -645,8 +645,8 @@ def _find_product(low: str, catalog: Catalog, parsed: Parsed) -> None:
     kinds = longest_first(catalog.kinds - _GENERIC_KINDS)
     # "the rotor hub" for the centrifuge rotor hub, "the window frame" for the display window frame: a run of two
     # or more of the kind's words, before its single words (whose neighbour may make them a part's name)
-    runs = longest_first({" ".join(k.split()[i:j]) for k in kinds for i in range(len(k.split()))
-                          for j in range(i + 2, len(k.split()) + 1)} - set(kinds))
+    # (and the head with words before it: "the hem foot" for the rolled hem presser foot)
+    runs = longest_first({r for k in kinds for r in _kind_runs(k)} - set(kinds))
     families = longest_first({w for k in kinds for w in k.split() if len(w) >= 4} - _GENERIC_KINDS - set(kinds))
     for kind, whole in [(k, True) for k in kinds] + [(r, False) for r in runs] + [(f, False) for f in families]:
         if re.search(rf"\b(?:which|what)\s+{re.escape(kind)}\s+(?:steps?|ops?|operations?|tasks?|stages?|tools?|parts?|components?)\b", low):
@@ -655,7 +655,9 @@ def _find_product(low: str, catalog: Catalog, parsed: Parsed) -> None:
                 parsed.product, parsed.product_words = owners[0], kind
                 parsed.notes.append(f"the product is read from its kind (\"{kind}\": only {owners[0]} is one)")
                 return
-        mentions = re.finditer(rf"(?<![\w-])(?<!\bwhich )(?<!\bwhat )(?<!\bany )(?<!\bevery )(?<!\beach )(?<!\ball )(?<!\bno ){re.escape(kind)}(?![\w-])", low)
+        # ("dual shaft hinge" names the dual-shaft hinge)
+        mentions = re.finditer(rf"(?<![\w-])(?<!\bwhich )(?<!\bwhat )(?<!\bany )(?<!\bevery )(?<!\beach )(?<!\ball )(?<!\bno )"
+                               rf"{re.escape(kind).replace(chr(92) + '-', '[- ]')}(?![\w-])", low)
         if any(not catalog.names_part(kind, low[m.end():]) and not catalog.names_part_before(kind, low[:m.start()]) for m in mentions):
             owners = _kind_owners(catalog, kind, whole)
             if len(owners) == 1:
@@ -665,10 +667,22 @@ def _find_product(low: str, catalog: Catalog, parsed: Parsed) -> None:
             return
 
 
+def _kind_runs(kind: str) -> set[str]:
+    """The phrases of two or more of a kind's words that name it: a run of its words ("rotor hub" of a centrifuge
+    rotor hub), or its head with words before it ("hem foot" of a rolled hem presser foot)."""
+    from itertools import combinations
+
+    words = kind.split()
+    runs = {" ".join(words[i:j]) for i in range(len(words)) for j in range(i + 2, len(words) + 1)}
+    return runs | {" ".join([*pick, words[-1]]) for n in (1, 2) for pick in combinations(words[:-1], n)}
+
+
 def _kind_owners(catalog: Catalog, words: str, whole: bool) -> list[str]:
-    """The products whose kind is these words (whole) or holds them as a run of its words."""
+    """The products whose kind is these words (whole) or holds them as a run of its words (or its head with words
+    before it)."""
     return [pid for pid, k in catalog.products.items()
-            if k and (k.lower() == words if whole else f" {words} " in f" {k.lower()} ")]
+            if k and (k.lower() == words if whole else f" {words} " in f" {k.lower()} "
+                      or (len(words.split()) > 1 and words in _kind_runs(k.lower())))]
 
 
 _GENERIC_KINDS = {"product", "assembly", "unit", "part", "module", "system", "item", "component"}

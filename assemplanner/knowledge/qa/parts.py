@@ -146,6 +146,8 @@ def product_parts(eng: "QAEngine", product: ProductRef, answer: Answer, without_
     ]
     answer.text = f"{cap(product.label)} uses {len(numbers)} numbered parts: {join(listed)}."
     answer.entities["parts"] = {pn: names.get(pn, "") for pn in sorted(numbers, key=natural)}
+    if with_quantities and numbers and all(counts.get(pn) is not None for pn in numbers):
+        answer.text += f" {num(sum(counts[pn] for pn in numbers))} pieces in all."  # "how many individual pieces, counting quantities"
     if left_out:
         answer.text += f" Left out as tooling: {len(left_out)} part number{'s' if len(left_out) != 1 else ''}."
     if skip_steps:
