@@ -100,7 +100,7 @@ _FORMAT = re.compile(r"(?:just|only)\s+(?:the\s+|a\s+)?(?:step\s+|op(?:eration)?
                      r"seconds|minutes|list|yes\s+or\s+no)\b")
 # "the last thing done before it leaves the station": the end of the process, not a step "it"
 _LEAVES = re.compile(r"\s+before\s+(?:it|the\s+(?:unit|product|assembly|part|job|piece))\s+(?:leaves|ships|goes\s+out|is\s+(?:shipped|packed|boxed|sent|released)|gets\s+(?:packed|boxed|shipped))\b"
-                     r"|\s+before\s+(?:it|the\s+[a-z0-9-]+|an?\s+[a-z0-9-]+)\s+goes\s+(?:in|into|on|onto|to|off\s+to)\s+(?:the\s+|a\s+)?"
+                     r"|\s+before\s+(?:it|(?:the|an?)\s+(?:[a-z0-9-]+\s+){0,2}[a-z0-9-]+)\s+goes\s+(?:in|into|on|onto|to|off\s+to)\s+(?:the\s+|a\s+)?"
                      r"(?:bin|box|rack|shelf|pallet|crate|stores?|warehouse|stock|dispatch|packing|tote|carton|bag|customer)\b"
                      r"(?:\s+(?:the\s+)?(?:station|line|cell|bench|plant|factory|building))?"
                      r"|\s+before\s+(?:it|the|an?)\b[^,?]{0,40}?\s+(?:is|gets)\s+(?:signed\s+off|released|approved|handed\s+over)\b"
@@ -368,7 +368,7 @@ _ACTS = (re.compile(r"\b(?:can'?t|cannot|can\s+not)\s+([a-z].{3,80}?)\s+yet$"), 
                     r"((?:the|a|an)\s+[a-z][a-z0-9 -]{2,40}?\s+(?:is|are|gets?)\s+(?:now\s+)?(?:on|in|done|tight|in\s+place|(?:sitting|resting|lying)\s+(?:in|on)|[a-z]+ed|"
                     r"hung|set|put|laid|fit|stuck|shut|wound|bent|cut)\b.{0,60})$"),
          # "hpr4 lip seals are on"
-         re.compile(r"^[a-z]+-?\d+[a-z0-9-]*\s+((?!(?:is|are|has|have)\b)[a-z][a-z -]{2,40}?\s+(?:is|are)\s+(?:now\s+)?(?:on|in|done|tight|in\s+place|[a-z]+ed)\b.{0,60})$"),
+         re.compile(r"^[a-z]+-?\d+[a-z0-9-]*\s*[:,-]?\s+((?!(?:is|are|has|have)\b)[a-z][a-z -]{2,40}?\s+(?:is|are)\s+(?:now\s+)?(?:on|in|done|tight|in\s+place|[a-z]+ed)\b.{0,60})$"),
          # "working through a ctw3 wand: the ptfe liner has just gone in"
          re.compile(r"^(?:[^:]{2,50}:\s*)?((?:the|a|an)\s+[a-z][a-z -]{2,40}?\s+(?:has|have)\s+(?:just\s+)?(?:gone|been|come)\s+(?:in|on|into|onto|[a-z]+ed)\b.{0,60})$"))
 # What points back at that step in an order question: "before that step", "after that", "feed directly into that"

@@ -109,8 +109,8 @@ def unsupported(low: str) -> Optional[str]:
             return w.group(0)
     # a bare noun phrase asked ("brake block material for tbu3?"): its head noun, before "for/of/on"
     # ("material spec of the hinge bolt on lhj5": the noun before the word that only says it is a value)
-    m = re.match(r"^(?:the\s+)?((?:[\w-]+\s+){0,3}?[\w-]+?)(?:\s+(?:spec|specs|specification|grade|rating|requirement))?"
-                 r"\s+(?:for|of|on|in)\s+(?:the\s+)?[\w-]+(?:\s+[\w-]+){0,3}?\s*$", low)
+    m = re.match(r"^(?:[a-z]+-?\d+[a-z0-9-]*\s*[:,-]?\s+)?(?:the\s+)?((?:[\w-]+\s+){0,3}?[\w-]+?)(?:\s+(?:spec|specs|specification|grade|rating|requirement))?"
+                 r"(?:\s+(?:for|of|on|in)\s+(?:the\s+)?[\w-]+(?:\s+[\w-]+){0,3}?)?\s*$", low)  # "scm6 target cycle time"
     if m and not re.match(r"(?:what|which|how|who|where|when|why|is|are|does|do|can|list|give|show|name|tell)\b", m.group(1)):
         w = next((w for w in words_re.finditer(m.group(1)) if w.end() == len(m.group(1))), None)
         if w:
