@@ -402,7 +402,7 @@ class QAEngine:
             self._whole_product(parsed, answer)
             self._timed_step(parsed, answer)
             self._named_step(parsed, answer)
-            if parsed.product and parts.SEVERAL_STEPS.search(parsed.message):
+            if parsed.product and (parts.SEVERAL_STEPS.search(parsed.message) or parts.PARTS_IN_SEVERAL.search(parsed.message)):
                 parsed.intent = "tools_in_several"
             if parsed.intent in ("tools", "parts", "several_steps", "unknown", "step", "ambiguous", "process") and (wanted := parts.step_set(self, parsed, answer)):
                 answer.intent = "step_set"  # "which tools are needed across ops 80 to 110", "just ops 10, 20 and 30"

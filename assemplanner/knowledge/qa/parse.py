@@ -966,7 +966,8 @@ def _kind_list(low: str, catalog: Catalog, parsed: Parsed) -> bool:
     for kind in longest_first(families):
         plural = kind + ("es" if kind.endswith(("s", "x", "ch", "sh")) else "s")
         if re.search(rf"\b(?:which|what|list|name|all|any)\s+(?:the\s+|of\s+the\s+)?{re.escape(plural)}\b", low) and re.search(rf"\b(?:{_VERBS}|are|get|is)\b", low):
-            parsed.kind_filter = kind
+            # "which valves or switches have X": either family, so no one filter
+            parsed.kind_filter = None if re.search(rf"\b{re.escape(plural)}\s+(?:or|and|&)\s+[a-z]+s\b", low) else kind
             return True
         if not parsed.product and re.search(rf"^(?:which|what)\s+{re.escape(kind)}\s+(?:{_VERBS}|is|gets)\b", low):
             parsed.kind_filter = kind  # "which actuator uses a torque wrench"

@@ -182,20 +182,36 @@ SEVERAL_STEPS = re.compile(r"\btools?\b.*\b(?:in|on|at|for|by)\s+(?:more\s+than\
                            r"|\btools?\b.*\bused\s+twice\b")
 
 
+# "which part numbers on prv1 are used in more than one operation"
+PARTS_IN_SEVERAL = re.compile(r"\bpart(?:s|\s+numbers?)?\b.*\b(?:in|on|at|for|by)\s+(?:more\s+than\s+one|several|multiple|two\s+or\s+more)\s+(?:steps?|operations?|ops?|stations?)\b")
+
+
 def tools_in_several(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
-    """The tools of a product that more than one of its steps use."""
+    """The tools (or, asked so, the part numbers) of a product that more than one of its steps use."""
     product = eng.product(parsed, answer)
-    tools, _ = tools_of(eng, product, answer)
-    if not tools:
-        raise Unanswerable(f"The document of {product.label} names no tools.")
-    several = {t: idx for t, idx in tools.items() if len(idx) > 1}
-    answer.entities["tools"] = list(several)
+    if PARTS_IN_SEVERAL.search(parsed.message or parsed.text) and not SEVERAL_STEPS.search(parsed.message or parsed.text):
+        noun = "numbered part"
+        used: dict[str, list[int]] = {}
+        names: dict[str, str] = {}
+        for st in eng.step_profiles(product, answer):
+            for u in st.usages:
+                if u.number and not u.previous and st.index not in used.get(u.number, []):
+                    used.setdefault(u.number, []).append(st.index)
+                    names.setdefault(u.number, f"{u.number} {u.name}" if u.name and u.name.lower() != u.number.lower() else u.number)
+        items = {names[pn]: idx for pn, idx in sorted(used.items(), key=lambda kv: natural(kv[0]))}
+    else:
+        noun = "tool"
+        items, _ = tools_of(eng, product, answer)
+    if not items:
+        raise Unanswerable(f"The document of {product.label} names no {noun}s.")
+    several = {t: idx for t, idx in items.items() if len(idx) > 1}
+    answer.entities["tools" if noun == "tool" else "parts"] = list(several)
     from assemplanner.knowledge.qa.features import asks_yes_no
 
     yes_no = asks_yes_no(parsed)  # "is any tool used on more than one step?"
-    said = (f"{len(several)} tool{'s' if len(several) != 1 else ''} of {product.label} {'are' if len(several) != 1 else 'is'} "
+    said = (f"{len(several)} {noun}{'s' if len(several) != 1 else ''} of {product.label} {'are' if len(several) != 1 else 'is'} "
             "used in more than one step: " + join([f"{t} ({_steps_note(idx)})" for t, idx in several.items()]) + "."
-            if several else f"no tool of {product.label} is used in more than one step.")
+            if several else f"no {noun} of {product.label} is used in more than one step.")
     answer.text = (("Yes: " if several else "No: ") + said) if yes_no else cap(said)
     answer.answerable = True
 
@@ -268,7 +284,9 @@ def role(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     role = parsed.role or "base"
     answer.entities["role"] = role
     if parsed.step is None and role == "base":
-        _product_role(eng, product, role, answer)  # "which part is the base part of FFL6"
+        # "which part is the base part of FFL6"; "which parts only ever serve as the base and are never assembled"
+        only = bool(re.search(r"\bonly\b|\bnever\b.*\bassembl|\bexclusively\b", parsed.message or parsed.text))
+        _product_role(eng, product, role, answer, only=only)
         asked = {n.lower() for n in PART_NUMBER.findall(parsed.text)}
         if len(asked) == 1 and (re.match(r"(?:is|are|was)\b", parsed.text) or re.search(r"\bconfirm\b", parsed.message or "")):
             # "can you confirm p6531 is the base part of CRB8": yes or no first
@@ -325,20 +343,29 @@ def role(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         answer.text = ("Yes. " if asked <= holding else "No. ") + answer.text
 
 
-def _product_role(eng: "QAEngine", product: ProductRef, role: str, answer: Answer) -> None:
-    """"Which part is the base part of FFL6": the numbered parts any of its steps gives that role, with the steps."""
+def _product_role(eng: "QAEngine", product: ProductRef, role: str, answer: Answer, only: bool = False) -> None:
+    """"Which part is the base part of FFL6": the numbered parts any of its steps gives that role, with the steps;
+    with `only`, those no step gives another role ("only ever the base, never the part being assembled")."""
     holders: dict[str, list[int]] = {}
     labels: dict[str, str] = {}
+    other: set[str] = set()
     for st in eng.step_profiles(product, answer):
         for u in st.usages:
             if u.role == role and u.number:
                 holders.setdefault(u.number, []).append(st.index)
                 labels.setdefault(u.number, u.label())
+            elif u.role and u.number:
+                other.add(u.number)
+    if only:
+        holders = {pn: idx for pn, idx in holders.items() if pn not in other}
     if not holders:
         raise Unanswerable(f"The document of {product.label} gives no numbered part the role of {ROLE_NAMES[role]}.")
     listed = [f"the {labels[pn]} ({_steps_note(idx)})" for pn, idx in sorted(holders.items(), key=lambda kv: natural(kv[0]))]
     name = ROLE_NAMES[role] + ("s" if len(listed) > 1 and ROLE_NAMES[role].endswith("part") else "")
     answer.text = f"The {name} of {product.label} {'are' if len(listed) > 1 else 'is'} {join(listed)}."
+    if only:
+        answer.text = (f"The parts of {product.label} that are only ever {ROLE_NAMES[role]}s (no step gives them another role): "
+                       f"{join(listed)}.")
     answer.answerable = True
 
 

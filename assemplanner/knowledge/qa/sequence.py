@@ -159,7 +159,8 @@ def _check(graph: tuple[dict[str, set[str]], dict[str, set[str]]], product: Prod
         raise Unanswerable(f"Both sides of the question name step {a.index} ({a.operation}) of {product.label}.")
     direct, closure = graph
     name = {s.iri: f'step {s.index} ("{s.operation}")' for s in (a, b)}
-    is_direct = bool(t["direct"].search(re.sub(r"\bdirect(?:ly)?\s+or\s+indirect(?:ly)?\b", " ", low)))
+    # "directly or indirectly", "directly or through other steps", "direct or via others": either reach
+    is_direct = bool(t["direct"].search(re.sub(r"\bdirect(?:ly)?\s*,?\s+or\s+(?:indirect(?:ly)?|through|via|by\s+way\s+of|further|not)\b", " ", low)))
     preds = direct if is_direct else closure
     for s in (a, b):
         answer.evidence.append(Evidence(s.iri, "ap:operationName", s.operation, None, s.line))

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from typing import TYPE_CHECKING, Any
 
 from assemplanner.knowledge import vocab as v
@@ -10,7 +11,7 @@ from assemplanner.knowledge.qa.facts import Unanswerable
 from assemplanner.knowledge.qa.parse import Parsed
 from assemplanner.knowledge.qa.queries import END_STEPS_QUERY, node, PROCESS_QUERY, START_STEPS_QUERY
 from assemplanner.knowledge.qa.render import describe
-from assemplanner.knowledge.qa.text import cap, join
+from assemplanner.knowledge.qa.text import canon, cap, join
 
 if TYPE_CHECKING:
     from assemplanner.knowledge.qa.engine import QAEngine
@@ -101,7 +102,30 @@ def boundary_steps(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         answer.text = f"{n} step{'s' if n != 1 else ''} of {product.label} {'have' if n != 1 else 'has'} no step waiting for {'them' if n != 1 else 'it'}: {listed}."
     for r in rows:
         answer.evidence.append(Evidence(r["s"].value, "ap:operationName", r["op"].value, v.document_name_from_graph(product.graph)))
+    if (asked := _one_step_asked(eng, parsed, product, answer)) is not None:
+        # "can Install spring seat be one of the starting operations", "is op 120 a final operation nothing depends on"
+        holds = any(r["s"].value == asked.iri for r in rows)
+        answer.text = f"{'Yes' if holds else 'No'}: {answer.text}"
+        answer.entities["holds"] = holds
     answer.answerable = True
+
+
+_YES_NO = re.compile(r"^(?:(?:on|for|in)\s+\S+\s*,\s*)?(?:audit\s+check\s*:\s*)?(?:can|could|does|do|is|are|must|may|has|have)\b")
+
+
+def _one_step_asked(eng: "QAEngine", parsed: Parsed, product: Any, answer: Answer) -> Any:
+    """The one step a yes/no question about the start or end steps names, by its operation's whole name or its op
+    code, or None."""
+    if not _YES_NO.match(parsed.text):
+        return None
+    said = f" {canon(parsed.text)} "
+    outline = eng.outline(product, answer)
+    named = [st for st in outline if canon(st.operation) and f" {canon(st.operation)} " in said]
+    longest = max((len(canon(st.operation)) for st in named), default=0)
+    named = [st for st in named if len(canon(st.operation)) == longest]
+    coded = [st for st in outline if st.code and re.search(rf"\b{re.escape(st.code.lower())}\b", parsed.text)]
+    found = {st.iri: st for st in named + coded}
+    return next(iter(found.values())) if len(found) == 1 else None
 
 
 HANDLERS = {"step": step, "process": process, "start_steps": boundary_steps, "end_steps": boundary_steps}
