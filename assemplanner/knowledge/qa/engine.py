@@ -316,8 +316,8 @@ class QAEngine:
             for m in re.finditer(rf"(?<![\w-]){re.escape(phrase)}s?(?![\w-])", low):
                 if not any(a < m.end() and m.start() < b for a, b, _ in spans):
                     spans.append((m.start(), m.end(), next(iter(owners[phrase]))))
-        if len({pid for _, _, pid in spans}) < 2:
-            return None
+        if not spans or len({pid for _, _, pid in spans} | set(self._products_named(question))) < 2:
+            return None  # (one named by kind, another by ID: "the folding crank handle, and what on CRH8")
         for a, b, pid in sorted(spans, reverse=True):
             question = question[:a] + pid + question[b:]
         return question

@@ -71,6 +71,7 @@ HEAD_BONUS = 0.5  # the operation's last word is what it works on
 VERB_MISMATCH = 2.0  # a joining verb said of a step whose operation is another kind of work
 _FINAL = re.compile(r"\b(?:final|finally|full|fully|last)\b")
 PLACED_HEAD = 2.0  # what the operation works on is where the question puts something
+_PLACE_IN_NAME = re.compile(r"\s(?:in|into|on|onto|to|through|over|under|inside|between)\s+\S+$")  # "Mount wheel in fork"
 RELAXED_TOTAL = 5.0  # a step named this strongly (an operation word and a part word) may leave one word unaccounted
 RELAXED_MARGIN = 2.0  # ... when it is this far ahead of every other step
 # Words that ask something of the step rather than describe it ("is followed by", "already done by the time",
@@ -154,8 +155,11 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str,
         return None  # "the final tightening of the bonnet" is not "Pre-tighten bonnet"
     if other_verb(st.operation, st.op_type, text):
         total -= VERB_MISMATCH
-    if len(op_words) > 1 and op_head and any(word_match(p, op_head[0]) for p in placed_words(text)):
-        total -= PLACED_HEAD  # "the stem is slid up through the bearings": not "Press stem bearings"
+    if (len(op_words) > 1 and op_head and any(word_match(p, op_head[0]) for p in placed_words(text))
+            and not _PLACE_IN_NAME.search(canon(st.operation))):
+        # "the stem is slid up through the bearings": not "Press stem bearings" (but "Mount wheel in fork" puts
+        # the wheel in the fork itself)
+        total -= PLACED_HEAD
     # One unaccounted word may modify the name that follows it ("pressure relief valve" for the relief valve),
     # when the step is named strongly without it; any other unaccounted word ("paints the jaw plates") names no step.
     if loose and not (len(loose) == 1 and loose[0] + 1 < len(words) and words[loose[0] + 1] in named

@@ -169,6 +169,8 @@ def placed_words(text: str) -> set[str]:
 def _works_on(operation: str, placed: set[str]) -> bool:
     """Whether what the operation works on (its last word: "Press stem bearings") is a place in the question."""
     words = [w for w in canon(operation).split() if w not in STOP]
+    if re.search(r"\s(?:in|into|on|onto|to|through|over|under|inside|between)\s+\S+$", canon(operation)):
+        return False  # "Mount wheel in fork" names the place itself
     return len(words) > 1 and any(word_match(p, words[-1]) for p in placed)
 
 

@@ -428,19 +428,29 @@ def quantity(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
 
 
 
+def _in_order(words: list[str], within: list[str]) -> bool:
+    it = iter(within)
+    return all(any(w == x for x in it) for w in words)
+
+
 def _product_quantity(eng: "QAEngine", product: ProductRef, name: str, wanted: str, answer: Answer) -> None:
     """"How many rivets does dl5 use": the quantities of every step that uses the part, added up."""
     from assemplanner.knowledge.qa.queries import STEP_QUERY
 
-    found = []
+    found, loose = [], []
     # "how many p6204 go into one SMG4", "how many of the p9143 O-rings": the part number says which
     numbers = {n.lower() for n in PART_NUMBER.findall(name)}
+    asked = wanted.split()
     for o in eng.outline(product, answer):
         for st in eng.subgraphs(answer, STEP_QUERY, s=node(o.iri)):
             for u in st.usages:
                 by_number = bool(u.number) and (u.number.lower() == name.lower() or u.number.lower() in numbers)
-                if by_number or (not numbers and wanted and " ".join(stem(w) for w in canon(u.name).split()).endswith(wanted)):
+                said = [stem(w) for w in canon(u.name).split()]
+                if by_number or (not numbers and wanted and " ".join(said).endswith(wanted)):
                     found.append((st, u))
+                elif not numbers and len(asked) > 1 and said[-1:] == asked[-1:] and _in_order(asked, said):
+                    loose.append((st, u))  # "M3 screws" of "M3 stainless screws": every word, in order, the same head
+    found = found or loose
     if not found:
         raise Unanswerable(f"No step of {product.label} names {name}.")
     if any(u.quantity is None for _, u in found):
