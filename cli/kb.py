@@ -142,8 +142,13 @@ def show(
     head = f"[bold]{escape(p.kind)} {escape(p.id)}[/] — {len(p.steps)} steps"
     if timed:
         head += f", {total:g} s in total"
+    if p.steps and not p.explicit_precedence:
+        head += " [dim](no predecessors given: the steps run in document order)[/]"
     tree = Tree(head)
-    explicit = p.explicit_precedence
+    # The effective order, as --json's `precedence` gives it: the explicit graph, else the document-order chain.
+    after: dict[int, list[int]] = {}
+    for before, step in p.precedence():
+        after.setdefault(step, []).append(before)
     for s in p.steps:
         label = f"[bold]{s.index}.[/] "
         if s.op_code:
@@ -151,8 +156,7 @@ def show(
         label += f"[bold]{escape(s.operation)}[/] [dim]({escape(s.op_type)})[/]"
         if s.duration is not None:
             label += f"  {s.duration:g} s"
-        if explicit:
-            label += f"  [dim]after: {', '.join(map(str, s.predecessors)) if s.predecessors else 'start'}[/]"
+        label += f"  [dim]after: {', '.join(map(str, sorted(after.get(s.index, [])))) or 'start'}[/]"
         node = tree.add(label)
         if s.description:
             node.add(f"[dim]{escape(s.description)}[/]")
