@@ -142,7 +142,7 @@ def test_xlsx_note_row_between_title_and_header_is_kept_as_a_note(tmp_path):
     assert p.notes == [f"cell Routing!A2 above the first step is read as a note, not a step: {NOTE!r}"]
     ingest_warnings, findings = _warnings(tmp_path, path)
     assert any("Routing!A2" in w and "flush the test rig" in w for w in ingest_warnings)
-    assert [f.where.rsplit("/", 1)[-1] for f in findings] == ["spv2-routing.xlsx:Routing!A1"]
+    assert [f.where.rsplit("/", 1)[-1] for f in findings] == ["spv2-routing.xlsx:Routing!A2"]  # the note's own cell
 
 
 def test_xlsx_note_cell_is_the_first_filled_one_and_matches_the_word_reader(tmp_path):

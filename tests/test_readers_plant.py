@@ -225,7 +225,7 @@ def test_a_note_line_before_step_1_is_kept_as_a_note(tmp_path, note):
     with LocalKnowledgeBase(tmp_path / "kb", write=True) as kb:
         [r] = ingest_paths(kb, [path])
         assert r.status == "added" and r.warnings
-        assert any(f.where == "th4.txt:1" and "note" in f.message for f in validate(kb))
+        assert any(f.where == "th4.txt:2" and "note" in f.message for f in validate(kb))  # the note's own line
 
 
 def test_product_family_and_separator_lines_before_step_1(tmp_path):

@@ -13,6 +13,7 @@ such as 'ball valve bv40' beside a product bv40).
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from typing import Any
 
@@ -110,7 +111,7 @@ def _product_readings(kb: KnowledgeBase) -> list[Finding]:
     rows = kb.select(P + """SELECT ?g ?pid ?note ?line ?loc WHERE { GRAPH ?g { ?p ap:productId ?pid ; ap:readingNote ?note .
                               OPTIONAL { ?p ap:sourceLine ?line } OPTIONAL { ?p ap:sourceLocation ?loc } } } ORDER BY ?g ?pid ?note""")
     for r in rows:
-        at = r["loc"].value if r.get("loc") else r["line"].value if r.get("line") else ""
+        at = _note_place(r["note"].value) or (r["loc"].value if r.get("loc") else r["line"].value if r.get("line") else "")
         where = f"{_doc(r['g'].value)}:{at}" if at else _doc(r["g"].value)
         out.append(Finding("warning", "product-reading", f"product {r['pid'].value}: {r['note'].value}", where))
     products = kb.select(P + "SELECT DISTINCT ?g ?pid WHERE { GRAPH ?g { ?p a ap:Product ; ap:productId ?pid } } ORDER BY ?g ?pid")
@@ -128,6 +129,23 @@ def _product_readings(kb: KnowledgeBase) -> list[Finding]:
             _doc(r["g"].value),
         ))
     return out
+
+
+# The place a reader's note starts with, as the readers word it ('line 3 above the first step is read as a
+# note, not a step', "cell Routing!A2 ...", 'paragraph 2 ...', 'page 1 line 2 ...', 'table 1 row 3 ...'): the
+# finding is there, not at the product's title. A note about the name itself names no place and stays at the title.
+_NOTE_PLACE = re.compile(
+    r"(?:line (?P<line>\d+)|cell (?P<cell>.+?![A-Z]+\d+)"  # a sheet name may be quoted, with spaces
+    r"|(?P<place>(?:page \d+ )?(?:paragraph \d+|line \d+|table \d+ row \d+(?: column \d+)?)|page \d+)) "
+)
+
+
+def _note_place(note: str) -> str:
+    """Where a note is, as a finding's place is written: '3' (a line), 'Routing!A2', 'paragraph 2'; '' if it says none."""
+    m = _NOTE_PLACE.match(note)
+    if not m:
+        return ""
+    return m.group("line") or m.group("cell") or m.group("place")
 
 
 def _singular(name: str) -> str:
