@@ -104,3 +104,94 @@ def test_help_everywhere():
     for args in ([], ["kb"], ["kb", "ingest"], ["kb", "query"], ["kb", "export"], ["kb", "show"]):
         res = cli(*args, "--help")
         assert res.returncode == 0 and "Usage" in res.stdout, args
+
+
+# ------------------------------------------------ the order, the notes' places and unchanged rows, as the user sees them
+
+NUMBERED = ("Assembly process for pump pm1\nNote: wear gloves.\n"
+            "1. Insert shaft: x. Time: 10 s.\n2. Fit seal: y. Time: 5 s.\n3. Close cover: z. Time: 4 s.\n")
+
+
+def _xlsx(path, rows):
+    import openpyxl
+
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    ws.title = "Routing"
+    for row in rows:
+        ws.append(row)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    wb.save(path)
+    return path
+
+
+def test_show_gives_the_order_of_a_document_order_product_as_json_does(tmp_path):
+    kb = str(tmp_path / "kb")
+    write(tmp_path / "docs" / "pump.txt", NUMBERED)
+    _xlsx(tmp_path / "docs" / "fan.xlsx", [["Fan assembly FN3"], ["Op", "Operation", "Time (s)"],
+                                            [10, "Mount hub", 20], [20, "Fit blades", 30]])
+    write(tmp_path / "docs" / "valve.txt", "Assembly process for valve vx2\n1. Place body: a. Time: 3 s.\n"
+          "2. Fit stem: b. Time: 4 s. After: 1.\n3. Fit seat: c. Time: 2 s. After: 1.\n")
+    assert cli("kb", "ingest", str(tmp_path / "docs"), "--kb", kb).returncode == 0
+    for pid in ("pm1", "FN3", "vx2"):
+        shown = cli_json("kb", "show", pid, "--kb", kb)
+        after: dict[int, list[int]] = {}
+        for before, step in shown["precedence"]:
+            after.setdefault(step, []).append(before)
+        text = cli("kb", "show", pid, "--kb", kb).stdout
+        steps = [ln for ln in text.splitlines() if "after:" in ln]
+        assert len(steps) == len(shown["steps"]), text
+        for s, ln in zip(shown["steps"], steps):
+            expected = ", ".join(map(str, sorted(after.get(s["index"], [])))) or "start"
+            assert ln.rstrip().endswith(f"after: {expected}"), (pid, ln)
+        assert ("document order" in text.splitlines()[0]) == (pid != "vx2"), text
+    pump = cli("kb", "show", "pm1", "--kb", kb).stdout
+    assert "after: start" in pump and "after: 2" in pump
+
+
+def test_validate_cites_a_note_where_the_note_is(tmp_path):
+    import docx
+
+    kb = str(tmp_path / "kb")
+    write(tmp_path / "docs" / "pump.txt", NUMBERED)
+    write(tmp_path / "docs" / "fan.md", "# Assembly process for fan fn4\n\nRevision B, station 2.\n\n"
+          "| Operation | Time |\n|---|---|\n| Mount | 3 |\n")
+    _xlsx(tmp_path / "docs" / "hub.xlsx", [["Hub assembly HB5"], ["Line: station 4, released."], [],
+                                            ["Op", "Operation", "Time (s)"], [10, "Mount hub", 20]])
+    d = docx.Document()
+    d.add_paragraph("Seal kit SK6")
+    d.add_paragraph("Note: keep the seals bagged.")
+    d.add_paragraph("1. Fit seal: fit it. Time: 20 s.")
+    d.save(tmp_path / "docs" / "sk6.docx")
+    assert cli("kb", "ingest", str(tmp_path / "docs"), "--kb", kb).returncode == 0
+    res = cli("kb", "validate", "--kb", kb, "--json")
+    notes = {f["where"]: f["message"] for f in json.loads(res.stdout)["findings"] if "read as a note" in f["message"]}
+    assert sorted(notes) == ["fan.md:3", "hub.xlsx:Routing!A2", "pump.txt:2", "sk6.docx:paragraph 2"], notes
+    assert "line 3 above" in notes["fan.md:3"] and "cell Routing!A2 above" in notes["hub.xlsx:Routing!A2"]
+    assert "line 2 above" in notes["pump.txt:2"] and "paragraph 2 above" in notes["sk6.docx:paragraph 2"]
+    # The text view says the same place once, before the message.
+    assert "warning pump.txt:2: product pm1: line 2 above the first step" in cli("kb", "validate", "--kb", kb).stdout
+
+
+def test_unchanged_rows_say_what_the_store_holds_for_every_kind_of_document(tmp_path):
+    import docx
+
+    from kbtools import dump_nquads
+
+    kb = tmp_path / "kb"
+    write(tmp_path / "docs" / "pump.txt", NUMBERED)
+    write(tmp_path / "docs" / "fan.md", "# Assembly process for fan fn4\n\n| Operation | Time |\n|---|---|\n| Mount | 3 |\n")
+    _xlsx(tmp_path / "docs" / "hub.xlsx", [["Hub assembly HB5"], ["Op", "Operation", "Time (s)"], [10, "Mount hub", 20]])
+    d = docx.Document()
+    d.add_paragraph("Seal kit SK6")
+    d.add_paragraph("1. Fit seal: fit it. Time: 20 s.")
+    d.save(tmp_path / "docs" / "sk6.docx")
+    first = cli_json("kb", "ingest", str(tmp_path / "docs"), "--kb", str(kb))["results"]
+    assert {r["status"] for r in first} == {"added"}
+    before = dump_nquads(kb)
+    again = cli_json("kb", "ingest", str(tmp_path / "docs"), "--kb", str(kb))["results"]
+    assert dump_nquads(kb) == before  # still writes nothing
+    assert {r["status"] for r in again} == {"unchanged"}
+    keys = ("name", "reader", "products", "steps", "triples", "warnings")
+    assert [{k: r.get(k) for k in keys} for r in again] == [{k: r.get(k) for k in keys} for r in first]
+    assert all(r["steps"] > 0 and r["triples"] > 0 and r["products"] and r["reader"] for r in again)

@@ -182,6 +182,19 @@ def ingest_paths(
         return _ingest(kb, paths, fmt, extractor, client, progress)
 
 
+def _as_stored(kb: KnowledgeBase, result: IngestResult) -> None:
+    """An unchanged document's row says what the store holds for it, whether or not it was read again
+    (text documents are known unchanged without reading; .xlsx, .docx and .pdf are read to know)."""
+    stored = kb.stored_document(result.name)
+    if stored is None:
+        return
+    info, products = stored
+    result.reader, result.triples = info.reader, info.triples
+    result.products = [p["id"] for p in products]
+    result.steps = sum(p["steps"] for p in products)
+    result.warnings = [f"{result.name}: product {p['id']}: {note}" for p in products for note in p["notes"]]
+
+
 def _ingest(kb, paths, fmt, extractor, client, progress) -> list[IngestResult]:
     results: list[IngestResult] = []
     known = kb.fingerprints()  # name -> (sha256, reader)
@@ -192,6 +205,7 @@ def _ingest(kb, paths, fmt, extractor, client, progress) -> list[IngestResult]:
         try:
             if _unchanged(path, known.get(path.name), fmt, extractor):
                 result.status = "unchanged"
+                _as_stored(kb, result)
                 results.append(result)
                 continue
             doc, graphs = read_document(path, fmt, extractor, client)
@@ -206,6 +220,7 @@ def _ingest(kb, paths, fmt, extractor, client, progress) -> list[IngestResult]:
             del doc  # the model is no longer needed: free it before the store's write needs the memory
             if before == fingerprint and not restored:
                 result.status = "unchanged"
+                _as_stored(kb, result)
             else:
                 kb.write_graphs(graphs)
                 result.status = "replaced" if before else "added"

@@ -219,6 +219,43 @@ class KnowledgeBase:
     def document(self, name: str) -> Optional[DocumentInfo]:
         return next((d for d in self.documents() if d.name == name), None)
 
+    def stored_document(self, name: str) -> Optional[tuple[DocumentInfo, list[dict[str, Any]]]]:
+        """One document as the store holds it, reading its graph only: its info and its products
+        ({"id", "steps", "notes"}, in source-line order where the document has lines); None if not stored."""
+        rows = self.select(
+            v.SPARQL_PREFIXES
+            + """SELECT ?g ?sha ?reader ?source WHERE { GRAPH ?g { ?d a ap:Document ; ap:documentName ?name .
+                 OPTIONAL { ?d ap:sha256 ?sha } OPTIONAL { ?d ap:reader ?reader } OPTIONAL { ?d dcterms:source ?source } } }""",
+            name=name,
+        )
+        if not rows:
+            return None
+        r = rows[0]
+        graph = Term("uri", r["g"].value)
+        count = self.select("SELECT (COUNT(*) AS ?n) WHERE { GRAPH ?g { ?s ?p ?o } }", g=graph)
+        info = DocumentInfo(
+            name=name, graph=graph.value, sha256=r["sha"].value if r.get("sha") else "",
+            reader=r["reader"].value if r.get("reader") else "", source=r["source"].value if r.get("source") else "",
+            triples=int(count[0]["n"].value) if count else 0,
+        )
+        products: dict[str, dict[str, Any]] = {}
+        for row in self.select(
+            v.SPARQL_PREFIXES
+            + """SELECT ?pid ?steps ?line ?note WHERE { GRAPH ?g { ?p a ap:Product ; ap:productId ?pid .
+                 OPTIONAL { ?p ap:stepCount ?steps } OPTIONAL { ?p ap:sourceLine ?line } OPTIONAL { ?p ap:readingNote ?note } } }""",
+            g=graph,
+        ):
+            pid = row["pid"].value
+            entry = products.setdefault(pid, {"id": pid, "steps": 0, "notes": [], "line": None})
+            if row.get("steps"):
+                entry["steps"] = int(row["steps"].value)
+            if row.get("line"):
+                entry["line"] = int(row["line"].value)
+            if row.get("note") and row["note"].value not in entry["notes"]:
+                entry["notes"].append(row["note"].value)
+        ordered = sorted(products.values(), key=lambda p: (p["line"] is None, p["line"] or 0, _natural(p["id"])))
+        return info, [{"id": p["id"], "steps": p["steps"], "notes": sorted(p["notes"])} for p in ordered]
+
     def write_graphs(self, graphs: dict[str, list[str]]) -> None:
         """Replace each named graph's content with the given N-Triples statements, in one transaction."""
         ops = []
