@@ -192,6 +192,7 @@ def test_unchanged_rows_say_what_the_store_holds_for_every_kind_of_document(tmp_
     again = cli_json("kb", "ingest", str(tmp_path / "docs"), "--kb", str(kb))["results"]
     assert dump_nquads(kb) == before  # still writes nothing
     assert {r["status"] for r in again} == {"unchanged"}
-    keys = ("name", "reader", "products", "steps", "triples", "warnings")
+    keys = ("name", "reader", "products", "steps", "warnings")
     assert [{k: r.get(k) for k in keys} for r in again] == [{k: r.get(k) for k in keys} for r in first]
-    assert all(r["steps"] > 0 and r["triples"] > 0 and r["products"] and r["reader"] for r in again)
+    assert all(r["steps"] > 0 and r["products"] and r["reader"] for r in again)
+    assert all(r["triples"] > 0 for r in first) and all(r["triples"] == 0 for r in again)  # written: none

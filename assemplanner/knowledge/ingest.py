@@ -184,12 +184,13 @@ def ingest_paths(
 
 def _as_stored(kb: KnowledgeBase, result: IngestResult) -> None:
     """An unchanged document's row says what the store holds for it, whether or not it was read again
-    (text documents are known unchanged without reading; .xlsx, .docx and .pdf are read to know)."""
+    (text documents are known unchanged without reading; .xlsx, .docx and .pdf are read to know), and that it
+    wrote no triples."""
     stored = kb.stored_document(result.name)
     if stored is None:
         return
     info, products = stored
-    result.reader, result.triples = info.reader, info.triples
+    result.reader, result.triples = info.reader, 0
     result.products = [p["id"] for p in products]
     result.steps = sum(p["steps"] for p in products)
     result.warnings = [f"{result.name}: product {p['id']}: {note}" for p in products for note in p["notes"]]

@@ -232,11 +232,11 @@ class KnowledgeBase:
             return None
         r = rows[0]
         graph = Term("uri", r["g"].value)
-        count = self.select("SELECT (COUNT(*) AS ?n) WHERE { GRAPH ?g { ?s ?p ?o } }", g=graph)
+        # (no triple count: counting a million-triple graph takes seconds, and an unchanged document writes none)
         info = DocumentInfo(
             name=name, graph=graph.value, sha256=r["sha"].value if r.get("sha") else "",
             reader=r["reader"].value if r.get("reader") else "", source=r["source"].value if r.get("source") else "",
-            triples=int(count[0]["n"].value) if count else 0,
+            triples=0,
         )
         products: dict[str, dict[str, Any]] = {}
         for row in self.select(
