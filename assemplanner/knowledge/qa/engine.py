@@ -280,8 +280,8 @@ class QAEngine:
                 whole.text = (f"The question asks two things (\"{halves[0]}\" and \"{halves[1]}\"); the embedded engine "
                               "can answer only one of them: ask each on its own.")
             read = one if one.answerable else two
-            if (whole.answerable and read.intent != whole.intent and read.text != whole.text
-                    and read.intent in ("tools", "parts", "duration", "quantity")):
+            if (whole.answerable and read.text != whole.text and read.text not in whole.text
+                    and read.intent in ("tools", "parts", "duration", "quantity", "count")):
                 # "LHJ5 hooking the springs into the plate - which tool and how many springs": the whole read as the
                 # half the engine could not read alone, the other half by itself
                 first, second = (read, whole) if one.answerable else (whole, read)
@@ -310,9 +310,10 @@ class QAEngine:
                 for pick in combinations(words[:-1], n - 1):
                     owners.setdefault(" ".join([*pick, words[-1]]), set()).add(pid)
         low, spans = question.lower(), []
+        parse_catalog = self._catalog_for_parse()
         for phrase in sorted(owners, key=len, reverse=True):
-            if len(owners[phrase]) != 1:
-                continue
+            if len(owners[phrase]) != 1 or parse_catalog._in_a_name(phrase):
+                continue  # (the fluid needle of a fluid needle cartridge is a part, not the carbide-tip fluid needle)
             for m in re.finditer(rf"(?<![\w-]){re.escape(phrase)}s?(?![\w-])", low):
                 if not any(a < m.end() and m.start() < b for a, b, _ in spans):
                     spans.append((m.start(), m.end(), next(iter(owners[phrase]))))

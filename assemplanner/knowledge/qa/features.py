@@ -314,9 +314,12 @@ def catalog(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     if not products:
         raise Unanswerable("The knowledge base is empty: ingest process documents first (assemplanner kb ingest).")
     kinds = {p.kind.lower() for p in products if p.kind}
-    asked = [k for k in longest_first(kinds | {k.split()[-1] for k in kinds})
-             if any(re.search(rf"\b{re.escape(k)}(?:s|es|\s+(?:variants|types|models|products))\b", said)
-                    for said in (parsed.text, (parsed.message or "").lower()))]  # "how many connector products": as asked
+    def families_in(said: str) -> list[str]:
+        return [k for k in longest_first(kinds | {k.split()[-1] for k in kinds})
+                if re.search(rf"\b{re.escape(k)}(?:s|es|\s+(?:variants|types|models|products))\b", said)]
+
+    # as read ("how many check valves (not relief valves)": check valves), else as asked ("how many connector products")
+    asked = families_in(parsed.text) or families_in((parsed.message or "").lower())
     if asked:  # "how many relief valves": the products of that kind ("valve" covers "check valve")
         products = [p for p in products if p.kind and (p.kind.lower() == asked[0] or p.kind.lower().endswith(" " + asked[0]))]
     n = len(products)

@@ -30,7 +30,7 @@ _ASKS = re.compile(
     r"|\b(?:i'd\s+like\s+to\s+know|i\s+would\s+like\s+to\s+know|tell\s+me|which|what|whether|how\s+(?:many|long|much))\b"
 )
 # A context clause before the question: "I'm setting up a bench for X, so which tools ...", "... - which products ...".
-_CLAUSE = re.compile(r"(?:,\s*(?:so|but|and\s+so|then)\s+|,\s+(?=(?:could|can|would)\s+you\b)|,\s+(?=(?:list|give|tell|show|name)\s+(?:me\s+)?(?:all|every|the)\b)|\s+-+\s+|\s*;\s+|:\s+(?=(?:what|which|where|when|how|is|are|does|do|could|can)\b))")
+_CLAUSE = re.compile(r"(?:,\s*(?:so|but|and\s+so|then)\s+|,\s+(?=(?:could|can|would)\s+you\b)|\s+-+\s+|\s*;\s+|:\s+(?=(?:what|which|where|when|how|is|are|does|do|could|can)\b))")
 _QUESTION_START = re.compile(r"^(?:(?:so|but|then|and)\s+)?(?:what|which|where|when|how|is|are|does|do|did|can|could|would|will|list|give|tell|show|"
                              r"name|i'd\s+like|i\s+would\s+like|any)\b")
 # A topic, then the question about it: "arbor press, what products is it used on".

@@ -79,6 +79,7 @@ RELAXED_MARGIN = 2.0  # ... when it is this far ahead of every other step
 NEVER_RELAXED = frozenset({"follow", "follows", "followed", "following", "already", "time", "wait", "waits", "waiting",
                            "depend", "depends", "feed", "feeds", "lead", "leads", "straight", "direct", "chain", "begun",
                            "far", "feet", "foot", "inch", "inches", "deep", "wide", "high", "tall", "thick", "size",
+                           "hard", "tight", "tightly", "strong", "firm", "firmly", "loose", "much",
                            "bom", "pn", "pns", "list", "number", "numbers", "count", "quantity", "total", "name", "called"})
 
 

@@ -386,6 +386,10 @@ def parse(question: str, catalog: Catalog) -> Parsed:
         parsed.notes.append("a step to start from is missing")
     elif parsed.product and grammar.has("intents", "describe_step", low) and not _PROCESS.search(low):
         parsed.intent = "step"  # "what does the pawl fitting involve": the engine finds the step
+    elif (_PROCESS.search(low) or (parsed.product and _DESCRIBE.search(low))) and (
+            _DESCRIBE.search(low) and not _PROCESS.search(low)
+            and re.search(r"\bthe\s+(?:step|bit|part|stage|operation|op|point)\s+where\b.*\bcalled\b", low)):
+        parsed.intent = "locate"  # "what is the step where the handle goes under water called": that step, not the process
     elif _PROCESS.search(low) or (parsed.product and _DESCRIBE.search(low)):
         parsed.intent = "process"
         if not _PROCESS.search(low) and (asked := _asks_other_attribute(low)):
@@ -923,7 +927,7 @@ def _slot_word(pattern: "re.Pattern[str]", text: str) -> Optional["re.Match[str]
                  and not re.search(r"\b(?:which|what)\s+tools?\s+$", text[:m.start()])
                  # "the step where the bolts are just started a couple of turns": a thing started, not the first step
                  and not (re.match(r"(?:started|begun)\b", m.group(0).strip())
-                          and re.search(r"\b(?:is|are|was|were|gets?|got)\s+(?:just\s+|only\s+|first\s+)?$", text[:m.start()]))), None)
+                          and re.search(r"\b(?:is|are|was|were)\s+(?:just|only|loosely|partly)\s+$", text[:m.start()]))), None)
 
 
 _GERUND_OBJECT = re.compile(r"(?:closing|opening|ending|finishing|starting)(?:\s+(?:up|off|out|down))?\s+(?:the|a|an|its|their|this|that)\s+"
@@ -1028,7 +1032,9 @@ def _feature_after_verb(low: str, parsed: Parsed, catalog: Catalog) -> Optional[
     m = re.search(rf"\b(?:products?|ones?)\s+(?:is|are|was|were|do|does|will)\s+(.+?)\s+{_VERBS}(?:\s+(?:for|on|in|with|by|at|during|to))?\s*$", text)
     if m:
         return _clean_feature(m.group(1))
-    for m in re.finditer(rf"(?<![\w-]){_VERBS}\b\s+", text):  # not the "fit" of "the snap-fit press"
+    for m in re.finditer(rf"(?<!\w)(?P<pre>[a-z]+-)?(?P<v>{_VERBS})\b\s+", text):
+        if m.group("pre") and not m.group("v").endswith("ed"):
+            continue  # not the "fit" of "the snap-fit press" (but "press-fitted with ..." is the verb)
         rest = text[m.end():]
         if re.match(rf"{_VERBS}\b", rest):
             continue  # "what gets assembled with the pin press": the feature follows the last verb
