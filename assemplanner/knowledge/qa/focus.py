@@ -298,6 +298,11 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
         # the context sentence describes the step
         said = re.sub(r"^(?:(?:on|for|in|at)\s+(?:the\s+)?[\w-]+\s*,?\s+)", "", context[0].strip(" .!"))
         question = f"which step is where {said}"
+    elif (context and len(two := list(dict.fromkeys(re.findall(r"\b(?:step|op|operation)\s*\d+\b", " ".join(context))))) == 2
+          and re.search(r"\b(?:together|combined|in\s+total|altogether|both)\b", question)
+          and (m := re.search(r"\b(?:the\s+two(?:\s+(?:steps|ops|operations|jobs))?|both(?:\s+of\s+them)?|those\s+two|them)\b", question))):
+        # "op 10 and op 20 are done by the same person. how long do the two take together?": those two steps
+        question = question[:m.start()] + f"{two[0]} and {two[1]}" + question[m.end():]
     elif context and _THAT_ONE.search(question) and len(steps_named) == 1:
         question = _THAT_ONE.sub(steps_named[0], question, count=1)  # "... in step 6. Which steps feed directly into that one?"
     elif context and len(steps_named) == 1 and _BARE_THAT.search(question) and not _step_mentions(question):

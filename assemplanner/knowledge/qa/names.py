@@ -134,6 +134,10 @@ def find_step(text: str, outline: list[OutlineStep], exclude: set[str] = frozens
         same = [s for s in outline if canon(s.operation).split()[:1] and word_match(verb, canon(s.operation).split()[0])]
         if not (verb in top[0][2] and len({canon(s.operation) for s in same}) == 1 and len(verb) >= 4):
             return [], asked
+        # the verb's own word said as a noun ("crimp the hose clamp" is no "Clamp regulator body"; "the calibration"
+        # still names "Calibrate idle stop")
+        if re.search(rf"\b(?:the|a|an|this|that|its|their|each|both)\s+(?:[a-z-]+\s+)?{re.escape(verb)}s?\b", canon(text)):
+            return [], asked
         # nor when another word of the question names another step's verb by its synonyms ("loading the software":
         # "Flash firmware", not "Load front bezel")
         heads = {canon(s.operation).split()[0] for s in outline if s is not top[0][1] and canon(s.operation)}
