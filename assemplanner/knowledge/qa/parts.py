@@ -354,8 +354,8 @@ def _product_role(eng: "QAEngine", product: ProductRef, role: str, answer: Answe
             if u.role == role and u.number:
                 holders.setdefault(u.number, []).append(st.index)
                 labels.setdefault(u.number, u.label())
-            elif u.role and u.number:
-                other.add(u.number)
+            elif u.number and not u.previous:
+                other.add(u.number)  # another role, or none stated: not only ever the base
     if only:
         holders = {pn: idx for pn, idx in holders.items() if pn not in other}
     if not holders:
