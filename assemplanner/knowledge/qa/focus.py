@@ -76,7 +76,7 @@ _THAT_STEP = re.compile(r"\b(?:that|this|the\s+same)\s+(?:step|station|operation
 # "Which operation is that?", "what is that operation called?": the step the context describes is the question
 _WHICH_IS_THAT = re.compile(r"^(?:which|what)\s+(?:step|operation|op)(?:\s+number)?\s+(?:is|was)\s+(?:that|this|it)\b"
                             r"|^what\s+is\s+(?:that|this)\s+(?:step|operation)(?:\s+called)?\b")
-_WHERE_STEP = re.compile(r"\b(?:step|station|stage|operation|bit|part|point|place|workstation)\s+(?:where|in\s+which|during\s+which)\s+(.+?)"
+_WHERE_STEP = re.compile(r"\b(?:step|station|stage|operation|bit|part|point|place|workstation|test|check)\s+(?:where|in\s+which|during\s+which)\s+(.+?)"
                          r"(?=\s+(?:is\s+being|are\s+being|has|have|had|keeps?|needs?|was|were|gets?\s+a)\b|\s*[,;.!?]|$)")
 
 
@@ -335,7 +335,7 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
         question = _PRONOUN.sub(named[0], question, count=1)
     elif context and _PRONOUN.search(question) and len(set(numbers := PART_NUMBER.findall(" ".join(context)))) == 1:
         question = _PRONOUN.sub(f"part {numbers[0]}", question, count=1)  # "is the end cap p12467 shared? which products use it?"
-    elif (len(where) == 1 and re.fullmatch(r"(?:[\w-]+(?:\s+[\w-]+){0,2}\s*[:,-]\s*)?(?:the\s+)?(?:bit|step|station|stage|point|part)\s+where\s+.+",
+    elif (len(where) == 1 and re.fullmatch(r"(?:[\w-]+(?:\s+[\w-]+){0,2}\s*[:,-]\s*)?(?:the\s+)?(?:bit|step|station|stage|point|part|test|check)\s+where\s+.+",
                                            context[0].strip())
           and not re.search(r"\b(?:step|operation|op)\s*\d", question)):
         # "DBH5: the bit where grease is pumped into the bush - which parts are used?": the topic is a step

@@ -414,7 +414,7 @@ def parse(question: str, catalog: Catalog) -> Parsed:
 
 
 # "the cycle time of the step where the force sensor gets bonded": a step named by what happens in it
-_STEP_WHERE = re.compile(r"\b(?:step|operation|op|bit|stage|job|part)\s+(?:where|in\s+which|during\s+which|when)\s+(.+?)\s*(?:[,;?]|-\s|$)")
+_STEP_WHERE = re.compile(r"\b(?:step|operation|op|bit|stage|job|part|test|check)\s+(?:where|in\s+which|during\s+which|when)\s+(.+?)\s*(?:[,;?:]|-\s|$)")
 
 
 # Where a part or tool is used, in the words the grammar has no entry for: "where-used for p9103", "P6061 goes

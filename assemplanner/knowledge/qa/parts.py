@@ -178,7 +178,7 @@ def tools(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
 
 
 # "on HBL7, which tool gets picked up in more than one step", "is there a tool on RTP4 used in more than one step"
-SEVERAL_STEPS = re.compile(r"\btools?\b.*\b(?:in|on|at|for|by)\s+(?:more\s+than\s+one|several|multiple|two\s+or\s+more|two(?:\s+(?:different|separate))?)\s+(?:steps?|operations?|ops?|stations?)\b"
+SEVERAL_STEPS = re.compile(r"\btools?\b.*\b(?:in|on|at|for|by)\s+(?:more\s+than\s+one|several|multiple|two\s+or\s+more|two(?:\s+(?:different|diferent|separate|seperate|distinct))?)\s+(?:steps?|operations?|ops?|stations?)\b"
                            r"|^(?:(?:on|for)\s+\S+\s*,?\s*)?(?:which|what|is|are|does|do)\b(?!.*\beven\s+(?:if|though)\b).*\btools?\b.*\bused\s+twice\b")
 
 
