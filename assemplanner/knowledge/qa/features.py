@@ -253,7 +253,10 @@ def _step_text(eng: "QAEngine", answer: Answer, hit: dict[str, Any]) -> str:
 
 
 def feature_known(eng: "QAEngine", answer: Answer, feature: str) -> bool:
-    if feature_type(feature):
+    """Whether the documents name the feature, or it is a kind of work (an operation type) they may lack; a tool
+    no document names ("the ultrasonic welder", "the laser cutter") is not known, whatever work its name says."""
+    head = (feature.lower().split() or [""])[-1]
+    if feature_type(feature) and not (head in TOOLISH or re.search(r"(?:er|or)s?$", head)):
         return True
     return bool(feature_hits(eng, answer, feature, None))
 

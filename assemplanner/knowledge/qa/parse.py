@@ -434,7 +434,8 @@ _NOT_WHERE_USED = re.compile(r"\bhow\s+(?:many|much|long|often)\b|\bwhen\b|\b(?:
 
 # A value asked in its unit, and the stated_values entry of that unit
 _UNITS = {"force": r"newtons?|kn", "torque": r"n\s*[-·.]?\s*m|nm|newton[\s-]?met(?:er|re)s?", "pressure": r"bar|psi|kpa|mpa",
-          "distance": r"mm|millimet(?:er|re)s?", "temperature": r"degrees?(?:\s+c(?:elsius)?)?|°\s*c|celsius", "voltage": r"volts?|kv"}
+          "distance": r"mm|millimet(?:er|re)s?", "temperature": r"degrees?(?:\s+c(?:elsius)?)?|°\s*c|celsius", "voltage": r"volts?|kv",
+          "mass": r"grams?|kg|kilograms?", "volume": r"ml|millilit(?:er|re)s?|lit(?:er|re)s?|cc"}
 _IN_UNIT = re.compile(r"\b(?:in|as|how\s+many)\s+(" + "|".join(_UNITS.values()) + r")(?![\w-])")
 
 

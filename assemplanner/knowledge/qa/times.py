@@ -145,8 +145,15 @@ def _summed(eng: "QAEngine", steps: list[OutlineStep], product: ProductRef, answ
     answer.answerable = True
 
 
+# "the three tightening ops together": some of the steps, counted, not the whole product
+_SOME_STEPS = re.compile(r"\bthe\s+(?:two|three|four|five|six|seven|\d)\s+(?:[a-z-]+\s+){0,2}(?:ops|operations|steps|jobs|tasks)\b")
+
+
 def total_time(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     product = eng.product(parsed, answer)
+    if _SOME_STEPS.search(parsed.message or parsed.text) and not re.search(r"\b(?:all|every|whole|entire)\b", parsed.message or parsed.text):
+        raise Unanswerable(f"The question adds up some of the steps of {product.label}, not all of them; ask for each step's "
+                           "time, or name the steps (\"op 60 and op 70 together\").")
     rows = eng.select(answer, TIMES_QUERY, prod=node(product.iri))
     n = len(eng.outline(product, answer))
     if not rows:
