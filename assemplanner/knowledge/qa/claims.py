@@ -81,16 +81,20 @@ def checked(question: str, low: str, ask: Callable[[str], Answer]) -> Optional[A
         claimed, inner = _value(m.group("n")), f"how many {m.group('thing')} {rest}?"  # "does cm12 require 12 positioning springs"
     elif m.group("counted"):
         counted = m.group("counted").split()[-1]
+        distinct = counted == "parts" and re.match(r"(?:different|distinct|separate)\b", m.group("counted")) or m.group("counted").endswith("part numbers")
         counted = "parts" if counted in ("components", "numbers") else "steps" if counted in ("operations", "ops", "stages", "tasks") else counted
         claimed, inner = _value(m.group("n")), f"how many {counted} {rest}?"
+        if distinct:  # "exactly eight distinct parts", "9 part numbers": the count of numbers, not of pieces
+            return _compared(question, m, claimed, inner, ask, key="numbers")
     else:
         return None
     return _compared(question, m, claimed, inner, ask)
 
 
-def _compared(question: str, m: re.Match[str], claimed: float, inner: str, ask: Callable[[str], Answer]) -> Optional[Answer]:
+def _compared(question: str, m: re.Match[str], claimed: float, inner: str, ask: Callable[[str], Answer],
+              key: str = "figure") -> Optional[Answer]:
     found = ask(inner)
-    figure = found.entities.get("figure")
+    figure = found.entities.get(key, found.entities.get("figure"))
     if not found.answerable or found.intent not in _FIGURED or figure is None:
         return None
     holds = _HOW[re.sub(r"\s+", " ", m.group("how"))](figure, claimed) if m.group("how") else abs(figure - claimed) < 1e-6

@@ -199,6 +199,7 @@ def _count_parts(eng: "QAEngine", product: ProductRef, answer: Answer) -> None:
     answer.text = (f"{cap(product.label)} uses {n} different part number{'s' if n != 1 else ''} "
                    f"({n} different part{'s' if n != 1 else ''}{extra}): {join(numbers)}.")
     answer.answerable = True
+    answer.entities["numbers"] = n  # "exactly eight distinct parts": the numbers, whatever the pieces
     if pieces == n:  # else "5 parts" may count numbers or pieces: no one figure
         answer.entities["figure"] = n
 
