@@ -108,6 +108,8 @@ def products_requiring(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     # has, whatever its shape)
     numbers = set(PART_NUMBER.findall(feature)) | {t for t in re.findall(r"[a-z0-9][a-z0-9-]*[a-z0-9]", feature.lower())
                                                    if any(c.isdigit() for c in t) and t in eng.part_numbers()}
+    if not numbers and len(asked := set(PART_NUMBER.findall(parsed.text))) == 1:
+        numbers = asked  # "which products the O-ring p172 is fitted to": the part number, not the verb after it
     if len(numbers) == 1:
         feature = numbers.pop()
     hits = feature_matches(eng, answer, feature, None) if feature and feature not in PRONOUNS else []

@@ -726,7 +726,7 @@ def _kind_around(kind: str) -> tuple[str, str]:
 
 
 _BOTH_REACH = re.compile(
-    r"\bdirect(?:ly)?\s*,?\s*(?:and|or|&|\+|as\s+well\s+as)\s+(?:indirect(?:ly)?|not|further|through|via|transitive(?:ly)?|otherwise|later|earlier|all\s+the\s+way|down\s+the\s+line|further\s+down)\b"
+    r"\bdirect(?:ly)?\s*,?\s*(?:and|or|&|\+|as\s+well\s+as)\s+(?:indirect(?:ly)?|not(?:\s+direct(?:ly)?)?|further|through|via|transitive(?:ly)?|otherwise|later|earlier|all\s+the\s+way|down\s+the\s+line|further\s+down)\b"
     r"|\bnot\s+(?:just|only)\s+(?:the\s+)?(?:direct|next|immediate)\b"
     r"|\bdirect\s+(?:ones|predecessors|successors|steps|operations)\s+(?:and|as\s+well\s+as|plus)\s+(?:everything|all|the\s+rest|anything)\b"
     r"|\bnot\s+(?:just|only)\s+(?:the\s+)?(?:last\s+)?(?:step|one|operation|op)s?\s+(?:just|right|directly|immediately|straight)?\s*(?:before|after)\b")
@@ -860,7 +860,7 @@ def _base_ref(text: str) -> Optional[_Base]:
         r"\b(after|before|following|preceding|prior\s+to|follows?|precedes?|succeeds?|downstream\s+(?:of|from)|upstream\s+(?:of|from)"
         r"|(?:depends?|depending|rel(?:y|ies|ying))\s+(?:(?:directly|immediately|right|straight)\s+)?(?:on|upon|for)|(?:waits?|waiting)\s+(?:(?:directly|immediately|right|straight)\s+)?(?:on|upon|for|until|till)"
         r"|held\s+up\s+(?:(?:directly|immediately|right|straight)\s+)?(?:until|till|by))\s+(?:the\s+|a\s+|an\s+)?(.+?)"
-        r"(?:\s+(?:step|operation|process))?(?:\s*,?\s*(?:(?:either\s+)?directly\s+or\s+(?:indirectly|all\s+the\s+way|not|further)|all\s+the\s+way|for\s+all\s+steps))?"
+        r"(?:\s+(?:step|operation|process))?(?:\s*,?\s*(?:(?:either\s+)?directly\s+or\s+(?:indirectly|all\s+the\s+way|not|further)|all\s+the\s+way|for\s+all\s+steps|not\s+(?:just|only)\b.*))?"
         r"(?:\s+(?:of|for|in|on)\s+.*)?$",
         text,
     ) if not m.group(2).startswith("all the way")), None)
