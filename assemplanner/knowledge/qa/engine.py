@@ -310,9 +310,9 @@ class QAEngine:
                 for pick in combinations(words[:-1], n - 1):
                     owners.setdefault(" ".join([*pick, words[-1]]), set()).add(pid)
         low, spans = question.lower(), []
-        parse_catalog = self._catalog_for_parse()
+        names = set(self._catalog_for_parse().names or ())
         for phrase in sorted(owners, key=len, reverse=True):
-            if len(owners[phrase]) != 1 or parse_catalog._in_a_name(phrase):
+            if len(owners[phrase]) != 1 or phrase in names or phrase + "s" in names:
                 continue  # (the fluid needle of a fluid needle cartridge is a part, not the carbide-tip fluid needle)
             for m in re.finditer(rf"(?<![\w-]){re.escape(phrase)}s?(?![\w-])", low):
                 if not any(a < m.end() and m.start() < b for a, b, _ in spans):

@@ -143,7 +143,7 @@ def products_requiring(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         besides = f" besides {eng.catalog()[parsed.excluded].label}"
         answer.notes.append(f"{parsed.excluded} is left out, as the question asks")
     if not by_product:
-        if not feature_known(eng, answer, feature):
+        if not feature_known(eng, answer, feature, tool_named=True):
             raise Unanswerable(f"The knowledge base does not mention \"{feature}\" in any process.")
         answer.text = ("No, n" if asks_yes_no(parsed) else "N") + f"o {family}{besides} in the knowledge base require {feature}."
         answer.answerable = True
@@ -254,11 +254,12 @@ def _step_text(eng: "QAEngine", answer: Answer, hit: dict[str, Any]) -> str:
     return " ".join([st.operation, st.description or "", *st.tools, *(u.name for u in st.usages if u.name)]).lower()
 
 
-def feature_known(eng: "QAEngine", answer: Answer, feature: str) -> bool:
-    """Whether the documents name the feature, or it is a kind of work (an operation type) they may lack; a tool
-    no document names ("the ultrasonic welder", "the laser cutter") is not known, whatever work its name says."""
+def feature_known(eng: "QAEngine", answer: Answer, feature: str, tool_named: bool = False) -> bool:
+    """Whether the documents name the feature, or it is a kind of work (an operation type) they may lack; with
+    `tool_named`, a tool no document names ("which products use the ultrasonic welder") is not known, whatever
+    work its name says ("is an adhesive dispenser among the tools of prv1" is still a fair no)."""
     head = (feature.lower().split() or [""])[-1]
-    if feature_type(feature) and not (head in TOOLISH or re.search(r"(?:er|or)s?$", head)):
+    if feature_type(feature) and not (tool_named and (head in TOOLISH or re.search(r"(?:er|or)s?$", head))):
         return True
     return bool(feature_hits(eng, answer, feature, None))
 

@@ -156,10 +156,9 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str,
         return None  # "the final tightening of the bonnet" is not "Pre-tighten bonnet"
     if other_verb(st.operation, st.op_type, text):
         total -= VERB_MISMATCH
-    if (len(op_words) > 1 and op_head and any(word_match(p, op_head[0]) for p in placed_words(text))
-            and not _PLACE_IN_NAME.search(canon(st.operation))):
-        # "the stem is slid up through the bearings": not "Press stem bearings" (but "Mount wheel in fork" puts
-        # the wheel in the fork itself)
+    if len(op_words) > 1 and op_head and any(word_match(p, op_head[0]) for p in placed_words(text)) and not _puts_named(st.operation, text):
+        # "the stem is slid up through the bearings": not "Press stem bearings" (but "the wheel goes into the fork"
+        # is "Mount wheel in fork": the step puts what the question puts where it puts it)
         total -= PLACED_HEAD
     # One unaccounted word may modify the name that follows it ("pressure relief valve" for the relief valve),
     # when the step is named strongly without it; any other unaccounted word ("paints the jaw plates") names no step.
@@ -178,6 +177,17 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str,
     # "where the software goes on" for "Flash firmware": a short operation named by a synonym alone
     strong = strong or (by_synonym and alone and not loose and len(op_words) <= 2 and len(words) <= 2)
     return (total, named) if strong else None
+
+
+def _puts_named(operation: str, text: str) -> bool:
+    """Whether the operation names its own place ("Mount wheel in fork") and what it puts there is in the question."""
+    op = canon(operation)
+    m = _PLACE_IN_NAME.search(op)
+    if not m:
+        return False
+    moved = op[:m.start()].split()[1:]  # the words between the verb and the place
+    said = canon(text).split()
+    return bool(moved) and any(word_match(w, x) for w in moved for x in said)
 
 
 def _verb_like(word: str, text: str) -> bool:
@@ -284,7 +294,7 @@ def locate(words: list[str], steps: list[StepData], text: str = "") -> Optional[
     scored.sort(key=lambda x: -x[0])
     best = scored[0]
     whole = [x for x in scored if len(x[2]) == len(words)]
-    if len(whole) == 1 and best[0] - whole[0][0] <= MARGIN:
+    if len(whole) == 1 and best[0] - whole[0][0] < MARGIN:
         # of two close steps, the one whose own text holds every word ("torquing the bonnet": Apply torque, "Tighten
         # the bonnet to the specified torque") before one credited for a word by its operation type (Pre-tighten bonnet)
         return Located(whole[0][1], whole[0][2], whole[0][0])
