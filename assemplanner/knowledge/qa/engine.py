@@ -310,7 +310,8 @@ class QAEngine:
                 for pick in combinations(words[:-1], n - 1):
                     owners.setdefault(" ".join([*pick, words[-1]]), set()).add(pid)
         low, spans = question.lower(), []
-        names = set(self._catalog_for_parse().names or ())
+        kinds = {canon(ref.kind or "") for ref in self.catalog().values()}
+        names = set(self._catalog_for_parse().names or ()) - kinds  # the parts' and tools' names, not the kinds
         for phrase in sorted(owners, key=len, reverse=True):
             if len(owners[phrase]) != 1 or phrase in names or phrase + "s" in names:
                 continue  # (the fluid needle of a fluid needle cartridge is a part, not the carbide-tip fluid needle)

@@ -294,7 +294,7 @@ def locate(words: list[str], steps: list[StepData], text: str = "") -> Optional[
     scored.sort(key=lambda x: -x[0])
     best = scored[0]
     whole = [x for x in scored if len(x[2]) == len(words)]
-    if len(whole) == 1 and best[0] - whole[0][0] < MARGIN:
+    if len(whole) == 1 and best[0] - whole[0][0] <= MARGIN:
         # of two close steps, the one whose own text holds every word ("torquing the bonnet": Apply torque, "Tighten
         # the bonnet to the specified torque") before one credited for a word by its operation type (Pre-tighten bonnet)
         return Located(whole[0][1], whole[0][2], whole[0][0])
