@@ -182,15 +182,12 @@ def ingest_paths(
         return _ingest(kb, paths, fmt, extractor, client, progress)
 
 
-def _as_stored(kb: KnowledgeBase, result: IngestResult) -> None:
-    """An unchanged document's row says what the store holds for it, whether or not it was read again
-    (text documents are known unchanged without reading; .xlsx, .docx and .pdf are read to know), and that it
-    wrote no triples."""
-    stored = kb.stored_document(result.name)
-    if stored is None:
-        return
-    info, products = stored
-    result.reader, result.triples = info.reader, 0
+def _as_stored(kb: KnowledgeBase, result: IngestResult, reader: str) -> None:
+    """An unchanged document's row says what the store holds for it (its `reader` as the store's fingerprints give
+    it), whether or not it was read again (text documents are known unchanged without reading; .xlsx, .docx and .pdf
+    are read to know), and that it wrote no triples."""
+    products = kb.document_products(result.name)
+    result.reader, result.triples = reader, 0
     result.products = [p["id"] for p in products]
     result.steps = sum(p["steps"] for p in products)
     result.warnings = [f"{result.name}: product {p['id']}: {note}" for p in products for note in p["notes"]]
@@ -206,7 +203,7 @@ def _ingest(kb, paths, fmt, extractor, client, progress) -> list[IngestResult]:
         try:
             if _unchanged(path, known.get(path.name), fmt, extractor):
                 result.status = "unchanged"
-                _as_stored(kb, result)
+                _as_stored(kb, result, known[path.name][1])
                 results.append(result)
                 continue
             doc, graphs = read_document(path, fmt, extractor, client)
@@ -221,7 +218,7 @@ def _ingest(kb, paths, fmt, extractor, client, progress) -> list[IngestResult]:
             del doc  # the model is no longer needed: free it before the store's write needs the memory
             if before == fingerprint and not restored:
                 result.status = "unchanged"
-                _as_stored(kb, result)
+                _as_stored(kb, result, before[1])
             else:
                 kb.write_graphs(graphs)
                 result.status = "replaced" if before else "added"

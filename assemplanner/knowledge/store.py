@@ -219,31 +219,16 @@ class KnowledgeBase:
     def document(self, name: str) -> Optional[DocumentInfo]:
         return next((d for d in self.documents() if d.name == name), None)
 
-    def stored_document(self, name: str) -> Optional[tuple[DocumentInfo, list[dict[str, Any]]]]:
-        """One document as the store holds it, reading its graph only: its info and its products
-        ({"id", "steps", "notes"}, in source-line order where the document has lines); None if not stored."""
-        rows = self.select(
-            v.SPARQL_PREFIXES
-            + """SELECT ?g ?sha ?reader ?source WHERE { GRAPH ?g { ?d a ap:Document ; ap:documentName ?name .
-                 OPTIONAL { ?d ap:sha256 ?sha } OPTIONAL { ?d ap:reader ?reader } OPTIONAL { ?d dcterms:source ?source } } }""",
-            name=name,
-        )
-        if not rows:
-            return None
-        r = rows[0]
-        graph = Term("uri", r["g"].value)
-        # (no triple count: counting a million-triple graph takes seconds, and an unchanged document writes none)
-        info = DocumentInfo(
-            name=name, graph=graph.value, sha256=r["sha"].value if r.get("sha") else "",
-            reader=r["reader"].value if r.get("reader") else "", source=r["source"].value if r.get("source") else "",
-            triples=0,
-        )
+    def document_products(self, name: str) -> list[dict[str, Any]]:
+        """The products one document holds, reading its graph only: {"id", "steps", "notes"}, in source-line order
+        where the document has lines."""
         products: dict[str, dict[str, Any]] = {}
         for row in self.select(
             v.SPARQL_PREFIXES
-            + """SELECT ?pid ?steps ?line ?note WHERE { GRAPH ?g { ?p a ap:Product ; ap:productId ?pid .
+            + """SELECT ?pid ?steps ?line ?note WHERE { GRAPH ?g { ?d a ap:Document ; ap:documentName ?name .
+                 ?p a ap:Product ; ap:productId ?pid .
                  OPTIONAL { ?p ap:stepCount ?steps } OPTIONAL { ?p ap:sourceLine ?line } OPTIONAL { ?p ap:readingNote ?note } } }""",
-            g=graph,
+            name=name,
         ):
             pid = row["pid"].value
             entry = products.setdefault(pid, {"id": pid, "steps": 0, "notes": [], "line": None})
@@ -254,7 +239,7 @@ class KnowledgeBase:
             if row.get("note") and row["note"].value not in entry["notes"]:
                 entry["notes"].append(row["note"].value)
         ordered = sorted(products.values(), key=lambda p: (p["line"] is None, p["line"] or 0, _natural(p["id"])))
-        return info, [{"id": p["id"], "steps": p["steps"], "notes": sorted(p["notes"])} for p in ordered]
+        return [{"id": p["id"], "steps": p["steps"], "notes": sorted(p["notes"])} for p in ordered]
 
     def write_graphs(self, graphs: dict[str, list[str]]) -> None:
         """Replace each named graph's content with the given N-Triples statements, in one transaction."""

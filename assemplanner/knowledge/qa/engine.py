@@ -17,7 +17,7 @@ from assemplanner.knowledge.qa import claims, compound, features, grammar, locat
 from assemplanner.knowledge.qa.answer import Answer, Evidence, QueryRun
 from assemplanner.knowledge.qa.facts import NoSuchNeighbour, OutlineStep, ProductRef, StepData, Unanswerable, Usage
 from assemplanner.knowledge.qa.names import content_words, find_step, match_operation, names_all, one_operation, own_words
-from assemplanner.knowledge.qa.parse import Catalog, left_out_items, message, parse, Parsed, StepRef, transitive
+from assemplanner.knowledge.qa.parse import Catalog, head_phrases, left_out_items, message, parse, Parsed, StepRef, transitive
 from assemplanner.knowledge.qa.queries import (
     AFTER_ALL_QUERY, BEFORE_ALL_QUERY, CATALOG_QUERY, node, PART_ID, OUTLINE_QUERY, PART_OWNERS_QUERY, NAMES_QUERY, PRED_QUERY, PROFILE_QUERY, DESCRIPTIONS_QUERY,
     PART_NUMBERS_QUERY, PRODUCT_STEPS_QUERY, STEP_QUERY, SUCC_QUERY, TIMES_QUERY,
@@ -299,16 +299,11 @@ class QAEngine:
     def _kinds_as_ids(self, question: str) -> Optional[str]:
         """The question with each product it names by two or more words of its kind ("the paper cassette", "the
         bypass tray" of a bypass feed tray) written as its ID, when those words name no other product; else None."""
-        from itertools import combinations
-
         owners: dict[str, set[str]] = {}
         for pid, ref in self.catalog().items():
-            words = canon(ref.kind or "").split()
-            if len(words) < 2:
-                continue
-            for n in range(2, len(words) + 1):  # the head and the words before it, in order
-                for pick in combinations(words[:-1], n - 1):
-                    owners.setdefault(" ".join([*pick, words[-1]]), set()).add(pid)
+            for phrase in head_phrases(canon(ref.kind or "").split()):  # the head and words before it, in order
+                if " " in phrase:
+                    owners.setdefault(phrase, set()).add(pid)
         low, spans = question.lower(), []
         kinds = {canon(ref.kind or "") for ref in self.catalog().values()}
         names = set(self._catalog_for_parse().names or ()) - kinds  # the parts' and tools' names, not the kinds

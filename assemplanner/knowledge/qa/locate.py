@@ -22,7 +22,7 @@ from functools import lru_cache
 from typing import TYPE_CHECKING, Optional
 
 from assemplanner.knowledge.qa.facts import StepData
-from assemplanner.knowledge.qa.names import placed_words
+from assemplanner.knowledge.qa.names import PLACE_IN_NAME, placed_words
 from assemplanner.knowledge.qa.text import canon, stem, word_match
 
 if TYPE_CHECKING:
@@ -71,7 +71,6 @@ HEAD_BONUS = 0.5  # the operation's last word is what it works on
 VERB_MISMATCH = 2.0  # a joining verb said of a step whose operation is another kind of work
 _FINAL = re.compile(r"\b(?:final|finally|full|fully|last)\b")
 PLACED_HEAD = 2.0  # what the operation works on is where the question puts something
-_PLACE_IN_NAME = re.compile(r"\s(?:in|into|on|onto|to|through|over|under|inside|between)\s+\S+$")  # "Mount wheel in fork"
 RELAXED_TOTAL = 5.0  # a step named this strongly (an operation word and a part word) may leave one word unaccounted
 RELAXED_MARGIN = 2.0  # ... when it is this far ahead of every other step
 # Words that ask something of the step rather than describe it ("is followed by", "already done by the time",
@@ -182,7 +181,7 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str,
 def _puts_named(operation: str, text: str) -> bool:
     """Whether the operation names its own place ("Mount wheel in fork") and what it puts there is in the question."""
     op = canon(operation)
-    m = _PLACE_IN_NAME.search(op)
+    m = PLACE_IN_NAME.search(op)
     if not m:
         return False
     moved = op[:m.start()].split()[1:]  # the words between the verb and the place

@@ -170,10 +170,14 @@ def placed_words(text: str) -> set[str]:
     return {w for pattern in (_PLACE, _PLACE_AFTER_OBJECT) for m in pattern.finditer(said) for w in m.groups() if w and w not in STOP}
 
 
+# An operation that names where it puts something: "Mount wheel in fork", "Seat handle in cradle"
+PLACE_IN_NAME = re.compile(r"\s(?:in|into|on|onto|to|through|over|under|inside|between)\s+\S+$")
+
+
 def _works_on(operation: str, placed: set[str]) -> bool:
     """Whether what the operation works on (its last word: "Press stem bearings") is a place in the question."""
     words = [w for w in canon(operation).split() if w not in STOP]
-    if re.search(r"\s(?:in|into|on|onto|to|through|over|under|inside|between)\s+\S+$", canon(operation)):
+    if PLACE_IN_NAME.search(canon(operation)):
         return False  # "Mount wheel in fork" names the place itself
     return len(words) > 1 and any(word_match(p, words[-1]) for p in placed)
 

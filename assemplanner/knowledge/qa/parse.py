@@ -672,14 +672,20 @@ def _find_product(low: str, catalog: Catalog, parsed: Parsed) -> None:
             return
 
 
-def _kind_runs(kind: str) -> set[str]:
-    """The phrases of two or more of a kind's words that name it: a run of its words ("rotor hub" of a centrifuge
-    rotor hub), or its head with words before it ("hem foot" of a rolled hem presser foot)."""
+def head_phrases(words: list[str]) -> set[str]:
+    """A kind's head with any of the words before it, in their order ("foot", "hem foot", "rolled hem foot" of a rolled
+    hem presser foot)."""
     from itertools import combinations
 
+    return {" ".join([*pick, words[-1]]) for n in range(len(words)) for pick in combinations(words[:-1], n)} if words else set()
+
+
+def _kind_runs(kind: str) -> set[str]:
+    """The phrases of two or more of a kind's words that name it: a run of its words ("rotor hub" of a centrifuge
+    rotor hub), or its head with one or two words before it ("hem foot" of a rolled hem presser foot)."""
     words = kind.split()
     runs = {" ".join(words[i:j]) for i in range(len(words)) for j in range(i + 2, len(words) + 1)}
-    return runs | {" ".join([*pick, words[-1]]) for n in (1, 2) for pick in combinations(words[:-1], n)}
+    return runs | {p for p in head_phrases(words) if 2 <= len(p.split()) <= 3}
 
 
 def _kind_owners(catalog: Catalog, words: str, whole: bool) -> list[str]:
@@ -717,10 +723,8 @@ def _kind_around(kind: str) -> tuple[str, str]:
     words = kind.split()
     if not words:
         return "product", ""
-    # its last words, or any of its words before its head ("the HLD2 high-lift drum" of a high-lift cable drum)
-    from itertools import combinations
-
-    heads = {" ".join([*pick, words[-1]]) for n in range(len(words)) for pick in combinations(words[:-1][-3:], n)}
+    # its last words, or any of its three words before its head ("the HLD2 high-lift drum" of a high-lift cable drum)
+    heads = head_phrases(words[-4:])
     tails = "|".join(re.escape(t) for t in sorted(heads | {" ".join(words[i:]) for i in range(len(words))}, key=len, reverse=True))
     return tails, rf"(?:\s+(?:{tails})s?\b)?"
 

@@ -362,10 +362,8 @@ def _product_role(eng: "QAEngine", product: ProductRef, role: str, answer: Answe
         raise Unanswerable(f"The document of {product.label} gives no numbered part the role of {ROLE_NAMES[role]}.")
     listed = [f"the {labels[pn]} ({_steps_note(idx)})" for pn, idx in sorted(holders.items(), key=lambda kv: natural(kv[0]))]
     name = ROLE_NAMES[role] + ("s" if len(listed) > 1 and ROLE_NAMES[role].endswith("part") else "")
-    answer.text = f"The {name} of {product.label} {'are' if len(listed) > 1 else 'is'} {join(listed)}."
-    if only:
-        answer.text = (f"The parts of {product.label} that are only ever {ROLE_NAMES[role]}s (no step gives them another role): "
-                       f"{join(listed)}.")
+    answer.text = (f"The parts of {product.label} that are only ever {ROLE_NAMES[role]}s (no step gives them another role): "
+                   f"{join(listed)}." if only else f"The {name} of {product.label} {'are' if len(listed) > 1 else 'is'} {join(listed)}.")
     answer.answerable = True
 
 
