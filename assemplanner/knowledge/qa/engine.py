@@ -13,7 +13,7 @@ import time
 from typing import Any, Optional
 
 from assemplanner.knowledge import vocab as v
-from assemplanner.knowledge.qa import claims, compound, features, grammar, locate, order, partinfo, parts, refusals, sequence, steps, times
+from assemplanner.knowledge.qa import claims, compound, features, grammar, locate, order, partinfo, parts, refusals, sequence, stepclass, steps, times
 from assemplanner.knowledge.qa.answer import Answer, Evidence, QueryRun
 from assemplanner.knowledge.qa.facts import NoSuchNeighbour, OutlineStep, ProductRef, StepData, Unanswerable, Usage
 from assemplanner.knowledge.qa.names import content_words, find_step, match_operation, names_all, one_operation, own_words
@@ -396,6 +396,8 @@ class QAEngine:
             self._end_verb_names_step(parsed, answer)
             self._order_question(parsed, answer)
             self._step_asked(parsed)
+            if stepclass.answer_class(self, parsed, answer):
+                return answer  # "the press-fit operations", "how many O-ring installs"
             self._whole_product(parsed, answer)
             self._timed_step(parsed, answer)
             self._named_step(parsed, answer)

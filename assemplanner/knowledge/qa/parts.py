@@ -251,11 +251,12 @@ def step_set(eng: "QAEngine", parsed: Parsed, answer: Answer) -> Optional[list]:
     return wanted if len(wanted) >= 2 else None
 
 
-def step_set_items(eng: "QAEngine", parsed: Parsed, answer: Answer, wanted: list) -> None:
+def step_set_items(eng: "QAEngine", parsed: Parsed, answer: Answer, wanted: list, tools: Optional[bool] = None) -> None:
     """The tools (or parts) of the steps of a range or list, each with the steps that use it."""
     product = eng.product(parsed, answer)
     profiles = {st.index: st for st in eng.step_profiles(product, answer)}
-    tools = _ASKS_TOOLS.search(parsed.message) is not None
+    if tools is None:
+        tools = _ASKS_TOOLS.search(parsed.message) is not None
     items: dict[str, list[int]] = {}
     for o in wanted:
         st = profiles[o.index]

@@ -101,17 +101,20 @@ _SUM_WORDS = re.compile(r"\b(?:both\s+(?:times|steps|operations|ops)|(?:the\s+)?
 _SUM_SPLIT = re.compile(r"\s*(?:,\s*)?(?:\bplus\b|\+|\band\b|\btogether\s+with\b)\s*")
 
 
-_NUMBERED_PAIR = re.compile(r"\(\s*(ops?|operations?|steps?)\s*(\d+)\s*(?:and|&|,|\+|plus)\s*(?:(?:ops?|operations?|steps?)\s*)?(\d+)\s*\)")
+_ALL_TIMES = re.compile(r"\b(?:step\s+times|(?:assembly|build|work|total)\s+time|all\s+(?:the\s+|its\s+)?(?:\w+\s+)?(?:steps|ops|operations))\b")
+# "(ops 60 and 70)", "the three thread-tightening ops (60, 70 and 120)": the numbers in brackets say which steps
+_NUMBERED = re.compile(r"(?:\b(?P<w>ops?|operations?|steps?)\s*)?\(\s*(?:(?P<w2>ops?|operations?|steps?)\s*)?"
+                       r"(?P<ns>\d+(?:\s*(?:,|and|&|\+|plus)\s*(?:(?:ops?|operations?|steps?)\s*)?\d+)+)\s*\)")
 
 
 def summed_time(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     """The times of two named steps added up; each side named as a yes/no order question names one (sequence.py)."""
     product = eng.product(parsed, answer)
-    if m := _NUMBERED_PAIR.search(parsed.text):
-        # "pre-tighten plus final torque on the bonnet (ops 60 and 70)": the numbers say which two
-        word = "op" if m.group(1).startswith("op") else "step"
-        steps = [step_named(eng, f"{word} {n}", product, answer, parsed.text) for n in (m.group(2), m.group(3))]
-        if steps[0].index != steps[1].index:
+    if (m := _NUMBERED.search(parsed.text)) and (m.group("w") or m.group("w2")):
+        # "pre-tighten plus final torque on the bonnet (ops 60 and 70)": the numbers say which steps
+        word = "op" if (m.group("w") or m.group("w2")).startswith("op") else "step"
+        steps = [step_named(eng, f"{word} {n}", product, answer, parsed.text) for n in dict.fromkeys(re.findall(r"\d+", m.group("ns")))]
+        if len({s.index for s in steps}) == len(steps):
             return _summed(eng, steps, product, answer)
     text = re.sub(rf"(?<![\w-]){re.escape(product.id.lower())}(?![\w-])", " ", parsed.text)
     text = re.sub(r"^\s*(?:on|for|in|at)\s+[,:]?|\s*[,:;]\s*(?:on|for|in|at)?\s*$", " ", _SUM_WORDS.sub(" ", text))
@@ -125,6 +128,8 @@ def summed_time(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
             found, _ = find_step(re.sub(r"(?<![\w-])[a-z]{3,}(?:ing|ed)\b", " ", m.group(1)), outline, own)
         if len({s.index for s in found}) == 2:
             return _summed(eng, sorted({s.index: s for s in found}.values(), key=lambda s: s.index), product, answer)
+    if len(sides) != 2 and _ALL_TIMES.search(parsed.text) and not find_step(" ".join(sides), eng.outline(product, answer), own_words(product))[0]:
+        return total_time(eng, parsed, answer)  # "what do the step times of SKM6 add up to": every step's
     if len(sides) != 2:
         raise Unanswerable("The question adds up step times, but its steps are not two clear ones; ask for each step's time.")
     steps = [step_named(eng, side, product, answer, parsed.text) for side in sides]
@@ -139,8 +144,10 @@ def _summed(eng: "QAEngine", steps: list[OutlineStep], product: ProductRef, answ
     if missing:
         raise Unanswerable(f"The document does not state the duration of {step_head(profiles[missing[0].index], product)}.")
     times = [profiles[s.index].duration for s in steps]
-    answer.text = (f"{cap(step_head(profiles[steps[0].index], product))} takes {num(times[0])} s and step {steps[1].index} "
-                   f"({steps[1].operation}) {num(times[1])} s: {num(times[0] + times[1])} s together.")
+    answer.text = (f"{cap(step_head(profiles[steps[0].index], product))} takes {num(times[0])} s and "
+                   + join([f"step {s.index} ({s.operation}) {num(t)} s" for s, t in zip(steps[1:], times[1:])])
+                   + f": {num(sum(times))} s together.")
+    answer.entities["figure"] = sum(times)
     answer.entities["steps"] = [s.index for s in steps]
     answer.answerable = True
 

@@ -1,0 +1,122 @@
+"""A class of steps named by the words their operation names share ("the press-fit operations", "the two O-ring
+jobs", "how many of its steps are O-ring installs"): their parts or tools, their number, their time together.
+
+A class is named by one to four words right before a plural step noun; a step belongs to it when every one of those
+words is a word of its operation's name. It must hold two steps or more (one step is a step question), and a number the
+question gives ("the three tightening ops") must be the number of steps found, or the question is refused: the words
+then name other steps than the asker means."""
+
+from __future__ import annotations
+
+import re
+from typing import TYPE_CHECKING, Optional
+
+from assemplanner.knowledge.qa.answer import Answer
+from assemplanner.knowledge.qa.facts import OutlineStep, ProductRef, Unanswerable
+from assemplanner.knowledge.qa.names import own_words
+from assemplanner.knowledge.qa.parse import CARDINALS, Parsed
+from assemplanner.knowledge.qa.text import STOP, canon, cap, join, num, word_match
+
+if TYPE_CHECKING:
+    from assemplanner.knowledge.qa.engine import QAEngine
+
+_NOUNS = frozenset({"operations", "ops", "steps", "jobs", "tasks", "installs", "installations"})
+# words that say which steps by their place or scope, not by their work ("the remaining steps", "the assembly ops")
+_NOT_CLASS = frozenset("""previous next following remaining other others earlier later first last all every each both
+    assembly process production its their those these which what many much total whole entire separate different
+    individual numbered manual main upstream downstream preceding subsequent prior further single several any same
+    some more fewer most top bottom listed named above below final initial middle""".split())
+_NUMBERED_STEPS = re.compile(r"\(\s*(?:ops?|operations?|steps?)?\s*\d+\s*(?:,|and|&|\+|plus)")  # "(60, 70 and 120)" say which
+_ASKS_COUNT = re.compile(r"\bhow\s+many\b")
+_ASKS_SUM = re.compile(r"\b(?:together|combined|altogether|in\s+total|add(?:s|ed)?\s+up|sum(?:med)?|total(?:led)?|how\s+long|how\s+much\s+time|seconds|minutes)\b")
+_ASKS_TOOLS = re.compile(r"\b(?:tools?|tooling|equipment)\b")
+_ASKS_PARTS = re.compile(r"\b(?:parts?|components?|part\s+numbers?|pieces|items)\b")
+
+
+def class_words(text: str, exclude: set[str]) -> Optional[tuple[list[str], Optional[int]]]:
+    """The words naming a class of steps and the number said before them ("the two O-ring operations" ->
+    (["o", "ring"], 2)), or None. A run that reaches a word of the product, a joining word or a scope word is no class."""
+    from assemplanner.knowledge.qa.grammar import generic
+
+    tokens = canon(text).split()
+    stops = STOP | _NOT_CLASS | _NOUNS | generic() | set(CARDINALS) | exclude
+    for i, token in enumerate(tokens):
+        if token not in _NOUNS or i == 0:
+            continue
+        j = i
+        while j > 0 and i - j < 4 and tokens[j - 1] not in stops and not tokens[j - 1].isdigit():
+            j -= 1
+        words = tokens[j:i]
+        before = tokens[j - 1] if j > 0 else ""
+        if not words or before in exclude or before in ("and", "or", "nor", "not", "non"):
+            continue  # "the press-fit and torque steps", "the prv1 ops": not one class
+        if all(len(w) < 3 for w in words) or any(w in _NOT_CLASS for w in words):
+            continue
+        said = CARDINALS.get(before) if before in CARDINALS else int(before) if before.isdigit() else None
+        if token.startswith("install"):
+            words.append("install")  # "the O-ring installs": the steps that install O-rings
+        return words, said
+    return None
+
+
+def class_steps(words: list[str], outline: list[OutlineStep]) -> list[OutlineStep]:
+    """The steps whose operation name holds every class word."""
+    return [s for s in outline if all(any(word_match(w, o) for o in canon(s.operation).split()) for w in words)]
+
+
+def answer_class(eng: "QAEngine", parsed: Parsed, answer: Answer) -> bool:
+    """Answer a parts, tools, count or time question about a class of steps; False when the question names none."""
+    text = parsed.message or parsed.text
+    wants = ("tools" if parsed.intent == "tools" or (_ASKS_TOOLS.search(text) and parsed.intent in ("parts", "step_set")) else
+             "parts" if parsed.intent in ("parts", "needs") and _ASKS_PARTS.search(text) else
+             "count" if _ASKS_COUNT.search(text) and parsed.intent in ("count", "quantity") else
+             "time" if parsed.intent in ("duration", "summed_time", "total_time") and _ASKS_SUM.search(text) else None)
+    if wants is None or _NUMBERED_STEPS.search(text) or not parsed.product or parsed.step is not None and re.search(r"\d", parsed.step.text):
+        return False
+    product = eng.product_or_none(parsed, answer)
+    if product is None:
+        return False
+    found = class_words(text, own_words(product, text))
+    if found is None:
+        return False
+    words, said = found
+    outline = eng.outline(product, answer)
+    steps = class_steps(words, outline)
+    if len(steps) < 2:
+        return False  # one step (or none) named: the question is about a step
+    listed = join([f"step {s.index} ({s.operation})" for s in steps])
+    # as the question says it ("O-ring"), where its words stand together
+    said_as = re.search(r"[\s-]*".join(re.escape(w) for w in words[:len(words) - (found[0][-1:] == ["install"])]), text, re.I)
+    phrase = said_as.group(0) if said_as else " ".join(words)
+    if said is not None and said != len(steps):
+        raise Unanswerable(f"The question speaks of {said} \"{phrase}\" steps, but the operation names of {product.label} "
+                           f"say \"{phrase}\" in {len(steps)}: {listed}; name the steps it means.")
+    answer.notes.append(f"the \"{phrase}\" steps: those whose operation names hold every word ({listed})")
+    answer.entities["steps"] = [s.index for s in steps]
+    if wants in ("tools", "parts"):
+        from assemplanner.knowledge.qa.parts import step_set_items
+
+        answer.intent = "step_set"
+        step_set_items(eng, parsed, answer, steps, tools=wants == "tools")
+    elif wants == "count":
+        answer.intent = "count"
+        answer.text = f"{cap(product.label)} has {len(steps)} \"{phrase}\" steps: {listed}."
+        answer.entities["figure"] = len(steps)
+        answer.answerable = True
+    else:
+        answer.intent = "summed_time"
+        _class_time(eng, product, steps, phrase, answer)
+    return True
+
+
+def _class_time(eng: "QAEngine", product: ProductRef, steps: list[OutlineStep], phrase: str, answer: Answer) -> None:
+    profiles = {st.index: st for st in eng.step_profiles(product, answer)}
+    missing = [s for s in steps if profiles[s.index].duration is None]
+    if missing:
+        raise Unanswerable(f"The document does not state the duration of step {missing[0].index} ({missing[0].operation}) "
+                           f"of {product.label}.")
+    times = [profiles[s.index].duration for s in steps]
+    each = join([f"step {s.index} ({s.operation}) {num(t)} s" for s, t in zip(steps, times)])
+    answer.text = f"The {len(steps)} \"{phrase}\" steps of {product.label} take {num(sum(times))} s together: {each}."
+    answer.entities["figure"] = sum(times)
+    answer.answerable = True
