@@ -51,6 +51,17 @@ def split(question: str, product_id: Optional[str]) -> Optional[tuple[str, str]]
     return one, two
 
 
+_STEP_PRONOUN = re.compile(r"\b(?:it|that(?!\s+\w+s\b)|this)\b(?!\s+(?:step|op|operation)s?\b)", re.I)
+
+
+def refers_back(second: str, step: str = "") -> str:
+    """A second half that speaks of the first half's thing ("how long does it take"): "" when it does not; with `step`,
+    the half with that step put in for the word that refers back."""
+    if not _STEP_PRONOUN.search(second):
+        return ""
+    return _STEP_PRONOUN.sub(step, second, count=1) if step else second
+
+
 def per_product(question: str, ids: list[str], kinds: dict[str, str]) -> list[str]:
     """One question for each product a question names by ID ("how many steps does CPL3 have, and how many does
     CCB8", "the opening operation of each (TBP8, DCH4)"): the other products' IDs, and their kinds where written

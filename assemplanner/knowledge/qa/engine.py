@@ -39,6 +39,7 @@ _STEP_USING = re.compile(
 # "the time for that step", "which part number is used there")
 _BACK_REFERENCE = re.compile(r"\b(?:for|of|in|at|during|with)\s+(?:that|this|it)(?:\s+(?:step|operation|station|one))?\s*$"
                              r"|\b(?:does|did|will)\s+it\s+take\b(?!\s+to\s+(?:build|make|assemble|put\s+together|produce))|\b(?:that|this)\s+(?:step|operation|station)\b|\bthere\s*$|\bis\s+(?:that|this|it)\s*$")
+_WHICH_STEP = re.compile(r"^(?:so\s+|and\s+)?(?:which|what)\s+(?:step|op|operation)\b(?!s)", re.I)
 _ONE_STEP = re.compile(r"\b(?:the|this|that|a|one)\s+(?:[\w-]+\s+){0,3}?(?:step|operation|task|stage)\b(?!s)")
 
 def _part_numbers(text: str) -> set[str]:
@@ -264,11 +265,22 @@ class QAEngine:
         return both or whole
 
     def _both_halves(self, question: str, whole: Answer, halves: tuple[str, str]) -> Optional[Answer]:
+        said_second = halves[1]
         if not self._products_named(halves[1]):  # "... and which tool does it use": the product carried over
             halves = compound.split(question, parse(question, self._catalog_for_parse()).product)
         if halves is None or whole.intent in ("part_profile", "summed_time", "order_check"):
             return None  # "what is p72 and where does it go", "op 20 and op 30 together": one family answers both
-        one, two = (self._embedded_one(h) for h in halves)
+        one = self._embedded_one(halves[0])
+        if _WHICH_STEP.search(halves[0]) and compound.refers_back(said_second):
+            # "which step of WBL3 is the riveting one, and how long does it take": "it" is the step the first half
+            # finds, not the product
+            st, product = one.entities.get("step"), one.entities.get("product")
+            if not (one.answerable and isinstance(st, dict) and st.get("index") and isinstance(product, dict)):
+                return Answer(question=question, text=f"The question asks which step (\"{halves[0]}\") and then about it; the "
+                              "embedded engine could not find that one step: name it by number or operation.",
+                              answerable=False, intent="ambiguous", notes=list(one.notes))
+            halves = (halves[0], compound.refers_back(said_second, f"step {st['index']} of {product['id']}"))
+        two = self._embedded_one(halves[1])
         if not (one.answerable and two.answerable):
             failed = halves[1] if one.answerable else halves[0]
             said = whole.text.lower()

@@ -265,8 +265,12 @@ def other_steps_word(words: list[str], st: StepData, steps: list[StepData]) -> l
     """The words that are the head of another step's operation ("diaphragm" of "Install diaphragm") and in none
     of this step's fields."""
     fields = _field_words(st)
-    heads = [canon(o.operation).split()[-1] for o in steps if o.index != st.index and canon(o.operation)]
-    return [w for w in words if not any(word_match(w, f) for f in fields) and any(word_match(w, h) for h in heads)]
+    names = [canon(o.operation).split() for o in steps if o.index != st.index and canon(o.operation)]
+    heads = [n[-1] for n in names]
+    # or a word that sets another step's object apart ("the inner tube" of "Insert inner cylinder" is not "Clamp outer tube")
+    modifiers = {w for n in names for w in n[1:-1] if len(w) > 2}
+    return [w for w in words if not any(word_match(w, f) for f in fields)
+            and (any(word_match(w, h) for h in heads) or w in modifiers)]
 
 
 def locate(words: list[str], steps: list[StepData], text: str = "") -> Optional[Located]:

@@ -327,8 +327,11 @@ def role(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         elif role == "tooling" and st.tools:
             stated = True
             sentences.append(f"The document names no tooling part for {head}; the step uses {join(st.tools)}.")
-        elif role == "assembly" and not any(u.role for u in st.usages) and any(u.number for u in st.usages) and _asks_parts(parsed.text):
-            # "which parts are fitted in step 4": with no roles stated, the parts the step fits are its parts
+        elif role == "assembly" and not any(u.role for u in st.usages) and any(u.number for u in st.usages) and (
+                _asks_parts(parsed.text) or (len([u for u in st.usages if u.number and not u.previous]) == 1
+                                             and re.search(r"\b(?:which|what)\s+part\b", parsed.text) and "role" not in parsed.text)):
+            # "which parts are fitted in step 4", "what part is fitted when the clip gets snapped on" (the step's one
+            # part): with no roles stated, the parts the step fits are its parts
             stated = True
             sentences.append(f"{cap(head)} fits {join([u.label() for u in st.usages if not u.previous])} "
                              "(the document states no part roles for this step).")

@@ -64,6 +64,13 @@ def class_steps(words: list[str], outline: list[OutlineStep]) -> list[OutlineSte
     return [s for s in outline if all(any(word_match(w, o) for o in canon(s.operation).split()) for w in words)]
 
 
+def _using_tool(words: list[str], outline: list[OutlineStep], profiles: list) -> list[OutlineStep]:
+    """The steps one of whose tools is named by every class word."""
+    using = {st.index for st in profiles
+             if any(all(any(word_match(w, t) for t in canon(tool).split()) for w in words) for tool in st.tools)}
+    return [s for s in outline if s.index in using]
+
+
 def answer_class(eng: "QAEngine", parsed: Parsed, answer: Answer) -> bool:
     """Answer a parts, tools, count or time question about a class of steps; False when the question names none."""
     text = parsed.message or parsed.text
@@ -76,22 +83,32 @@ def answer_class(eng: "QAEngine", parsed: Parsed, answer: Answer) -> bool:
     product = eng.product_or_none(parsed, answer)
     if product is None:
         return False
+    outline, profiles = eng.outline(product, answer), eng.step_profiles(product, answer)
     found = class_words(text, own_words(product, text))
-    if found is None:
-        return False
-    words, said = found
-    outline = eng.outline(product, answer)
-    steps = class_steps(words, outline)
+    steps: list[OutlineStep] = []
+    if found is not None:
+        words, said = found
+        steps, by = class_steps(words, outline), "operation names"
+        if not steps:  # "the two torque wrench operations": the steps that use the tool
+            steps, by = _using_tool(words, outline, profiles), "tools"
+    if len(steps) < 2:  # "the HAC7 steps on the arbor press"
+        tool = next((t for st in profiles for t in st.tools if re.search(
+            rf"\b(?:steps|ops|operations|jobs)\s+(?:on|with|using|at|that\s+use|which\s+use|needing)\s+(?:the\s+|an?\s+)?{re.escape(t.lower())}\b",
+            text.lower())), None)
+        if tool is None:
+            return False
+        words, said, by = canon(tool).split(), None, "tools"
+        steps = _using_tool(words, outline, profiles)
     if len(steps) < 2:
         return False  # one step (or none) named: the question is about a step
     listed = join([f"step {s.index} ({s.operation})" for s in steps])
     # as the question says it ("O-ring"), where its words stand together
-    said_as = re.search(r"[\s-]*".join(re.escape(w) for w in words[:len(words) - (found[0][-1:] == ["install"])]), text, re.I)
+    said_as = re.search(r"[\s-]*".join(re.escape(w) for w in words[:len(words) - (words[-1:] == ["install"])]), text, re.I)
     phrase = said_as.group(0) if said_as else " ".join(words)
     if said is not None and said != len(steps):
-        raise Unanswerable(f"The question speaks of {said} \"{phrase}\" steps, but the operation names of {product.label} "
+        raise Unanswerable(f"The question speaks of {said} \"{phrase}\" steps, but the {by} of {product.label} "
                            f"say \"{phrase}\" in {len(steps)}: {listed}; name the steps it means.")
-    answer.notes.append(f"the \"{phrase}\" steps: those whose operation names hold every word ({listed})")
+    answer.notes.append(f"the \"{phrase}\" steps: those whose {by} hold every word ({listed})")
     answer.entities["steps"] = [s.index for s in steps]
     if wants in ("tools", "parts"):
         from assemplanner.knowledge.qa.parts import step_set_items
