@@ -39,6 +39,8 @@ _STEP_USING = re.compile(
 # "the time for that step", "which part number is used there")
 _BACK_REFERENCE = re.compile(r"\b(?:for|of|in|at|during|with)\s+(?:that|this|it)(?:\s+(?:step|operation|station|one))?\s*$"
                              r"|\b(?:does|did|will)\s+it\s+take\b(?!\s+to\s+(?:build|make|assemble|put\s+together|produce))|\b(?:that|this)\s+(?:step|operation|station)\b|\bthere\s*$|\bis\s+(?:that|this|it)\s*$")
+# a step phrase that refers back to the message ("before that", "he's allowed to do that", "what's been done")
+_REFERS_BACK = re.compile(r"(?:that|it|this|he|she|they|we|i|you)\b(?!\s+(?:step|op|operation)\s*\d)")
 _WHICH_STEP = re.compile(r"^(?:so\s+|and\s+)?(?:which|what)\s+(?:step|op|operation)\b(?!s)", re.I)
 _ONE_STEP = re.compile(r"\b(?:the|this|that|a|one)\s+(?:[\w-]+\s+){0,3}?(?:step|operation|task|stage)\b(?!s)")
 
@@ -700,6 +702,7 @@ class QAEngine:
                 direction = said.pop()
                 parsed.step.relation = transitive(direction, text)
                 answer.notes.append(f"read as the steps {'before' if direction == 'previous' else 'after'} {parsed.step.text}")
+            self._step_said_before(parsed, answer)
             return
         if parsed.intent not in ("step", "which_step", "unknown") or not _ORDER_WORDS.search(text):
             return
@@ -733,6 +736,35 @@ class QAEngine:
         parsed.step = StepRef(anchor.kind, anchor.value, anchor.text, transitive(direction, text))
         parsed.intent = "step"
         answer.notes.append(f"read as the steps {'before' if direction == 'previous' else 'after'} {anchor.text}")
+
+    def _step_said_before(self, parsed: Parsed, answer: Answer) -> None:
+        """"He wants to grease the drag stack and asked what has to be finished before he's allowed to do that", "the
+        filler cap goes on at op 60. What has to be finished before that": an order question whose step is a word
+        that refers back is about the step the rest of the message names (none found: left to be refused)."""
+        ref = parsed.step
+        if ref is None or ref.kind != "name" or not ref.relation or not _REFERS_BACK.match(ref.text) or not parsed.message:
+            return
+        product = self.product_or_none(parsed, answer)
+        if product is None:
+            return
+        context = order.words_pattern().sub(" ", parsed.message.replace(ref.text, " "))
+        outline = self.outline(product, answer)
+        if m := re.search(r"\b(op|operation|step)\s*(\d+)\b", context):
+            try:
+                found = [sequence.step_named(self, m.group(0), product, answer, parsed.text)]
+            except Unanswerable:
+                return
+            named = [m.group(0)]
+        else:
+            found, named = find_step(context, outline, own_words(product))
+            if not one_operation(found) and (loose := self.loose_words(context, product)):
+                st = self.located(loose, product, answer, context)
+                found, named = ([s for s in outline if s.index == st.index], loose) if st else ([], [])
+        if not found or not one_operation(found):
+            return
+        # the rest of the message may say how far ("He wants every earlier operation, not just the last one")
+        parsed.step = StepRef("index", found[0].index, " ".join(named), transitive(ref.relation, parsed.message))
+        answer.notes.append(f"\"{ref.text}\" is the step the message names: step {found[0].index} ({found[0].operation})")
 
     def _named_step(self, parsed: Parsed, answer: Answer) -> None:
         """A step the question names only by its operation's words ("the piston mounting"), found in the product's own steps.
@@ -783,6 +815,11 @@ class QAEngine:
             # operation's words ("that" may also be the product: "I'm setting up the cm13 cell. Which tools have to be there?")
             context = parsed.message.replace(parsed.text, " ")
             named, context_words = find_step(context, outline, exclude)
+            if not one_operation(named) and (loose := self.loose_words(context, product)) and len(loose) >= 2:
+                # "she's at the step where the little ball and its spring drop into the lever bore": the step the
+                # context's words describe
+                st = self.located(loose, product, answer, context)
+                named, context_words = ([s for s in outline if s.index == st.index], loose) if st else (named, context_words)
             if one_operation(named):
                 found, words = named, context_words
                 said = _BACK_REFERENCE.search(parsed.text)

@@ -733,7 +733,9 @@ _BOTH_REACH = re.compile(
     r"\bdirect(?:ly)?\s*,?\s*(?:and|or|&|\+|as\s+well\s+as)\s+(?:indirect(?:ly)?|not(?:\s+direct(?:ly)?)?|further|through|via|transitive(?:ly)?|otherwise|later|earlier|all\s+the\s+way|down\s+the\s+line|further\s+down)\b"
     r"|\bnot\s+(?:just|only)\s+(?:the\s+)?(?:direct|next|immediate)\b"
     r"|\bdirect\s+(?:ones|predecessors|successors|steps|operations)\s+(?:and|as\s+well\s+as|plus)\s+(?:everything|all|the\s+rest|anything)\b"
-    r"|\bnot\s+(?:just|only)\s+(?:the\s+)?(?:last\s+)?(?:step|one|operation|op)s?\s+(?:just|right|directly|immediately|straight)?\s*(?:before|after)\b")
+    r"|\bnot\s+(?:just|only)\s+(?:the\s+)?(?:last\s+)?(?:step|one|operation|op)s?\s+(?:just|right|directly|immediately|straight)?\s*(?:before|after)\b"
+    r"|\bnot\s+(?:just|only)\s+the\s+(?:last|previous|next|nearest|closest)\s+(?:one|step|operation|op)\b"
+    r"|\bevery\s+(?:earlier|prior|preceding|later|following|downstream|upstream)\s+(?:operation|step|op|job)s?\b")
 
 
 def transitive(rel: Optional[str], low: str) -> Optional[str]:
