@@ -8,8 +8,10 @@ from __future__ import annotations
 
 import pytest
 
+
 from assemplanner.knowledge.ingest import ingest_paths
 from assemplanner.knowledge.qa import QAEngine
+from assemplanner.knowledge.qa.answer import Answer
 from assemplanner.knowledge.store import LocalKnowledgeBase
 
 LATCH = """# Routing: charge plug latch CPL3
@@ -76,10 +78,25 @@ def test_what_several_products_have_in_common_is_the_intersection(engine):
 
 @pytest.mark.parametrize("question", [
     "what is different between CPL3 and CCB8",  # a comparison no answer about each one answers
-    "which has more steps, CPL3 or CCB8?",
+    "which has more steps and more tools, CPL3 or CCB8?",  # two figures compared at once
 ])
 def test_products_compared_are_refused(engine, question):
     assert not engine.ask(question).answerable
+
+
+def test_two_products_compared_by_one_figure(engine):
+    """Each product's figure asked on its own, then compared; a yes/no comparison says yes or no first."""
+    steps = {pid: len(engine.outline(engine.catalog()[pid], Answer(question="", text="", answerable=False, intent="")))
+             for pid in ("CPL3", "CCB8")}
+    more, fewer = sorted(steps, key=steps.get, reverse=True)
+    a = engine.ask("which has more steps, CPL3 or CCB8?")
+    assert a.answerable and a.intent == "contrasted", a.text
+    if steps[more] != steps[fewer]:
+        assert a.text.split(".")[-2].lower().strip().startswith(engine.catalog()[more].label.lower()), a.text
+    a = engine.ask(f"Does {fewer} have more steps than {more}?")
+    assert a.answerable and a.text.startswith("No."), a.text  # fewer, or as many
+    a = engine.ask("Which takes longer to build, CPL3 or CCB8, and by how much?")
+    assert a.answerable and a.entities["measure"] == "time" and " s" in a.text, a.text
 
 
 def test_a_wait_the_material_needs_is_not_the_step_time(engine):

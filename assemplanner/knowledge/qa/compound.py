@@ -107,6 +107,25 @@ def _words(text: str) -> list[str]:
 # "what is different between km4 and ek2", "which is longer": the products compared, which no answer about each of
 # them in turn answers
 CONTRASTED = re.compile(r"\b(?:differ\w*|difference|same|similar\w*|unlike|whereas|more|fewer|less|longer|shorter|faster|slower)\b", re.I)
+_LONGER = re.compile(r"\b(?:longer|slower|more\s+(?:assembly\s+|build\s+|work\s+)?time)\b")
+_SHORTER = re.compile(r"\b(?:shorter|quicker|faster|less\s+(?:assembly\s+|build\s+|work\s+)?time)\b")
+_COUNTED = re.compile(r"\b(more|fewer|less)\s+(?:\w+\s+)?(steps|operations|ops|part\s+numbers|parts|components|tools)\b")
+
+
+def compared_figure(low: str) -> Optional[tuple[str, bool]]:
+    """The figure two products are compared by and whether the larger wins ("which takes longer": ("time", True),
+    "fewer steps": ("steps", False)), or None when the question compares something else or two figures."""
+    counted = _COUNTED.findall(low)
+    timed = [True] * len(_LONGER.findall(low)) + [False] * len(_SHORTER.findall(low))
+    if len(counted) + len(timed) != 1:
+        return None
+    if timed:
+        return "time", timed[0]
+    word, noun = counted[0]
+    measure = {"operations": "steps", "ops": "steps", "part numbers": "parts", "components": "parts"}.get(re.sub(r"\s+", " ", noun), noun)
+    return measure, word == "more"
+
+
 # "which tools are common to both", "the parts SPC2 has in common with LMP7", "tools that show up in both routings":
 # what every one of them has
 COMMON = re.compile(r"\b(?:in\s+common|common\s+to|common|shared?|shares|sharing|(?:in|on|by|for|across)\s+both|both\s+(?:of\s+them\s+)?(?:use|need|have|require|take|call\s+for))\b", re.I)

@@ -251,6 +251,8 @@ class QAEngine:
             answer.question = question
             answer.notes.insert(0, f"the products are read from their kinds: {by_id}")
             return answer
+        if len(ids) == 2 and compound.CONTRASTED.search(question) and (contrast := self._contrasted(question, ids)):
+            return contrast  # "which takes longer to build, UNF7 or UTP4, and by how much"
         whole = self._embedded_one(question)
         several = len(ids) > 1 and whole.intent not in _MANY_PRODUCTS and not compound.CONTRASTED.search(question)
         halves = compound.split(question, None)
@@ -364,6 +366,46 @@ class QAEngine:
                       notes=[f"{len(ids)} products, asked one by one: " + "; ".join(f'"{q}"' for q in asked)]
                       + [n for a in each for n in a.notes])
 
+    def _contrasted(self, question: str, ids: list[str]) -> Optional[Answer]:
+        """Two products compared by one figure ("which takes longer to build, UNF7 or UTP4, and by how much", "does MES9
+        have more steps than CES4"): each one's figure asked on its own, then compared; None when the figure compared
+        is not one of total time, steps, part numbers or tools, or either product's figure is not known."""
+        low = question.lower()
+        said = compound.compared_figure(low)
+        if said is None:
+            return None
+        measure, most = said
+        asked = {"time": "what is the total assembly time of {}", "steps": "how many steps does {} have",
+                 "parts": "how many part numbers does {} use", "tools": "how many tools does {} use"}[measure]
+        first, second = sorted(ids, key=lambda pid: low.find(pid.lower()))
+        each = [self._embedded_one(asked.format(pid)) for pid in (first, second)]
+        key = "numbers" if measure == "parts" else "figure"
+        figures = [a.entities.get(key) if a.answerable else None for a in each]
+        if any(f is None for f in figures):
+            return None
+        catalog = self.catalog()
+        unit = " s" if measure == "time" else f" {measure.replace('parts', 'part numbers')}"
+        stated = f"{cap(catalog[first].label)}: {num(figures[0])}{unit}; {catalog[second].label}: {num(figures[1])}{unit}."
+        if figures[0] == figures[1]:
+            verdict = "Neither: both are the same."
+            yes = False
+        else:
+            winner = first if (figures[0] > figures[1]) == most else second
+            word = {"time": "longer" if most else "less time", "steps": "more steps" if most else "fewer steps",
+                    "parts": "more part numbers" if most else "fewer part numbers", "tools": "more tools" if most else "fewer tools"}[measure]
+            diff = abs(figures[0] - figures[1])
+            verdict = (f"{cap(catalog[winner].label)} {'takes' if measure == 'time' else 'has'} {word}, by "
+                       f"{num(diff)}{unit if measure == 'time' or diff != 1 else unit[:-1]}.")
+            yes = winner == first
+        text = f"{stated} {verdict}"
+        if re.match(r"\s*(?:does|do|is|are|has|have|will)\b", low):  # "does MES9 have more steps than CES4": yes or no first
+            text = ("Yes. " if yes else "No. ") + text
+        return Answer(question=question, text=text, answerable=True, intent="contrasted",
+                      entities={"products": [first, second], "figures": figures, "measure": measure},
+                      queries=[q for a in each for q in a.queries], evidence=[e for a in each for e in a.evidence],
+                      notes=[f"2 products compared by {measure}, each asked on its own: " + "; ".join(
+                          f'"{asked.format(pid)}"' for pid in (first, second))])
+
     def _compared(self, question: str, ids: list[str], asked: list[str], each: list[Answer], minus: Optional[str] = None) -> Optional[Answer]:
         """The tools or part numbers every one of the products has ("which tools are common to both LMP7 and SPC2"),
         or, with `minus`, those the others have and that product lacks ("which tools does KPD7 need that LCY4
@@ -410,8 +452,8 @@ class QAEngine:
             self._end_verb_names_step(parsed, answer)
             self._order_question(parsed, answer)
             self._step_asked(parsed)
-            if stepclass.answer_class(self, parsed, answer):
-                return answer  # "the press-fit operations", "how many O-ring installs"
+            if stepclass.answer_class(self, parsed, answer) or parts.part_family(self, parsed, answer):
+                return answer  # "the press-fit operations", "how many O-ring installs", "which O-rings does prv1 use"
             self._whole_product(parsed, answer)
             self._timed_step(parsed, answer)
             self._named_step(parsed, answer)
@@ -605,7 +647,11 @@ class QAEngine:
         specific = [w for w in content_words(parsed.text, exclude) if w not in scope and stem(w) not in scope]
         found, words = find_step(parsed.text, self.outline(product, answer), exclude)
         named = _names_one(found, words)
-        if not named and not any(re.search(r"(?:ing|ion|ions|ment|ments)$", w) for w in specific):
+        # a word naming work ("all parts for the pressing") asks about a step, unless no step's words hold it
+        # ("a new hire is stocking the bench ... the complete list of tools", "purchasing rang: every part number")
+        fields = {f for st in self.step_profiles(product, answer) for f in locate._field_words(st)}
+        work = [w for w in specific if re.search(r"(?:ing|ion|ions|ment|ments)$", w) and any(word_match(w, f) for f in fields)]
+        if not named and not work:
             answer.notes.append("read as the whole product: no words of the question name one of its steps")
             parsed.whole = True
 
@@ -718,10 +764,16 @@ class QAEngine:
             words = self.loose_words(unordered, product)
             # the question's own words, grammar words too: "into Install spring assembly" is not "Install spring seat"
             found, named = find_step(unordered, self.outline(product, answer), own_words(product))
+            context = parsed.message.replace(parsed.text, " ") if parsed.message and len(parsed.message) > len(parsed.text) + 10 else ""
             if one_operation(found):
                 index = found[0].index
             elif words and (st := self.located(words, product, answer, text)):
                 index, named = st.index, words
+            elif context and (st := self._context_step(context, product, answer)):
+                # "RDK2 tech just greased the washers. What's the very next operation he does?": the step the
+                # message's other sentence names
+                index, named = st.index, []
+                answer.notes.append(f"the step is the one the message names: step {st.index} ({st.operation})")
             else:
                 raise unread
             at = min((m.start() for w in named if (m := re.search(rf"\b{re.escape(w)}", text))), default=-1)
@@ -747,24 +799,28 @@ class QAEngine:
         product = self.product_or_none(parsed, answer)
         if product is None:
             return
-        context = order.words_pattern().sub(" ", parsed.message.replace(ref.text, " "))
+        st = self._context_step(parsed.message.replace(ref.text, " "), product, answer)
+        if st is None:
+            return
+        # the rest of the message may say how far ("He wants every earlier operation, not just the last one")
+        parsed.step = StepRef("index", st.index, ref.text, transitive(ref.relation, parsed.message))
+        answer.notes.append(f"\"{ref.text}\" is the step the message names: step {st.index} ({st.operation})")
+
+    def _context_step(self, context: str, product: ProductRef, answer: Answer) -> Optional[OutlineStep]:
+        """The one step a message's other words name: by number or code, by its operation's words, or by its loose
+        words (order words left out), None when no one step."""
+        context = order.words_pattern().sub(" ", context)
         outline = self.outline(product, answer)
         if m := re.search(r"\b(op|operation|step)\s*(\d+)\b", context):
             try:
-                found = [sequence.step_named(self, m.group(0), product, answer, parsed.text)]
+                return sequence.step_named(self, m.group(0), product, answer, context)
             except Unanswerable:
-                return
-            named = [m.group(0)]
-        else:
-            found, named = find_step(context, outline, own_words(product))
-            if not one_operation(found) and (loose := self.loose_words(context, product)):
-                st = self.located(loose, product, answer, context)
-                found, named = ([s for s in outline if s.index == st.index], loose) if st else ([], [])
-        if not found or not one_operation(found):
-            return
-        # the rest of the message may say how far ("He wants every earlier operation, not just the last one")
-        parsed.step = StepRef("index", found[0].index, " ".join(named), transitive(ref.relation, parsed.message))
-        answer.notes.append(f"\"{ref.text}\" is the step the message names: step {found[0].index} ({found[0].operation})")
+                return None
+        found, _ = find_step(context, outline, own_words(product))
+        if not one_operation(found) and (loose := self.loose_words(context, product)):
+            st = self.located(loose, product, answer, context)
+            found = [s for s in outline if s.index == st.index] if st else []
+        return found[0] if found and one_operation(found) else None
 
     def _named_step(self, parsed: Parsed, answer: Answer) -> None:
         """A step the question names only by its operation's words ("the piston mounting"), found in the product's own steps.

@@ -316,6 +316,35 @@ def told_apart(words: list[str], steps: list[StepData], text: str = "") -> Optio
     return None
 
 
+# a figure the question quotes from a step's instruction ("the step where 3-5 N-m goes onto the valve core")
+# (a range, a decimal, or a number with its unit: a bare count such as "2 screws" is said in many steps' words)
+_FIGURE = re.compile(r"(?<![\w.])(?<!step\s)(?<!op\s)(?<!operation\s)(\d+(?:[.,]\d+)?\s*[-\u2013~]\s*\d+(?:[.,]\d+)?|\d+[.,]\d+"
+                     r"|\d+(?=\s*(?:n[-\u00b7.]?m|nm|mm|cm|bar|psi|kpa|mpa|kg|g|n|v|kv|ma|a|rpm|\u00b0[cf]?|deg|%|ml)(?![a-z])))")
+
+
+def _figure_words(text: str) -> set[str]:
+    return {re.sub(r"\s+", "", f.replace("\u2013", "-").replace("~", "-").replace(",", ".")) for f in _FIGURE.findall(text.lower())}
+
+
+def _with_figure(st: StepData, steps: list[StepData], text: str, words: list[str], label: str) -> StepData:
+    """The step found, or the one step whose instruction holds the figure the question quotes when the found one's
+    does not (that step must hold one of the words too); refused when several do."""
+    from assemplanner.knowledge.qa.facts import Unanswerable
+
+    figures = _figure_words(text)
+    if not figures or figures & _figure_words(st.description or ""):
+        return st
+    holding = [o for o in steps if figures & _figure_words(o.description or "")]
+    if not holding:
+        return st
+    fitting = [o for o in holding if any(word_match(w, f) for _, fw in _fields(o) for f in fw for w in words)]
+    if len(fitting) == 1:
+        return fitting[0]
+    listed = ", ".join(f"step {o.index} ({o.operation})" for o in holding)
+    raise Unanswerable(f"The figure the question quotes is in the instruction of {listed} of {label}, not of the step its "
+                       f"words fit best (step {st.index}, {st.operation}); say which step.")
+
+
 def located_step(eng: "QAEngine", parsed: "Parsed", answer: "Answer") -> None:
     """"Which step puts the nozzle on": the one step the loose words name, described."""
     from assemplanner.knowledge.qa.facts import Unanswerable
@@ -328,6 +357,7 @@ def located_step(eng: "QAEngine", parsed: "Parsed", answer: "Answer") -> None:
     st = eng.located(words, product, answer, parsed.text)
     if st is None:
         raise Unanswerable(f"No step of {product.label} is called or described as \"{' '.join(words)}\".")
+    st = _with_figure(st, eng.step_profiles(product, answer), parsed.message or parsed.text, words, product.label)
     answer.entities["step"] = {"index": st.index, "iri": st.iri, "operation": st.operation}
     answer.evidence.extend(step_evidence(st))
     answer.text = describe(st, product)

@@ -735,7 +735,8 @@ _BOTH_REACH = re.compile(
     r"|\bdirect\s+(?:ones|predecessors|successors|steps|operations)\s+(?:and|as\s+well\s+as|plus)\s+(?:everything|all|the\s+rest|anything)\b"
     r"|\bnot\s+(?:just|only)\s+(?:the\s+)?(?:last\s+)?(?:step|one|operation|op)s?\s+(?:just|right|directly|immediately|straight)?\s*(?:before|after)\b"
     r"|\bnot\s+(?:just|only)\s+the\s+(?:last|previous|next|nearest|closest)\s+(?:one|step|operation|op)\b"
-    r"|\bevery\s+(?:earlier|prior|preceding|later|following|downstream|upstream)\s+(?:operation|step|op|job)s?\b")
+    r"|\bevery\s+(?:earlier|prior|preceding|later|following|downstream|upstream)\s+(?:operation|step|op|job)s?\b"
+    r"|\b(?:also|and|plus|as\s+well\s+as|including)\s+(?:all\s+)?(?:the\s+)?(?:later|earlier|further|indirect|following|preceding|downstream|upstream)\s+(?:ones|steps|operations|ops)\b")
 
 
 def transitive(rel: Optional[str], low: str) -> Optional[str]:

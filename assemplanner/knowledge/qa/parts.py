@@ -532,3 +532,44 @@ def needs(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
 
 
 HANDLERS = {"parts": parts, "tools": tools, "tools_in_several": tools_in_several, "role": role, "part_role": part_role, "quantity": quantity, "needs": needs}
+
+
+# "which O-rings does prv1 use", "which of the prv1 parts are o-rings", "what springs go into cn9": the parts of one
+# family, named by the plural of a word their names hold
+_FAMILY = re.compile(r"\b(?:which|what)\s+(?:of\s+(?:the|its)\s+(?:[\w-]+\s+)?(?:parts|components)\s+(?:are|is)\s+(?:the\s+|an?\s+)?(?P<a>[a-z][\w-]*s)\b"
+                     r"|(?P<b>[a-z][\w-]*s)\b(?:\s*\(\s*part\s+numbers?\s*\))?\s+(?:does|do|are|is|go|goes|get|gets)\b)")
+_NOT_FAMILY = frozenset({"parts", "components", "tools", "steps", "operations", "ops", "products", "items", "pieces",
+                         "numbers", "times", "jobs", "tasks", "stations", "roles", "things", "bits", "kinds", "types"})
+
+
+def part_family(eng: "QAEngine", parsed: Parsed, answer: Answer) -> bool:
+    """Answer "which O-rings does prv1 use": the product's numbered parts whose names hold the word; False when the
+    question asks no family or the word names none of its parts (one step's parts are another question)."""
+    from assemplanner.knowledge.qa.text import singular
+
+    m = _FAMILY.search(parsed.message or parsed.text)
+    if not m or parsed.intent not in ("parts", "unknown", "step", "quantity") or (parsed.step is not None and re.search(r"\d", parsed.step.text)):
+        return False
+    word = m.group("a") or m.group("b")
+    if word in _NOT_FAMILY or not parsed.product:
+        return False
+    product = eng.product_or_none(parsed, answer)
+    if product is None:
+        return False
+    family = singular(word).split()
+    members: dict[str, tuple[str, list[int]]] = {}
+    for st in eng.step_profiles(product, answer):
+        for u in st.usages:
+            # the family is the head of the name ("pressure spring", "O-ring 18x2"; not "spring seat")
+            name = [w for w in singular(u.name).split() if not any(ch.isdigit() for ch in w)]
+            if u.number and not u.previous and len(name) >= len(family) and all(
+                    word_match(w, n) for w, n in zip(family, name[len(name) - len(family):])):
+                members.setdefault(u.number, (u.name, []))[1].append(st.index)
+    if not members:
+        return False
+    answer.intent = "part_family"
+    listed = [f"{pn} {name} ({_steps_note(idx)})" for pn, (name, idx) in sorted(members.items(), key=lambda x: natural(x[0]))]
+    answer.text = f"{cap(product.label)} uses {len(members)} numbered {word if len(members) != 1 else singular(word)}: {join(listed)}."
+    answer.entities["parts"] = {pn: name for pn, (name, _) in members.items()}
+    answer.answerable = True
+    return True

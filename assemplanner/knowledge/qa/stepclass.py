@@ -92,9 +92,10 @@ def answer_class(eng: "QAEngine", parsed: Parsed, answer: Answer) -> bool:
         if not steps:  # "the two torque wrench operations": the steps that use the tool
             steps, by = _using_tool(words, outline, profiles), "tools"
     if len(steps) < 2:  # "the HAC7 steps on the arbor press"
+        # (or "which parts get put on with the arbor press": the parts of the steps that use it)
+        before = r"\b(?:steps|ops|operations|jobs)\s+(?:on|with|using|at|that\s+use|which\s+use|needing)" if wants != "parts" else r"\b(?:with|using|by)"
         tool = next((t for st in profiles for t in st.tools if re.search(
-            rf"\b(?:steps|ops|operations|jobs)\s+(?:on|with|using|at|that\s+use|which\s+use|needing)\s+(?:the\s+|an?\s+)?{re.escape(t.lower())}\b",
-            text.lower())), None)
+            rf"{before}\s+(?:the\s+|an?\s+)?{re.escape(t.lower())}\b", text.lower())), None)
         if tool is None:
             return False
         words, said, by = canon(tool).split(), None, "tools"
