@@ -94,6 +94,8 @@ def _once(question: str, pid: str) -> str:
     its first half, when the second repeats its words."""
     q = re.sub(rf"(?<![\w-])({re.escape(pid)})((?:\s+[a-z]+)?)(?:\s*(?:,|and|&|or|as\s+well\s+as|plus)\s*(?:(?:on|for|of|in|to|with)\s+)?"
                rf"(?:(?:the|one|a|an)\s+)?{re.escape(pid)}\2(?![\w-]))+", r"\1\2", question, flags=re.I)
+    # "bearing pressing on the SSH9 plus bearing pressing on the SSH9": said once
+    q = re.sub(r"(?P<x>\b[\w-]+(?:\s+[\w-]+){1,8})\s*(?:,|\band\b|\bplus\b|&|\+)\s*(?P=x)\b", r"\g<x>", q, flags=re.I)
     q = re.sub(r"\bboth\s+", "", q, flags=re.I)
     if (m := _SECOND.match(q)) and set(_words(m.group("b"))) <= set(_words(m.group("a"))) | {"also"}:
         return m.group("a").strip(" ,;") + "?"

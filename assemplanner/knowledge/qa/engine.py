@@ -41,7 +41,7 @@ _BACK_REFERENCE = re.compile(r"\b(?:for|of|in|at|during|with)\s+(?:that|this|it)
                              r"|\b(?:does|did|will)\s+it\s+take\b(?!\s+to\s+(?:build|make|assemble|put\s+together|produce))|\b(?:that|this)\s+(?:step|operation|station)\b|\bthere\s*$|\bis\s+(?:that|this|it)\s*$")
 # a step phrase that refers back to the message ("before that", "he's allowed to do that", "what's been done")
 _REFERS_BACK = re.compile(r"(?:that|it|this|he|she|they|we|i|you)\b(?!\s+(?:step|op|operation)\s*\d)")
-_WHICH_STEP = re.compile(r"^(?:so\s+|and\s+)?(?:which|what)\s+(?:step|op|operation)\b(?!s)", re.I)
+_WHICH_STEP = re.compile(r"^(?:so\s+|and\s+)?(?:which|what(?:'s|s|\s+is)?(?:\s+the)?)\s+(?:step|op|operation)\b(?!s)", re.I)
 _ONE_STEP = re.compile(r"\b(?:the|this|that|a|one)\s+(?:[\w-]+\s+){0,3}?(?:step|operation|task|stage)\b(?!s)")
 
 def _part_numbers(text: str) -> set[str]:
@@ -358,7 +358,7 @@ class QAEngine:
         text = " ".join(a.text for a in each)
         figures = [a.entities.get("figure") for a in each]
         if compound.SUMMED.search(question) and all(f is not None for f in figures):
-            unit = " s" if each[0].intent == "total_time" else ""
+            unit = " s" if each[0].intent in ("total_time", "duration") else ""
             text += f" Together: {num(sum(figures))}{unit}."
         return Answer(question=question, text=text, answerable=True, intent=each[0].intent,
                       entities={"products": ids, "questions": [a.entities for a in each]},
