@@ -164,10 +164,20 @@ def tools(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         return product_tools(eng, product, answer, left_out=parsed.left_out, skip_steps=frozenset(parsed.skip_steps))
     sentences = []
     any_tool = False
+    holder = _HOLDER.search(parsed.message or parsed.text)
     for st in eng.targets(parsed, product, answer):
         tooling = [u.label() for u in st.usages if u.role == "tooling"]
         named = st.tools + tooling
         head = step_head(st, product)
+        if holder and named and not any(_HOLDER_WORD.search(n) for n in named):
+            # "what fixture do the assemblies sit in": not the screwdriver the step uses
+            holding = [u for u in st.usages if u.role != "tooling" and u.name and _HOLDING_PART.search(u.name)]
+            if holding:  # "screw bottoming tooling p65", given as the step's base part: what the work sits in
+                any_tool = True
+                sentences.append(f"{cap(head)} holds the work in {join([with_role(u) for u in holding])}; its tools: {join(named)}.")
+            else:
+                sentences.append(f"The document names no {holder.group(1)} among the tools of {head}: it uses {join(named)}.")
+            continue
         if named:
             any_tool = True
             sentences.append(f"{cap(head)} uses {join(named)}.")
@@ -175,6 +185,12 @@ def tools(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
             sentences.append(f"The document names no tool for {head}.")
     answer.text = " ".join(sentences)
     answer.answerable = any_tool
+
+
+# "what fixture do the assemblies sit in", "which jig holds it": a tool that holds the work, not any tool
+_HOLDER = re.compile(r"\b(?:which|what)\s+(?:kind\s+of\s+)?(fixture|jig|nest|holder|cradle)s?\b")
+_HOLDING_PART = re.compile(r"\b(?:fixture|jig|nest|holder|cradle|tooling)s?\b", re.I)
+_HOLDER_WORD = re.compile(r"\b(?:fixture|jig|nest|holder|cradle|tooling|clamp|vise|vice|base|seat|plate)s?\b", re.I)
 
 
 # "on HBL7, which tool gets picked up in more than one step", "is there a tool on RTP4 used in more than one step"
