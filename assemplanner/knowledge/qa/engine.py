@@ -275,7 +275,9 @@ class QAEngine:
         if halves is None or whole.intent in ("part_profile", "summed_time", "order_check"):
             return None  # "what is p72 and where does it go", "op 20 and op 30 together": one family answers both
         one = self._embedded_one(halves[0])
-        if _WHICH_STEP.search(halves[0]) and compound.refers_back(said_second):
+        if (_WHICH_STEP.search(halves[0]) and compound.refers_back(said_second)
+                and not _WHICH_STEP.search(re.sub(r"^(?:which|what)\s+one\b", "which step", said_second.strip(), flags=re.I))):
+            # (not "which op opens HBL26 and which one finishes it": a second step asked, "it" the product)
             # "which step of WBL3 is the riveting one, and how long does it take": "it" is the step the first half
             # finds, not the product
             st, product = one.entities.get("step"), one.entities.get("product")
@@ -689,6 +691,8 @@ class QAEngine:
                 found = locate.locate(fewer, steps, text)
             except locate.Tie:
                 found = None
+        if found is None and tie is not None and (st := locate.by_figure(tie.steps, text)) is not None:
+            found = locate.Located(st, words, 0.0)  # "where 12-14 N-m goes onto the bonnet": the step whose instruction says so
         if found is None and tie is not None:
             listed = join([f"step {s.index} ({s.operation})" for s in tie.steps])
             raise Unanswerable(f"\"{' '.join(words)}\" could mean {listed} of {product.label}; say which step.") from None
@@ -794,8 +798,9 @@ class QAEngine:
         filler cap goes on at op 60. What has to be finished before that": an order question whose step is a word
         that refers back is about the step the rest of the message names (none found: left to be refused)."""
         ref = parsed.step
-        if ref is None or ref.kind != "name" or not ref.relation or not _REFERS_BACK.match(ref.text) or not parsed.message:
-            return
+        if (ref is None or ref.kind != "name" or not ref.relation or not _REFERS_BACK.match(ref.text) or not parsed.message
+                or parsed.intent not in ("step", "which_step", "unknown")):
+            return  # ("what tool snugs up the sleeve before it gets torqued": "it" is the sleeve, the question a tool's)
         product = self.product_or_none(parsed, answer)
         if product is None:
             return
@@ -871,7 +876,8 @@ class QAEngine:
             # operation's words ("that" may also be the product: "I'm setting up the cm13 cell. Which tools have to be there?")
             context = parsed.message.replace(parsed.text, " ")
             named, context_words = find_step(context, outline, exclude)
-            if not one_operation(named) and (loose := self.loose_words(context, product)) and len(loose) >= 2:
+            if (not one_operation(named) and _BACK_REFERENCE.search(parsed.text)
+                    and (loose := self.loose_words(context, product)) and len(loose) >= 2):
                 # "she's at the step where the little ball and its spring drop into the lever bore": the step the
                 # context's words describe
                 st = self.located(loose, product, answer, context)

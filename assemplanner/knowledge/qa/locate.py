@@ -326,6 +326,13 @@ def _figure_words(text: str) -> set[str]:
     return {re.sub(r"\s+", "", f.replace("\u2013", "-").replace("~", "-").replace(",", ".")) for f in _FIGURE.findall(text.lower())}
 
 
+def by_figure(steps: list[StepData], text: str) -> Optional[StepData]:
+    """Of steps the words fit alike, the one whose instruction alone holds a figure the question quotes, or None."""
+    figures = _figure_words(text)
+    holding = [s for s in steps if figures & _figure_words(s.description or "")] if figures else []
+    return holding[0] if len(holding) == 1 else None
+
+
 def _with_figure(st: StepData, steps: list[StepData], text: str, words: list[str], label: str) -> StepData:
     """The step found, or the one step whose instruction holds the figure the question quotes when the found one's
     does not (that step must hold one of the words too); refused when several do."""

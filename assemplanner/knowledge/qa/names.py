@@ -160,7 +160,7 @@ _PLACE = re.compile(r"\b(?:through|into|onto|inside|under|underneath|over|agains
 
 # "put the diaphragm on the stem assembly", "the drum gets locked on the axle": "on" and "in" place a thing only
 # after the thing itself
-_PLACE_AFTER_OBJECT = re.compile(r"\b(?:the|a|an|its|their)\s+[a-z][a-z-]*\s+(?:(?:gets?|got|is|are|was|were|been)\s+[a-z]+ed\s+)?(?:on|in)\s+(?:the|a|an|its|their)\s+([a-z][a-z-]*)(?:\s+([a-z][a-z-]*))?")
+_PLACE_AFTER_OBJECT = re.compile(r"\b(?:the|a|an|its|their)\s+[a-z][a-z-]*\s+(?:(?:gets?|got|is|are|was|were|been)\s+(?:[a-z]+ed|hung|put|set|fit|slid|laid|held|stuck|spun|wound|driven|shut|cut|sunk|struck|bent|drawn|ground|sewn|thrown|run)\s+)?(?:on|in)\s+(?:the|a|an|its|their)\s+([a-z][a-z-]*)(?:\s+([a-z][a-z-]*))?")
 
 
 def placed_words(text: str) -> set[str]:

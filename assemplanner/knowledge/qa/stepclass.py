@@ -64,6 +64,15 @@ def class_steps(words: list[str], outline: list[OutlineStep]) -> list[OutlineSte
     return [s for s in outline if all(any(word_match(w, o) for o in canon(s.operation).split()) for w in words)]
 
 
+def _counts_class(text: str, words: list[str]) -> bool:
+    """Whether "how many" counts the class's steps ("how many press-fit operations", "how many of its steps are O-ring
+    installs"), not something else the question names."""
+    said = r"[\s-]*".join(re.escape(w) for w in words if w != "install")
+    nouns = "|".join(sorted(_NOUNS))
+    return re.search(rf"\bhow\s+many\s+(?:(?:different|separate|distinct)\s+)?{said}[\s-]*(?:{nouns})\b"
+                     rf"|\bhow\s+many\s+of\s+(?:its|the|their)\s+(?:{nouns})\s+(?:are|involve|do)\b", text, re.I) is not None
+
+
 def _using_tool(words: list[str], outline: list[OutlineStep], profiles: list) -> list[OutlineStep]:
     """The steps one of whose tools is named by every class word."""
     using = {st.index for st in profiles
@@ -102,6 +111,8 @@ def answer_class(eng: "QAEngine", parsed: Parsed, answer: Answer) -> bool:
         steps = _using_tool(words, outline, profiles)
     if len(steps) < 2:
         return False  # one step (or none) named: the question is about a step
+    if wants == "count" and not _counts_class(text, words):
+        return False  # "how many positioning springs, counting both installation steps": parts counted, not steps
     listed = join([f"step {s.index} ({s.operation})" for s in steps])
     # as the question says it ("O-ring"), where its words stand together
     said_as = re.search(r"[\s-]*".join(re.escape(w) for w in words[:len(words) - (words[-1:] == ["install"])]), text, re.I)
