@@ -100,7 +100,8 @@ def _synonyms(word: str) -> tuple[bool, tuple[str, ...]]:
 
 # The joining verbs that say nothing about the work: "which components get fitted on bsv3" asks for all its parts
 BARE_JOINING = frozenset({"fit", "fitted", "mount", "mounted", "install", "installed", "attach", "attached", "assemble",
-                          "assembled", "put", "place", "placed", "add", "added", "go", "goes", "gone", "come", "comes", "done"})
+                          "assembled", "put", "place", "placed", "add", "added", "go", "goes", "gone", "come", "comes", "done",
+                          "fed", "feed", "feeds"})
 
 
 def _word_type(word: str) -> str:

@@ -420,13 +420,21 @@ def part_role(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     answer.answerable = stated
 
 
+def _name_stem(word: str) -> str:
+    """A part name's word stemmed the same in the singular and the plural ("bearings" and "bearing": stem() takes the
+    "-ing" off the one and the "-s" off the other)."""
+    from assemplanner.knowledge.qa.text import singular
+
+    return stem(singular(word))
+
+
 def quantity(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     product = eng.product(parsed, answer)
     name = parsed.feature or ""
     answer.entities["part"] = name
     sentences = []
     known = False
-    wanted = " ".join(stem(w) for w in canon(name).split())
+    wanted = " ".join(_name_stem(w) for w in canon(name).split())
     if parsed.step is None:
         return _product_quantity(eng, product, name, wanted, answer)
     for st in eng.targets(parsed, product, answer):
@@ -463,7 +471,7 @@ def _product_quantity(eng: "QAEngine", product: ProductRef, name: str, wanted: s
         for st in eng.subgraphs(answer, STEP_QUERY, s=node(o.iri)):
             for u in st.usages:
                 by_number = bool(u.number) and (u.number.lower() == name.lower() or u.number.lower() in numbers)
-                said = [stem(w) for w in canon(u.name).split()]
+                said = [_name_stem(w) for w in canon(u.name).split()]
                 if by_number or (not numbers and wanted and " ".join(said).endswith(wanted)):
                     found.append((st, u))
                 elif not numbers and len(asked) > 1 and said[-1:] == asked[-1:] and _in_order(asked, said):
