@@ -54,6 +54,10 @@ def split(question: str, product_id: Optional[str]) -> Optional[tuple[str, str]]
 _STEP_PRONOUN = re.compile(r"\b(?:it|that(?!\s+\w+s\b)|this)\b(?!\s+(?:step|op|operation)s?\b)", re.I)
 
 
+# "that step", "this operation", "the same one": the first half's step, said outright
+STEP_SAID = re.compile(r"\b(?:that|this|the\s+same)\s+(?:step|operation|op|one)\b", re.I)
+
+
 def refers_back(second: str, step: str = "") -> str:
     """A second half that speaks of the first half's thing ("how long does it take"): "" when it does not; with `step`,
     the half with that step put in for the word that refers back."""

@@ -286,6 +286,11 @@ class QAEngine:
                               "embedded engine could not find that one step: name it by number or operation.",
                               answerable=False, intent="ambiguous", notes=list(one.notes))
             halves = (halves[0], compound.refers_back(said_second, f"step {st['index']} of {product['id']}"))
+        elif (m := compound.STEP_SAID.search(said_second)) and one.answerable and isinstance(st := one.entities.get("step"), dict) \
+                and st.get("index") and isinstance(product := one.entities.get("product"), dict):
+            # "which steps must be done before the mounting screws are driven and what follows that step": the step
+            # the first half is about
+            halves = (halves[0], said_second[:m.start()] + f"step {st['index']} of {product['id']}" + said_second[m.end():])
         two = self._embedded_one(halves[1])
         if not (one.answerable and two.answerable):
             failed = halves[1] if one.answerable else halves[0]
@@ -864,9 +869,13 @@ class QAEngine:
                 st = self.located(self.loose_words(parsed.text, product), product, answer, parsed.text)
                 if st is not None and st.index != found[0].index:
                     found, words = [s for s in outline if s.index == st.index], others
-                elif st is None and any(all(any(word_match(w, f) for _, fw in locate._fields(p) for f in fw) for w in missing)
-                                        for p in self.step_profiles(product, answer) if p.index != found[0].index):
-                    found, words = [], []  # the other words are all another step's: neither step is named for sure
+                elif st is None and (any(all(any(word_match(w, f) for _, fw in locate._fields(p) for f in fw) for w in missing)
+                                         for p in self.step_profiles(product, answer) if p.index != found[0].index)
+                                     or sum(any(word_match(w, f) for p in self.step_profiles(product, answer) if p.index != found[0].index
+                                                for _, fw in locate._fields(p) for f in fw) for w in missing) >= 2):
+                    # the other words are another step's ("the ball is set down on the seat" is not "Mark setting"):
+                    # neither step is named for sure
+                    found, words = [], []
         if not found and (m := _STEP_USING.search(parsed.text)):
             found, words = self._step_using(m.group(0), product, answer), [m.group(0)]
         # "MGH2, setting the square stop - how long": a time asked of the step the message names
@@ -931,7 +940,8 @@ class QAEngine:
                 listed = join([f"step {s.index} ({s.operation})" for s in found])
                 raise Unanswerable(f"\"{' '.join(words)}\" could mean {listed} of {product.label}; say which step.")
             found, words = [s for s in outline if s.index == st.index], specific
-        if len(found) == 1 and specific and (loose := self.loose_words(parsed.text, product)):
+        if len(found) == 1 and (loose := self.loose_words(parsed.text, product)) and (specific or set(loose) - set(words)):
+            # (the kind's words used for a step's things count: "the ball is set down on the seat" of the ball-seat valve)
             # Named by an operation word, the step must not be asked doing other work ("which tool laser-marks the serial
             # number on the housing" is not "Load housing") nor with another step's object ("when the diaphragm is laid
             # onto the stem assembly" is not "Install stem assembly"): the step all the words fit is meant, or none

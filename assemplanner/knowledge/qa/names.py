@@ -152,7 +152,7 @@ def find_step(text: str, outline: list[OutlineStep], exclude: set[str] = frozens
 
 
 # ("in", "on" and "to" are left out: "pressing in the guide bushing", "clipping on the cover", "up to spec torque")
-_PLACE = re.compile(r"\b(?:through|into|onto|inside|under|underneath|over|against|between)\s+(?:the\s+|a\s+|an\s+|its\s+|their\s+|both\s+|each\s+)?"
+_PLACE = re.compile(r"\b(?:through|into|onto|inside|under|underneath|over|against|between|behind|beneath|around)\s+(?:the\s+|a\s+|an\s+|its\s+|their\s+|both\s+|each\s+)?"
                     r"([a-z][a-z-]*)(?:\s+(?!of\b)([a-z][a-z-]*))?"
                     # "onto the foot of the base arm": the base arm is the place too
                     r"(?:\s+of\s+(?:the\s+|a\s+|an\s+|its\s+|their\s+)?([a-z][a-z-]*)(?:\s+([a-z][a-z-]*))?)?")
@@ -207,6 +207,10 @@ def names_all(words: list[str], step: OutlineStep) -> bool:
     return bool(op_words) and all(any(word_match(a, w) for a in words) for w in op_words)
 
 
+_GRAMMAR_NEXT = (r"(?:is|are|was|were|has|have|had|does|did|need|needs|use|uses|take|takes|get|gets|goes|and|for|with|from|that|"
+                 r"which|when|where|what|how|but|the|its|their|this|there|then|go|into|onto|have|got|will|would|should|can|must)\b")
+
+
 def own_words(product: ProductRef, text: str = "") -> set[str]:
     """The words that name the product itself (its ID and kind): they name none of its steps. In a question, the
     noun right after "the <ID>" names it too ("the GTM4 tuner", "the dbk2 caliper")."""
@@ -222,7 +226,9 @@ def own_words(product: ProductRef, text: str = "") -> set[str]:
         if w.endswith("s") and w not in own and (w[:-1] in own or w[:-2] in own) and (
                 (i > 0 and words[i - 1] in own) or (i + 1 < len(words) and words[i + 1] in own)):
             own.add(w)
-    if text and (m := re.search(rf"\b(?:the|a|an|this|our|one)\s+{re.escape(product.id.lower())}\s+([a-z]{{3,}})\b(?!\s+(?:step|operation|op)\b)", text)):
+    # (not a word that qualifies the next one: "the ndv6 leak check" is the leak test)
+    if text and (m := re.search(rf"\b(?:the|a|an|this|our|one)\s+{re.escape(product.id.lower())}\s+([a-z]{{3,}})\b(?!\s+(?:step|operation|op)\b)"
+                                rf"(?!\s+(?!{_GRAMMAR_NEXT})[a-z]{{3,}})", text)):
         if m.group(1) not in generic() and not re.search(r"(?:ing|ed)$", m.group(1)):
             own.add(m.group(1))
     # "to build FCR52 valves": the kind in the plural right after the ID names the product

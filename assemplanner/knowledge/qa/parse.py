@@ -916,7 +916,8 @@ _PART_ROLE = re.compile(
 _WHICH_STEP = grammar.cue("which_step")
 # "How many positioning springs are installed in step 2?"
 _COMPONENTS = re.compile(r"\bcomponents?\b|\b(?:are|is|get|gets|being)\s+assembled\b|\bbuilt\s+(?:up\s+)?(?:from|of)\b|\bmade\s+(?:up\s+)?of\b"
-                         r"|\b(?:go|goes|going)\s+into\b|\b(?:built|fitted|assembled|put|fed|feed)\s+into\b|\bmake\s+up\b|\bparts\s+list\b")  # tooling goes into no product
+                         r"|\b(?:go|goes|going)\s+into\b|\b(?:built|fitted|assembled|put|fed|feed)\s+into\b|\bmake\s+up\b|\bparts\s+list\b"
+                         r"|\bbills?\s+of\s+(?:materials?|parts)\b|\bbom\b")  # tooling goes into no product
 _WITHOUT_TOOLING = re.compile(
     r"[,(;-]?\s*\(?\b(?:not|no|without|excluding|except(?:\s+for)?|leave\s+out|leaving\s+out|minus|not\s+counting|but\s+not|i\s+don'?t\s+mean|i\s+do\s+not\s+mean)\s+"
     r"(?:any\s+|the\s+)?(?:inspection\s+|check\s+|test\s+|claw\s+check\s+|foolproof\s+|positioning\s+)?(?:tooling|fixtures?|jigs?|plates?)(?:\s+parts?)?(?:\s*,\s*no\s+(?:press|tools?))?"

@@ -86,7 +86,8 @@ def answer_class(eng: "QAEngine", parsed: Parsed, answer: Answer) -> bool:
     wants = ("tools" if parsed.intent == "tools" or (_ASKS_TOOLS.search(text) and parsed.intent in ("parts", "step_set")) else
              "parts" if parsed.intent in ("parts", "needs") and _ASKS_PARTS.search(text) else
              "count" if _ASKS_COUNT.search(text) and parsed.intent in ("count", "quantity") else
-             "time" if parsed.intent in ("duration", "summed_time", "total_time") and _ASKS_SUM.search(text) else None)
+             "time" if parsed.intent in ("duration", "summed_time", "total_time") and _ASKS_SUM.search(text)
+             and not re.search(r"\bhow\s+many\s+(?!seconds|secs|minutes|mins|hours)", text) else None)
     if wants is None or _NUMBERED_STEPS.search(text) or not parsed.product or parsed.step is not None and re.search(r"\d", parsed.step.text):
         return False
     product = eng.product_or_none(parsed, answer)
