@@ -112,7 +112,7 @@ def _words(text: str) -> list[str]:
 
 # "what is different between km4 and ek2", "which is longer": the products compared, which no answer about each of
 # them in turn answers
-CONTRASTED = re.compile(r"\b(?:differ\w*|difference|same|similar\w*|unlike|whereas|more|fewer|less|longer|shorter|faster|slower)\b", re.I)
+CONTRASTED = re.compile(r"\b(?:differ\w*|difference|same|similar\w*|unlike|whereas|more|fewer|less|longer|shorter|faster|slower|quicker)\b", re.I)
 _LONGER = re.compile(r"\b(?:longer|slower|more\s+(?:assembly\s+|build\s+|work\s+)?time)\b")
 _SHORTER = re.compile(r"\b(?:shorter|quicker|faster|less\s+(?:assembly\s+|build\s+|work\s+)?time)\b")
 _COUNTED = re.compile(r"\b(more|fewer|less)\s+(?:\w+\s+)?(steps|operations|ops|part\s+numbers|parts|components|tools)\b")
