@@ -241,7 +241,10 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
         elif widened or re.search(r"\b(?:all|every|everything|to\s+the\s+end|indirect|indirectly|transitively|whole)\b", said):
             question = question.rstrip("?. ") + " for all steps"
     if (m := _REPORTED.search(question)) and not _QUESTION_START.match(question):
-        question = question[m.end():]  # "the incoming inspection asks what part p5116 is": what part p5116 is
+        head, question = question[:m.start()], question[m.end():]  # "the incoming inspection asks what part p5116 is"
+        if _DEMONSTRATIVE.search(question) and len(numbers := list(dict.fromkeys(PART_NUMBER.findall(head)))) == 1:
+            # "a technician found a box labelled p14839 and wants to know what that part is": that number
+            question = _DEMONSTRATIVE.sub(f"part {numbers[0]}", question, count=1)
     question = _LEAD.sub("", question)
     question = _LEAVES.sub(" at the end", question)
     if ((m := _IF.match(question)) and not re.search(r"\d", m.group(1)) and not named_things(m.group(1), names)
