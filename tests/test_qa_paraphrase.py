@@ -181,6 +181,8 @@ def plant(tmp_path_factory):
     ("how many parts go into op 50 of km4", ["2 different parts", "7 pieces"], []),
     ("how many gear pins does km4 use", ["3 gear pins"], []),
     ("the first two steps of km4", ["Press motor bearings", "Insert rotor"], ["Fit gear train"]),
+    # neither one step nor the total: the two steps' times, added up
+    ("how long do the first two steps of km4 take", ["30 s", "20 s", "50 s together"], ["210"]),
     ("how many products are there", ["2 products"], []),
     # a step by what it uses, a unique verb alone
     ("how long does the step using the riveting tool take on ek2", ["30 s"], ["180"]),
@@ -212,7 +214,6 @@ def test_yes_no_new_forms(plant, question, yes):
 
 
 @pytest.mark.parametrize("question", [
-    "how long do the first two steps of km4 take",  # neither one step nor the total
     "what parts go into the test",  # no product, and "test" is a step of both
     "which step uses p3007",  # two products use p3007
     "which tools does the kettle body need",  # a part of the kettle, not the kettle

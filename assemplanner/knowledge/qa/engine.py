@@ -466,6 +466,11 @@ class QAEngine:
             self._named_step(parsed, answer)
             if parsed.product and (parts.SEVERAL_STEPS.search(parsed.message) or parts.PARTS_IN_SEVERAL.search(parsed.message)):
                 parsed.intent = "tools_in_several"
+            if (parsed.intent == "several_steps" and times.ASKS_TIME.search(parsed.message)
+                    and (wanted := parts.step_set(self, parsed, answer, items=False))):
+                answer.intent = "summed_time"  # "the first three steps of TFU2 on one station, how much time in total"
+                times.summed_steps(self, wanted, self.product(parsed, answer), answer)
+                return answer
             if parsed.intent in ("tools", "parts", "several_steps", "unknown", "step", "ambiguous", "process") and (wanted := parts.step_set(self, parsed, answer)):
                 answer.intent = "step_set"  # "which tools are needed across ops 80 to 110", "just ops 10, 20 and 30"
                 parts.step_set_items(self, parsed, answer, wanted)

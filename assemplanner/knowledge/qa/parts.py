@@ -240,12 +240,12 @@ _STEP_ENDS = re.compile(r"\b(first|last|final)\s+(two|three|four|five|\d+)\s+(?:
 _ASKS_TOOLS = re.compile(r"\b(?:tools?|tooling|equipment|kit|gear)\b")
 
 
-def step_set(eng: "QAEngine", parsed: Parsed, answer: Answer) -> Optional[list]:
-    """The steps a tool or part question names as a range or list of two or more ("which tools are needed across
-    ops 80 to 110"), or None."""
+def step_set(eng: "QAEngine", parsed: Parsed, answer: Answer, items: bool = True) -> Optional[list]:
+    """The steps a tool or part question (any question, with `items` False) names as a range or list of two or more
+    ("which tools are needed across ops 80 to 110", "the first three steps"), or None."""
     m = _STEP_RANGE.search(parsed.message) or _STEP_LIST.search(parsed.message)
     ends = _STEP_ENDS.search(parsed.message)
-    if not (m or ends) or not parsed.product or not (_ASKS_TOOLS.search(parsed.message) or _asks_parts(parsed.message)):
+    if not (m or ends) or not parsed.product or (items and not (_ASKS_TOOLS.search(parsed.message) or _asks_parts(parsed.message))):
         return None
     product = eng.product(parsed, answer)
     outline = eng.outline(product, answer)

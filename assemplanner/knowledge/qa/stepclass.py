@@ -12,10 +12,11 @@ import re
 from typing import TYPE_CHECKING, Optional
 
 from assemplanner.knowledge.qa.answer import Answer
-from assemplanner.knowledge.qa.facts import OutlineStep, ProductRef, Unanswerable
+from assemplanner.knowledge.qa.facts import OutlineStep, Unanswerable
 from assemplanner.knowledge.qa.names import own_words
 from assemplanner.knowledge.qa.parse import CARDINALS, Parsed
-from assemplanner.knowledge.qa.text import STOP, canon, cap, join, num, word_match
+from assemplanner.knowledge.qa.text import STOP, canon, cap, join, word_match
+from assemplanner.knowledge.qa.times import summed_steps
 
 if TYPE_CHECKING:
     from assemplanner.knowledge.qa.engine import QAEngine
@@ -135,18 +136,5 @@ def answer_class(eng: "QAEngine", parsed: Parsed, answer: Answer) -> bool:
         answer.answerable = True
     else:
         answer.intent = "summed_time"
-        _class_time(eng, product, steps, phrase, answer)
+        summed_steps(eng, steps, product, answer)
     return True
-
-
-def _class_time(eng: "QAEngine", product: ProductRef, steps: list[OutlineStep], phrase: str, answer: Answer) -> None:
-    profiles = {st.index: st for st in eng.step_profiles(product, answer)}
-    missing = [s for s in steps if profiles[s.index].duration is None]
-    if missing:
-        raise Unanswerable(f"The document does not state the duration of step {missing[0].index} ({missing[0].operation}) "
-                           f"of {product.label}.")
-    times = [profiles[s.index].duration for s in steps]
-    each = join([f"step {s.index} ({s.operation}) {num(t)} s" for s, t in zip(steps, times)])
-    answer.text = f"The {len(steps)} \"{phrase}\" steps of {product.label} take {num(sum(times))} s together: {each}."
-    answer.entities["figure"] = sum(times)
-    answer.answerable = True

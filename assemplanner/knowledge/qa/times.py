@@ -115,7 +115,7 @@ def summed_time(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         word = "op" if (m.group("w") or m.group("w2")).startswith("op") else "step"
         steps = [step_named(eng, f"{word} {n}", product, answer, parsed.text) for n in dict.fromkeys(re.findall(r"\d+", m.group("ns")))]
         if len({s.index for s in steps}) == len(steps):
-            return _summed(eng, steps, product, answer)
+            return summed_steps(eng, steps, product, answer)
     text = re.sub(rf"(?<![\w-]){re.escape(product.id.lower())}(?![\w-])", " ", parsed.text)
     text = re.sub(r"^\s*(?:on|for|in|at)\s+[,:]?|\s*[,:;]\s*(?:on|for|in|at)?\s*$", " ", _SUM_WORDS.sub(" ", text))
     sides = [s.strip(" ,;:-") for s in _SUM_SPLIT.split(text)]
@@ -127,7 +127,7 @@ def summed_time(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         if len({s.index for s in found}) != 2:  # "the two O-ring fitting jobs": the thing they work on names them
             found, _ = find_step(re.sub(r"(?<![\w-])[a-z]{3,}(?:ing|ed)\b", " ", m.group(1)), outline, own)
         if len({s.index for s in found}) == 2:
-            return _summed(eng, sorted({s.index: s for s in found}.values(), key=lambda s: s.index), product, answer)
+            return summed_steps(eng, sorted({s.index: s for s in found}.values(), key=lambda s: s.index), product, answer)
     if len(sides) != 2 and _ALL_TIMES.search(parsed.text) and not find_step(" ".join(sides), eng.outline(product, answer), own_words(product))[0]:
         return total_time(eng, parsed, answer)  # "what do the step times of SKM6 add up to": every step's
     if len(sides) != 2:
@@ -135,10 +135,14 @@ def summed_time(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     steps = [step_named(eng, side, product, answer, parsed.text) for side in sides]
     if steps[0].index == steps[1].index:
         raise Unanswerable(f"Both sides of the sum name step {steps[0].index} of {product.label}; name two steps.")
-    _summed(eng, steps, product, answer)
+    summed_steps(eng, steps, product, answer)
 
 
-def _summed(eng: "QAEngine", steps: list[OutlineStep], product: ProductRef, answer: Answer) -> None:
+ASKS_TIME = re.compile(r"\bhow\s+(?:long|much\s+time|many\s+(?:seconds|minutes|secs|mins))\b|\b(?:time|duration|seconds|minutes)\b")
+
+
+def summed_steps(eng: "QAEngine", steps: list[OutlineStep], product: ProductRef, answer: Answer) -> None:
+    """The times of two steps or more added up ("op 60 and op 70", "the first three steps", "the press-fit operations")."""
     profiles = {st.index: st for st in eng.step_profiles(product, answer)}
     missing = [s for s in steps if profiles[s.index].duration is None]
     if missing:
