@@ -1098,6 +1098,9 @@ class QAEngine:
         found = [n for n in found if not any(n != m and f" {n} " in f" {m} " for m in found)]  # the longest names
         if not found:
             return None
+        kinds = [canon(ref.kind).split() for ref in self.catalog().values()]
+        if any(n in " ".join(k) and any(f" {' '.join(k[i:])} " in text for i in range(len(k) - 1)) for n in found for k in kinds):
+            return None  # "the upper spray arm hub": a product named by a kind the question gets wrong, not its "spray arm"
         owners = [pid for pid, own in names.items() if all(any(n == o or n.rstrip("s") == o.rstrip("s") for o in own) for n in found)]
         if len(owners) != 1:
             return None
