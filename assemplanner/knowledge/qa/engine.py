@@ -738,6 +738,7 @@ class QAEngine:
         bolt blade", "immediate predecessors of route wiring", "op 80 - its direct predecessors"): its
         direction from the order words (order.py), its step by number, code or loose words (locate.py).
         Either unclear: refused, since answering with the step itself would answer another question."""
+        self._timing_clause(parsed, answer)
         text = _PENULTIMATE.sub(" ", parsed.text)  # "the step before last" names a step
         if parsed.product in self.catalog():
             # an order word of the product's kind says no direction ("snatch blocks snb4: what comes last"); blanked, positions kept
@@ -802,6 +803,27 @@ class QAEngine:
         parsed.step = StepRef(anchor.kind, anchor.value, anchor.text, transitive(direction, text))
         parsed.intent = "step"
         answer.notes.append(f"read as the steps {'before' if direction == 'previous' else 'after'} {anchor.text}")
+
+    def _timing_clause(self, parsed: Parsed, answer: Answer) -> None:
+        """"How long is snugging the bonnet down before it's torqued", "what tool for the cover before it gets
+        screwed": a clause that says when the step happens, about the thing it works on, is no order question; the
+        step is the one the other words name."""
+        ref = parsed.step
+        if ref is None or ref.kind != "name" or ref.relation not in ("previous", "next"):
+            return
+        clause = re.search(rf"\s*,?\s*\b(?:before|after|until|till|once)\s+(?:the\s+|a\s+|an\s+|its\s+)?{re.escape(ref.text.strip(' ,;'))}\b[^,]*", parsed.text)
+        if clause is None:
+            return
+        head = parsed.text[:clause.start()]
+        pronoun = re.match(r"(?:it|they|this|that)\b", ref.text) and parsed.intent in ("duration", "tools", "parts", "quantity", "role")
+        # "the step where the bonnet gets snugged down before torquing": the step the words before the clause describe
+        described = (re.search(r"\b(?:where|in\s+which|has\s+me|have\s+us|have\s+me)\s+(?:\w+\s+){0,3}\w+(?:ing|ed|s)\b", head)
+                     and (product := self.product_or_none(parsed, answer)) is not None and len(self.loose_words(head, product)) >= 2)
+        if not (pronoun or described):
+            return
+        parsed.text = (parsed.text[:clause.start()] + parsed.text[clause.end():]).strip()
+        parsed.step = None
+        answer.notes.append(f"\"{clause.group(0).strip(' ,')}\" says when the step is done; the step is the one the other words name")
 
     def _step_said_before(self, parsed: Parsed, answer: Answer) -> None:
         """"He wants to grease the drag stack and asked what has to be finished before he's allowed to do that", "the

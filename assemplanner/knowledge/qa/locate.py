@@ -70,6 +70,8 @@ SYNONYM_WEIGHT = 1.5  # a verb of the operation's synonym group ("hook up" for "
 HEAD_BONUS = 0.5  # the operation's last word is what it works on
 VERB_MISMATCH = 2.0  # a joining verb said of a step whose operation is another kind of work
 _FINAL = re.compile(r"\b(?:final|finally|full|fully|last)\b")
+# "snugged up before it gets its final torque": the final work is what comes after the step meant
+_BEFORE_FINAL = re.compile(r"\b(?:before|until|prior\s+to|ahead\s+of)\b[^.;?]*?\b(?:final|full|fully|last)\b")
 PLACED_HEAD = 2.0  # what the operation works on is where the question puts something
 RELAXED_TOTAL = 5.0  # a step named this strongly (an operation word and a part word) may leave one word unaccounted
 RELAXED_MARGIN = 2.0  # ... when it is this far ahead of every other step
@@ -152,7 +154,7 @@ def _score(words: list[str], st: StepData, types: dict[str, str], text: str,
             total += WEIGHTS["description"]  # "the spring gets squeezed" for "Compress the return spring and set it over the rod"
         elif t != JOINING and not joining and w not in PLACE_WORDS:
             loose.append(i)
-    if _FINAL.search(text) and re.search(r"\bpre-?\w", st.operation.lower()):
+    if _FINAL.search(_BEFORE_FINAL.sub(" ", text)) and re.search(r"\bpre-?\w", st.operation.lower()):
         return None  # "the final tightening of the bonnet" is not "Pre-tighten bonnet"
     if other_verb(st.operation, st.op_type, text):
         total -= VERB_MISMATCH
