@@ -291,6 +291,10 @@ class QAEngine:
             # "which steps must be done before the mounting screws are driven and what follows that step": the step
             # the first half is about
             halves = (halves[0], said_second[:m.start()] + f"step {st['index']} of {product['id']}" + said_second[m.end():])
+        elif (compound.BARE_ASK.match(said_second) and one.answerable and isinstance(st := one.entities.get("step"), dict)
+              and st.get("index") and isinstance(product := one.entities.get("product"), dict)):
+            # "THP7, the step where the handle gets pressed onto the pin: which tool and which part?": that step's part
+            halves = (halves[0], f"{said_second.rstrip(' ?.!')} in step {st['index']} of {product['id']}")
         two = self._embedded_one(halves[1])
         if not (one.answerable and two.answerable):
             failed = halves[1] if one.answerable else halves[0]
