@@ -28,6 +28,7 @@ _NOT_CLASS = frozenset("""previous next following remaining other others earlier
     individual numbered manual main upstream downstream preceding subsequent prior further single several any same
     some more fewer most top bottom listed named above below final initial middle""".split())
 _NUMBERED_STEPS = re.compile(r"\(\s*(?:ops?|operations?|steps?)?\s*\d+\s*(?:,|and|&|\+|plus)")  # "(60, 70 and 120)" say which
+_COUNTS_STEPS = re.compile(r"\bhow\s+many\s+(?:of\s+(?:the|its|their)\s+(?:[a-z0-9-]+\s+)?)?(?:steps|ops|operations|jobs)\b")  # "how many of the prv1 steps use ..."
 _ASKS_COUNT = re.compile(r"\bhow\s+many\b")
 _ASKS_SUM = re.compile(r"\b(?:together|combined|altogether|in\s+total|add(?:s|ed)?\s+up|sum(?:med)?|total(?:led)?|how\s+long|how\s+much\s+time|seconds|minutes)\b")
 _ASKS_TOOLS = re.compile(r"\b(?:tools?|tooling|equipment)\b")
@@ -84,7 +85,8 @@ def _using_tool(words: list[str], outline: list[OutlineStep], profiles: list) ->
 def answer_class(eng: "QAEngine", parsed: Parsed, answer: Answer) -> bool:
     """Answer a parts, tools, count or time question about a class of steps; False when the question names none."""
     text = parsed.message or parsed.text
-    wants = ("tools" if parsed.intent == "tools" or (_ASKS_TOOLS.search(text) and parsed.intent in ("parts", "step_set")) else
+    wants = ("count" if _COUNTS_STEPS.search(text) and parsed.intent in ("count", "quantity", "tools", "parts") else
+             "tools" if parsed.intent == "tools" or (_ASKS_TOOLS.search(text) and parsed.intent in ("parts", "step_set")) else
              "parts" if parsed.intent in ("parts", "needs") and _ASKS_PARTS.search(text) else
              "count" if _ASKS_COUNT.search(text) and parsed.intent in ("count", "quantity") else
              "time" if parsed.intent in ("duration", "summed_time", "total_time") and _ASKS_SUM.search(text)
@@ -104,7 +106,7 @@ def answer_class(eng: "QAEngine", parsed: Parsed, answer: Answer) -> bool:
             steps, by = _using_tool(words, outline, profiles), "tools"
     if len(steps) < 2:  # "the HAC7 steps on the arbor press"
         # (or "which parts get put on with the arbor press": the parts of the steps that use it)
-        before = r"\b(?:steps|ops|operations|jobs)\s+(?:on|with|using|at|that\s+use|which\s+use|needing)" if wants != "parts" else r"\b(?:with|using|by)"
+        before = r"\b(?:steps|ops|operations|jobs)\s+(?:on|with|using|at|that\s+use|which\s+use|needing|use|need)" if wants != "parts" else r"\b(?:with|using|by)"
         tool = next((t for st in profiles for t in st.tools if re.search(
             rf"{before}\s+(?:the\s+|an?\s+)?{re.escape(t.lower())}\b", text.lower())), None)
         if tool is None:
@@ -113,7 +115,7 @@ def answer_class(eng: "QAEngine", parsed: Parsed, answer: Answer) -> bool:
         steps = _using_tool(words, outline, profiles)
     if len(steps) < 2:
         return False  # one step (or none) named: the question is about a step
-    if wants == "count" and not _counts_class(text, words):
+    if wants == "count" and not (_counts_class(text, words) or (by == "tools" and _COUNTS_STEPS.search(text))):
         return False  # "how many positioning springs, counting both installation steps": parts counted, not steps
     listed = join([f"step {s.index} ({s.operation})" for s in steps])
     # as the question says it ("O-ring"), where its words stand together
