@@ -246,3 +246,12 @@ def test_markdown_free_text_line_above_the_table_is_kept_as_a_note():
     assert p.id == "XT7" and len(p.steps) == 1
     assert p.notes == ["line 3 above the first step is read as a note, not a step: "
                        "'Revision B. Terminal cover for the smart meter.'"]
+
+
+def test_xlsx_work_plan_title_names_the_product(tmp_path):
+    """"Work plan: magnetic gate latch MGL3" (blind607): a document label like "Routing sheet:", not a lost title."""
+    path = _sheet(tmp_path, [["Work plan: magnetic gate latch MGL3"], [], ["Op", "Operation", "Parts", "Time (s)"],
+                             [10, "Load latch body", "1 latch body p7001 (base)", 15],
+                             [20, "Fit magnet", "1 magnet p7002", 20]])
+    product = one(path)
+    assert (product.id, product.kind) == ("MGL3", "magnetic gate latch")

@@ -322,7 +322,7 @@ def told_apart(words: list[str], steps: list[StepData], text: str = "") -> Optio
 # a figure the question quotes from a step's instruction ("the step where 3-5 N-m goes onto the valve core")
 # (a range, a decimal, or a number with its unit: a bare count such as "2 screws" is said in many steps' words)
 _FIGURE = re.compile(r"(?<![\w.])(?<!step\s)(?<!op\s)(?<!operation\s)(\d+(?:[.,]\d+)?\s*[-\u2013~]\s*\d+(?:[.,]\d+)?|\d+[.,]\d+"
-                     r"|\d+(?=\s*(?:n[-\u00b7.]?m|nm|mm|cm|bar|psi|kpa|mpa|kg|g|n|v|kv|ma|a|rpm|\u00b0[cf]?|deg|%|ml)(?![a-z])))")
+                     r"|\d+(?=\s*(?:n[-\u00b7.]?m|nm|mm|cm|bar|psi|kpa|mpa|kg|g|n|cn|kn|v|kv|ma|a|rpm|\u00b0[cf]?|deg|%|ml)(?![a-z])))")
 
 
 def _figure_words(text: str) -> set[str]:

@@ -96,7 +96,7 @@ FAMILY_LABELS = {
 }
 _DOC_WORDS = (
     r"assembly\s+process|assembly\s+sequence|assembly\s+instructions?|assembly\s+routing|work\s+instructions?|"
-    r"process\s+sheet|routing\s+sheet|routing|operation\s+sheet|process\s+plan|bill\s+of\s+process|"
+    r"process\s+sheet|routing\s+sheet|routing|operation\s+sheet|process\s+plan|work\s+plans?|bill\s+of\s+process|"
     r"manufacturing\s+instructions?|standard\s+work|(?:assembly|work|process|production|manufacturing)\s+"
     r"(?:steps|procedure)|instructions?|procedure|sop|title|document|subject|job"
 )
