@@ -43,6 +43,11 @@ def feature_type(feature: str) -> Optional[str]:
     return None if t in ("other", "insertion") else t
 
 
+def feature_matches_name(feature: str, name: str) -> bool:
+    """Whether a tool's name is the feature asked ("O-ring tool" of "o-ring tool")."""
+    return " ".join(feature.lower().split()) == " ".join(name.lower().split())
+
+
 def requires(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     product = eng.product(parsed, answer)
     feature = parsed.feature or ""
@@ -64,6 +69,16 @@ def requires(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     where = f"step {scope.index} of {product.label}" if scope else product.label
     if hits and scope is not None:
         answer.text = f"Yes, {where} ({scope.operation}) requires {feature}."
+        answer.answerable = True
+        return
+    if hits and scope is None and re.search(r"\bthe\s+only\s+(?:tool|one|piece\s+of\s+equipment)\b|\bonly\s+tool\b", parsed.message or parsed.text):
+        # "is the O-ring tool the only tool used on prv1": yes only when it is every tool the product uses
+        from assemplanner.knowledge.qa.parts import tools_of
+
+        tools, _ = tools_of(eng, product, answer)
+        others = [t for t in tools if not feature_matches_name(feature, t)]
+        answer.text = (f"No, {where} uses {len(tools)} tools: {join(list(tools))}." if others
+                       else f"Yes, {feature} is the only tool {where} uses.")
         answer.answerable = True
         return
     if hits:
