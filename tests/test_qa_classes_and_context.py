@@ -1,8 +1,9 @@
-"""Readings the 2026-12-24 afternoon held-out rounds (blind507-548) asked for (issue 12 §3): a class of steps named by
-the words their operation names share ("the press-fit operations", "the two torque wrench ops"), the parts of a family
-("which O-rings"), two products compared by one figure, a step named in another sentence of the message ("he's allowed to
-do that", "there"), a step found by a figure its instruction quotes, "which step ... and how long does it take", a
-fixture asked for, and sums over several products. Documents written here.
+"""Readings the held-out rounds at the end of the morning of 2026-12-24 (blind507-614) asked for (issue 12 §3): a class
+of steps named by the words their operation names share ("the press-fit operations", "the two torque wrench ops"), the
+parts of a family ("which O-rings"), two products compared by one figure, a step named in another sentence of the
+message ("he's allowed to do that", "there"), a step found by a figure its instruction quotes, "which step ... and how
+long does it take", a fixture asked for, and sums over several products. Documents written here; 18 of the 23 cases
+fail on c646cb0, the engine at the start of that session.
 """
 
 from __future__ import annotations
@@ -85,7 +86,7 @@ def engine(tmp_path_factory):
     ("Leak test on the GTV3 plus leak test on the HCL2: how many seconds is that together?", ["90 s"], []),
     ("If we build one each of GTV3 and HCL2, how many steps is that in total?", ["14"], []),
 ])
-def test_readings_of_the_afternoon_rounds(engine, question, must, must_not):
+def test_readings_of_blind507_614(engine, question, must, must_not):
     a = engine.ask(question)
     assert a.answerable or any("no fixture" in m for m in must), a.text
     for word in must:
