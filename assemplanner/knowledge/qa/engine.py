@@ -96,6 +96,14 @@ def _about(answer: Answer) -> Optional[str]:
 _SCOPE = frozenset({"on", "for", "of", "at", "in", "to", "with", "about", "from"})
 
 
+def _step_of(answer: Answer) -> str:
+    """"step 5 of WBL3": the one step an answered question is about, or ""."""
+    st, product = answer.entities.get("step"), answer.entities.get("product")
+    if answer.answerable and isinstance(st, dict) and st.get("index") and isinstance(product, dict):
+        return f"step {st['index']} of {product['id']}"
+    return ""
+
+
 def _alone(kind: list[str], words: list[str], pid: str, named: set[str]) -> set[str]:
     """The kind's words the question uses away from the product's other words and that a step's names hold."""
     own = set(kind) | {pid}
@@ -275,26 +283,22 @@ class QAEngine:
         if halves is None or whole.intent in ("part_profile", "summed_time", "order_check"):
             return None  # "what is p72 and where does it go", "op 20 and op 30 together": one family answers both
         one = self._embedded_one(halves[0])
+        step = _step_of(one)  # "step 5 of WBL3": the one step the first half found, or ""
         if (_WHICH_STEP.search(halves[0]) and compound.refers_back(said_second)
                 and not _WHICH_STEP.search(re.sub(r"^(?:which|what)\s+one\b", "which step", said_second.strip(), flags=re.I))):
-            # (not "which op opens HBL26 and which one finishes it": a second step asked, "it" the product)
             # "which step of WBL3 is the riveting one, and how long does it take": "it" is the step the first half
-            # finds, not the product
-            st, product = one.entities.get("step"), one.entities.get("product")
-            if not (one.answerable and isinstance(st, dict) and st.get("index") and isinstance(product, dict)):
+            # finds, not the product (not "which op opens HBL26 and which one finishes it": a second step asked)
+            if not step:
                 return Answer(question=question, text=f"The question asks which step (\"{halves[0]}\") and then about it; the "
                               "embedded engine could not find that one step: name it by number or operation.",
                               answerable=False, intent="ambiguous", notes=list(one.notes))
-            halves = (halves[0], compound.refers_back(said_second, f"step {st['index']} of {product['id']}"))
-        elif (m := compound.STEP_SAID.search(said_second)) and one.answerable and isinstance(st := one.entities.get("step"), dict) \
-                and st.get("index") and isinstance(product := one.entities.get("product"), dict):
-            # "which steps must be done before the mounting screws are driven and what follows that step": the step
-            # the first half is about
-            halves = (halves[0], said_second[:m.start()] + f"step {st['index']} of {product['id']}" + said_second[m.end():])
-        elif (compound.BARE_ASK.match(said_second) and one.answerable and isinstance(st := one.entities.get("step"), dict)
-              and st.get("index") and isinstance(product := one.entities.get("product"), dict)):
+            halves = (halves[0], compound.refers_back(said_second, step))
+        elif step and (m := compound.STEP_SAID.search(said_second)):
+            # "which steps must be done before the mounting screws are driven and what follows that step"
+            halves = (halves[0], said_second[:m.start()] + step + said_second[m.end():])
+        elif step and compound.BARE_ASK.match(said_second):
             # "THP7, the step where the handle gets pressed onto the pin: which tool and which part?": that step's part
-            halves = (halves[0], f"{said_second.rstrip(' ?.!')} in step {st['index']} of {product['id']}")
+            halves = (halves[0], f"{said_second.rstrip(' ?.!')} in {step}")
         two = self._embedded_one(halves[1])
         if not (one.answerable and two.answerable):
             failed = halves[1] if one.answerable else halves[0]
