@@ -133,7 +133,8 @@ def answer_class(eng: "QAEngine", parsed: Parsed, answer: Answer) -> bool:
         step_set_items(eng, parsed, answer, steps, tools=wants == "tools")
     elif wants == "count":
         answer.intent = "count"
-        answer.text = f"{cap(product.label)} has {len(steps)} \"{phrase}\" steps: {listed}."
+        how = "that use" if by == "tools" else "named"
+        answer.text = f"{cap(product.label)} has {len(steps)} steps {how} \"{phrase}\": {listed}."
         answer.entities["figure"] = len(steps)
         answer.answerable = True
     else:
