@@ -288,11 +288,12 @@ class QAEngine:
                 and not _WHICH_STEP.search(re.sub(r"^(?:which|what)\s+one\b", "which step", said_second.strip(), flags=re.I))):
             # "which step of WBL3 is the riveting one, and how long does it take": "it" is the step the first half
             # finds, not the product (not "which op opens HBL26 and which one finishes it": a second step asked)
-            if not step:
+            if not step and not one.answerable:
                 return Answer(question=question, text=f"The question asks which step (\"{halves[0]}\") and then about it; the "
                               "embedded engine could not find that one step: name it by number or operation.",
                               answerable=False, intent="ambiguous", notes=list(one.notes))
-            halves = (halves[0], compound.refers_back(said_second, step))
+            if step:  # (an answer with no one step, "which operation takes the longest": the question as before)
+                halves = (halves[0], compound.refers_back(said_second, step))
         elif step and (m := compound.STEP_SAID.search(said_second)):
             # "which steps must be done before the mounting screws are driven and what follows that step"
             halves = (halves[0], said_second[:m.start()] + step + said_second[m.end():])
@@ -975,14 +976,18 @@ class QAEngine:
                 listed = join([f"step {s.index} ({s.operation})" for s in found])
                 raise Unanswerable(f"\"{' '.join(words)}\" could mean {listed} of {product.label}; say which step.")
             found, words = [s for s in outline if s.index == st.index], specific
-        if len(found) == 1 and (loose := self.loose_words(parsed.text, product)) and (specific or set(loose) - set(words)):
-            # (the kind's words used for a step's things count: "the ball is set down on the seat" of the ball-seat valve)
+        if len(found) == 1 and (loose := self.loose_words(parsed.text, product)) and (
+                specific or (set(loose) - set(words)) & set(canon(product.kind).split()[:-1])):
+            # (the kind's words used for a step's things count: "the ball is set down on the seat" of the ball-seat
+            # valve; its head is the product: "lift to test the valve")
             # Named by an operation word, the step must not be asked doing other work ("which tool laser-marks the serial
             # number on the housing" is not "Load housing") nor with another step's object ("when the diaphragm is laid
             # onto the stem assembly" is not "Install stem assembly"): the step all the words fit is meant, or none
             profiles = self.step_profiles(product, answer)
             profile = next((s for s in profiles if s.index == found[0].index), None)
-            if profile is not None and (locate.other_work(loose, profile) or locate.other_steps_word(loose, profile, profiles)):
+            head = canon(product.kind).split()[-1:]  # (the product itself: "lift to test the valve" of a relief valve)
+            if profile is not None and (locate.other_work(loose, profile)
+                                        or locate.other_steps_word([w for w in loose if w not in head], profile, profiles)):
                 st = self.located(loose, product, answer, parsed.text)
                 if st is None:
                     raise Unanswerable(f"No step of {product.label} is called or described as \"{' '.join(loose)}\".")

@@ -71,7 +71,7 @@ def _count_using(eng: "QAEngine", name: str, product: ProductRef, answer: Answer
 
 # A wait the material needs ("how long must the glue cure before the grip test", "drying time of the paint"): not
 # the time of the step that applies it, unless a step's own words are the wait ("Cure adhesive", "dwell 30 s")
-_WAIT = re.compile(r"\b(?:cur(?:e|es|ed|ing)|dr(?:y|ies|ied|ying)|harden\w*|dwell\w*|settl\w+|soak\w*|(?:sit|sits|sitting)(?!\s+(?:the|a|an|it|them|this|that|its|their)\b))\b")
+_WAIT = re.compile(r"\b(?:cur(?:e|es|ed|ing)|dr(?:y|ies|ied|ying)|harden\w*|dwell\w*|settl\w+|soak\w*)\b")
 
 
 def duration(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
