@@ -905,11 +905,9 @@ class QAEngine:
                 st = self.located(self.loose_words(parsed.text, product), product, answer, parsed.text)
                 if st is not None and st.index != found[0].index:
                     found, words = [s for s in outline if s.index == st.index], others
-                elif st is None and (any(all(any(word_match(w, f) for _, fw in locate._fields(p) for f in fw) for w in missing)
-                                         for p in self.step_profiles(product, answer) if p.index != found[0].index)
-                                     or sum(any(word_match(w, f) for p in self.step_profiles(product, answer) if p.index != found[0].index
-                                                for _, fw in locate._fields(p) for f in fw) for w in missing) >= 2):
-                    # the other words are another step's ("the ball is set down on the seat" is not "Mark setting"):
+                elif st is None and sum(any(word_match(w, f) for p in self.step_profiles(product, answer) if p.index != found[0].index
+                                            for f in locate._field_words(p)) for w in missing) >= 2:
+                    # two of the other words are other steps' ("the ball is set down on the seat" is not "Mark setting"):
                     # neither step is named for sure
                     found, words = [], []
         if not found and (m := _STEP_USING.search(parsed.text)):
@@ -976,8 +974,9 @@ class QAEngine:
                 listed = join([f"step {s.index} ({s.operation})" for s in found])
                 raise Unanswerable(f"\"{' '.join(words)}\" could mean {listed} of {product.label}; say which step.")
             found, words = [s for s in outline if s.index == st.index], specific
+        kind = canon(product.kind).split()
         if len(found) == 1 and (loose := self.loose_words(parsed.text, product)) and (
-                specific or (set(loose) - set(words)) & set(canon(product.kind).split()[:-1])):
+                specific or (set(loose) - set(words)) & set(kind[:-1])):
             # (the kind's words used for a step's things count: "the ball is set down on the seat" of the ball-seat
             # valve; its head is the product: "lift to test the valve")
             # Named by an operation word, the step must not be asked doing other work ("which tool laser-marks the serial
@@ -985,9 +984,9 @@ class QAEngine:
             # onto the stem assembly" is not "Install stem assembly"): the step all the words fit is meant, or none
             profiles = self.step_profiles(product, answer)
             profile = next((s for s in profiles if s.index == found[0].index), None)
-            head = canon(product.kind).split()[-1:]  # (the product itself: "lift to test the valve" of a relief valve)
+            # (the kind's head is the product itself: "lift to test the valve" of a relief valve)
             if profile is not None and (locate.other_work(loose, profile)
-                                        or locate.other_steps_word([w for w in loose if w not in head], profile, profiles)):
+                                        or locate.other_steps_word([w for w in loose if w not in kind[-1:]], profile, profiles)):
                 st = self.located(loose, product, answer, parsed.text)
                 if st is None:
                     raise Unanswerable(f"No step of {product.label} is called or described as \"{' '.join(loose)}\".")

@@ -43,7 +43,7 @@ def feature_type(feature: str) -> Optional[str]:
     return None if t in ("other", "insertion") else t
 
 
-def feature_matches_name(feature: str, name: str) -> bool:
+def _same_name(feature: str, name: str) -> bool:
     """Whether a tool's name is the feature asked ("O-ring tool" of "o-ring tool")."""
     return " ".join(feature.lower().split()) == " ".join(name.lower().split())
 
@@ -76,7 +76,7 @@ def requires(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         from assemplanner.knowledge.qa.parts import tools_of
 
         tools, _ = tools_of(eng, product, answer)
-        others = [t for t in tools if not feature_matches_name(feature, t)]
+        others = [t for t in tools if not _same_name(feature, t)]
         answer.text = (f"No, {where} uses {len(tools)} tools: {join(list(tools))}." if others
                        else f"Yes, {feature} is the only tool {where} uses.")
         answer.answerable = True

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 from typing import TYPE_CHECKING, Optional
 
-from assemplanner.knowledge.qa.facts import StepData
+from assemplanner.knowledge.qa.facts import StepData, Unanswerable
 from assemplanner.knowledge.qa.names import PLACE_IN_NAME, placed_words
 from assemplanner.knowledge.qa.text import canon, stem, word_match
 
@@ -329,22 +329,24 @@ def _figure_words(text: str) -> set[str]:
     return {re.sub(r"\s+", "", f.replace("\u2013", "-").replace("~", "-").replace(",", ".")) for f in _FIGURE.findall(text.lower())}
 
 
+def _quoting(steps: list[StepData], figures: set[str]) -> list[StepData]:
+    """The steps whose instruction holds one of the figures."""
+    return [s for s in steps if figures & _figure_words(s.description or "")]
+
+
 def by_figure(steps: list[StepData], text: str) -> Optional[StepData]:
     """Of steps the words fit alike, the one whose instruction alone holds a figure the question quotes, or None."""
-    figures = _figure_words(text)
-    holding = [s for s in steps if figures & _figure_words(s.description or "")] if figures else []
+    holding = _quoting(steps, _figure_words(text))
     return holding[0] if len(holding) == 1 else None
 
 
 def _with_figure(st: StepData, steps: list[StepData], text: str, words: list[str], label: str) -> StepData:
     """The step found, or the one step whose instruction holds the figure the question quotes when the found one's
     does not (that step must hold one of the words too); refused when several do."""
-    from assemplanner.knowledge.qa.facts import Unanswerable
-
     figures = _figure_words(text)
-    if not figures or figures & _figure_words(st.description or ""):
+    if not figures or _quoting([st], figures):
         return st
-    holding = [o for o in steps if figures & _figure_words(o.description or "")]
+    holding = _quoting(steps, figures)
     if not holding:
         return st
     fitting = [o for o in holding if any(word_match(w, f) for _, fw in _fields(o) for f in fw for w in words)]
@@ -357,7 +359,6 @@ def _with_figure(st: StepData, steps: list[StepData], text: str, words: list[str
 
 def located_step(eng: "QAEngine", parsed: "Parsed", answer: "Answer") -> None:
     """"Which step puts the nozzle on": the one step the loose words name, described."""
-    from assemplanner.knowledge.qa.facts import Unanswerable
     from assemplanner.knowledge.qa.render import describe, step_evidence
 
     product = eng.product(parsed, answer)

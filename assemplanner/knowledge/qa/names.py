@@ -208,7 +208,7 @@ def names_all(words: list[str], step: OutlineStep) -> bool:
 
 
 _GRAMMAR_NEXT = (r"(?:is|are|was|were|has|have|had|does|did|need|needs|use|uses|take|takes|get|gets|goes|and|for|with|from|that|"
-                 r"which|when|where|what|how|but|the|its|their|this|there|then|go|into|onto|have|got|will|would|should|can|must)\b")
+                 r"which|when|where|what|how|but|the|its|their|this|there|then|go|into|onto|got|will|would|should|can|must)\b")
 
 
 def own_words(product: ProductRef, text: str = "") -> set[str]:

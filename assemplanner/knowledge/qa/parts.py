@@ -12,7 +12,7 @@ from assemplanner.knowledge.qa.facts import ProductRef, Unanswerable
 from assemplanner.knowledge.qa.parse import CARDINALS, Parsed, ROLE_NAMES, left_out_items
 from assemplanner.knowledge.qa.queries import node, PROCESS_QUERY, ROLES_QUERY, TOOLS_QUERY
 from assemplanner.knowledge.qa.render import step_head, with_role
-from assemplanner.knowledge.qa.text import PART_NUMBER, canon, cap, code_number, join, natural, num, stem, word_match
+from assemplanner.knowledge.qa.text import PART_NUMBER, canon, cap, code_number, join, natural, num, singular, stem, word_match
 
 if TYPE_CHECKING:
     from assemplanner.knowledge.qa.engine import QAEngine
@@ -423,8 +423,6 @@ def part_role(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
 def _name_stem(word: str) -> str:
     """A part name's word stemmed the same in the singular and the plural ("bearings" and "bearing": stem() takes the
     "-ing" off the one and the "-s" off the other)."""
-    from assemplanner.knowledge.qa.text import singular
-
     return stem(singular(word))
 
 
@@ -569,8 +567,6 @@ _NOT_FAMILY = frozenset({"parts", "components", "tools", "steps", "operations", 
 def part_family(eng: "QAEngine", parsed: Parsed, answer: Answer) -> bool:
     """Answer "which O-rings does prv1 use": the product's numbered parts whose names hold the word; False when the
     question asks no family or the word names none of its parts (one step's parts are another question)."""
-    from assemplanner.knowledge.qa.text import singular
-
     m = _FAMILY.search(parsed.message or parsed.text)
     if not m or parsed.intent not in ("parts", "unknown", "step", "quantity") or (parsed.step is not None and re.search(r"\d", parsed.step.text)):
         return False
@@ -584,9 +580,11 @@ def part_family(eng: "QAEngine", parsed: Parsed, answer: Answer) -> bool:
     members: dict[str, tuple[str, list[int]]] = {}
     for st in eng.step_profiles(product, answer):
         for u in st.usages:
+            if not u.number or u.previous or not u.name:
+                continue
             # the family is the head of the name ("pressure spring", "O-ring 18x2"; not "spring seat")
             name = [w for w in singular(u.name).split() if not any(ch.isdigit() for ch in w)]
-            if u.number and not u.previous and len(name) >= len(family) and all(
+            if len(name) >= len(family) and all(
                     word_match(w, n) for w, n in zip(family, name[len(name) - len(family):])):
                 members.setdefault(u.number, (u.name, []))[1].append(st.index)
     if not members:

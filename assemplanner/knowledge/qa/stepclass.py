@@ -15,6 +15,7 @@ from assemplanner.knowledge.qa.answer import Answer
 from assemplanner.knowledge.qa.facts import OutlineStep, Unanswerable
 from assemplanner.knowledge.qa.names import own_words
 from assemplanner.knowledge.qa.parse import CARDINALS, Parsed
+from assemplanner.knowledge.qa.parts import step_set_items
 from assemplanner.knowledge.qa.text import STOP, canon, cap, join, word_match
 from assemplanner.knowledge.qa.times import summed_steps
 
@@ -35,9 +36,10 @@ _ASKS_TOOLS = re.compile(r"\b(?:tools?|tooling|equipment)\b")
 _ASKS_PARTS = re.compile(r"\b(?:parts?|components?|part\s+numbers?|pieces|items)\b")
 
 
-def class_words(text: str, exclude: set[str]) -> Optional[tuple[list[str], Optional[int]]]:
-    """The words naming a class of steps and the number said before them ("the two O-ring operations" ->
-    (["o", "ring"], 2)), or None. A run that reaches a word of the product, a joining word or a scope word is no class."""
+def class_words(text: str, exclude: set[str]) -> Optional[tuple[list[str], Optional[int], str]]:
+    """The words naming a class of steps, the number said before them and the noun after them ("the two O-ring
+    operations" -> (["o", "ring"], 2, "operations")), or None. A run that reaches a word of the product, a joining word
+    or a scope word is no class."""
     from assemplanner.knowledge.qa.grammar import generic
 
     tokens = canon(text).split()
@@ -55,9 +57,7 @@ def class_words(text: str, exclude: set[str]) -> Optional[tuple[list[str], Optio
         if all(len(w) < 3 for w in words) or any(w in _NOT_CLASS for w in words):
             continue
         said = CARDINALS.get(before) if before in CARDINALS else int(before) if before.isdigit() else None
-        if token.startswith("install"):
-            words.append("install")  # "the O-ring installs": the steps that install O-rings
-        return words, said
+        return words, said, token
     return None
 
 
@@ -69,7 +69,7 @@ def class_steps(words: list[str], outline: list[OutlineStep]) -> list[OutlineSte
 def _counts_class(text: str, words: list[str]) -> bool:
     """Whether "how many" counts the class's steps ("how many press-fit operations", "how many of its steps are O-ring
     installs"), not something else the question names."""
-    said = r"[\s-]*".join(re.escape(w) for w in words if w != "install")
+    said = r"[\s-]*".join(re.escape(w) for w in words)
     nouns = "|".join(sorted(_NOUNS))
     return re.search(rf"\bhow\s+many\s+(?:(?:different|separate|distinct)\s+)?{said}[\s-]*(?:{nouns})\b"
                      rf"|\bhow\s+many\s+of\s+(?:its|the|their)\s+(?:{nouns})\s+(?:are|involve|do)\b", text, re.I) is not None
@@ -82,15 +82,26 @@ def _using_tool(words: list[str], outline: list[OutlineStep], profiles: list) ->
     return [s for s in outline if s.index in using]
 
 
+def _wanted(intent: str, text: str) -> Optional[str]:
+    """What a question asks of a class of steps: "tools", "parts", "count" or "time", or None."""
+    if _COUNTS_STEPS.search(text) and intent in ("count", "quantity", "tools", "parts"):
+        return "count"  # "how many of the prv1 steps use the general tool"
+    if intent == "tools" or (_ASKS_TOOLS.search(text) and intent in ("parts", "step_set")):
+        return "tools"
+    if intent in ("parts", "needs") and _ASKS_PARTS.search(text):
+        return "parts"
+    if _ASKS_COUNT.search(text) and intent in ("count", "quantity"):
+        return "count"
+    if (intent in ("duration", "summed_time", "total_time") and _ASKS_SUM.search(text)
+            and not re.search(r"\bhow\s+many\s+(?!seconds|secs|minutes|mins|hours)", text)):
+        return "time"
+    return None
+
+
 def answer_class(eng: "QAEngine", parsed: Parsed, answer: Answer) -> bool:
     """Answer a parts, tools, count or time question about a class of steps; False when the question names none."""
     text = parsed.message or parsed.text
-    wants = ("count" if _COUNTS_STEPS.search(text) and parsed.intent in ("count", "quantity", "tools", "parts") else
-             "tools" if parsed.intent == "tools" or (_ASKS_TOOLS.search(text) and parsed.intent in ("parts", "step_set")) else
-             "parts" if parsed.intent in ("parts", "needs") and _ASKS_PARTS.search(text) else
-             "count" if _ASKS_COUNT.search(text) and parsed.intent in ("count", "quantity") else
-             "time" if parsed.intent in ("duration", "summed_time", "total_time") and _ASKS_SUM.search(text)
-             and not re.search(r"\bhow\s+many\s+(?!seconds|secs|minutes|mins|hours)", text) else None)
+    wants = _wanted(parsed.intent, text)
     if wants is None or _NUMBERED_STEPS.search(text) or not parsed.product or parsed.step is not None and re.search(r"\d", parsed.step.text):
         return False
     product = eng.product_or_none(parsed, answer)
@@ -100,10 +111,11 @@ def answer_class(eng: "QAEngine", parsed: Parsed, answer: Answer) -> bool:
     found = class_words(text, own_words(product, text))
     steps: list[OutlineStep] = []
     if found is not None:
-        words, said = found
-        steps, by = class_steps(words, outline), "operation names"
+        words, said, noun = found
+        matched = words + ["install"] * noun.startswith("install")  # "the O-ring installs": the steps that install O-rings
+        steps, by = class_steps(matched, outline), "operation names"
         if not steps:  # "the two torque wrench operations": the steps that use the tool
-            steps, by = _using_tool(words, outline, profiles), "tools"
+            steps, by = _using_tool(matched, outline, profiles), "tools"
     if len(steps) < 2:  # "the HAC7 steps on the arbor press"
         # (or "which parts get put on with the arbor press": the parts of the steps that use it)
         before = r"\b(?:steps|ops|operations|jobs)\s+(?:on|with|using|at|that\s+use|which\s+use|needing|use|need)" if wants != "parts" else r"\b(?:with|using|by)"
@@ -119,7 +131,7 @@ def answer_class(eng: "QAEngine", parsed: Parsed, answer: Answer) -> bool:
         return False  # "how many positioning springs, counting both installation steps": parts counted, not steps
     listed = join([f"step {s.index} ({s.operation})" for s in steps])
     # as the question says it ("O-ring"), where its words stand together
-    said_as = re.search(r"[\s-]*".join(re.escape(w) for w in words[:len(words) - (words[-1:] == ["install"])]), text, re.I)
+    said_as = re.search(r"[\s-]*".join(re.escape(w) for w in words), text, re.I)
     phrase = said_as.group(0) if said_as else " ".join(words)
     if said is not None and said != len(steps):
         raise Unanswerable(f"The question speaks of {said} \"{phrase}\" steps, but the {by} of {product.label} "
@@ -127,8 +139,6 @@ def answer_class(eng: "QAEngine", parsed: Parsed, answer: Answer) -> bool:
     answer.notes.append(f"the \"{phrase}\" steps: those whose {by} hold every word ({listed})")
     answer.entities["steps"] = [s.index for s in steps]
     if wants in ("tools", "parts"):
-        from assemplanner.knowledge.qa.parts import step_set_items
-
         answer.intent = "step_set"
         step_set_items(eng, parsed, answer, steps, tools=wants == "tools")
     elif wants == "count":
