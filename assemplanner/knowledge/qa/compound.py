@@ -42,6 +42,8 @@ def split(question: str, product_id: Optional[str]) -> Optional[tuple[str, str]]
     if not m:
         return None
     one, two = m.group("a").strip(" ,;"), m.group("b").strip()
+    if _WHICH_ONES.match(two) and re.match(r"how\s+many\b", one, re.I):
+        return None  # "how many tools does RLP7 take and which ones": a count names what it counts
     step = re.search(r"\b(?:step|op|operation)\s*\d+\b", one, re.I)
     if step and not re.search(r"\b(?:steps?|ops?|operations?)\b", two, re.I):
         two = f"{two.rstrip(' ?.!')} in {step.group(0)}"  # "step 3 of prv1 - how many seconds, and with what tool"
@@ -51,6 +53,7 @@ def split(question: str, product_id: Optional[str]) -> Optional[tuple[str, str]]
     return one, two
 
 
+_WHICH_ONES = re.compile(r"(?:which|what)\s+(?:ones|are\s+they|they\s+are)\s*[?.!]*$", re.I)
 _STEP_PRONOUN = re.compile(r"\b(?:it|that(?!\s+\w+s\b)|this)\b(?!\s+(?:step|op|operation)s?\b)", re.I)
 
 

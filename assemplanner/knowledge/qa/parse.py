@@ -402,6 +402,8 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     if parsed.intent == "step" and (asked := _asks_other_noun(low)) and not any(asked in k.split() for k in catalog.kinds):
         parsed.intent = "unsupported"  # "which station does step 2 run on": not a question about the step itself
         parsed.feature = asked
+    if parsed.intent == "unknown" and parsed.product and parsed.step is None and _only_total(_without_product(low, parsed, catalog)):
+        parsed.intent = "total_time"  # "bw207 total, all steps added up", "if I sum every step of gth6, what total do I get"
     if (parsed.intent == "unknown" and not (parsed.product or parsed.unknown_product) and _asks_where_used(low, ql, catalog)
             and not re.match(r"(?:which|what)\s+(?:step|operation|op|stage)\b(?!s)", low)
             and not re.search(r"\b(?:before|after|already|first|next|wait|waits)\b", low)):  # "before I can put the spindle in, what ...": no products  # "which step fixes the bracket ...": a step, not products
@@ -411,6 +413,17 @@ def parse(question: str, catalog: Catalog) -> Parsed:
             and not re.search(r"\bproducts?\b", low)):
         parsed.intent = "unknown"  # "before I can put the winder spindle in, what has to be done already": a step's order, on no product named
     return parsed
+
+
+# A question that says nothing but "in total" of a product: the rewrites leave "in total" of "all steps added up"
+_TOTAL_ONLY = re.compile(r"\b(?:in\s+)?total\b")
+_TOTAL_FILLER = frozenset("what which is it that do does i we you get give me of the a an for all every steps step ops op "
+                          "operations times time up please so then".split())
+
+
+def _only_total(rest: str) -> bool:
+    """Whether the question without its product holds a total and nothing else ("in total of, what total do i get")."""
+    return bool(_TOTAL_ONLY.search(rest)) and not set(re.findall(r"[a-z0-9]+", _TOTAL_ONLY.sub(" ", rest))) - _TOTAL_FILLER
 
 
 # "the cycle time of the step where the force sensor gets bonded": a step named by what happens in it
@@ -925,9 +938,9 @@ _WITHOUT_TOOLING = re.compile(
     r"|[,(;-]?\s*\b(?:leave|leaving|setting|putting)\s+(?:the\s+|any\s+)?(?:inspection\s+|check\s+|test\s+)?(?:tooling|fixtures?|jigs?|plates?)\s+(?:out|aside)\b"
     # "fixtures and check tooling aside"
     r"|[,(;.-]?\s*\b(?:the\s+|any\s+)?(?:inspection\s+|check\s+|test\s+)?(?:tooling|fixtures?|jigs?)(?:\s+(?:and|or|&)\s+(?:the\s+)?(?:inspection\s+|check\s+|test\s+)?(?:tooling|fixtures?|jigs?))?\s+(?:aside|excluded|left\s+out|not\s+included)\b")
-_QUANTITY = re.compile(r"\bhow\s+many\s+(?:of\s+(?:the\s+)?)?(?!(?:work\s+steps|process\s+steps|assembly\s+steps|steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types)\b)"
-                       r"([a-z](?:[a-z0-9 -]|\.(?=\d))*?)\s+(?:(?:i|we|you|they)\s+)?(?:are|is|get|gets|do|does|did|will|go|goes|fit|fits|come|comes|hold|holds|secure|secures|per|in\s+total|total|needed|used|required|on|in|into|for)\b|"
-                       r"\bhow\s+many\s+(?!(?:work\s+steps|process\s+steps|assembly\s+steps|steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types)\b)"
+_QUANTITY = re.compile(r"\bhow\s+many\s+(?:of\s+(?:the\s+)?)?(?!(?:work\s+steps|process\s+steps|assembly\s+steps|steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types|it|this|that|they|them|these|those)\b)"
+                       r"([a-z](?:[a-z0-9 -]|\.(?=\d))*?)\s+(?:(?:i|we|you|they)\s+)?(?:are|is|get|gets|do|does|did|will|go|goes|fit|fits|put|puts|use|uses|need|needs|come|comes|hold|holds|secure|secures|per|in\s+total|total|needed|used|required|on|in|into|for)\b|"
+                       r"\bhow\s+many\s+(?!(?:work\s+steps|process\s+steps|assembly\s+steps|steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types|it|this|that|they|them|these|those)\b)"
                        r"([a-z](?:[a-z0-9-]|\.(?=\d))*(?:\s+[a-z0-9-]+){0,2})$")  # "gearbox cover - how many m3 screws", "st3.5 screws"
 def _slot_word(pattern: "re.Pattern[str]", text: str) -> Optional["re.Match[str]"]:
     """The first match of an order word that is one: "how long does closing the cover take", "starting a cm19 run,
