@@ -268,7 +268,7 @@ class QAEngine:
         if several:
             if both and all(len(set(self._products_named(h))) == 1 for h in halves):
                 return both  # "what goes first on SPC2, and what's the final step on LMP7": two questions, one product each
-            if each := self._each_product(question, ids):
+            if each := self._each_product(question, ids) or self._each_product_as_read(question, ids):
                 return each
             if not both:
                 whole.text = (f"The question names {len(ids)} products ({join(ids)}); the embedded engine could not answer it "
@@ -381,6 +381,16 @@ class QAEngine:
                       queries=[q for a in each for q in a.queries], evidence=[e for a in each for e in a.evidence],
                       notes=[f"{len(ids)} products, asked one by one: " + "; ".join(f'"{q}"' for q in asked)]
                       + [n for a in each for n in a.notes])
+
+    def _each_product_as_read(self, question: str, ids: list[str]) -> Optional[Answer]:
+        """_each_product of the question in the words the rewrites make of it ("are there any parts WPF6 and ZPF2 both
+        use" is read "which parts do wpf6 and zpf2 both use"), for a question whose own words split into no like halves."""
+        read = parse(question, self._catalog_for_parse()).text
+        if read == question.lower().rstrip(" ?.!") or not (each := self._each_product(read, ids)):
+            return None
+        each.question = question
+        each.notes.insert(0, f"read as: {read}")
+        return each
 
     def _contrasted(self, question: str, ids: list[str]) -> Optional[Answer]:
         """Two products compared by one figure ("which takes longer to build, UNF7 or UTP4, and by how much", "does MES9

@@ -99,10 +99,27 @@ def part_profile(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     if claimed := answer.entities.get("claimed_name"):
         if not names:
             raise Unanswerable(f"The documents give no name for that part number, so they cannot say whether it is the {claimed}.")
+        claimed, how = _claimed_use(claimed)
         said = {stem(w) for w in canon(claimed).split()}
         fits = any(said <= {stem(x) for x in canon(n).split()} for n in names)
+        if fits and how:
+            # "the plug screwed into the valve seat": the name fits; the use must be the documents' own words too
+            written = {stem(w) for r in rows for w in canon(f"{r['op'].value} {r['desc'].value if r.get('desc') else ''}").split()}
+            if {stem(w) for w in canon(how).split() if w not in _USE_FILLER} - written:
+                raise Unanswerable(f"That part number is the {' / '.join(names)}, but the documents do not describe it as {how}.")
         answer.text = (f"Yes: part {pn} is the {' / '.join(names)}. " if fits else
                        f"No: part {pn} is the {' / '.join(names)}, not the {claimed}. ") + answer.text
+
+
+# "the plug screwed into the valve seat", "the ring that seals the bonnet": a name, then how it is used
+_CLAIMED_USE = re.compile(r"^(.+?)\s+((?:that|which|who)\s.+|[a-z]+(?:ed|en)\s+(?:into|onto|in|on|to|over|through|under|around|from|with|by|between|against)\s.+)$")
+_USE_FILLER = frozenset("that which who is are gets get goes go the a an into onto in on to over through under around from with by between against".split())
+
+
+def _claimed_use(claimed: str) -> tuple[str, str]:
+    """The name a claim gives a part, and what it says of the part's use ("" when nothing)."""
+    m = _CLAIMED_USE.match(claimed)
+    return (m.group(1), m.group(2)) if m else (claimed, "")
 
 
 HANDLERS = {"part_profile": part_profile}
