@@ -53,7 +53,7 @@ def split(question: str, product_id: Optional[str]) -> Optional[tuple[str, str]]
     return one, two
 
 
-_WHICH_ONES = re.compile(r"(?:which|what)\s+(?:ones|are\s+they|they\s+are)\s*[?.!]*$", re.I)
+_WHICH_ONES = re.compile(r"(?:which|what)\s+(?:ones|are\s+they|they\s+are|are\s+(?:their|the)\s+(?:part\s+)?(?:numbers|nos|nrs|pns|ids|names))\s*[?.!]*$", re.I)
 _STEP_PRONOUN = re.compile(r"\b(?:it|that(?!\s+\w+s\b)|this)\b(?!\s+(?:step|op|operation)s?\b)", re.I)
 
 

@@ -482,9 +482,9 @@ class QAEngine:
                 return answer  # "the press-fit operations", "how many O-ring installs", "which O-rings does prv1 use"
             self._whole_product(parsed, answer)
             self._timed_step(parsed, answer)
-            self._named_step(parsed, answer)
             if parsed.product and (parts.SEVERAL_STEPS.search(parsed.message) or parts.PARTS_IN_SEVERAL.search(parsed.message)):
-                parsed.intent = "tools_in_several"
+                parsed.intent, parsed.step = "tools_in_several", None  # "two different" names no step
+            self._named_step(parsed, answer)
             if (parsed.intent == "several_steps" and times.ASKS_TIME.search(parsed.message)
                     and (wanted := parts.step_set(self, parsed, answer, items=False))):
                 answer.intent = "summed_time"  # "the first three steps of TFU2 on one station, how much time in total"
@@ -612,8 +612,10 @@ class QAEngine:
 
     def _boundary_question(self, parsed: Parsed) -> None:
         """"Which operations have no predecessor", "what can start straight away": the steps that wait for nothing."""
-        if parsed.intent in ("unsupported", "rejected", "ambiguous", "part_profile", "catalog", "count", "order_check", "end_check"):
+        if parsed.intent in ("unsupported", "rejected", "ambiguous", "part_profile", "catalog", "order_check", "end_check"):
             return
+        if parsed.intent == "count" and parsed.counted != "steps":
+            return  # "how many ops on prv1 have no predecessor" is answered by those steps, counted
         for intent in ("start_steps", "end_steps"):
             if grammar.cue(intent).search(parsed.text):
                 parsed.intent, parsed.step = intent, None
@@ -1236,6 +1238,11 @@ class QAEngine:
                         f"operation codes; there is no operation {want}."
                     )
                 answer.notes.append(f"the document gives no operation codes; operation {want} is read as step {want}")
+            elif (found is None and 1 <= want < 10 and want <= n
+                  and all(s.code and code_number(s.code) == 10 * s.index for s in outline)):
+                # "whats op 1" where the codes run 10, 20, ...: step 1 and op 10 are the same one either way
+                found = next(s for s in outline if s.index == want)
+                answer.notes.append(f"operation {want} is read as step {want} (op {10 * want})")
             elif found is None:
                 raise Unanswerable(f"{cap(product.label)} has no operation {ref.value}.")
         elif ref.kind == "name":

@@ -182,6 +182,10 @@ _AFFECTED = re.compile(r"^(?:which|what)\s+(?:products?|ones?|assemblies|models|
 _HOW_MANY_BARE = re.compile(r"^how\s+many\s+((?:do|does|did|will|would|should)\s+(?:i|we|you|he|she|they)\s+(?:need|want|use|take|fit|order)\b.*)$")
 _USED_ANYWHERE = re.compile(r"^(?:is|are)\s+(?:an?\s+|the\s+)?(.+?)\s+(?:used|needed)\s+anywhere\s*\?\s*(?:and\s+)?if\s+so\s*,?\s*(?:for|on|in|by)?\s*which\s+(?:products|ones|jobs)\b.*$")
 _THEN_WHAT = re.compile(r"^(.{4,90}?)\s*(?:,|\s-+)\s*(?:and\s+)?then\s+what(?:\s+(?:do\s+(?:we|i|you)\s+do|comes?\s+next|happens|is\s+next|now))?\s*[?.!]*$")
+# A tool cart (board, wall, rack) set up for a product, and what goes on it: the product's tools
+_TOOL_CART = re.compile(r"\btool\s*(?:cart|trolley|board|wall|rack|kit|box|chest|tray|shadow\s+board)\s+(?:for|of)\s+(?:the\s+|a\s+|an\s+)?"
+                        r"(?P<what>[a-z0-9][a-z0-9 -]*?)\s*(?:[-,:;.?!]+\s*|\s+)(?:so\s+)?what\s+(?:has|needs|have|must|should|goes|go|do\s+(?:i|we)\s+need)\b"
+                        r"[^.?!]*\b(?:on|in)\s+(?:it|there)\s*[?.!]*$")
 _ASKING_ABOUT = re.compile(r"^(?:[a-z]+\s+){1,3}(?:is\s+|are\s+)?(?:asking|asks|asked)\s+about\s+(?=(?:the|a|an|our)\s|[a-z]+-?\d)"
                            r"|^(?:[a-z]+\s+){1,2}on\s+the\s+(?:phone|line|radio|call)\s*[:,-]\s*|^(?:quick\s+(?:one|question|q)|question|q)\s*[:,-]\s*"
                            r"|^(?:[a-z]+\s+){1,3}(?:question|query)\s*[:,-]\s*")  # "tech support question: ..."
@@ -190,6 +194,8 @@ _ASKING_ABOUT = re.compile(r"^(?:[a-z]+\s+){1,3}(?:is\s+|are\s+)?(?:asking|asks|
 def focus(low: str, names: Iterable[str] = ()) -> str:
     """The question part of a lower-case message, with a pronoun resolved from the dropped context."""
     low = _GREETING.sub("", low)
+    if m := _TOOL_CART.search(low):  # "stocking the tool cart for the locking tuner gear - what has to be on it?"
+        return f"which tools does {m.group('what')} use"
     low = _WAITING.sub("", low)  # "the lid seal is waiting - which steps need to be complete before it": the seal is the topic
     low = re.sub(r"\b(?:until|till|til)\s+it(?:'s|\s+is)\s+(?:finished|done|complete|completed|built)\b", "to the end", low)
     if m := _USED_ANYWHERE.match(low):  # "is a spray gun used anywhere? if so, for which products?"

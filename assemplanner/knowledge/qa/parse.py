@@ -577,7 +577,7 @@ _BESIDES = re.compile(r"\s*,?\s*\b(?:other\s+than|besides|apart\s+from|aside\s+f
                       r"(?:if\s+(?:you|we|i)\s+)?(?:not\s+counting|leaving\s+out|leave\s+out|excluding|ignoring|ignore|disregarding|without\s+counting|"
                       r"but\s+not|skipping|skip|omitting|omit|minus)|"
                       r"(?:if\s+(?:you|we|i)\s+)?(?:leave|take)(?=\s+\S+(?:\s+\S+){0,5}\s+out\b))\s+")
-_BESIDES_END = re.compile(r"\s*(?:[,?;:]|\s-\s|\b(?:that|which|who|do|does|is|are|use|uses|using|need|needs|require|requires|also)\b|$)")
+_BESIDES_END = re.compile(r"\s*(?:[,?;:]|\s-\s|\b(?:that|which|what|how|where|who|do|does|is|are|use|uses|using|need|needs|require|requires|also)\b|$)")
 _ELSEWHERE = re.compile(r"\b(?:(?:on|in|for|by)\s+)?(?:anything|anywhere|something|any\s+(?:other\s+)?(?:products?|units?|builds?|assembl(?:y|ies))|"
                         r"other\s+products?|elsewhere)(?:\s+else)?\b|\bwhere\s+else\b")
 
@@ -938,9 +938,9 @@ _WITHOUT_TOOLING = re.compile(
     r"|[,(;-]?\s*\b(?:leave|leaving|setting|putting)\s+(?:the\s+|any\s+)?(?:inspection\s+|check\s+|test\s+)?(?:tooling|fixtures?|jigs?|plates?)\s+(?:out|aside)\b"
     # "fixtures and check tooling aside"
     r"|[,(;.-]?\s*\b(?:the\s+|any\s+)?(?:inspection\s+|check\s+|test\s+)?(?:tooling|fixtures?|jigs?)(?:\s+(?:and|or|&)\s+(?:the\s+)?(?:inspection\s+|check\s+|test\s+)?(?:tooling|fixtures?|jigs?))?\s+(?:aside|excluded|left\s+out|not\s+included)\b")
-_QUANTITY = re.compile(r"\bhow\s+many\s+(?:of\s+(?:the\s+)?)?(?!(?:work\s+steps|process\s+steps|assembly\s+steps|steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types|it|this|that|they|them|these|those)\b)"
+_QUANTITY = re.compile(r"\bhow\s+many\s+(?:of\s+(?:the\s+)?)?(?!(?:work\s+steps|process\s+steps|assembly\s+steps|steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types|it|this|that|they|them|these|those|time|(?:labou?r|work|assembly|build|total|cycle|process|production)\s+time)\b)"
                        r"([a-z](?:[a-z0-9 -]|\.(?=\d))*?)\s+(?:(?:i|we|you|they)\s+)?(?:are|is|get|gets|do|does|did|will|go|goes|fit|fits|put|puts|use|uses|need|needs|come|comes|hold|holds|secure|secures|per|in\s+total|total|needed|used|required|on|in|into|for)\b|"
-                       r"\bhow\s+many\s+(?!(?:work\s+steps|process\s+steps|assembly\s+steps|steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types|it|this|that|they|them|these|those)\b)"
+                       r"\bhow\s+many\s+(?!(?:work\s+steps|process\s+steps|assembly\s+steps|steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types|it|this|that|they|them|these|those|time|(?:labou?r|work|assembly|build|total|cycle|process|production)\s+time)\b)"
                        r"([a-z](?:[a-z0-9-]|\.(?=\d))*(?:\s+[a-z0-9-]+){0,2})$")  # "gearbox cover - how many m3 screws", "st3.5 screws"
 def _slot_word(pattern: "re.Pattern[str]", text: str) -> Optional["re.Match[str]"]:
     """The first match of an order word that is one: "how long does closing the cover take", "starting a cm19 run,
