@@ -44,6 +44,8 @@ def split(question: str, product_id: Optional[str]) -> Optional[tuple[str, str]]
     one, two = m.group("a").strip(" ,;"), m.group("b").strip()
     if _WHICH_ONES.match(two) and re.match(r"how\s+many\b", one, re.I):
         return None  # "how many tools does RLP7 take and which ones": a count names what it counts
+    if re.fullmatch(r"how\s+many(?:\s+of\s+(?:them|each|it))?\s*[?.!]*", two, re.I) and re.search(r"\b(?:parts?|components?)\b", one, re.I):
+        return None  # "which part, and how many of them": a step's parts are listed with their quantities
     step = re.search(r"\b(?:step|op|operation)\s*\d+\b", one, re.I)
     if step and not re.search(r"\b(?:steps?|ops?|operations?)\b", two, re.I):
         two = f"{two.rstrip(' ?.!')} in {step.group(0)}"  # "step 3 of prv1 - how many seconds, and with what tool"
@@ -76,6 +78,9 @@ def per_product(question: str, ids: list[str], kinds: dict[str, str]) -> list[st
     CCB8", "the opening operation of each (TBP8, DCH4)"): the other products' IDs, and their kinds where written
     out, replaced by this one's, so each question names one product in the words of the whole."""
     asked = []
+    if m := EXCEPT.search(question):
+        # "which tool does ICL47 need that the CRL19 release latch doesn't use at all": each one's own list, then the difference
+        question = question[:m.start()].rstrip(" ,") + "?"
     for pid in ids:
         q = question
         for other in ids:
@@ -143,7 +148,7 @@ COMMON = re.compile(r"\b(?:in\s+common|common\s+to|common|shared?|shares|sharing
 
 
 # "which tools does the KPD7 need that the LCY4 doesn't use", "parts of cm2 but not cm3": what the others lack
-EXCEPT = re.compile(r"\b(?:that|which)\s+(?:the\s+)?(?P<a>[\w-]+)\s+(?:doesn'?t|does\s+not|don'?t|do\s+not|never|lacks?)\b"
+EXCEPT = re.compile(r"\b(?:that|which)\s+(?:the\s+)?(?P<a>[\w-]+)(?:\s+(?!doesn|does|don|do|never|lacks?)[a-z-]+){0,3}?\s+(?:doesn'?t|does\s+not|don'?t|do\s+not|never|lacks?)\b"
                     r"|\bbut\s+not\s+(?:on\s+|in\s+|for\s+|by\s+|with\s+)?(?:the\s+)?(?P<b>[\w-]+)"
                     r"|\bnot\s+(?:used|needed|required|found)\s+(?:on|in|by|for)\s+(?:the\s+)?(?P<c>[\w-]+)", re.I)
 

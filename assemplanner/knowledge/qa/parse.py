@@ -372,7 +372,8 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     elif parsed.role and (parsed.step is not None or parsed.product):
         parsed.intent = "role"
     elif (parsed.step is None and not _TOOL_WORD.search(low) and not _PART_WORD.search(low)
-          and re.search(r"\bwhat\s+(?:do|does|will|would)\s+(?:i|you|we|they|an?\s+operator)\s+need\b|\bwhat\s+(?:is|are)\s+(?:needed|required)\b", low)
+          and re.search(r"\bwhat\s+(?:do|does|will|would)\s+(?:i|you|we|they|an?\s+operator)\s+(?:need|have\s+to\s+(?:put|have|lay\s+out|get\s+ready))\b"
+                        r"|\bwhat\s+(?:is|are)\s+(?:needed|required)\b", low)
           and re.search(r"\b(?:put\s+together|assemble|assembling|build|building|make|making|on\s+the\s+bench|at\s+the\s+(?:bench|station))\b", low)):
         parsed.intent = "needs"  # "what do I need on the bench to put together an ECC3": its tools and parts
     elif _PARTS.search(low) and not (_TOOL_WORD.search(low) and not _PART_WORD.search(low)):
@@ -610,6 +611,8 @@ def _besides(low: str, catalog: Catalog) -> tuple[str, Optional[str], Optional[s
     item = re.sub(r"^(?:the|a|an|our|any)\s+|\s+(?:ones?|too|as\s+well|out)$", "", phrase)
     if probe.product or not item or re.search(r"[()]", item) or re.fullmatch(r"(?:it|that|this|them|those|these|one|hands?|our\s+hands)", item):
         return low, None, None  # "apart from that", "besides our hands"
+    if re.fullmatch(r"(?:repeats|duplicates|doubles|repeated\s+ones|the\s+same\s+one\s+twice)", item):
+        return rest, None, None  # "how many different tools, not counting repeats": each tool once, as a count of tools is
     # A tool, part or step left out: the families that can leave it out do (engine._leave_out), the others refuse
     return re.sub(r"\bwhat\s+else\b", "what", rest), None, item  # "what else do I need besides the mallet"
 
