@@ -33,7 +33,7 @@ def split(question: str, product_id: Optional[str]) -> Optional[tuple[str, str]]
         one, two = (_singular(q[:m.start()] + w + q[m.end():]) for w in ("the first", "the last"))
         return one, two
     if ((m := _TWO_STEPS.search(q)) and m.group("x") != m.group("y")
-            and not re.search(r"\b(?:before|after|between|wait|waits|precede|precedes|follow|follows|together|combined|plus|sum|total|add|adding|added|one\s+station|same\s+station|one\s+cell|in\s+all)\b", q, re.I)):
+            and not re.search(r"\b(?:before|after|between|wait|waits|precede|precedes|follow|follows|together|combined|plus|sum|total|add|adding|added|one\s+station|same\s+station|one\s+cell|in\s+all|both\s+(?:steps|operations|ops))\b", q, re.I)):
         word = m.group("w").lower()
         one = q[:m.start()] + f"{word} {m.group('x')}" + q[m.end():]
         two = q[:m.start()] + f"{word} {m.group('y')}" + q[m.end():]

@@ -82,6 +82,10 @@ _HOW_DONE = re.compile(r"^(?:(?:and|so)\s+|(?:on|for|in|at|during|when)\s+[^,?]{
 _MANY_PRODUCTS = frozenset({"products_requiring", "catalog", "rejected"})
 
 
+# "what's its op number (on prv1)": the number of the step the first half found
+_ITS_NUMBER = re.compile(r"(?:and\s+)?what(?:'s|\s+is)\s+its\s+(?:op(?:eration)?\s+|step\s+)?(?:number|no\.?|nr|code)(?:\s+(?:on|of|in)\s+[\w-]+)?\s*[?.!]*$", re.I)
+
+
 # What a half asks about its step rather than a thing ("what's that step called", "which step number")
 _ASKED_ABOUT = frozenset({"called", "named", "name", "number", "numbers", "step", "steps", "operation", "operations", "op", "ops"})
 
@@ -284,7 +288,9 @@ class QAEngine:
             return None  # "what is p72 and where does it go", "op 20 and op 30 together": one family answers both
         one = self._embedded_one(halves[0])
         step = _step_of(one)  # "step 5 of WBL3": the one step the first half found, or ""
-        if (_WHICH_STEP.search(halves[0]) and compound.refers_back(said_second)
+        if step and _ITS_NUMBER.match(said_second.strip()):
+            return one  # "what is it called and what's its op number": the step's answer gives its number and code
+        if ((_WHICH_STEP.search(halves[0]) or (step and one.intent == "locate")) and compound.refers_back(said_second)
                 and not _WHICH_STEP.search(re.sub(r"^(?:which|what)\s+one\b", "which step", said_second.strip(), flags=re.I))):
             # "which step of WBL3 is the riveting one, and how long does it take": "it" is the step the first half
             # finds, not the product (not "which op opens HBL26 and which one finishes it": a second step asked)

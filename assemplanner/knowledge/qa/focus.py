@@ -182,6 +182,8 @@ _AFFECTED = re.compile(r"^(?:which|what)\s+(?:products?|ones?|assemblies|models|
 _HOW_MANY_BARE = re.compile(r"^how\s+many\s+((?:do|does|did|will|would|should)\s+(?:i|we|you|he|she|they)\s+(?:need|want|use|take|fit|order)\b.*)$")
 _USED_ANYWHERE = re.compile(r"^(?:is|are)\s+(?:an?\s+|the\s+)?(.+?)\s+(?:used|needed)\s+anywhere\s*\?\s*(?:and\s+)?if\s+so\s*,?\s*(?:for|on|in|by)?\s*which\s+(?:products|ones|jobs)\b.*$")
 _THEN_WHAT = re.compile(r"^(.{4,90}?)\s*(?:,|\s-+)\s*(?:and\s+)?then\s+what(?:\s+(?:do\s+(?:we|i|you)\s+do|comes?\s+next|happens|is\s+next|now))?\s*[?.!]*$")
+# "DBH5: the bit where grease is pumped into the bush", "the operation where the diaphragm is laid on": a step as the topic
+_STEP_TOPIC = re.compile(r"(?:[\w-]+(?:\s+[\w-]+){0,2}\s*[:,-]\s*)?(?:the\s+)?(?:[\w-]+\s+)?(?:bit|step|station|stage|point|part|test|check|operation|op|job)\s+where\s+.+")
 # A tool cart (board, wall, rack) set up for a product, and what goes on it: the product's tools
 _TOOL_CART = re.compile(r"\btool\s*(?:cart|trolley|board|wall|rack|kit|box|chest|tray|shadow\s+board)\s+(?:for|of)\s+(?:the\s+|a\s+|an\s+)?"
                         r"(?P<what>[a-z0-9][a-z0-9 -]*?)\s*(?:[-,:;.?!]+\s*|\s+)(?:so\s+)?what\s+(?:has|needs|have|must|should|goes|go|do\s+(?:i|we)\s+need)\b"
@@ -189,6 +191,13 @@ _TOOL_CART = re.compile(r"\btool\s*(?:cart|trolley|board|wall|rack|kit|box|chest
 _ASKING_ABOUT = re.compile(r"^(?:[a-z]+\s+){1,3}(?:is\s+|are\s+)?(?:asking|asks|asked)\s+about\s+(?=(?:the|a|an|our)\s|[a-z]+-?\d)"
                            r"|^(?:[a-z]+\s+){1,2}on\s+the\s+(?:phone|line|radio|call)\s*[:,-]\s*|^(?:quick\s+(?:one|question|q)|question|q)\s*[:,-]\s*"
                            r"|^(?:[a-z]+\s+){1,3}(?:question|query)\s*[:,-]\s*")  # "tech support question: ..."
+
+
+def _two_steps(text: str) -> list[str]:
+    """The steps a context names by number, each once: "op 10 and op 20", "operations 40 and 50" (two, said as one list)."""
+    said = [f"{m.group(1)} {n}" for m in re.finditer(r"\b(step|op|operation)s?\s*(\d+(?:\s*(?:,|and|&|\+)\s*(?:(?:step|op|operation)\s*)?\d+)*)\b", text)
+            for n in re.findall(r"\d+", m.group(2))]
+    return list(dict.fromkeys(said))
 
 
 def focus(low: str, names: Iterable[str] = ()) -> str:
@@ -307,7 +316,7 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
         # the context sentence describes the step
         said = re.sub(r"^(?:(?:on|for|in|at)\s+(?:the\s+)?[\w-]+\s*,?\s+)", "", context[0].strip(" .!"))
         question = f"which step is where {said}"
-    elif (context and len(two := list(dict.fromkeys(re.findall(r"\b(?:step|op|operation)\s*\d+\b", " ".join(context))))) == 2
+    elif (context and len(two := _two_steps(" ".join(context))) == 2
           and re.search(r"\b(?:together|combined|in\s+total|altogether|both)\b", question)
           and (m := re.search(r"\b(?:the\s+two(?:\s+(?:steps|ops|operations|jobs))?|both(?:\s+of\s+them)?|those\s+two|them)\b", question))):
         # "op 10 and op 20 are done by the same person. how long do the two take together?": those two steps
@@ -340,12 +349,11 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
         said = " ".join(context)
         first = min(named, key=lambda n: (canon(said).find(n) if n in canon(said) else singular(said).find(n)) % 10_000)
         question = f"how many {first} {m.group(1)}"
-    elif context and _PRONOUN.search(question) and len(named) == 1:
+    elif context and _PRONOUN.search(question) and len(named) == 1 and not (len(where) == 1 and _STEP_TOPIC.fullmatch(context[0].strip())):
         question = _PRONOUN.sub(named[0], question, count=1)
     elif context and _PRONOUN.search(question) and len(set(numbers := PART_NUMBER.findall(" ".join(context)))) == 1:
         question = _PRONOUN.sub(f"part {numbers[0]}", question, count=1)  # "is the end cap p12467 shared? which products use it?"
-    elif (len(where) == 1 and re.fullmatch(r"(?:[\w-]+(?:\s+[\w-]+){0,2}\s*[:,-]\s*)?(?:the\s+)?(?:bit|step|station|stage|point|part|test|check)\s+where\s+.+",
-                                           context[0].strip())
+    elif (len(where) == 1 and _STEP_TOPIC.fullmatch(context[0].strip())
           and not re.search(r"\b(?:step|operation|op)\s*\d", question)):
         # "DBH5: the bit where grease is pumped into the bush - which parts are used?": the topic is a step
         if _PRONOUN.search(question):

@@ -271,8 +271,8 @@ def step_set_items(eng: "QAEngine", parsed: Parsed, answer: Answer, wanted: list
     """The tools (or parts) of the steps of a range or list, each with the steps that use it."""
     product = eng.product(parsed, answer)
     profiles = {st.index: st for st in eng.step_profiles(product, answer)}
-    if tools is None:
-        tools = _ASKS_TOOLS.search(parsed.message) is not None
+    if tools is None:  # "which parts does that kit need": the parts; a kit of tools only when no parts are asked for
+        tools = _ASKS_TOOLS.search(parsed.message) is not None and not _asks_parts(parsed.message)
     items: dict[str, list[int]] = {}
     for o in wanted:
         st = profiles[o.index]

@@ -61,6 +61,21 @@ def class_words(text: str, exclude: set[str]) -> Optional[tuple[list[str], Optio
     return None
 
 
+# "which tool is used to fit the O-rings": the steps that fit them, each a step of the class its operation names
+_FITTED_PLURAL = re.compile(r"\b(?:fit|fits|fitting|fitted|install|installs|installing|installed|insert|inserts|inserting|mount|mounts|mounting|put\s+in|putting\s+in)"
+                            r"\s+(?:the\s+|all\s+(?:the\s+)?|both\s+(?:the\s+)?)([a-z][a-z-]*[a-z]s)\b(?!\s+(?:and|or|&|into|onto)\b)")
+
+
+def _fitted_plural(text: str, outline: list[OutlineStep]) -> Optional[tuple[list[str], Optional[int], str]]:
+    """The class of "fit the O-rings" (["o", "ring"], no number said, noun "steps") when two or more operation names
+    hold the thing fitted in the singular; else None."""
+    m = _FITTED_PLURAL.search(text.lower())
+    if not m:
+        return None
+    words = canon(m.group(1)[:-1]).split()
+    return (words, None, "steps") if words and len(class_steps(words, outline)) >= 2 else None
+
+
 def class_steps(words: list[str], outline: list[OutlineStep]) -> list[OutlineStep]:
     """The steps whose operation name holds every class word."""
     return [s for s in outline if all(any(word_match(w, o) for o in canon(s.operation).split()) for w in words)]
@@ -108,7 +123,7 @@ def answer_class(eng: "QAEngine", parsed: Parsed, answer: Answer) -> bool:
     if product is None:
         return False
     outline, profiles = eng.outline(product, answer), eng.step_profiles(product, answer)
-    found = class_words(text, own_words(product, text))
+    found = class_words(text, own_words(product, text)) or _fitted_plural(text, outline)
     steps: list[OutlineStep] = []
     if found is not None:
         words, said, noun = found

@@ -69,8 +69,8 @@ def word_match(asked: str, word: str) -> bool:
         return True  # "the felt lining" names the "flocking liner"
     short, long_ = sorted((a, w), key=len)
     # a longer word it begins ("lubricat" of "lubrication"), not another word ("pressurised" is no "press",
-    # "spindle" no "spin", "handle" no "hand")
-    return len(short) >= 4 and long_.startswith(short) and not long_[len(short):].startswith(("ur", "le", "dle"))
+    # "spindle" no "spin", "handle" no "hand", "discharge" no "disc": no ending starts with an h)
+    return len(short) >= 4 and long_.startswith(short) and not long_[len(short):].startswith(("ur", "le", "dle", "h"))
 
 
 def feature_words(feature: str) -> list[str]:
