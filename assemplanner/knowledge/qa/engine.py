@@ -972,7 +972,8 @@ class QAEngine:
             if parsed.intent in ("parts", "tools") and specific:
                 # "what parts does the painting of la2 need": not the parts of the whole product
                 raise Unanswerable(f"No step of {product.label} is called or described as \"{' '.join(left)}\".")
-            if _ONE_STEP.search(parsed.text) and parsed.intent in ("parts", "tools", "role"):
+            # (the product's own kind is no step word: "the leaf stage clip LFC31")
+            if _ONE_STEP.search(parsed.text.replace((product.kind or "\0").lower(), " ")) and parsed.intent in ("parts", "tools", "role"):
                 # "the tools of the step with p2574" is not the tools of the whole product
                 raise Unanswerable(f"The question names a step of {product.label} that none of its steps matches; say which step (by number or operation).")
             if parsed.intent == "duration":

@@ -85,7 +85,8 @@ _IS_THAT_RIGHT = re.compile(r"^(?:is|was)\s+(?:that|this|it)\s+(?:right|correct|
 # "that one", "this one": a step the context names by number
 _THAT_ONE = re.compile(r"\b(?:that|this)\s+(?:one|step|operation|op)\b")
 # "Found a bag of p7809 on the floor, what are they?": what a part number of the message is
-_IT_IS = re.compile(r"\bwhat\s+(?:is|are|'s)\s+(?:it|they|that|those|these|this)\s*(?:for)?\s*[?.!]*$|\bwhat\s+(?:it\s+is|they\s+are)(?:\s+for)?\s*[?.!]*$")
+_IT_IS = re.compile(r"\bwhat\s+(?:is|are|'s)\s+(?:it|they|that|those|these|this)\s*(?:for)?\s*[?.!]*$|\bwhat\s+(?:it\s+is|they\s+are)(?:\s+for)?\s*[?.!]*$"
+                    r"|\bwhat\s+part\s+(?:is|'s)\s+(?:it|that|this)\s*[?.!]*$")
 # A question relayed from somebody else: "Customer asks: ...", "Question from the dealer - ...", "Purchasing forwarded this: ..."
 _RELAYED_ON = re.compile(r"^(?:(?:a|the|our|one)\s+)?(?:installer|technician|tech|fitter|operator|mechanic|customer|caller|colleague|he|she|they)\s+"
                          r"(?:on|for|at|with|building)\s+(?:a\s+|an\s+|the\s+|our\s+)?([a-z]+-?\d+[a-z0-9-]*)\s+"

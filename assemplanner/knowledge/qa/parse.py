@@ -390,6 +390,7 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     elif (_PROCESS.search(low) or (parsed.product and _DESCRIBE.search(low))) and (
             _DESCRIBE.search(low) and not _PROCESS.search(low)
             and (re.search(r"\bthe\s+(?:step|bit|part|stage|operation|op|point)\s+where\b.*\bcalled\b", low)
+                 # "what is the (HRK3) step where the clip is pushed in": that step, never the whole process
                  or re.match(r"(?:what|which)\s+(?:is|was)\s+the\s+(?:[\w-]+\s+)?(?:step|bit|stage|operation|op|job)\s+where\b", low))):
         parsed.intent = "locate"  # "what is the step where the handle goes under water called": that step, not the process
     elif _PROCESS.search(low) or (parsed.product and _DESCRIBE.search(low)):
