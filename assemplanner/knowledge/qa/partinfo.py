@@ -18,7 +18,7 @@ from assemplanner.knowledge.qa.facts import Unanswerable
 from assemplanner.knowledge.qa.parse import Parsed
 from assemplanner.knowledge.qa.queries import PROFILE_QUERY
 from assemplanner.knowledge.qa.render import ROLE_SHORT
-from assemplanner.knowledge.qa.text import canon, join, natural, num, stem
+from assemplanner.knowledge.qa.text import canon, join, natural, num, stem, word_match
 
 if TYPE_CHECKING:
     from assemplanner.knowledge.qa.engine import QAEngine
@@ -104,15 +104,15 @@ def part_profile(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         fits = any(said <= {stem(x) for x in canon(n).split()} for n in names)
         if fits and how:
             # "the plug screwed into the valve seat": the name fits; the use must be the documents' own words too
-            written = {stem(w) for r in rows for w in canon(f"{r['op'].value} {r['desc'].value if r.get('desc') else ''}").split()}
-            if {stem(w) for w in canon(how).split() if w not in _USE_FILLER} - written:
+            written = {w for r in rows for w in canon(f"{r['op'].value} {r['desc'].value if r.get('desc') else ''}").split()}
+            if any(not any(word_match(w, x) for x in written) for w in canon(how).split() if w not in _USE_FILLER):
                 raise Unanswerable(f"That part number is the {' / '.join(names)}, but the documents do not describe it as {how}.")
         answer.text = (f"Yes: part {pn} is the {' / '.join(names)}. " if fits else
                        f"No: part {pn} is the {' / '.join(names)}, not the {claimed}. ") + answer.text
 
 
 # "the plug screwed into the valve seat", "the ring that seals the bonnet": a name, then how it is used
-_CLAIMED_USE = re.compile(r"^(.+?)\s+((?:that|which|who)\s.+|[a-z]+(?:ed|en)\s+(?:into|onto|in|on|to|over|through|under|around|from|with|by|between|against)\s.+)$")
+_CLAIMED_USE = re.compile(r"^(.+?)\s+((?:that|which|who)\s.+|(?:[a-z]+(?:ed|en)|slid|put|set|fit|laid|held|stuck|spun|wound|bent|cut|hung)\s+(?:into|onto|in|on|to|over|through|under|around|from|with|by|between|against)\s.+)$")
 _USE_FILLER = frozenset("that which who is are gets get goes go the a an into onto in on to over through under around from with by between against".split())
 
 
