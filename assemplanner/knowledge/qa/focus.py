@@ -36,11 +36,17 @@ _QUESTION_START = re.compile(r"^(?:(?:so|but|then|and)\s+)?(?:what|which|where|w
 # A topic, then the question about it: "arbor press, what products is it used on".
 _TOPIC = re.compile(r"^(.{3,160}?)\s*(?:\s-+>?\s|\s=>\s|[:,/])\s*((?:what|which|where|when|how|is|are|does|do|can|could|list)\b.*)$")
 # "what's the next operation?", "then what?": next after a step the message names in another sentence
-_NEXT_BARE = re.compile(r"^(?:what(?:'s|\s+is)\s+(?:the\s+)?next(?:\s+(?:operation|step|op|job|one|task))?|what\s+(?:comes|happens|do\s+i\s+do|should\s+i\s+do|do\s+we\s+do)\s+next"
+_NEXT_BARE = re.compile(r"^(?:what(?:'s|\s+is)\s+(?:the\s+)?next(?:\s+(?:operation|step|op|job|one|task))?|(?:which|what)\s+(?:step|operation|op|job|one)\s+(?:follows|comes\s+next|is\s+next)|what\s+(?:comes|happens|do\s+i\s+do|should\s+i\s+do|do\s+we\s+do)\s+next"
                         r"|(?:and\s+)?then\s+what|what\s+now|what\s+next|(?:and\s+)?now\s+what"
                         r"|what\s+(?:can|should|do|does|must)\s+(?:i|he|she|we|they|you)\s+(?:move\s+on\s+to|go\s+on\s+to|do|start(?:\s+on)?)\s+next"
                         r"|what(?:'s|\s+is)\s+(?:the\s+)?(?:very\s+)?next\s+(?:thing|job|step|operation|task)(?:\s+to\s+do)?)\s*[?.!]*$")
 # "I've just fitted the USB-C socket on a TCC5", "we have finished the pressing"
+# "the leak check at the end of MPB2 seems slow": the step a time question's "it" is about
+_SLOW = re.compile(r"^(?:the\s+)?(.{3,80}?)\s+(?:seems?|is|looks?|feels?|runs?|is\s+running)\s+(?:really\s+|very\s+|a\s+bit\s+|too\s+|quite\s+)?(?:slow|long|quick|fast|short)$")
+_TIME_OF_IT = re.compile(r"^(?:what|how\s+much)\s+time\s+(?:is|does)\s+(?:it|that|this)\s+(?:given|allowed|allotted|get|budgeted|planned)\b|^how\s+long\s+(?:is|should|does)\s+(?:it|that|this)\b")
+# "which operations can start now", "what can I start on now": after what the context says is finished
+_CAN_START_NOW = re.compile(r"(?:which|what)\s+(?:operations?|ops?|steps?|jobs?|tasks?|(?:can|could)\s+(?:i|we|he|she|they))\s+"
+                            r"(?:can|could)?\s*(?:start|begin|go\s+ahead|be\s+started)(?:\s+on)?\s+(?:now|next)\s*[?.!]*$")
 _JUST_DONE = re.compile(r"^(?:i|we)(?:'ve|\s+have)?\s+(?:just\s+)?([a-z]+ed|done)\s+(?:the\s+|a\s+|an\s+)?(.{3,80})$")
 _THING = re.compile(r"\b(?:it|them)\b|\bthat\b(?=\s+(?:[a-z]+ed|used|needed|put|set|fit)\s+(?:on|in|into|for|with|at|by)\b)")  # "which connectors is that checked on"
 # Words an ask holds without saying what it asks about ("give me the full list", "list it", "which one is it").
@@ -180,7 +186,8 @@ _WAITING = re.compile(r"\s+(?:is|are)\s+(?:waiting|held\s+up|blocked|stuck)(?=\s
 _BARE_THAT = re.compile(r"\b(?:that|this|it)\b(?=\s+(?:take|takes|last|lasts|need|needs|use|uses|require|requires|involve|supposed|should|meant|going)\b|\s*[?.!]*$)")
 _AFFECTED = re.compile(r"^(?:which|what)\s+(?:products?|ones?|assemblies|models|units|connectors|valves|builds)\s+(?:are|is|would\s+be|will\s+be|get|does\s+(?:that|this|it)|do\s+(?:they|those))\s+"
                        r"(?:affected|hit|impacted|held\s+up|stopped|concerned)\b")
-_HOW_MANY_BARE = re.compile(r"^how\s+many\s+((?:do|does|did|will|would|should)\s+(?:i|we|you|he|she|they)\s+(?:need|want|use|take|fit|order)\b.*)$")
+_HOW_MANY_BARE = re.compile(r"^how\s+many\s+((?:do|does|did|will|would|should)\s+(?:(?:i|we|you|he|she|they)\s+(?:need|want|use|take|fit|order)"
+                            r"|(?:one|a|an|each)\s+[\w-]+(?:\s+[\w-]+)?\s+(?:need|take|use|get|have))\b.*)$")  # "how many does one MPB2 bar take"
 _USED_ANYWHERE = re.compile(r"^(?:is|are)\s+(?:an?\s+|the\s+)?(.+?)\s+(?:used|needed)\s+anywhere\s*\?\s*(?:and\s+)?if\s+so\s*,?\s*(?:for|on|in|by)?\s*which\s+(?:products|ones|jobs)\b.*$")
 _THEN_WHAT = re.compile(r"^(.{4,90}?)\s*(?:,|\s-+)\s*(?:and\s+)?then\s+what(?:\s+(?:do\s+(?:we|i|you)\s+do|comes?\s+next|happens|is\s+next|now))?\s*[?.!]*$")
 # "DBH5: the bit where grease is pumped into the bush", "the operation where the diaphragm is laid on": a step as the topic
@@ -271,6 +278,11 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
             and (tail := _WHAT_IS_IT.fullmatch(m.group(2).strip()))):
         # "everything that has to be finished before X - what is it(, including the indirect steps)?": the topic is the question
         return (m.group(1) + (" " + tail.group(1) if tail.group(1) else "")).strip()
+    if (len(context) == 1 and _CAN_START_NOW.match(question) and len(numbered := _two_steps(context[0])) == 1
+            and re.search(r"\b(?:just\s+)?(?:finished|done|complete|completed)\b", context[0])):
+        return f"which steps come directly after {numbered[0]}"  # "SMV3 op 50 just finished. Which operations can start now?"
+    if (len(context) == 1 and _TIME_OF_IT.match(question) and (slow := _SLOW.match(context[0].strip(" .!")))):
+        return f"how long does {slow.group(1)} take"  # "The leak check at the end of MPB2 seems slow. What time is it given?"
     done = [m for s in context if (m := _JUST_DONE.match(s.strip(" .!")))]
     if _NEXT_BARE.match(question) and len(done) == 1:
         # "I've just fitted the USB-C socket on a TCC5. What's the next operation?": next after what was just done
