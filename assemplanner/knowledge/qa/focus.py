@@ -36,7 +36,7 @@ _QUESTION_START = re.compile(r"^(?:(?:so|but|then|and)\s+)?(?:what|which|where|w
 # A topic, then the question about it: "arbor press, what products is it used on".
 _TOPIC = re.compile(r"^(.{3,160}?)\s*(?:\s-+>?\s|\s=>\s|[:,/])\s*((?:what|which|where|when|how|is|are|does|do|can|could|list)\b.*)$")
 # "what's the next operation?", "then what?": next after a step the message names in another sentence
-_NEXT_BARE = re.compile(r"^(?:what(?:'s|\s+is)\s+(?:the\s+)?next(?:\s+(?:operation|step|op|job|one|task))?|(?:which|what)\s+(?:step|operation|op|job|one)\s+(?:follows|comes\s+next|is\s+next)|what\s+(?:comes|happens|do\s+i\s+do|should\s+i\s+do|do\s+we\s+do)\s+next"
+_NEXT_BARE = re.compile(r"^(?:what(?:'s|\s+is)\s+(?:the\s+)?next(?:\s+(?:operation|step|op|job|one|task))?|(?:which|what)\s+(?:step|operation|op|job|one)\s+(?:follows|comes\s+next|is\s+next)|what(?:'s|\s+is)\s+the\s+following\s+(?:step|operation|op|one|job)|what\s+(?:comes|happens|do\s+i\s+do|should\s+i\s+do|do\s+we\s+do)\s+next"
                         r"|(?:and\s+)?then\s+what|what\s+now|what\s+next|(?:and\s+)?now\s+what"
                         r"|what\s+(?:can|should|do|does|must)\s+(?:i|he|she|we|they|you)\s+(?:move\s+on\s+to|go\s+on\s+to|do|start(?:\s+on)?)\s+next"
                         r"|what(?:'s|\s+is)\s+(?:the\s+)?(?:very\s+)?next\s+(?:thing|job|step|operation|task)(?:\s+to\s+do)?)\s*[?.!]*$")
