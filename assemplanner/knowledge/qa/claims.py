@@ -67,6 +67,7 @@ def checked(question: str, low: str, ask: Callable[[str], Answer]) -> Optional[A
     # "someone wrote 85 s for tightening the lock nut": what was written down is the claim
     rest = re.sub(r"\b(?:someone|somebody|they|he|she|the\s+[a-z]+)\s+(?:wrote|writes|says|said|put|noted|has|had|entered)\s+(?:down\s+)?(?:for\s+)?", "", rest)
     rest = re.sub(r"\s+(?:given|listed|stated|shown|specified|put\s+down|written|set|entered)\s+as\s*$", "", rest)  # "is step 2 given as 75 seconds"
+    rest = re.sub(r"\s+(?:is|are)\s+(?:rated|timed|allowed|given|booked|planned|budgeted)(?:\s+(?:at|for))?\s*$", " takes", rest)  # "is rated at 58 seconds"
     if m.group("steps") is not None:  # "is cn16 an 8-step process"
         rest = re.sub(r"\b(?:an?|the)\s+(process|routing|build|assembly|job|sequence)\b", r"\1", rest)
         claimed, inner = _value(m.group("n")), f"how many steps {rest}?"

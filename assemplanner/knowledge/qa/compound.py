@@ -38,6 +38,10 @@ def split(question: str, product_id: Optional[str]) -> Optional[tuple[str, str]]
         one = q[:m.start()] + f"{word} {m.group('x')}" + q[m.end():]
         two = q[:m.start()] + f"{word} {m.group('y')}" + q[m.end():]
         return _singular(one), _singular(two)
+    if m := _TAKE_AND.match(q):
+        # "how long does the release test take on QSB4 and the rivet step": the time of each
+        return (f"{m.group('ask')} {m.group('x')} take {m.group('on')} {m.group('pid')}",
+                f"{m.group('ask')} {m.group('y')} take {m.group('on')} {m.group('pid')}")
     m = _SECOND.match(q)
     if not m:
         return None
@@ -55,6 +59,8 @@ def split(question: str, product_id: Optional[str]) -> Optional[tuple[str, str]]
     return one, two
 
 
+_TAKE_AND = re.compile(r"^(?P<ask>how\s+long\s+(?:does|do|will|should))\s+(?P<x>.+?)\s+take\s+(?P<on>on|for|in)\s+(?P<pid>[a-z]+-?\d+[a-z0-9-]*)"
+                       r"\s+and\s+(?P<y>(?:the\s+)?[a-z][\w -]*?)\s*[?.!]*$", re.I)
 _WHICH_ONES = re.compile(r"(?:which|what)\s+(?:ones|are\s+they|they\s+are|are\s+(?:their|the)\s+(?:part\s+)?(?:numbers|nos|nrs|pns|ids|names))\s*[?.!]*$", re.I)
 _STEP_PRONOUN = re.compile(r"\b(?:it|that(?!\s+\w+s\b)|this)\b(?!\s+(?:step|op|operation)s?\b)", re.I)
 

@@ -18,7 +18,7 @@ from assemplanner.knowledge.qa.facts import Unanswerable
 from assemplanner.knowledge.qa.parse import Parsed
 from assemplanner.knowledge.qa.queries import PROFILE_QUERY
 from assemplanner.knowledge.qa.render import ROLE_SHORT
-from assemplanner.knowledge.qa.text import canon, join, natural, num, stem, word_match
+from assemplanner.knowledge.qa.text import canon, cap, join, natural, num, stem, word_match
 
 if TYPE_CHECKING:
     from assemplanner.knowledge.qa.engine import QAEngine
@@ -96,6 +96,14 @@ def part_profile(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     what = f" ({' / '.join(names)})" if names else ""
     answer.text = f"Part {pn}{what} is used by {join(uses)}."
     answer.answerable = True
+    if _ASKS_TOOL.search(parsed.message or parsed.text):
+        # "p16462 - what is it and which tool goes with it": the tools of the steps that use it
+        said = []
+        for pid in sorted({r["pid"].value for r in rows}, key=natural):
+            at = {int(r["index"].value) for r in rows if r["pid"].value == pid}
+            for st in (st for st in eng.step_profiles(catalog[pid], answer) if st.index in at):
+                said.append(f"step {st.index} of {pid} uses {join(st.tools)}" if st.tools else f"step {st.index} of {pid} names no tool")
+        answer.text += " " + cap("; ".join(said)) + "."
     if claimed := answer.entities.get("claimed_name"):
         if not names:
             raise Unanswerable(f"The documents give no name for that part number, so they cannot say whether it is the {claimed}.")
@@ -111,6 +119,7 @@ def part_profile(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
                        f"No: part {pn} is the {' / '.join(names)}, not the {claimed}. ") + answer.text
 
 
+_ASKS_TOOL = re.compile(r"\b(?:which|what)\s+tools?\b|\bwith\s+what\s+tool\b")
 # "the plug screwed into the valve seat", "the ring that seals the bonnet": a name, then how it is used
 _CLAIMED_USE = re.compile(r"^(.+?)\s+((?:that|which|who)\s.+|(?:[a-z]+(?:ed|en)|slid|put|set|fit|laid|held|stuck|spun|wound|bent|cut|hung)\s+(?:into|onto|in|on|to|over|through|under|around|from|with|by|between|against)\s.+)$")
 _USE_FILLER = frozenset("that which who is are gets get goes go the a an into onto in on to over through under around from with by between against".split())
