@@ -252,7 +252,8 @@ def focus(low: str, names: Iterable[str] = ()) -> str:
         context = [s for s in context if s not in leave]
     # "I need the full chain, not just the neighbours. Which operations must all be finished before X?": the context
     # says the reach as a clarification would
-    clarify += [s for s in context if re.search(r"\b(?:full|whole|complete|entire)\s+chain\b|\bnot\s+(?:just|only)\s+the\s+(?:neighbou?rs|direct|immediate)", s)]
+    clarify += [s for s in context if re.search(r"\b(?:full|whole|complete|entire)\s+chain\b|\bnot\s+(?:just|only)\s+the\s+(?:neighbou?rs|direct|immediate)"
+                                                r"|\b(?:every|all(?:\s+the)?)\s+(?:steps?|operations?|ops?)\s+(?:that\s+)?(?:comes?|go|goes|are|is|has\s+to\s+be\s+done)\s+(?:ahead|before|earlier|upstream)\b", s)]
     if clarify:
         # Only what a clarification says about the reach of the question is kept: directly, or all the way.
         said = " ".join(clarify)
