@@ -567,7 +567,7 @@ _NOT_FAMILY = frozenset({"parts", "components", "tools", "steps", "operations", 
 def part_family(eng: "QAEngine", parsed: Parsed, answer: Answer) -> bool:
     """Answer "which O-rings does prv1 use": the product's numbered parts whose names hold the word; False when the
     question asks no family or the word names none of its parts (one step's parts are another question)."""
-    m = _FAMILY.search(parsed.message or parsed.text)
+    m = _FAMILY.search(parsed.message or parsed.text) or _FAMILY.search(parsed.text)  # (or as the rewrites read it)
     if not m or parsed.intent not in ("parts", "unknown", "step", "quantity") or (parsed.step is not None and re.search(r"\d", parsed.step.text)):
         return False
     word = m.group("a") or m.group("b")
