@@ -92,6 +92,9 @@ def per_product(question: str, ids: list[str], kinds: dict[str, str]) -> list[st
         for other in ids:
             if other == pid:
                 continue
+            if words := [w for w in (kinds.get(other) or "").lower().split() if w not in (kinds.get(pid) or "").lower().split()]:
+                # "the base knuckle ABK9" of a desk lamp base knuckle: its own kind words go with it
+                q = re.sub(rf"\b(?:(?:{'|'.join(map(re.escape, words))})\s+){{1,3}}(?={re.escape(other)}(?![\w-]))", "", q, flags=re.I)
             q = re.sub(rf"(?<![\w-]){re.escape(other)}(?![\w-])", pid, q, flags=re.I)
             kind = kinds.get(other) or ""
             if kind and kind.lower() not in (kinds.get(pid) or "").lower():
@@ -150,7 +153,7 @@ def compared_figure(low: str) -> Optional[tuple[str, bool]]:
 
 # "which tools are common to both", "the parts SPC2 has in common with LMP7", "tools that show up in both routings":
 # what every one of them has
-COMMON = re.compile(r"\b(?:in\s+common|common\s+to|common|shared?|shares|sharing|(?:in|on|by|for|across)\s+both|both\s+(?:of\s+them\s+)?(?:use|need|have|require|take|call\s+for)|(?:are|is)\s+(?:using|needing)\s+both)\b", re.I)
+COMMON = re.compile(r"\b(?:in\s+common|common\s+to|common|shared?|shares|sharing|(?:in|on|by|for|across)\s+both|both\s+(?:of\s+them\s+)?(?:use|need|have|require|take|call\s+for)|(?:are|is)\s+(?:using|needing)\s+both|(?:go|goes|used|fitted|needed)\s+(?:in|into|on|by)\s+both)\b", re.I)
 
 
 # "which tools does the KPD7 need that the LCY4 doesn't use", "parts of cm2 but not cm3": what the others lack

@@ -392,8 +392,9 @@ class QAEngine:
         """_each_product of the question in the words the rewrites make of it ("are there any parts WPF6 and ZPF2 both
         use" is read "which parts do wpf6 and zpf2 both use"), for a question whose own words split into no like halves."""
         read = parse(question, self._catalog_for_parse()).text
-        if read == question.lower().rstrip(" ?.!") or not (each := self._each_product(read, ids)):
-            return None
+        if (read == question.lower().rstrip(" ?.!") or not (compound.COMMON.search(read) or compound.EXCEPT.search(read))
+                or not (each := self._each_product(read, ids))):
+            return None  # (only a comparison the rewrites bring out: "are there any parts X and Y both use")
         each.question = question
         each.notes.insert(0, f"read as: {read}")
         return each

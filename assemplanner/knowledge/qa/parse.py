@@ -405,7 +405,8 @@ def parse(question: str, catalog: Catalog) -> Parsed:
     if parsed.intent == "step" and (asked := _asks_other_noun(low)) and not any(asked in k.split() for k in catalog.kinds):
         parsed.intent = "unsupported"  # "which station does step 2 run on": not a question about the step itself
         parsed.feature = asked
-    if parsed.intent == "unknown" and parsed.product and parsed.step is None and _only_total(_without_product(low, parsed, catalog)):
+    if (parsed.intent == "unknown" and parsed.product and parsed.step is None and _only_total(_without_product(low, parsed, catalog))
+            and not re.search(r"\?\s*\w", ql)):  # ("ppf2 total? n how long's the flow test" asks more than the total)
         parsed.intent = "total_time"  # "bw207 total, all steps added up", "if I sum every step of gth6, what total do I get"
     if (parsed.intent == "unknown" and not (parsed.product or parsed.unknown_product) and _asks_where_used(low, ql, catalog)
             and not re.match(r"(?:which|what)\s+(?:step|operation|op|stage)\b(?!s)", low)
@@ -943,9 +944,9 @@ _WITHOUT_TOOLING = re.compile(
     r"|[,(;-]?\s*\b(?:leave|leaving|setting|putting)\s+(?:the\s+|any\s+)?(?:inspection\s+|check\s+|test\s+)?(?:tooling|fixtures?|jigs?|plates?)\s+(?:out|aside)\b"
     # "fixtures and check tooling aside"
     r"|[,(;.-]?\s*\b(?:the\s+|any\s+)?(?:inspection\s+|check\s+|test\s+)?(?:tooling|fixtures?|jigs?)(?:\s+(?:and|or|&)\s+(?:the\s+)?(?:inspection\s+|check\s+|test\s+)?(?:tooling|fixtures?|jigs?))?\s+(?:aside|excluded|left\s+out|not\s+included)\b")
-_QUANTITY = re.compile(r"\bhow\s+many\s+(?:of\s+(?:the\s+)?)?(?!(?:work\s+steps|process\s+steps|assembly\s+steps|steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types|it|this|that|they|them|these|those|time|(?:labou?r|work|assembly|build|total|cycle|process|production)\s+time)\b)"
+_QUANTITY = re.compile(r"\bhow\s+many\s+(?:of\s+(?:the\s+)?)?(?!(?:work\s+steps|process\s+steps|assembly\s+steps|steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types|it|this|that|they|them|these|those|time|(?:labou?r|work|assembly|build|total|cycle|process|production)\s+time|does|do|did|is|are|will|would|should|can|of\s+(?:them|those|these|it))\b)"
                        r"([a-z](?:[a-z0-9 -]|\.(?=\d))*?)\s+(?:(?:i|we|you|they)\s+)?(?:are|is|get|gets|do|does|did|will|go|goes|fit|fits|put|puts|use|uses|need|needs|come|comes|hold|holds|secure|secures|per|in\s+total|total|needed|used|required|on|in|into|for)\b|"
-                       r"\bhow\s+many\s+(?!(?:work\s+steps|process\s+steps|assembly\s+steps|steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types|it|this|that|they|them|these|those|time|(?:labou?r|work|assembly|build|total|cycle|process|production)\s+time)\b)"
+                       r"\bhow\s+many\s+(?!(?:work\s+steps|process\s+steps|assembly\s+steps|steps|operations|stages|tasks|jobs|products|parts|tools|seconds|minutes|hours|times|different|distinct|kinds|types|it|this|that|they|them|these|those|time|(?:labou?r|work|assembly|build|total|cycle|process|production)\s+time|does|do|did|is|are|will|would|should|can|of\s+(?:them|those|these|it))\b)"
                        r"([a-z](?:[a-z0-9-]|\.(?=\d))*(?:\s+[a-z0-9-]+){0,2})$")  # "gearbox cover - how many m3 screws", "st3.5 screws"
 def _slot_word(pattern: "re.Pattern[str]", text: str) -> Optional["re.Match[str]"]:
     """The first match of an order word that is one: "how long does closing the cover take", "starting a cm19 run,

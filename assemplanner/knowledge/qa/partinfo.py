@@ -113,7 +113,11 @@ def part_profile(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         if fits and how:
             # "the plug screwed into the valve seat": the name fits; the use must be the documents' own words too
             written = {w for r in rows for w in canon(f"{r['op'].value} {r['desc'].value if r.get('desc') else ''}").split()}
-            if any(not any(word_match(w, x) for x in written) for w in canon(how).split() if w not in _USE_FILLER):
+            if not _says(how, written):
+                if other := _same_name_used_so(eng, rows, pn, names, how, answer):
+                    # "is p201 the O-ring that goes on the valve stem": no, that O-ring is another part number
+                    answer.text = f"No: part {pn} is the {' / '.join(names)} of another step; the one {how} is {other}. " + answer.text
+                    return
                 raise Unanswerable(f"That part number is the {' / '.join(names)}, but the documents do not describe it as {how}.")
         answer.text = (f"Yes: part {pn} is the {' / '.join(names)}. " if fits else
                        f"No: part {pn} is the {' / '.join(names)}, not the {claimed}. ") + answer.text
@@ -123,6 +127,23 @@ _ASKS_TOOL = re.compile(r"\b(?:which|what)\s+tools?\b|\bwith\s+what\s+tool\b")
 # "the plug screwed into the valve seat", "the ring that seals the bonnet": a name, then how it is used
 _CLAIMED_USE = re.compile(r"^(.+?)\s+((?:that|which|who)\s.+|(?:[a-z]+(?:ed|en)|slid|put|set|fit|laid|held|stuck|spun|wound|bent|cut|hung)\s+(?:into|onto|in|on|to|over|through|under|around|from|with|by|between|against)\s.+)$")
 _USE_FILLER = frozenset("that which who is are gets get goes go the a an into onto in on to over through under around from with by between against".split())
+
+
+def _says(how: str, written: set[str]) -> bool:
+    """Whether every word of a claimed use is one of the step's own words (in any of its forms)."""
+    return all(any(word_match(w, x) for x in written) for w in canon(how).split() if w not in _USE_FILLER)
+
+
+def _same_name_used_so(eng: "QAEngine", rows: list, pn: str, names: list[str], how: str, answer: Answer) -> str:
+    """Another part number of the same name in the same product whose step says the claimed use, as
+    "p208 (step 8 of prv1)"; "" when there is none (or several)."""
+    catalog, found = eng.catalog(), []
+    for pid in sorted({r["pid"].value for r in rows}, key=natural):
+        for st in eng.step_profiles(catalog[pid], answer):
+            words = set(canon(f"{st.operation} {st.description}").split())
+            found += [f"{u.number} (step {st.index} of {pid})" for u in st.usages
+                      if u.number and u.number.lower() != pn and u.name in names and _says(how, words)]
+    return found[0] if len(set(found)) == 1 else ""
 
 
 def _claimed_use(claimed: str) -> tuple[str, str]:

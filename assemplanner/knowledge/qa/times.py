@@ -157,7 +157,7 @@ def summed_steps(eng: "QAEngine", steps: list[OutlineStep], product: ProductRef,
 
 
 # "the three tightening ops together": some of the steps, counted, not the whole product
-_SOME_STEPS = re.compile(r"\bthe\s+(?:two|three|four|five|six|seven|\d)\s+(?:[a-z-]+\s+){0,2}(?:ops|operations|steps|jobs|tasks|[a-z]+ings)\b"
+_SOME_STEPS = re.compile(r"\bthe\s+(?:two|three|four|five|six|seven|\d)\s+(?:[a-z-]+\s+){0,2}(?:ops|operations|steps|jobs|tasks|(?!(?:routings|things|buildings|settings|drawings|listings|readings)\b)[a-z]+ings)\b"
                          r"|\b(?:those|these)\s+(?:two|three|four|2|3|4)\b|\bin\s+(?:two|three|four|2|3|4)\s+(?:ops|operations|steps|goes|stages)\b")
 
 
