@@ -40,13 +40,13 @@ _NEXT_BARE = re.compile(r"^(?:what(?:'s|\s+is)\s+(?:the\s+)?next(?:\s+(?:operati
                         r"|(?:and\s+)?then\s+what|what\s+now|what\s+next|(?:and\s+)?now\s+what"
                         r"|what\s+(?:can|should|do|does|must)\s+(?:i|he|she|we|they|you)\s+(?:move\s+on\s+to|go\s+on\s+to|do|start(?:\s+on)?)\s+next"
                         r"|what(?:'s|\s+is)\s+(?:the\s+)?(?:very\s+)?next\s+(?:thing|job|step|operation|task)(?:\s+to\s+do)?)\s*[?.!]*$")
-# "I've just fitted the USB-C socket on a TCC5", "we have finished the pressing"
 # "the leak check at the end of MPB2 seems slow": the step a time question's "it" is about
 _SLOW = re.compile(r"^(?:the\s+)?(.{3,80}?)\s+(?:seems?|is|looks?|feels?|runs?|is\s+running)\s+(?:really\s+|very\s+|a\s+bit\s+|too\s+|quite\s+)?(?:slow|long|quick|fast|short)$")
 _TIME_OF_IT = re.compile(r"^(?:what|how\s+much)\s+time\s+(?:is|does)\s+(?:it|that|this)\s+(?:given|allowed|allotted|get|budgeted|planned)\b|^how\s+long\s+(?:is|should|does)\s+(?:it|that|this)\b")
 # "which operations can start now", "what can I start on now": after what the context says is finished
 _CAN_START_NOW = re.compile(r"(?:which|what)\s+(?:operations?|ops?|steps?|jobs?|tasks?|(?:can|could)\s+(?:i|we|he|she|they))\s+"
                             r"(?:can|could)?\s*(?:start|begin|go\s+ahead|be\s+started)(?:\s+on)?\s+(?:now|next)\s*[?.!]*$")
+# "I've just fitted the USB-C socket on a TCC5", "we have finished the pressing"
 _JUST_DONE = re.compile(r"^(?:i|we)(?:'ve|\s+have)?\s+(?:just\s+)?([a-z]+ed|done)\s+(?:the\s+|a\s+|an\s+)?(.{3,80})$")
 _THING = re.compile(r"\b(?:it|them)\b|\bthat\b(?=\s+(?:[a-z]+ed|used|needed|put|set|fit)\s+(?:on|in|into|for|with|at|by)\b)")  # "which connectors is that checked on"
 # Words an ask holds without saying what it asks about ("give me the full list", "list it", "which one is it").
