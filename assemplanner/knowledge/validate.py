@@ -149,8 +149,16 @@ def _note_place(note: str) -> str:
 
 
 def _singular(name: str) -> str:
-    """'socket parts' and 'socket part' are one name; 'O-rings' and 'O-ring' too."""
-    words = name.split()
-    if words and words[-1].endswith("s") and not words[-1].endswith("ss"):
-        words[-1] = words[-1][:-1]
-    return " ".join(words)
+    """'socket parts' and 'socket part' are one name; 'O-rings' and 'O-ring', 'micro switches' and 'micro switch',
+    'hex bolts M6' and 'hex bolt M6' too (a plural needs not be the last word)."""
+    return " ".join(_singular_word(w) for w in name.split())
+
+
+def _singular_word(word: str) -> str:
+    if len(word) > 4 and word.endswith("ies"):
+        return word[:-3] + "y"
+    if word.endswith(("ches", "shes", "sses", "xes", "zes")):
+        return word[:-2]
+    if len(word) > 2 and word.endswith("s") and not word.endswith(("ss", "us", "is")):
+        return word[:-1]
+    return word
