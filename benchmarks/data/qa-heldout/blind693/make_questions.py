@@ -83,7 +83,7 @@ Q = [
     ("counts", "For ARR7, how many separate part numbers are on the routing?", pat(r"\b7\b", r"\bseven\b")),
     # products_using
     ("products_using", "Which of our products need the seal press?", {"all": ["NPC4", "ARR7", "NPG2", "ABR5"]}),
-    ("products_using", "Where else is the O-ring pick used - which products?",
+    ("products_using", "Which products is the O-ring pick used on?",
      {"all": ["NPC4", "ARR7", "ABR5"], "none": ["NPG2"]}),
     ("products_using", "The clip pliers are out for repair. Which products does that hold up?",
      {"all": ["ARR7", "NPG2"], "none": ["NPC4", "ABR5"]}),
