@@ -153,7 +153,7 @@ def compared_figure(low: str) -> Optional[tuple[str, bool]]:
 
 # "which tools are common to both", "the parts SPC2 has in common with LMP7", "tools that show up in both routings":
 # what every one of them has
-COMMON = re.compile(r"\b(?:in\s+common|common\s+to|common|shared?|shares|sharing|(?:in|on|by|for|across)\s+both|both\s+(?:of\s+them\s+)?(?:use|need|have|require|take|call\s+for)|(?:are|is)\s+(?:using|needing)\s+both|(?:go|goes|used|fitted|needed)\s+(?:in|into|on|by)\s+both)\b", re.I)
+COMMON = re.compile(r"\b(?:in\s+common|common\s+to|common|shared?|shares|sharing|(?:in|on|by|for|across)\s+both|both\s+(?:of\s+them\s+)?(?:use|need|have|require|take|call\s+for)|(?:are|is)\s+(?:using|needing)\s+both|(?:go|goes|used|fitted|needed)\s+(?:in|into|on|by)\s+both|both\s+[a-z -]{3,40},\s*[\w-]+\s+and\s+[\w-]+\s*,\s*(?:use|need|have|require|share))\b", re.I)
 
 
 # "which tools does the KPD7 need that the LCY4 doesn't use", "parts of cm2 but not cm3": what the others lack
