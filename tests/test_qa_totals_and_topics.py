@@ -3,7 +3,7 @@ total said in total words only, the steps that start or end the process counted 
 in their After column", "the very last row"), a step topic and the "it" of the question after it, a part claimed by
 its name and its use, two products compared in the rewrites' words, a kit of two operations named in the context,
 plural things fitted as a class of steps, and sums of "those two" steps refused rather than answered with the total.
-Documents written here, and the toolkit's own prv1; 23 of the 27 cases fail on 8ababf6, the engine at the start of that session.
+Documents written here, and the toolkit's own prv1; most cases fail on 8ababf6, the engine at the start of that session.
 """
 
 from __future__ import annotations
@@ -91,6 +91,10 @@ def engine(tmp_path_factory):
     # a tool used in more than one step, said with a number
     ("On HCL2 one tool is used in two different operations. Which one?", ["No tool"], []),
     ("which tool is used in two steps of GTV3", ["O-ring cone", "arbor press", "torque wrench"], []),
+    # steps that list no part; a second half about the step the first found
+    ("prv1: how many steps don't list any parts at all", ["2 steps", "Pre-tighten bonnet", "Apply torque"], []),
+    ("what's p212 and how long is the step it goes in", ["lock nut", "58 s"], ["1135"]),
+    ("Which op number is the one where we put the o-ring on the stem of prv1, and how long is it", ["op 80", "102 s"], ["1135"]),
 ])
 def test_readings_of_blind615_650(engine, question, must, must_not):
     a = engine.ask(question)
@@ -110,6 +114,8 @@ def test_readings_of_blind615_650(engine, question, must, must_not):
     "Is it correct that p9934 is the gate pressed into the bonnet on GTV3?",
     # the step is not described in these words: no whole-process listing instead
     "On HCL2, what's the step where the ribbon cable gets plugged onto the motor?",
+    # a thing the product does not have: no parts list instead
+    "what's the part number for the pressure gauge on prv1",
 ])
 def test_readings_that_must_stay_refused(engine, question):
     a = engine.ask(question)

@@ -68,7 +68,8 @@ _STEP_PRONOUN = re.compile(r"\b(?:it|that(?!\s+\w+s\b)|this)\b(?!\s+(?:step|op|o
 # "... and which part?", "and how long": a second half that names nothing of its own asks about the first half's step
 BARE_ASK = re.compile(r"^(?:and\s+)?(?:(?:which|what)\s+(?:parts?|part\s+numbers?|tools?|tooling)|how\s+long|how\s+many\s+seconds)\s*[?.!]*$", re.I)
 # "that step", "this operation", "the same one": the first half's step, said outright
-STEP_SAID = re.compile(r"\b(?:that|this|the\s+same)\s+(?:step|operation|op|one)\b", re.I)
+STEP_SAID = re.compile(r"\b(?:that|this|the\s+same)\s+(?:step|operation|op|one)\b"
+                       r"|\bthe\s+(?:step|operation|op)\s+(?:it|they)\s+(?:goes|go|is|are|gets|get)\s+(?:in|into|on|onto|fitted\s+in|used\s+in)\b", re.I)
 
 
 def refers_back(second: str, step: str = "") -> str:

@@ -86,6 +86,10 @@ _MANY_PRODUCTS = frozenset({"products_requiring", "catalog", "rejected"})
 _ITS_NUMBER = re.compile(r"(?:and\s+)?what(?:'s|\s+is)\s+its\s+(?:op(?:eration)?\s+|step\s+)?(?:number|no\.?|nr|code)(?:\s+(?:on|of|in)\s+[\w-]+)?\s*[?.!]*$", re.I)
 
 
+# "what's the part number for the pressure gauge": the number of one thing, never every part
+_PART_NUMBER_OF = re.compile(r"\bpart\s+(?:number|no\.?|nr|#)\s+(?:of|for)\s+(?:the|a|an|that|this)\s+[a-z]")
+
+
 # What a half asks about its step rather than a thing ("what's that step called", "which step number")
 _ASKED_ABOUT = frozenset({"called", "named", "name", "number", "numbers", "step", "steps", "operation", "operations", "op", "ops"})
 
@@ -103,8 +107,9 @@ _SCOPE = frozenset({"on", "for", "of", "at", "in", "to", "with", "about", "from"
 def _step_of(answer: Answer) -> str:
     """"step 5 of WBL3": the one step an answered question is about, or ""."""
     st, product = answer.entities.get("step"), answer.entities.get("product")
-    if answer.answerable and isinstance(st, dict) and st.get("index") and isinstance(product, dict):
-        return f"step {st['index']} of {product['id']}"
+    pid = product.get("id") if isinstance(product, dict) else product if isinstance(product, str) else None
+    if answer.answerable and isinstance(st, dict) and st.get("index") and pid:
+        return f"step {st['index']} of {pid}"
     return ""
 
 
@@ -491,6 +496,8 @@ class QAEngine:
             self._timed_step(parsed, answer)
             if parsed.product and (parts.SEVERAL_STEPS.search(parsed.message) or parts.PARTS_IN_SEVERAL.search(parsed.message)):
                 parsed.intent, parsed.step = "tools_in_several", None  # "two different" names no step
+            if parsed.product and parts.STEPS_WITHOUT.search(parsed.message) and parsed.intent in ("count", "step", "parts", "tools", "unknown", "which_step"):
+                parsed.intent, parsed.step = "steps_without", None  # "how many steps don't list any parts"
             self._named_step(parsed, answer)
             if (parsed.intent == "several_steps" and times.ASKS_TIME.search(parsed.message)
                     and (wanted := parts.step_set(self, parsed, answer, items=False))):
@@ -962,6 +969,7 @@ class QAEngine:
         if not found and specific and (st := self.located(self.loose_words(parsed.text, product), product, answer, parsed.text)):
             found, words = [s for s in outline if s.index == st.index], specific
         if (not found and specific and not (parsed.intent == "duration" and _names_work(specific))
+                and not _PART_NUMBER_OF.search(parsed.text)  # "the part number for the pressure gauge": that thing's
                 and self._filler(specific, parsed.text, product, answer)):
             # (a duration of work no step does is no total: "how long does the leak test take" on a product without one)
             # "which tooling is specified in the work instruction for spd7": words no step of the product

@@ -324,6 +324,8 @@ def which_step(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     codes = {s.index: s.code for s in eng.outline(product, answer) if s.code}  # "what's the op number": op 80 too
     listed = join([f"step {i} ({codes[i] + ', ' if i in codes else ''}{op})" for i, op in steps])
     answer.entities["steps"] = [i for i, _ in steps]
+    if len(steps) == 1:  # the one step found: a second half's "it" is that step ("..., and how long is it")
+        answer.entities["step"] = {"index": steps[0][0], "operation": steps[0][1]}
     said = _with_names(eng, answer, feature, [product])  # "in which prv1 operations is p203 used": p203 (valve body)
     answer.text = f"{cap(product.label)} mentions {said} in {listed}."
     answer.answerable = True

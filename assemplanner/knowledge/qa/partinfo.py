@@ -96,6 +96,9 @@ def part_profile(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     what = f" ({' / '.join(names)})" if names else ""
     answer.text = f"Part {pn}{what} is used by {join(uses)}."
     answer.answerable = True
+    if len({(r["pid"].value, r["index"].value) for r in rows}) == 1:  # "what's p212 and how long is the step it goes in"
+        answer.entities["step"] = {"index": int(rows[0]["index"].value), "operation": rows[0]["op"].value}
+        answer.entities["product"] = rows[0]["pid"].value
     if _ASKS_TOOL.search(parsed.message or parsed.text):
         # "p16462 - what is it and which tool goes with it": the tools of the steps that use it
         said = []

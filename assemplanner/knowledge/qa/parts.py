@@ -232,6 +232,25 @@ def tools_in_several(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     answer.answerable = True
 
 
+# "how many steps don't list any parts", "which ops have no tool": the steps whose document names none
+STEPS_WITHOUT = re.compile(r"\b(?:steps?|ops?|operations?)\b[^?.!]*?\b(?:don'?t|do\s+not|does\s+not|doesn'?t|have\s+no|has\s+no|with\s+no|without|(?:list|lists|name|names|use|uses|need|needs)\s+no)"
+                           r"\s+(?:list\s+|name\s+|use\s+|have\s+|need\s+|give\s+|state\s+)?(?:any\s+)?(?P<what>parts?|tools?|times?)\b")
+
+
+def steps_without(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
+    """The steps of a product whose document lists no part (tool, time), counted and named."""
+    product = eng.product(parsed, answer)
+    what = STEPS_WITHOUT.search(parsed.message or parsed.text).group("what").rstrip("s")
+    has = {"part": lambda st: any(u.number or u.name for u in st.usages if not u.previous),
+           "tool": lambda st: bool(st.tools), "time": lambda st: st.duration is not None}[what]
+    bare = [st for st in eng.step_profiles(product, answer) if not has(st)]
+    answer.entities["steps"] = [st.index for st in bare]
+    listed = join([f"step {st.index} ({st.operation})" for st in bare])
+    answer.text = (f"{len(bare)} step{'s' if len(bare) != 1 else ''} of {product.label} list{'' if len(bare) != 1 else 's'} no {what}: {listed}."
+                   if bare else f"Every step of {product.label} lists a {what}.")
+    answer.answerable = True
+
+
 _STEP_WORD = r"(?:ops?|operations?|steps?)"
 # "ops 80 to 110", "steps 1 to 4", "from op 10 through op 80", "just ops 10, 20 and 30"
 _STEP_RANGE = re.compile(rf"\b(?P<w>{_STEP_WORD})\s*(?P<a>\d+)\s*(?:to|-|\u2013|through|thru|till|until)\s*(?:{_STEP_WORD}\s*)?(?P<b>\d+)\b")
@@ -553,7 +572,7 @@ def needs(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
     answer.answerable = True
 
 
-HANDLERS = {"parts": parts, "tools": tools, "tools_in_several": tools_in_several, "role": role, "part_role": part_role, "quantity": quantity, "needs": needs}
+HANDLERS = {"parts": parts, "tools": tools, "tools_in_several": tools_in_several, "steps_without": steps_without, "role": role, "part_role": part_role, "quantity": quantity, "needs": needs}
 
 
 # "which O-rings does prv1 use", "which of the prv1 parts are o-rings", "what springs go into cn9": the parts of one
