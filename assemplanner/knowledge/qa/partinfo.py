@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Optional
 
 from assemplanner.knowledge import vocab as v
 from assemplanner.knowledge.qa.answer import Answer, Evidence
-from assemplanner.knowledge.qa.facts import Unanswerable
+from assemplanner.knowledge.qa.facts import StepData, Unanswerable
 from assemplanner.knowledge.qa.parse import Parsed
 from assemplanner.knowledge.qa.queries import PROFILE_QUERY
 from assemplanner.knowledge.qa.render import ROLE_SHORT
@@ -101,11 +101,8 @@ def part_profile(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         answer.entities["product"] = rows[0]["pid"].value
     if _ASKS_TOOL.search(parsed.message or parsed.text):
         # "p16462 - what is it and which tool goes with it": the tools of the steps that use it
-        said = []
-        for pid in sorted({r["pid"].value for r in rows}, key=natural):
-            at = {int(r["index"].value) for r in rows if r["pid"].value == pid}
-            for st in (st for st in eng.step_profiles(catalog[pid], answer) if st.index in at):
-                said.append(f"step {st.index} of {pid} uses {join(st.tools)}" if st.tools else f"step {st.index} of {pid} names no tool")
+        said = [f"step {st.index} of {pid} uses {join(st.tools)}" if st.tools else f"step {st.index} of {pid} names no tool"
+                for pid, st in _used_in(eng, rows, answer)]
         answer.text += " " + cap("; ".join(said)) + "."
     if claimed := answer.entities.get("claimed_name"):
         if not names:
@@ -115,7 +112,7 @@ def part_profile(eng: "QAEngine", parsed: Parsed, answer: Answer) -> None:
         fits = any(said <= {stem(x) for x in canon(n).split()} for n in names)
         if fits and how:
             # "the plug screwed into the valve seat": the name fits; the use must be the documents' own words too
-            written = {w for r in rows for w in canon(f"{r['op'].value} {r['desc'].value if r.get('desc') else ''}").split()}
+            written = set().union(*(_step_words(st) for _, st in _used_in(eng, rows, answer)))
             if not _says(how, written):
                 if other := _same_name_used_so(eng, rows, pn, names, how, answer):
                     # "is p201 the O-ring that goes on the valve stem": no, that O-ring is another part number
@@ -132,6 +129,20 @@ _CLAIMED_USE = re.compile(r"^(.+?)\s+((?:that|which|who)\s.+|(?:[a-z]+(?:ed|en)|
 _USE_FILLER = frozenset("that which who is are gets get goes go the a an into onto in on to over through under around from with by between against".split())
 
 
+def _used_in(eng: "QAEngine", rows: list, answer: Answer) -> list[tuple[str, StepData]]:
+    """The steps that use the part, each with its product's ID, from the part's usage rows."""
+    catalog, used = eng.catalog(), []
+    for pid in sorted({r["pid"].value for r in rows}, key=natural):
+        at = {int(r["index"].value) for r in rows if r["pid"].value == pid}
+        used += [(pid, st) for st in eng.step_profiles(catalog[pid], answer) if st.index in at]
+    return used
+
+
+def _step_words(st: StepData) -> set[str]:
+    """A step's own words: its operation's name and its instruction."""
+    return set(canon(f"{st.operation} {st.description}").split())
+
+
 def _says(how: str, written: set[str]) -> bool:
     """Whether every word of a claimed use is one of the step's own words (in any of its forms)."""
     return all(any(word_match(w, x) for x in written) for w in canon(how).split() if w not in _USE_FILLER)
@@ -143,9 +154,8 @@ def _same_name_used_so(eng: "QAEngine", rows: list, pn: str, names: list[str], h
     catalog, found = eng.catalog(), []
     for pid in sorted({r["pid"].value for r in rows}, key=natural):
         for st in eng.step_profiles(catalog[pid], answer):
-            words = set(canon(f"{st.operation} {st.description}").split())
             found += [f"{u.number} (step {st.index} of {pid})" for u in st.usages
-                      if u.number and u.number.lower() != pn and u.name in names and _says(how, words)]
+                      if u.number and u.number.lower() != pn and u.name in names and _says(how, _step_words(st))]
     return found[0] if len(set(found)) == 1 else ""
 
 

@@ -72,9 +72,9 @@ PART_OWNERS_QUERY = P + """SELECT DISTINCT ?pid ?g WHERE {
 }"""
 
 # Every usage of one part number: its products, steps, name as written, quantity and role (qa/partinfo.py).
-PROFILE_QUERY = P + """SELECT ?pid ?g ?index ?op ?desc ?name ?qty ?role WHERE {
+PROFILE_QUERY = P + """SELECT ?pid ?g ?index ?op ?name ?qty ?role WHERE {
   GRAPH ?g { ?prod ap:productId ?pid ; ap:hasStep ?s . ?s ap:stepIndex ?index ; ap:operationName ?op ;
-             ap:hasPartUsage ?u . ?u ap:part ?pt . ?pt ap:partNumber ?num . OPTIONAL { ?s dcterms:description ?desc }
+             ap:hasPartUsage ?u . ?u ap:part ?pt . ?pt ap:partNumber ?num .
              OPTIONAL { ?u ap:partName ?name } OPTIONAL { ?u ap:quantity ?qty } OPTIONAL { ?u ap:role ?role } }
   FILTER(LCASE(STR(?num)) = ?pn)
 } ORDER BY ?pid ?index"""
